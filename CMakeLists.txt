@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.20)
+project(htloops VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HTLOOPS_WERROR "Treat warnings as errors" ON)
+option(HTLOOPS_BUILD_TESTS "Build the tests" ON)
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+
+set(HTLOOPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(HTLOOPS_WERROR)
+  list(APPEND HTLOOPS_WARNINGS -Werror)
+endif()
+
+file(GLOB_RECURSE HTLOOPS_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/*.cpp)
+add_library(htloops_lib STATIC ${HTLOOPS_LIB_SOURCES})
+target_include_directories(htloops_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# tetgen.h is a third-party header: include it as a system header so its warnings stay out.
+target_include_directories(htloops_lib SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
+target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
+target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
+target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE ${TETGEN_LIBRARY})
+
+add_executable(htloops src/cli/main.cpp)
+target_compile_options(htloops PRIVATE ${HTLOOPS_WARNINGS})
+target_link_libraries(htloops PRIVATE htloops_lib CLI11::CLI11)
+
+if(HTLOOPS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB HTLOOPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(htloops_tests ${HTLOOPS_TEST_SOURCES})
+  target_compile_options(htloops_tests PRIVATE ${HTLOOPS_WARNINGS})
+  target_compile_definitions(htloops_tests PRIVATE
+    HTLOOPS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    HTLOOPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    HTLOOPS_BINARY="$<TARGET_FILE:htloops>")
+  target_link_libraries(htloops_tests PRIVATE htloops_lib GTest::gtest_main)
+  add_dependencies(htloops_tests htloops)
+  include(GoogleTest)
+  gtest_discover_tests(htloops_tests DISCOVERY_TIMEOUT 60)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,160 @@
+#include "htloops/loops/walk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "htloops/core/errors.hpp"
+
+namespace htloops {
+namespace {
+
+// Local adjacency of an edge subset: vertex -> incident edges of the subset.
+struct SubGraph {
+  std::unordered_map<Index, std::vector<Index>> incident;
+  SubGraph(const ComponentMesh& m, const std::vector<Index>& edges) {
+    for (Index e : edges) {
+      incident[m.edges[e][0]].push_back(e);
+      incident[m.edges[e][1]].push_back(e);
+    }
+  }
+};
+
+// Hierholzer's algorithm on one connected piece; returns the vertex sequence, closed.
+std::vector<Index> euler_circuit(const ComponentMesh& m, const std::vector<Index>& edges) {
+  SubGraph g(m, edges);
+  for (const auto& [v, inc] : g.incident)
+    if (inc.size() % 2 != 0)
+      throw Error(ErrorKind::Internal, "loop is not a cycle: vertex of odd degree");
+  std::unordered_map<Index, char> used;
+  std::unordered_map<Index, size_t> next;
+  const Index start = std::min(m.edges[edges[0]][0], m.edges[edges[0]][1]);
+  std::vector<Index> stack{start}, circuit;
+  while (!stack.empty()) {
+    const Index v = stack.back();
+    auto& inc = g.incident[v];
+    size_t& k = next[v];
+    while (k < inc.size() && used[inc[k]]) ++k;
+    if (k == inc.size()) {
+      circuit.push_back(v);
+      stack.pop_back();
+    } else {
+      const Index e = inc[k];
+      used[e] = 1;
+      stack.push_back(m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0]);
+    }
+  }
+  circuit.pop_back();  // the circuit ends where it started
+  return circuit;
+}
+
+// Shortest path on the surface from any vertex of `from` to any vertex of `to`.
+std::vector<Index> shortest_path(const ComponentMesh& m, const std::vector<Index>& from,
+                                 const std::vector<Index>& to) {
+  const Index nv = m.num_vertices();
+  std::vector<std::vector<std::pair<Index, double>>> adj(nv);
+  for (Index e = 0; e < m.num_edges(); ++e) {
+    const double l = m.edge_length(e);
+    adj[m.edges[e][0]].push_back({m.edges[e][1], l});
+    adj[m.edges[e][1]].push_back({m.edges[e][0], l});
+  }
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<Index> prev(nv, -1);
+  std::vector<char> target(nv, 0);
+  for (Index v : to) target[v] = 1;
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (Index v : from) {
+    dist[v] = 0;
+    heap.push({0.0, v});
+  }
+  while (!heap.empty()) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (d > dist[v]) continue;
+    if (target[v]) {
+      std::vector<Index> path{v};
+      while (prev[path.back()] != -1) path.push_back(prev[path.back()]);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    for (const auto& [w, l] : adj[v])
+      if (d + l < dist[w]) {
+        dist[w] = d + l;
+        prev[w] = v;
+        heap.push({d + l, w});
+      }
+  }
+  throw Error(ErrorKind::Internal, "loop pieces lie on different components");
+}
+
+}  // namespace
+
+std::vector<std::vector<Index>> cycle_pieces(const ComponentMesh& m,
+                                             const std::vector<Index>& edges) {
+  SubGraph g(m, edges);
+  std::unordered_map<Index, char> seen;
+  std::vector<std::vector<Index>> pieces;
+  for (Index e0 : edges) {
+    if (seen[e0]) continue;
+    std::vector<Index> piece, stack{e0};
+    seen[e0] = 1;
+    while (!stack.empty()) {
+      const Index e = stack.back();
+      stack.pop_back();
+      piece.push_back(e);
+      for (Index v : m.edges[e])
+        for (Index f : g.incident[v])
+          if (!seen[f]) {
+            seen[f] = 1;
+            stack.push_back(f);
+          }
+    }
+    std::sort(piece.begin(), piece.end());
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+std::vector<Index> cycle_to_walk(const ComponentMesh& m, const SurfaceHomology& h,
+                                 const std::vector<Index>& edges) {
+  std::vector<std::vector<Index>> kept;
+  for (auto& piece : cycle_pieces(m, edges)) {
+    const Bits c = h.coordinates(piece);
+    if (std::any_of(c.begin(), c.end(), [](std::uint64_t w) { return w != 0; }))
+      kept.push_back(std::move(piece));
+  }
+  if (kept.empty()) throw Error(ErrorKind::Internal, "loop bounds on the surface");
+  std::vector<Index> walk = euler_circuit(m, kept[0]);
+  for (size_t i = 1; i < kept.size(); ++i) {
+    std::vector<Index> next = euler_circuit(m, kept[i]);
+    const std::vector<Index> path = shortest_path(m, walk, next);
+    // Rotate both walks so they start at the path's ends, then splice:
+    // walk (from a) + path a..b + next (from b, back to b) + path b..a.
+    const auto a = std::find(walk.begin(), walk.end(), path.front());
+    std::rotate(walk.begin(), a, walk.end());
+    const auto b = std::find(next.begin(), next.end(), path.back());
+    std::rotate(next.begin(), b, next.end());
+    std::vector<Index> joined = walk;
+    joined.insert(joined.end(), path.begin(), path.end() - 1);
+    joined.insert(joined.end(), next.begin(), next.end());
+    joined.push_back(path.back());
+    joined.insert(joined.end(), path.rbegin() + 1, path.rend() - 1);
+    walk = std::move(joined);
+  }
+  return walk;
+}
+
+double walk_length(const ComponentMesh& m, const std::vector<Index>& walk) {
+  double total = 0;
+  for (size_t i = 0; i < walk.size(); ++i) {
+    const Point& p = m.points[walk[i]];
+    const Point& q = m.points[walk[(i + 1) % walk.size()]];
+    total += std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  }
+  return total;
+}
+
+}  // namespace htloops

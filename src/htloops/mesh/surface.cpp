@@ -1,0 +1,347 @@
+#include "htloops/mesh/surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/core/predicates.hpp"
+#include "htloops/util/union_find.hpp"
+
+namespace htloops {
+namespace {
+
+// "face 12 (line 40)" or "face 12" for binary files.
+std::string where_face(const TriangleMesh& m, Index t) {
+  std::ostringstream s;
+  s << "face " << m.source_face[t];
+  if (m.source_line[t] > 0) s << " (line " << m.source_line[t] << ")";
+  return s.str();
+}
+
+[[noreturn]] void fail(ErrorKind kind, const std::string& name, const std::string& what) {
+  throw Error(kind, name + ": " + what);
+}
+
+void check_repeated_vertices(const TriangleMesh& m, const std::string& name) {
+  for (Index t = 0; t < static_cast<Index>(m.triangles.size()); ++t) {
+    const Triangle& f = m.triangles[t];
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) {
+      fail(ErrorKind::DegenerateFaces, name,
+           where_face(m, t) + " uses a vertex twice (" + std::to_string(f[0]) + " " +
+               std::to_string(f[1]) + " " + std::to_string(f[2]) + ")");
+    }
+  }
+}
+
+void check_duplicate_faces(const TriangleMesh& m, const std::string& name) {
+  const Index n = static_cast<Index>(m.triangles.size());
+  std::vector<std::pair<Triangle, Index>> keys(n);
+  for (Index t = 0; t < n; ++t) {
+    Triangle k = m.triangles[t];
+    std::sort(k.begin(), k.end());
+    keys[t] = {k, t};
+  }
+  std::sort(keys.begin(), keys.end());
+  Index duplicates = 0, first = -1;
+  for (Index i = 1; i < n; ++i) {
+    if (keys[i].first == keys[i - 1].first) {
+      if (duplicates++ == 0) first = i;
+    }
+  }
+  if (duplicates > 0) {
+    const Triangle& k = keys[first].first;
+    fail(ErrorKind::DegenerateFaces, name,
+         std::to_string(duplicates) + " duplicate face(s): " +
+             where_face(m, keys[first - 1].second) + " and " +
+             where_face(m, keys[first].second) + " both have vertices " +
+             std::to_string(k[0]) + " " + std::to_string(k[1]) + " " + std::to_string(k[2]));
+  }
+}
+
+struct HalfEdgeRecord {
+  Index a, b;    // a < b
+  Index tri;
+  int8_t corner;  // the edge is (f[corner], f[corner+1])
+  bool operator<(const HalfEdgeRecord& o) const {
+    return a != o.a ? a < o.a : (b != o.b ? b < o.b : tri < o.tri);
+  }
+};
+
+}  // namespace
+
+Index find_edge(const Surface& s, Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  const Edge key{a, b};
+  auto it = std::lower_bound(s.edges.begin(), s.edges.end(), key);
+  if (it == s.edges.end() || *it != key) return -1;
+  return static_cast<Index>(it - s.edges.begin());
+}
+
+Surface validate_surface(TriangleMesh mesh, const std::string& name,
+                         const ValidateOptions& options) {
+  Surface s;
+  const Index nt = static_cast<Index>(mesh.triangles.size());
+  const Index nv = static_cast<Index>(mesh.vertices.size());
+  if (nt == 0) fail(ErrorKind::Empty, name, "no faces (mesh is empty)");
+  for (const Triangle& f : mesh.triangles)
+    for (Index v : f)
+      if (v < 0 || v >= nv)
+        throw Error(ErrorKind::IndexOutOfRange,
+                    name + ": face refers to vertex " + std::to_string(v) + " of " +
+                        std::to_string(nv));
+  check_repeated_vertices(mesh, name);
+  check_duplicate_faces(mesh, name);
+
+  // Unique edges, and the triangles on each.
+  std::vector<HalfEdgeRecord> rec;
+  rec.reserve(3 * static_cast<size_t>(nt));
+  for (Index t = 0; t < nt; ++t)
+    for (int8_t i = 0; i < 3; ++i) {
+      Index a = mesh.triangles[t][i], b = mesh.triangles[t][(i + 1) % 3];
+      rec.push_back({std::min(a, b), std::max(a, b), t, i});
+    }
+  std::sort(rec.begin(), rec.end());
+  s.triangle_edges.assign(nt, {-1, -1, -1});
+  // Pairs of triangles across each interior edge: (t1, corner1, t2, corner2).
+  std::vector<std::array<Index, 4>> adjacent;
+  adjacent.reserve(rec.size() / 2);
+  Index boundary = 0, nonmanifold = 0;
+  size_t first_boundary = 0, first_nonmanifold = 0;
+  for (size_t i = 0; i < rec.size();) {
+    size_t j = i;
+    while (j < rec.size() && rec[j].a == rec[i].a && rec[j].b == rec[i].b) ++j;
+    const Index e = static_cast<Index>(s.edges.size());
+    s.edges.push_back({rec[i].a, rec[i].b});
+    for (size_t k = i; k < j; ++k) s.triangle_edges[rec[k].tri][rec[k].corner] = e;
+    if (j - i == 1) {
+      if (boundary++ == 0) first_boundary = i;
+    } else if (j - i > 2) {
+      if (nonmanifold++ == 0) first_nonmanifold = i;
+    } else {
+      adjacent.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
+    }
+    i = j;
+  }
+  if (nonmanifold > 0) {
+    const HalfEdgeRecord& r = rec[first_nonmanifold];
+    size_t count = 0;
+    while (first_nonmanifold + count < rec.size() && rec[first_nonmanifold + count].a == r.a &&
+           rec[first_nonmanifold + count].b == r.b)
+      ++count;
+    fail(ErrorKind::NonManifold, name,
+         "mesh is not manifold: " + std::to_string(nonmanifold) +
+             " edge(s) on more than two faces, first at vertices " + std::to_string(r.a) + "-" +
+             std::to_string(r.b) + " (" + std::to_string(count) + " faces, among them " +
+             where_face(mesh, r.tri) + ")");
+  }
+  if (boundary > 0) {
+    const HalfEdgeRecord& r = rec[first_boundary];
+    fail(ErrorKind::Boundary, name,
+         "mesh is not closed: " + std::to_string(boundary) +
+             " boundary edge(s), first at vertices " + std::to_string(r.a) + "-" +
+             std::to_string(r.b) + " of " + where_face(mesh, r.tri));
+  }
+  rec.clear();
+  rec.shrink_to_fit();
+
+  // Pinched vertices: the corners around a vertex must form a single fan.
+  {
+    UnionFind corners(3 * nt);
+    for (const auto& adj : adjacent) {
+      const Triangle& f1 = mesh.triangles[adj[0]];
+      const Triangle& f2 = mesh.triangles[adj[2]];
+      for (int k = 0; k < 2; ++k) {  // both endpoints of the shared edge
+        const Index v = f1[(adj[1] + k) % 3];
+        const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
+        corners.unite(3 * adj[0] + (adj[1] + k) % 3, 3 * adj[2] + c2);
+      }
+    }
+    std::vector<Index> fan_of_vertex(nv, -1);
+    for (Index t = 0; t < nt; ++t)
+      for (int i = 0; i < 3; ++i) {
+        const Index v = mesh.triangles[t][i];
+        const Index root = corners.find(3 * t + i);
+        if (fan_of_vertex[v] == -1) {
+          fan_of_vertex[v] = root;
+        } else if (fan_of_vertex[v] != root) {
+          fail(ErrorKind::NonManifold, name,
+               "mesh is not manifold: vertex " + std::to_string(v) +
+                   " is pinched (its faces form more than one fan; see " + where_face(mesh, t) +
+                   ")");
+        }
+      }
+    for (Index v = 0; v < nv; ++v)
+      if (fan_of_vertex[v] == -1) ++s.unreferenced_vertices;
+  }
+
+  // Components and a consistent orientation, by breadth-first search over adjacency.
+  std::vector<Index> adj_begin(nt + 1, 0);
+  for (const auto& adj : adjacent) {
+    ++adj_begin[adj[0] + 1];
+    ++adj_begin[adj[2] + 1];
+  }
+  for (Index t = 0; t < nt; ++t) adj_begin[t + 1] += adj_begin[t];
+  // neighbour triangle and whether the shared edge runs the same way in both (=> flip).
+  std::vector<std::pair<Index, bool>> adj_list(adj_begin[nt]);
+  {
+    std::vector<Index> fill(adj_begin.begin(), adj_begin.end() - 1);
+    for (const auto& adj : adjacent) {
+      const Triangle& f1 = mesh.triangles[adj[0]];
+      const Triangle& f2 = mesh.triangles[adj[2]];
+      const bool same_direction = f1[adj[1]] == f2[adj[3]];
+      adj_list[fill[adj[0]]++] = {adj[2], same_direction};
+      adj_list[fill[adj[2]]++] = {adj[0], same_direction};
+    }
+  }
+  adjacent.clear();
+  adjacent.shrink_to_fit();
+
+  s.component_of_triangle.assign(nt, -1);
+  std::vector<int8_t> flip(nt, 0);
+  std::vector<Index> queue;
+  std::vector<std::vector<Index>> comp_tris;
+  for (Index seed = 0; seed < nt; ++seed) {
+    if (s.component_of_triangle[seed] != -1) continue;
+    const Index c = static_cast<Index>(comp_tris.size());
+    comp_tris.emplace_back();
+    queue.assign(1, seed);
+    s.component_of_triangle[seed] = c;
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const Index t = queue[qi];
+      comp_tris[c].push_back(t);
+      for (Index k = adj_begin[t]; k < adj_begin[t + 1]; ++k) {
+        const auto [u, same] = adj_list[k];
+        const int8_t want = static_cast<int8_t>(flip[t] ^ (same ? 1 : 0));
+        if (s.component_of_triangle[u] == -1) {
+          s.component_of_triangle[u] = c;
+          flip[u] = want;
+          queue.push_back(u);
+        } else if (flip[u] != want) {
+          fail(ErrorKind::NonOrientable, name,
+               "surface is not orientable: no consistent winding exists for the component "
+               "containing " + where_face(mesh, seed) + " (conflict between " +
+                   where_face(mesh, t) + " and " + where_face(mesh, u) + ")");
+        }
+      }
+    }
+  }
+
+  // Keep the winding of the majority of each component; re-wind the others.
+  for (auto& tris : comp_tris) {
+    Index flipped = 0;
+    for (Index t : tris) flipped += flip[t];
+    const bool invert = 2 * flipped > static_cast<Index>(tris.size());
+    Index changed = 0;
+    for (Index t : tris) {
+      if ((flip[t] != 0) != invert) {
+        std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+        auto& te = s.triangle_edges[t];  // edges (v0v2, v2v1, v1v0) after the swap
+        te = {te[2], te[1], te[0]};
+        ++changed;
+      }
+    }
+    if (changed > 0) {
+      s.reoriented_triangles += changed;
+    }
+  }
+  if (s.reoriented_triangles > 0) {
+    s.warnings.push_back(name + ": " + std::to_string(s.reoriented_triangles) +
+                         " face(s) were wound inconsistently with their neighbours; "
+                         "reoriented consistently");
+  }
+
+  // Geometry: finite coordinates are the reader's job; here coincident vertices and
+  // zero-area faces, which no volume complex can accommodate.
+  if (options.check_coincident_vertices) {
+    std::vector<Index> order;
+    order.reserve(nv);
+    std::vector<char> used(nv, 0);
+    for (const Triangle& f : mesh.triangles)
+      for (Index v : f) used[v] = 1;
+    for (Index v = 0; v < nv; ++v)
+      if (used[v]) order.push_back(v);
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+      return mesh.vertices[a] != mesh.vertices[b] ? mesh.vertices[a] < mesh.vertices[b] : a < b;
+    });
+    Index pairs = 0;
+    Index fa = -1, fb = -1;
+    for (size_t i = 1; i < order.size(); ++i)
+      if (mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]) {
+        if (pairs++ == 0) {
+          fa = std::min(order[i - 1], order[i]);
+          fb = std::max(order[i - 1], order[i]);
+        }
+      }
+    if (pairs > 0) {
+      const Point& p = mesh.vertices[fa];
+      std::ostringstream msg;
+      msg << pairs << " pair(s) of vertices at the same position, first vertices " << fa
+          << " and " << fb << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+      fail(ErrorKind::CoincidentVertices, name, msg.str());
+    }
+  }
+  if (options.check_zero_area) {
+    Index degenerate = 0, first = -1;
+    for (Index t = 0; t < nt; ++t) {
+      const Point& a = mesh.vertices[mesh.triangles[t][0]];
+      const Point& b = mesh.vertices[mesh.triangles[t][1]];
+      const Point& c = mesh.vertices[mesh.triangles[t][2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                           u[0] * w[1] - u[1] * w[0]};
+      const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+      const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      // Clearly non-degenerate in floating point: skip the exact test.
+      if (nn > 1e-20 * uu * ww) continue;
+      if (collinear_exact(a, b, c)) {
+        if (degenerate++ == 0) first = t;
+      }
+    }
+    if (degenerate > 0)
+      fail(ErrorKind::DegenerateFaces, name,
+           std::to_string(degenerate) + " face(s) with zero area (collinear vertices), first " +
+               where_face(mesh, first));
+  }
+
+  // Component records, numbered by smallest vertex id as the referee does.
+  std::vector<Index> vertex_mark(nv, -1);
+  std::vector<SurfaceComponent> comps(comp_tris.size());
+  for (size_t c = 0; c < comp_tris.size(); ++c) {
+    SurfaceComponent& sc = comps[c];
+    std::sort(comp_tris[c].begin(), comp_tris[c].end());
+    sc.triangles = std::move(comp_tris[c]);
+    for (Index t : sc.triangles)
+      for (Index v : mesh.triangles[t])
+        if (vertex_mark[v] != static_cast<Index>(c)) {
+          vertex_mark[v] = static_cast<Index>(c);
+          sc.vertices.push_back(v);
+        }
+    std::sort(sc.vertices.begin(), sc.vertices.end());
+    sc.min_vertex = sc.vertices.front();
+    sc.num_edges = static_cast<Index>(3 * sc.triangles.size() / 2);
+    sc.euler = static_cast<int>(sc.vertices.size()) - sc.num_edges +
+               static_cast<int>(sc.triangles.size());
+    if (sc.euler % 2 != 0 || sc.euler > 2)
+      throw Error(ErrorKind::Internal, name + ": internal error: odd Euler characteristic");
+    sc.genus = (2 - sc.euler) / 2;
+  }
+  std::vector<Index> order(comps.size());
+  std::iota(order.begin(), order.end(), Index{0});
+  std::sort(order.begin(), order.end(),
+            [&](Index a, Index b) { return comps[a].min_vertex < comps[b].min_vertex; });
+  std::vector<Index> new_id(comps.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    new_id[order[i]] = static_cast<Index>(i);
+    s.components.push_back(std::move(comps[order[i]]));
+    s.components.back().id = static_cast<Index>(i);
+  }
+  for (Index& c : s.component_of_triangle) c = new_id[c];
+  s.mesh = std::move(mesh);
+  return s;
+}
+
+}  // namespace htloops

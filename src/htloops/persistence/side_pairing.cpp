@@ -1,0 +1,132 @@
+#include "htloops/persistence/side_pairing.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/util/union_find.hpp"
+
+namespace htloops {
+namespace {
+
+// out = a + b over Z/2, for sorted index lists.
+void add_columns(const std::vector<Index>& a, const std::vector<Index>& b, std::vector<Index>& out) {
+  out.clear();
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] < b[j]) {
+      out.push_back(a[i++]);
+    } else if (b[j] < a[i]) {
+      out.push_back(b[j++]);
+    } else {
+      ++i;
+      ++j;
+    }
+  }
+  out.insert(out.end(), a.begin() + i, a.end());
+  out.insert(out.end(), b.begin() + j, b.end());
+}
+
+}  // namespace
+
+SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
+                            const SurfaceHomology& homology, Index num_surface_edges, Side side,
+                            int genus, const SidePairingOptions& options) {
+  SidePairingResult result;
+  const Index ne = static_cast<Index>(sk.edges.size());
+  const std::vector<double>* size = options.edge_size;
+  auto edge_value = [&](Index e) { return size ? (*size)[e] : 0.0; };
+
+  // Row order: surface edges first (by their surface id), then this side's edges by value.
+  std::vector<Index> side_edges;
+  for (Index e = 0; e < ne; ++e)
+    if (sk.edge_side[e] == side) side_edges.push_back(e);
+  if (size)
+    std::stable_sort(side_edges.begin(), side_edges.end(),
+                     [&](Index a, Index b) { return (*size)[a] < (*size)[b]; });
+  result.side_edges = static_cast<Index>(side_edges.size());
+  std::vector<Index> row(ne, -1);
+  for (Index e = 0; e < ne; ++e)
+    if (sk.surface_edge[e] >= 0) row[e] = sk.surface_edge[e];
+  for (size_t i = 0; i < side_edges.size(); ++i)
+    row[side_edges[i]] = num_surface_edges + static_cast<Index>(i);
+
+  // Column order: triangles by value (the largest of their edges), ties by id.
+  const std::vector<SkeletonTriangle>& tris = sk.triangles[side];
+  const Index nt = static_cast<Index>(tris.size());
+  result.side_triangles = nt;
+  std::vector<double> tri_value(nt, 0.0);
+  for (Index t = 0; t < nt; ++t)
+    for (Index e : tris[t].edges) tri_value[t] = std::max(tri_value[t], edge_value(e));
+  std::vector<Index> order(nt);
+  std::iota(order.begin(), order.end(), Index{0});
+  if (size)
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Index a, Index b) { return tri_value[a] < tri_value[b]; });
+
+  // Clearing by duality: a triangle creates a 2-cycle iff it splits a region of the
+  // complement, i.e. iff, in reverse order, its dual edge joins two regions. The regions
+  // are this side's tets, the other side (one region: its triangles are not in the
+  // filtration) and, for the outside, the space beyond the box.
+  const Index ntet = static_cast<Index>(k.tets.size());
+  const Index other = ntet, beyond = ntet + 1;
+  auto region = [&](Index tet) {
+    if (tet < 0) return side == kOutside ? beyond : other;
+    return k.inside[tet] == (side == kInside ? 1 : 0) ? tet : other;
+  };
+  std::vector<char> positive(nt, 0);
+  {
+    UnionFind dual(ntet + 2);
+    for (Index i = nt; i-- > 0;) {
+      const SkeletonTriangle& t = tris[order[i]];
+      if (dual.unite(region(t.tet0), region(t.tet1))) {
+        positive[i] = 1;
+        ++result.positive_triangles;
+      }
+    }
+  }
+
+  // Standard column reduction of the negative triangles. A column whose pivot (youngest
+  // edge) is a surface edge lies entirely on the surface, since surface edges come first:
+  // the first such column met is the loop of Refinement 1. Its class is new (else the
+  // triangle would be positive), so it is one of the g classes this side kills.
+  std::vector<std::vector<Index>> stored(side_edges.size());
+  std::vector<Index> column, scratch;
+  Z2Basis basis(homology.words());
+  for (Index i = 0; i < nt && static_cast<int>(result.loops.size()) < genus; ++i) {
+    if (positive[i]) continue;
+    const SkeletonTriangle& t = tris[order[i]];
+    column = {row[t.edges[0]], row[t.edges[1]], row[t.edges[2]]};
+    std::sort(column.begin(), column.end());
+    ++result.reduced_triangles;
+    for (;;) {
+      if (column.empty())
+        throw Error(ErrorKind::Internal,
+                    "pairing: a triangle classified negative reduced to zero");
+      const Index pivot = column.back();
+      if (pivot < num_surface_edges) {
+        if (!basis.add(homology.coordinates(column)))
+          throw Error(ErrorKind::Internal,
+                      "pairing: a surface loop killed twice (dependent class)");
+        result.loops.push_back({column, tri_value[order[i]]});
+        break;
+      }
+      std::vector<Index>& reducer = stored[pivot - num_surface_edges];
+      if (reducer.empty()) {
+        reducer = column;
+        break;
+      }
+      add_columns(column, reducer, scratch);
+      std::swap(column, scratch);
+      ++result.column_additions;
+    }
+  }
+  if (static_cast<int>(result.loops.size()) != genus)
+    throw Error(ErrorKind::Internal, "pairing: " + std::to_string(result.loops.size()) +
+                                         " classes killed on the " +
+                                         (side == kInside ? "inside" : "outside") +
+                                         ", expected the genus " + std::to_string(genus));
+  return result;
+}
+
+}  // namespace htloops

@@ -1,0 +1,345 @@
+// Volume complex by constrained tetrahedralization (TetGen 1.5), isolated in a child process.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include <tetgen.h>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/volume/volume_complex.hpp"
+
+namespace htloops {
+namespace {
+
+// What a child process sends back through its pipe.
+struct TetgenResult {
+  int status = 0;             // 0 ok; TetGen's error code (1 memory, 2 internal, 3 self-
+                              // intersection, 4 small feature, 5 close facets); 100 other
+  std::string failure;        // set by the parent when the child died or timed out
+  std::vector<Point> points;
+  std::vector<Tet> tets;
+  std::vector<Tet> neighbors;
+  std::vector<Triangle> faces;  // -d: the intersecting input faces
+};
+
+bool write_all(int fd, const void* data, size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t w = ::write(fd, p, size);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += w;
+    size -= static_cast<size_t>(w);
+  }
+  return true;
+}
+
+template <class T>
+void write_vec(int fd, const T* data, std::int64_t count) {
+  write_all(fd, &count, sizeof count);
+  if (count > 0) write_all(fd, data, static_cast<size_t>(count) * sizeof(T));
+}
+
+// Runs in the child: tetrahedralize and stream the result to fd. Never returns.
+[[noreturn]] void child_run(int fd, const std::vector<Point>& points,
+                            const std::vector<Triangle>& triangles, const std::string& flags) {
+  // The library prints nothing on stdout: TetGen's chatter goes to /dev/null.
+  const int devnull = ::open("/dev/null", O_WRONLY);
+  if (devnull >= 0) {
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+  }
+  int status = 0;
+  tetgenio in, out;
+  try {
+    in.firstnumber = 0;
+    in.numberofpoints = static_cast<int>(points.size());
+    in.pointlist = new REAL[3 * points.size()];
+    for (size_t i = 0; i < points.size(); ++i)
+      for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = points[i][k];
+    const size_t nf = triangles.size();
+    in.numberoffacets = static_cast<int>(nf);
+    in.facetlist = new tetgenio::facet[nf];
+    in.facetmarkerlist = new int[nf];
+    for (size_t i = 0; i < nf; ++i) {
+      tetgenio::facet& f = in.facetlist[i];
+      tetgenio::init(&f);
+      f.numberofpolygons = 1;
+      f.polygonlist = new tetgenio::polygon[1];
+      tetgenio::init(&f.polygonlist[0]);
+      f.polygonlist[0].numberofvertices = 3;
+      f.polygonlist[0].vertexlist = new int[3];
+      for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = triangles[i][k];
+      in.facetmarkerlist[i] = static_cast<int>(i) + 1;
+    }
+    std::string sw = flags;
+    tetrahedralize(sw.data(), &in, &out);
+  } catch (int code) {
+    status = code == 0 ? 100 : code;
+  } catch (...) {
+    status = 100;
+  }
+  write_all(fd, &status, sizeof status);
+  if (status == 0) {
+    write_vec(fd, out.pointlist, out.numberofpoints * std::int64_t{3});
+    write_vec(fd, out.tetrahedronlist, out.numberoftetrahedra * std::int64_t{4});
+    write_vec(fd, out.neighborlist,
+              out.neighborlist ? out.numberoftetrahedra * std::int64_t{4} : 0);
+    write_vec(fd, out.trifacelist, out.trifacelist ? out.numberoftrifaces * std::int64_t{3} : 0);
+  }
+  ::close(fd);
+  ::_exit(0);
+}
+
+class Reader {
+ public:
+  explicit Reader(const std::vector<char>& buf) : buf_(buf) {}
+  template <class T>
+  bool read(T& v) {
+    if (pos_ + sizeof(T) > buf_.size()) return false;
+    std::memcpy(&v, buf_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  // Reads a count-prefixed array of scalars of type S into groups of W.
+  template <class S, size_t W, class Out>
+  bool read_groups(std::vector<Out>& out) {
+    std::int64_t count = 0;
+    if (!read(count) || count < 0 || count % static_cast<std::int64_t>(W) != 0) return false;
+    const size_t bytes = static_cast<size_t>(count) * sizeof(S);
+    if (pos_ + bytes > buf_.size()) return false;
+    out.resize(static_cast<size_t>(count) / W);
+    const S* src = reinterpret_cast<const S*>(buf_.data() + pos_);
+    for (size_t i = 0; i < out.size(); ++i)
+      for (size_t k = 0; k < W; ++k) out[i][k] = src[W * i + k];
+    pos_ += bytes;
+    return true;
+  }
+
+ private:
+  const std::vector<char>& buf_;
+  size_t pos_ = 0;
+};
+
+TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
+                                 const std::vector<Triangle>& triangles, const std::string& flags,
+                                 double timeout_seconds) {
+  TetgenResult result;
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    result.status = 100;
+    result.failure = std::string("cannot create a pipe: ") + std::strerror(errno);
+    return result;
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    result.status = 100;
+    result.failure = std::string("cannot fork: ") + std::strerror(errno);
+    return result;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_run(fds[1], points, triangles, flags);
+  }
+  ::close(fds[1]);
+  std::vector<char> buf;
+  const auto start = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  char chunk[1 << 16];
+  for (;;) {
+    int wait_ms = -1;
+    if (timeout_seconds > 0) {
+      const double left =
+          timeout_seconds -
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (left <= 0) {
+        timed_out = true;
+        break;
+      }
+      wait_ms = static_cast<int>(std::min(left * 1000.0, 1e9)) + 1;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, wait_ms);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) continue;  // the deadline is checked above
+    const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    buf.insert(buf.end(), chunk, chunk + n);
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int wstatus = 0;
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    result.status = 100;
+    result.failure = "timed out after " + std::to_string(static_cast<int>(timeout_seconds)) + " s";
+    return result;
+  }
+  if (WIFSIGNALED(wstatus)) {
+    result.status = 100;
+    const int sig = WTERMSIG(wstatus);
+    result.failure = std::string("tetgen was killed by signal ") + std::to_string(sig) + " (" +
+                     (sig == SIGABRT ? "internal assertion" : strsignal(sig)) + ")";
+    return result;
+  }
+  Reader r(buf);
+  if (!r.read(result.status)) {
+    result.status = 100;
+    result.failure = "tetgen exited without a result";
+    return result;
+  }
+  if (result.status != 0) {
+    static const char* const reasons[] = {"",
+                                          "out of memory",
+                                          "internal error",
+                                          "self-intersection",
+                                          "very small input feature",
+                                          "two very close input facets"};
+    result.failure = "tetgen error " + std::to_string(result.status) +
+                     (result.status >= 1 && result.status <= 5
+                          ? std::string(" (") + reasons[result.status] + ")"
+                          : std::string());
+    return result;
+  }
+  if (!r.read_groups<double, 3>(result.points) || !r.read_groups<int, 4>(result.tets) ||
+      !r.read_groups<int, 4>(result.neighbors) || !r.read_groups<int, 3>(result.faces)) {
+    result.status = 100;
+    result.failure = "truncated tetgen result";
+  }
+  return result;
+}
+
+// Points of the PLC: the surface vertices, then the 8 corners of the padded box; triangles:
+// the surface, then the 12 box triangles.
+void add_box(std::vector<Point>& points, std::vector<Triangle>& triangles, double padding) {
+  Point lo = points[0], hi = points[0];
+  for (const Point& p : points)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  double size = 0;
+  for (int k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+  for (int k = 0; k < 3; ++k) {
+    lo[k] -= padding * size + 1e-3 * size;
+    hi[k] += padding * size + 1e-3 * size;
+  }
+  const Index b = static_cast<Index>(points.size());
+  for (int i = 0; i < 8; ++i)
+    points.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    triangles.push_back({b + q[0], b + q[1], b + q[2]});
+    triangles.push_back({b + q[0], b + q[2], b + q[3]});
+  }
+}
+
+}  // namespace
+
+VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
+                                  const std::vector<Triangle>& triangles,
+                                  const std::string& name, const VolumeOptions& options) {
+  const Index n = static_cast<Index>(points.size());
+  std::vector<Point> plc_points = points;
+  std::vector<Triangle> plc_triangles = triangles;
+  add_box(plc_points, plc_triangles, options.box_padding);
+
+  // -p: the PLC; -Y: no Steiner points on the surface; -M: keep coplanar facets apart;
+  // -O0: no optimisation; -z: 0-based; -J: keep the input points in order; -n: neighbours;
+  // -F: no face or edge lists; -Q: quiet. The -Y sub-options spend more effort on Steiner
+  // points in the volume when the plain run cannot recover every triangle.
+  struct Attempt {
+    const char* flags;
+    bool perturb;
+  };
+  std::vector<Attempt> attempts = {{"pYMQFO0zJn", false},
+                                   {"pY1/3MQFO0zJn", false},
+                                   {"pY1/2/2MQFO0zJn", false}};
+  if (options.allow_perturbation) attempts.push_back({"pYMQFO0zJn", true});
+
+  VolumeComplex complex;
+  bool saw_self_intersection = false;
+  for (const Attempt& attempt : attempts) {
+    ++complex.attempts;
+    std::vector<Point> input = plc_points;
+    if (attempt.perturb) {
+      double shortest = std::numeric_limits<double>::infinity();
+      for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+          const Point& a = points[t[k]];
+          const Point& b = points[t[(k + 1) % 3]];
+          shortest = std::min(shortest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+        }
+      std::mt19937_64 rng(12345);
+      std::uniform_real_distribution<double> jitter(-1e-6 * shortest, 1e-6 * shortest);
+      for (Index i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) input[i][k] += jitter(rng);
+    }
+    const std::string label = std::string("tetgen -") + attempt.flags +
+                              (attempt.perturb ? " on a perturbed copy" : "");
+    TetgenResult r = run_tetgen_isolated(input, plc_triangles, attempt.flags,
+                                         options.tetgen_timeout_seconds);
+    if (r.status != 0) {
+      if (r.status == 3) saw_self_intersection = true;
+      complex.notes.push_back(label + ": " + r.failure);
+      continue;
+    }
+    // -J keeps the input points first and in order: check it rather than trust it.
+    bool order_kept = r.points.size() >= input.size();
+    for (size_t i = 0; order_kept && i < input.size(); ++i) order_kept = r.points[i] == input[i];
+    if (!order_kept) {
+      complex.notes.push_back(label + ": output does not keep the input points in order");
+      continue;
+    }
+    for (Index i = 0; i < n; ++i) r.points[i] = points[i];  // undo any perturbation
+    complex.points = std::move(r.points);
+    complex.num_surface_vertices = n;
+    complex.tets = std::move(r.tets);
+    complex.neighbors = std::move(r.neighbors);
+    try {
+      label_sides(complex, triangles, name);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::VolumeFailed) throw;
+      complex.notes.push_back(label + ": " + e.what());
+      continue;
+    }
+    complex.method = label;
+    return complex;
+  }
+
+  std::string history;
+  for (const std::string& note : complex.notes) history += "; " + note;
+  if (saw_self_intersection) {
+    // -d lists the intersecting triangles of the PLC.
+    TetgenResult d = run_tetgen_isolated(plc_points, plc_triangles, "pdQz",
+                                         options.tetgen_timeout_seconds);
+    std::string detail;
+    if (d.status == 0 && !d.faces.empty()) {
+      detail = ": " + std::to_string(d.faces.size()) + " intersecting triangle(s), first at vertices " +
+               std::to_string(d.faces[0][0]) + " " + std::to_string(d.faces[0][1]) + " " +
+               std::to_string(d.faces[0][2]);
+    }
+    throw Error(ErrorKind::SelfIntersection, name + ": surface intersects itself" + detail);
+  }
+  throw Error(ErrorKind::VolumeFailed,
+              name + ": no volume complex could be built" + history);
+}
+
+}  // namespace htloops

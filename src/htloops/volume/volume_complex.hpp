@@ -1,0 +1,52 @@
+// The volume complex K of one surface component: a tetrahedralization of a box around it in
+// which every surface triangle is a face, with each tet labelled inside or outside.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "htloops/core/types.hpp"
+
+namespace htloops {
+
+using Tet = std::array<Index, 4>;
+
+struct VolumeComplex {
+  // Points [0, num_surface_vertices) are the surface vertices, in the order given; then the
+  // box corners and any Steiner points TetGen added (never on the surface).
+  std::vector<Point> points;
+  Index num_surface_vertices = 0;
+  std::vector<Tet> tets;
+  // neighbors[t][i]: the tet across the face opposite tets[t][i], or -1 on the box hull.
+  std::vector<Tet> neighbors;
+  // 1 for tets inside the surface, 0 outside. From adjacency alone: crossing a surface
+  // triangle flips the side, and the tets on the box hull are outside.
+  std::vector<std::int8_t> inside;
+  std::string method;       // how K was built, e.g. "tetgen -pYMQFO0zJn"
+  int attempts = 0;         // tetgen runs it took
+  std::vector<std::string> notes;  // what failed before (for the report and stderr)
+};
+
+struct VolumeOptions {
+  double box_padding = 0.5;          // the box is the bounding box grown by this x its size
+  double tetgen_timeout_seconds = 1800;  // per tetgen run; 0 = none
+  bool allow_perturbation = true;    // last resort: -Y on a copy moved by 1e-6 x shortest edge
+};
+
+// Builds K for the closed surface given by `points` and `triangles` (ids into points).
+// TetGen runs in a forked child process, so that an abort inside it cannot take the caller
+// down; when a run fails or loses surface triangles, the next recovery strategy is tried.
+// Throws Error(SelfIntersection) when TetGen reports intersecting triangles, and
+// Error(VolumeFailed) when every strategy failed.
+VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
+                                  const std::vector<Triangle>& triangles,
+                                  const std::string& name, const VolumeOptions& options = {});
+
+// Labels tets inside/outside by flooding from the hull, flipping at surface triangles.
+// Also checks that every surface triangle is a face of exactly two tets on opposite sides.
+// Throws Error(VolumeFailed) naming the first missing triangle, Error(Internal) on an
+// inconsistent labelling.
+void label_sides(VolumeComplex& complex, const std::vector<Triangle>& triangles,
+                 const std::string& name);
+
+}  // namespace htloops
