@@ -38,8 +38,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   t0 = Clock::now();
   say("tetrahedralizing (" + std::to_string(mesh.triangles.size()) + " triangles)");
-  VolumeComplex k = build_volume_tetgen(mesh.points, mesh.triangles, cname, options.volume);
-  // Vertex ids in TetGen's messages are local: name them by input id.
+  VolumeComplex k =
+      build_volume_tetgen(mesh.points, mesh.triangles, cname, options.volume, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;

@@ -185,12 +185,14 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
   for (Index t = 0; t < nt; ++t) adj_begin[t + 1] += adj_begin[t];
   // neighbour triangle and whether the shared edge runs the same way in both (=> flip).
   std::vector<std::pair<Index, bool>> adj_list(adj_begin[nt]);
+  Index inconsistent_edges = 0;
   {
     std::vector<Index> fill(adj_begin.begin(), adj_begin.end() - 1);
     for (const auto& adj : adjacent) {
       const Triangle& f1 = mesh.triangles[adj[0]];
       const Triangle& f2 = mesh.triangles[adj[2]];
       const bool same_direction = f1[adj[1]] == f2[adj[3]];
+      inconsistent_edges += same_direction ? 1 : 0;
       adj_list[fill[adj[0]]++] = {adj[2], same_direction};
       adj_list[fill[adj[2]]++] = {adj[0], same_direction};
     }
@@ -247,9 +249,11 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
     }
   }
   if (s.reoriented_triangles > 0) {
-    s.warnings.push_back(name + ": " + std::to_string(s.reoriented_triangles) +
-                         " face(s) were wound inconsistently with their neighbours; "
-                         "reoriented consistently");
+    s.warnings.push_back(name + ": faces are wound inconsistently (" +
+                         std::to_string(inconsistent_edges) +
+                         " edges join faces of opposite winding); re-wound " +
+                         std::to_string(s.reoriented_triangles) +
+                         " face(s) to orient every component consistently");
   }
 
   // Geometry: finite coordinates are the reader's job; here coincident vertices and

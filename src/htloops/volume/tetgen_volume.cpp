@@ -48,13 +48,17 @@ bool write_all(int fd, const void* data, size_t size) {
 
 template <class T>
 void write_vec(int fd, const T* data, std::int64_t count) {
+  if (data == nullptr) count = 0;
   write_all(fd, &count, sizeof count);
   if (count > 0) write_all(fd, data, static_cast<size_t>(count) * sizeof(T));
 }
 
+// A facet of the PLC: a triangle (last id -1) or one of the box's quadrilaterals.
+using Facet = std::array<Index, 4>;
+
 // Runs in the child: tetrahedralize and stream the result to fd. Never returns.
 [[noreturn]] void child_run(int fd, const std::vector<Point>& points,
-                            const std::vector<Triangle>& triangles, const std::string& flags) {
+                            const std::vector<Facet>& triangles, const std::string& flags) {
   // The library prints nothing on stdout: TetGen's chatter goes to /dev/null.
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
@@ -72,17 +76,16 @@ void write_vec(int fd, const T* data, std::int64_t count) {
     const size_t nf = triangles.size();
     in.numberoffacets = static_cast<int>(nf);
     in.facetlist = new tetgenio::facet[nf];
-    in.facetmarkerlist = new int[nf];
     for (size_t i = 0; i < nf; ++i) {
       tetgenio::facet& f = in.facetlist[i];
       tetgenio::init(&f);
       f.numberofpolygons = 1;
       f.polygonlist = new tetgenio::polygon[1];
       tetgenio::init(&f.polygonlist[0]);
-      f.polygonlist[0].numberofvertices = 3;
-      f.polygonlist[0].vertexlist = new int[3];
-      for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = triangles[i][k];
-      in.facetmarkerlist[i] = static_cast<int>(i) + 1;
+      const int corners = triangles[i][3] < 0 ? 3 : 4;
+      f.polygonlist[0].numberofvertices = corners;
+      f.polygonlist[0].vertexlist = new int[corners];
+      for (int k = 0; k < corners; ++k) f.polygonlist[0].vertexlist[k] = triangles[i][k];
     }
     std::string sw = flags;
     tetrahedralize(sw.data(), &in, &out);
@@ -95,9 +98,8 @@ void write_vec(int fd, const T* data, std::int64_t count) {
   if (status == 0) {
     write_vec(fd, out.pointlist, out.numberofpoints * std::int64_t{3});
     write_vec(fd, out.tetrahedronlist, out.numberoftetrahedra * std::int64_t{4});
-    write_vec(fd, out.neighborlist,
-              out.neighborlist ? out.numberoftetrahedra * std::int64_t{4} : 0);
-    write_vec(fd, out.trifacelist, out.trifacelist ? out.numberoftrifaces * std::int64_t{3} : 0);
+    write_vec(fd, out.neighborlist, out.numberoftetrahedra * std::int64_t{4});
+    write_vec(fd, out.trifacelist, out.numberoftrifaces * std::int64_t{3});
   }
   ::close(fd);
   ::_exit(0);
@@ -134,7 +136,7 @@ class Reader {
 };
 
 TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
-                                 const std::vector<Triangle>& triangles, const std::string& flags,
+                                 const std::vector<Facet>& triangles, const std::string& flags,
                                  double timeout_seconds) {
   TetgenResult result;
   int fds[2];
@@ -225,40 +227,49 @@ TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
   return result;
 }
 
-// Points of the PLC: the surface vertices, then the 8 corners of the padded box; triangles:
-// the surface, then the 12 box triangles.
-void add_box(std::vector<Point>& points, std::vector<Triangle>& triangles, double padding) {
+std::vector<Facet> to_facets(const std::vector<Triangle>& triangles) {
+  std::vector<Facet> facets;
+  facets.reserve(triangles.size() + 6);
+  for (const Triangle& t : triangles) facets.push_back({t[0], t[1], t[2], -1});
+  return facets;
+}
+
+// Points of the PLC: the surface vertices, then the 8 corners of the padded box; facets:
+// the surface triangles, then the 6 box faces (as quadrilaterals, so that TetGen is free
+// to triangulate them).
+void add_box(std::vector<Point>& points, std::vector<Facet>& facets, double padding) {
   Point lo = points[0], hi = points[0];
   for (const Point& p : points)
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
-  double size = 0;
+  double size = 0, magnitude = 0;
   for (int k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+  for (const Point& p : points)
+    for (int k = 0; k < 3; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
+  const double pad = padding * size + 1e-3 * (1.0 + magnitude);
   for (int k = 0; k < 3; ++k) {
-    lo[k] -= padding * size + 1e-3 * size;
-    hi[k] += padding * size + 1e-3 * size;
+    lo[k] -= pad;
+    hi[k] += pad;
   }
   const Index b = static_cast<Index>(points.size());
   for (int i = 0; i < 8; ++i)
     points.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
   const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    triangles.push_back({b + q[0], b + q[1], b + q[2]});
-    triangles.push_back({b + q[0], b + q[2], b + q[3]});
-  }
+  for (const auto& q : quads) facets.push_back({b + q[0], b + q[1], b + q[2], b + q[3]});
 }
 
 }  // namespace
 
 VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
                                   const std::vector<Triangle>& triangles,
-                                  const std::string& name, const VolumeOptions& options) {
+                                  const std::string& name, const VolumeOptions& options,
+                                  const std::vector<Index>* vertex_ids) {
   const Index n = static_cast<Index>(points.size());
   std::vector<Point> plc_points = points;
-  std::vector<Triangle> plc_triangles = triangles;
+  std::vector<Facet> plc_triangles = to_facets(triangles);
   add_box(plc_points, plc_triangles, options.box_padding);
 
   // -p: the PLC; -Y: no Steiner points on the surface; -M: keep coplanar facets apart;
@@ -326,20 +337,23 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
 
   std::string history;
   for (const std::string& note : complex.notes) history += "; " + note;
-  if (saw_self_intersection) {
-    // -d lists the intersecting triangles of the PLC.
-    TetgenResult d = run_tetgen_isolated(plc_points, plc_triangles, "pdQz",
-                                         options.tetgen_timeout_seconds);
+  // Every strategy failed: is the surface self-intersecting? (-d lists the input faces that
+  // intersect; TetGen often crashes on such input rather than saying so.)
+  // (On the surface alone: with the box around it TetGen 1.5 -d can abort.)
+  TetgenResult d = run_tetgen_isolated(points, to_facets(triangles), "pdQz",
+                                       options.tetgen_timeout_seconds);
+  if ((d.status == 0 && !d.faces.empty()) || (d.status != 0 && saw_self_intersection)) {
     std::string detail;
-    if (d.status == 0 && !d.faces.empty()) {
-      detail = ": " + std::to_string(d.faces.size()) + " intersecting triangle(s), first at vertices " +
-               std::to_string(d.faces[0][0]) + " " + std::to_string(d.faces[0][1]) + " " +
-               std::to_string(d.faces[0][2]);
+    if (!d.faces.empty()) {
+      auto id = [&](Index v) { return std::to_string(v < n && vertex_ids ? (*vertex_ids)[v] : v); };
+      detail = ": " + std::to_string(d.faces.size()) +
+               " triangle(s) intersect others, first the one at vertices " + id(d.faces[0][0]) +
+               " " + id(d.faces[0][1]) + " " + id(d.faces[0][2]);
     }
     throw Error(ErrorKind::SelfIntersection, name + ": surface intersects itself" + detail);
   }
-  throw Error(ErrorKind::VolumeFailed,
-              name + ": no volume complex could be built" + history);
+  if (d.status != 0) history += "; self-intersection check (tetgen -d): " + d.failure;
+  throw Error(ErrorKind::VolumeFailed, name + ": no volume complex could be built" + history);
 }
 
 }  // namespace htloops

@@ -37,10 +37,12 @@ struct VolumeOptions {
 // TetGen runs in a forked child process, so that an abort inside it cannot take the caller
 // down; when a run fails or loses surface triangles, the next recovery strategy is tried.
 // Throws Error(SelfIntersection) when TetGen reports intersecting triangles, and
-// Error(VolumeFailed) when every strategy failed.
+// Error(VolumeFailed) when every strategy failed. `vertex_ids`, if given, names the points
+// in messages (e.g. by their input ids).
 VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
                                   const std::vector<Triangle>& triangles,
-                                  const std::string& name, const VolumeOptions& options = {});
+                                  const std::string& name, const VolumeOptions& options = {},
+                                  const std::vector<Index>* vertex_ids = nullptr);
 
 // Labels tets inside/outside by flooding from the hull, flipping at surface triangles.
 // Also checks that every surface triangle is a face of exactly two tets on opposite sides.

@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""Benchmark: htloops on every mesh of ../shared/data/good, one table row per mesh.
+
+usage: bench/run_bench.py [--htloops build/htloops] [--data DIR] [--only SUBSTR ...]
+                          [--no-referee] [--markdown] [-- extra htloops options]
+
+Columns: faces, genus, seconds per stage (read, validate, volume = TetGen, skeleton,
+pairing inside / outside, walks), total seconds, peak memory (htloops and its TetGen
+children), total handle and tunnel length (absolute and over the bounding-box diagonal),
+and the verdict of ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def run_one(htloops, mesh, out_dir, extra, referee, timeout):
+    name = os.path.basename(mesh)
+    report = os.path.join(out_dir, name + ".json")
+    t0 = time.time()
+    r = subprocess.run([htloops, "loops", mesh, "--json", report, "-q"] + extra,
+                       capture_output=True, text=True, timeout=timeout)
+    wall = time.time() - t0
+    row = {"mesh": name, "exit": r.returncode, "wall": wall}
+    if r.returncode != 0:
+        row["error"] = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else "failed"
+        return row
+    j = json.load(open(report))
+    row["faces"] = j["mesh"]["triangles"]
+    row["genus"] = j["genus"]
+    stages = {}
+    for c in j["components"]:
+        for k, v in c.get("timings", {}).items():
+            stages[k] = stages.get(k, 0.0) + v
+    stages["read"] = j["timings"].get("read", 0.0)
+    stages["validate"] = j["timings"].get("validate", 0.0)
+    row["stages"] = stages
+    row["total"] = j["timings"]["total"]
+    row["peak_mb"] = j.get("peak_rss_mb", 0.0)
+    diag = j["mesh"]["bbox_diagonal"]
+    row["handle"] = sum(c["handle_length"] for c in j["components"])
+    row["tunnel"] = sum(c["tunnel_length"] for c in j["components"])
+    row["diag"] = diag
+    row["methods"] = sorted({c["volume"]["method"] for c in j["components"] if "volume" in c})
+    if referee:
+        try:
+            v = subprocess.run(["/usr/bin/python3", referee, mesh, report, "--quiet"],
+                               capture_output=True, text=True, timeout=timeout)
+            last = (v.stdout.strip().splitlines() or ["?"])[-1]
+            row["referee"] = ("PASS " if v.returncode == 0 else
+                              "FAIL " if v.returncode == 1 else "CANNOT VERIFY ") + \
+                last.replace("verify: ", "")
+        except subprocess.TimeoutExpired:
+            row["referee"] = "referee timed out"
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
+    ap.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data", "good"))
+    ap.add_argument("--only", nargs="*", default=[])
+    ap.add_argument("--no-referee", action="store_true")
+    ap.add_argument("--timeout", type=float, default=3600)
+    ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
+    a = ap.parse_args()
+    referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
+                                                      "verify_loops.py")
+    meshes = sorted(os.listdir(a.data))
+    if a.only:
+        meshes = [m for m in meshes if any(s in m for s in a.only)]
+    stage_names = ["read", "validate", "volume", "skeleton", "pair-inside", "pair-outside",
+                   "walks"]
+    header = (["mesh", "faces", "g"] + stage_names +
+              ["total s", "peak MB", "handles", "tunnels", "h/diag", "t/diag", "referee"])
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    sys.stdout.flush()
+    with tempfile.TemporaryDirectory() as out_dir:
+        for m in meshes:
+            row = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra, referee,
+                          a.timeout)
+            if row["exit"] != 0:
+                cells = [m, "", ""] + [""] * len(stage_names) + \
+                        ["%.1f" % row["wall"], "", "", "", "", "",
+                         "htloops exit %d: %s" % (row["exit"], row["error"])]
+            else:
+                s = row["stages"]
+                cells = ([m, str(row["faces"]), str(row["genus"])] +
+                         ["%.2f" % s.get(k, 0.0) for k in stage_names] +
+                         ["%.2f" % row["total"], "%.0f" % row["peak_mb"],
+                          "%.4g" % row["handle"], "%.4g" % row["tunnel"],
+                          "%.3f" % (row["handle"] / row["diag"]),
+                          "%.3f" % (row["tunnel"] / row["diag"]),
+                          row.get("referee", "not run")])
+            print("| " + " | ".join(cells) + " |")
+            sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages htloops needs, if any is missing (run as root).
+#   scripts/install-deps.sh          build dependencies
+#   scripts/install-deps.sh --tests  also GoogleTest and the referee's (tetgen, numpy, PHAT)
+set -euo pipefail
+packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev)
+if [[ "${1:-}" == "--tests" ]]; then
+  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,14 @@
+# Script tests: htloops on the shared meshes, judged by the independent referee.
+set(HTLOOPS_SHARED ${CMAKE_SOURCE_DIR}/../shared)
+set(REFEREE_MESHES
+  good/igltests__TinyTorus.obj good/cfwen__eight.off good/avax__Kitten.off
+  good/trimesh__1002_tray_bottom.STL good/trimesh__fixed_top.ply good/igltut__fertility.off
+  good/vhacd__casting.off good/cgal551__knot2.off good/cgal551__cheese.off
+  good/cgal551__turbine.off good/c3dtm__rocker-arm.obj good/oded__skull.obj
+  tricky/cgal551__double-torus-example.off tricky/gamer__complex-myocardial-surfacemesh.off)
+foreach(mesh ${REFEREE_MESHES})
+  get_filename_component(stem ${mesh} NAME)
+  add_test(NAME referee.${stem}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-out)
+endforeach()

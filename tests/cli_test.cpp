@@ -1,0 +1,176 @@
+// CLI tests on the shared bad and tricky meshes: exit codes, one-line messages, outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("htloops_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+CliRun run(const std::string& args) {
+  const fs::path d = scratch();
+  const std::string cmd = std::string(HTLOOPS_BINARY) + " " + args + " >" + (d / "out").string() +
+                          " 2>" + (d / "err").string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(d / "out");
+  r.err = slurp(d / "err");
+  return r;
+}
+
+std::string data(const std::string& rel) { return std::string(HTLOOPS_SHARED_DIR) + "/data/" + rel; }
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+struct BadCase {
+  const char* file;
+  int code;
+  const char* phrase;
+};
+
+class BadFile : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadFile, RefusedWithOneLineAndItsExitCode) {
+  const BadCase c = GetParam();
+  const fs::path json = scratch() / (std::string(c.file) + ".json");
+  fs::remove(json);
+  const CliRun r = run("loops -q " + data(std::string("bad/") + c.file) + " --json " + json.string());
+  EXPECT_EQ(r.code, c.code) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("htloops: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(c.phrase), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(c.file), std::string::npos) << "message names the file: " << r.err;
+  EXPECT_FALSE(fs::exists(json)) << "no report for refused input";
+  EXPECT_TRUE(r.out.empty());
+}
+
+// Exit codes are those of htloops::ErrorKind (src/htloops/core/errors.hpp).
+INSTANTIATE_TEST_SUITE_P(
+    SharedBad, BadFile,
+    ::testing::Values(BadCase{"cfwen__eight.hole.off", 8, "not closed"},
+                      BadCase{"vhacd__crank.off", 12, "duplicate face"},
+                      BadCase{"gamer__klein.off", 10, "not orientable"},
+                      BadCase{"gamer__projective.off", 4, "header announces 20 faces"},
+                      BadCase{"cgal551__elk.off", 13, "intersects itself"},
+                      BadCase{"index_out_of_range.off", 5, "vertex 7"},
+                      BadCase{"nan_coordinate.off", 6, "non-finite"},
+                      BadCase{"empty.off", 7, "empty"},
+                      BadCase{"truncated.off", 4, "truncated"},
+                      BadCase{"truncated_binary.ply", 4, "truncated"}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.file;
+      for (char& ch : n)
+        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+nlohmann::json loops_json(const std::string& mesh, CliRun* r_out = nullptr) {
+  const fs::path json = scratch() / "tricky.json";
+  const CliRun r = run("loops " + mesh + " --json " + json.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  if (r_out) *r_out = r;
+  return nlohmann::json::parse(slurp(json));
+}
+
+TEST(TrickyFile, SpotIsGenusZeroWithoutLoops) {
+  const auto j = loops_json(data("tricky/c3dtm__spot.obj"));
+  EXPECT_EQ(j["genus"], 0);
+  EXPECT_TRUE(j["loops"].empty());
+}
+
+TEST(TrickyFile, OctopusHasFourGenusZeroComponents) {
+  const auto j = loops_json(data("tricky/vhacd__octopus.off"));
+  EXPECT_EQ(j["components"].size(), 4u);
+  for (const auto& c : j["components"]) EXPECT_EQ(c["genus"], 0);
+  EXPECT_TRUE(j["loops"].empty());
+}
+
+TEST(TrickyFile, PolygonFacesAreTriangulated) {
+  const auto j = loops_json(data("tricky/cgal551__double-torus-example.off"));
+  EXPECT_EQ(j["genus"], 2);
+  EXPECT_EQ(j["loops"].size(), 4u);
+}
+
+TEST(TrickyFile, InconsistentWindingIsReorientedWithAWarning) {
+  CliRun r;
+  const auto j = loops_json(data("tricky/gamer__complex-myocardial-surfacemesh.off"), &r);
+  EXPECT_EQ(j["genus"], 11);
+  EXPECT_GT(j["mesh"]["reoriented_triangles"].get<int>(), 0);
+  EXPECT_NE(r.err.find("warning"), std::string::npos);
+  EXPECT_NE(r.err.find("31304 edges"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ReportHasTheRefereeFormatAndPolylines) {
+  const fs::path d = scratch();
+  const CliRun r = run("loops " + data("good/cfwen__eight.off") + " --json " + (d / "e.json").string() +
+                    " --polyline " + (d / "e.obj").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(d / "e.json"));
+  ASSERT_EQ(j["loops"].size(), 4u);
+  int handles = 0;
+  for (const auto& l : j["loops"]) {
+    handles += l["kind"] == "handle";
+    EXPECT_GT(l["vertices"].size(), 2u);
+    EXPECT_GT(l["length"].get<double>(), 0);
+  }
+  EXPECT_EQ(handles, 2);
+  EXPECT_EQ(j["components"][0]["genus"], 2);
+  EXPECT_TRUE(j["timings"].contains("total"));
+  const std::string obj = slurp(d / "e.obj");
+  int polylines = 0;
+  std::istringstream in(obj);
+  for (std::string line; std::getline(in, line);) polylines += line.rfind("l ", 0) == 0;
+  EXPECT_EQ(polylines, 4);
+  EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
+}
+
+TEST(Cli, FailedRunKeepsAnExistingOutput) {
+  const fs::path json = scratch() / "keep.json";
+  { std::ofstream(json) << "old"; }
+  const CliRun r = run("loops -q " + data("bad/cfwen__eight.hole.off") + " --json " + json.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(slurp(json), "old");
+}
+
+TEST(Cli, UnwritableOutputFailsBeforeWork) {
+  const CliRun r = run("loops -q " + data("good/cfwen__eight.off") + " --json /nonexistent/dir/x.json");
+  EXPECT_EQ(r.code, 15);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos);
+}
+
+TEST(Cli, MissingFileAndUsage) {
+  EXPECT_EQ(run("loops /no/such/mesh.off").code, 3);
+  EXPECT_NE(run("").code, 0);
+  EXPECT_NE(run("loops").code, 0);
+}
+
+}  // namespace

@@ -1,0 +1,280 @@
+// Unit tests of validation, surface homology, the volume complex, pairing and walks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/loops/hantun.hpp"
+#include "htloops/loops/surface_homology.hpp"
+#include "htloops/loops/walk.hpp"
+#include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/volume/skeleton.hpp"
+#include "htloops/volume/volume_complex.hpp"
+#include "synthetic.hpp"
+
+namespace htloops {
+namespace {
+
+using testing::disjoint_union;
+using testing::make_tetrahedron;
+using testing::make_torus;
+
+ErrorKind kind_of(const TriangleMesh& m) {
+  try {
+    validate_surface(m, "test");
+  } catch (const Error& e) {
+    return e.kind();
+  }
+  return ErrorKind::Internal;  // "no error"
+}
+
+std::string message_of(const TriangleMesh& m) {
+  try {
+    validate_surface(m, "test");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Edge ids of the closed walk through these local vertices.
+std::vector<Index> walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
+  std::vector<Index> edges;
+  for (size_t i = 0; i < walk.size(); ++i) {
+    const Index e = m.find_edge(walk[i], walk[(i + 1) % walk.size()]);
+    EXPECT_GE(e, 0) << "step " << walk[i] << "-" << walk[(i + 1) % walk.size()] << " is no edge";
+    edges.push_back(e);
+  }
+  return edges;
+}
+
+TEST(Validate, TorusHasGenusOne) {
+  const Surface s = validate_surface(make_torus(12, 6), "torus");
+  ASSERT_EQ(s.components.size(), 1u);
+  EXPECT_EQ(s.components[0].genus, 1);
+  EXPECT_EQ(s.edges.size(), 3 * s.mesh.triangles.size() / 2);
+  EXPECT_EQ(s.reoriented_triangles, 0);
+}
+
+TEST(Validate, ComponentsAreNumberedBySmallestVertex) {
+  // Put the tetrahedron's vertices first: it must become component 0, genus 0.
+  const Surface s = validate_surface(
+      disjoint_union(make_tetrahedron({10, 0, 0}), make_torus(12, 6)), "two");
+  ASSERT_EQ(s.components.size(), 2u);
+  EXPECT_EQ(s.components[0].min_vertex, 0);
+  EXPECT_EQ(s.components[0].genus, 0);
+  EXPECT_EQ(s.components[1].genus, 1);
+}
+
+TEST(Validate, InconsistentWindingIsRepaired) {
+  TriangleMesh m = make_torus(12, 6);
+  std::mt19937 rng(7);
+  int flipped = 0;
+  for (auto& t : m.triangles)
+    if (rng() % 5 == 0) {
+      std::swap(t[1], t[2]);
+      ++flipped;
+    }
+  ASSERT_GT(flipped, 0);
+  const Surface s = validate_surface(m, "torus");
+  EXPECT_EQ(s.reoriented_triangles, flipped);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("wound inconsistently"), std::string::npos);
+  // Every interior edge now runs opposite ways in its two faces.
+  std::set<std::pair<Index, Index>> directed;
+  for (const auto& t : s.mesh.triangles)
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(directed.insert({t[k], t[(k + 1) % 3]}).second);
+}
+
+TEST(Validate, RejectsBoundary) {
+  TriangleMesh m = make_torus(12, 6);
+  m.triangles.pop_back();
+  EXPECT_EQ(kind_of(m), ErrorKind::Boundary);
+  EXPECT_NE(message_of(m).find("3 boundary edge(s)"), std::string::npos) << message_of(m);
+}
+
+TEST(Validate, RejectsNonManifoldEdge) {
+  TriangleMesh m = make_torus(12, 6);
+  m.vertices.push_back({9, 9, 9});
+  const Index a = m.triangles[0][0], b = m.triangles[0][1];
+  const Index c = static_cast<Index>(m.vertices.size() - 1);
+  m.triangles.push_back({a, b, c});
+  m.source_face.push_back(999);
+  m.source_line.push_back(0);
+  EXPECT_EQ(kind_of(m), ErrorKind::NonManifold);
+}
+
+TEST(Validate, RejectsPinchedVertex) {
+  // Two tetrahedra sharing vertex 0 only.
+  TriangleMesh a = make_tetrahedron({0, 0, 0});
+  TriangleMesh b = make_tetrahedron({-1, -1, -1});
+  b.vertices[0] = a.vertices[0];
+  TriangleMesh m = disjoint_union(a, b);
+  for (auto& t : m.triangles)
+    for (auto& v : t)
+      if (v == 4) v = 0;
+  EXPECT_EQ(kind_of(m), ErrorKind::NonManifold);
+  EXPECT_NE(message_of(m).find("pinched"), std::string::npos);
+}
+
+TEST(Validate, RejectsCoincidentVertices) {
+  TriangleMesh a = make_tetrahedron({0, 0, 0});
+  TriangleMesh b = make_tetrahedron({1, 0, 0});  // its vertex 0 sits on a's vertex 1
+  EXPECT_EQ(kind_of(disjoint_union(a, b)), ErrorKind::CoincidentVertices);
+}
+
+TEST(Validate, RejectsZeroAreaAndDuplicateFaces) {
+  TriangleMesh flat = make_tetrahedron();
+  flat.vertices[2] = {2, 0, 0};  // collinear with vertices 0 and 1
+  EXPECT_EQ(kind_of(flat), ErrorKind::DegenerateFaces);
+  TriangleMesh dup = make_tetrahedron();
+  dup.triangles.push_back(dup.triangles[0]);
+  dup.source_face.push_back(4);
+  dup.source_line.push_back(0);
+  EXPECT_EQ(kind_of(dup), ErrorKind::DegenerateFaces);
+  TriangleMesh repeated = make_tetrahedron();
+  repeated.triangles[0] = {0, 0, 1};
+  EXPECT_EQ(kind_of(repeated), ErrorKind::DegenerateFaces);
+}
+
+TEST(Validate, RejectsEmpty) {
+  EXPECT_EQ(kind_of(TriangleMesh{}), ErrorKind::Empty);
+}
+
+class TorusTest : public ::testing::Test {
+ protected:
+  static constexpr int nu = 16, nv = 8;
+  Surface surface = validate_surface(make_torus(nu, nv), "torus");
+  ComponentMesh mesh = extract_component(surface, 0);
+  SurfaceHomology homology{mesh};
+
+  std::vector<Index> meridian(int i) const {  // around the tube: a handle loop
+    std::vector<Index> w;
+    for (int j = 0; j < nv; ++j) w.push_back(i * nv + j);
+    return w;
+  }
+  std::vector<Index> longitude(int j) const {  // around the hole: a tunnel loop
+    std::vector<Index> w;
+    for (int i = 0; i < nu; ++i) w.push_back(i * nv + j);
+    return w;
+  }
+  Bits coords(const std::vector<Index>& walk) const {
+    return homology.coordinates(walk_edges(mesh, walk));
+  }
+};
+
+TEST_F(TorusTest, HomologyCoordinates) {
+  EXPECT_EQ(homology.rank(), 2);
+  const Bits zero(homology.words(), 0);
+  // A triangle's boundary is null-homologous; meridians are not, and are all homologous.
+  EXPECT_EQ(homology.coordinates({mesh.triangle_edges[5][0], mesh.triangle_edges[5][1],
+                                  mesh.triangle_edges[5][2]}),
+            zero);
+  EXPECT_NE(coords(meridian(0)), zero);
+  EXPECT_NE(coords(longitude(0)), zero);
+  EXPECT_EQ(coords(meridian(0)), coords(meridian(5)));
+  EXPECT_EQ(coords(longitude(0)), coords(longitude(3)));
+  EXPECT_NE(coords(meridian(0)), coords(longitude(0)));
+  Z2Basis basis(homology.words());
+  EXPECT_TRUE(basis.add(coords(meridian(0))));
+  EXPECT_TRUE(basis.add(coords(longitude(0))));
+  EXPECT_FALSE(basis.add(coords(meridian(3))));
+}
+
+TEST_F(TorusTest, VolumeSidesAreConsistent) {
+  const VolumeComplex k = build_volume_tetgen(mesh.points, mesh.triangles, "torus");
+  ASSERT_EQ(k.inside.size(), k.tets.size());
+  const Index inside = static_cast<Index>(std::count(k.inside.begin(), k.inside.end(), 1));
+  EXPECT_GT(inside, 0);
+  EXPECT_LT(inside, static_cast<Index>(k.tets.size()));
+  // Surface vertices keep their ids and positions.
+  for (Index v = 0; v < mesh.num_vertices(); ++v) EXPECT_EQ(k.points[v], mesh.points[v]);
+  // Every inside tet lies within the torus's solid: its centroid is near the core circle.
+  for (size_t t = 0; t < k.tets.size(); ++t) {
+    if (!k.inside[t]) continue;
+    Point c{0, 0, 0};
+    for (Index v : k.tets[t])
+      for (int d = 0; d < 3; ++d) c[d] += k.points[v][d] / 4;
+    const double radial = std::hypot(c[0], c[1]) - 2.0;
+    EXPECT_LT(std::hypot(radial, c[2]), 0.7 + 1e-6);
+  }
+  const Skeleton sk = build_skeleton(k, mesh);
+  EXPECT_GT(sk.triangles[kInside].size(), 0u);
+  EXPECT_GT(sk.triangles[kOutside].size(), 0u);
+}
+
+TEST_F(TorusTest, HandleIsMeridianAndTunnelIsLongitude) {
+  const LoopSet set = compute_loops_hantun(surface, "torus");
+  ASSERT_EQ(set.components.size(), 1u);
+  const auto& loops = set.components[0].loops;
+  ASSERT_EQ(loops.size(), 2u);
+  for (const Loop& l : loops) {
+    // Global and local ids agree on a single component.
+    const Bits c = coords(l.vertices);
+    if (l.kind == LoopKind::Handle)
+      EXPECT_EQ(c, coords(meridian(0)));
+    else
+      EXPECT_EQ(c, coords(longitude(0)));
+    EXPECT_NEAR(l.length, walk_length(mesh, l.vertices), 1e-12);
+  }
+  EXPECT_EQ(loops[0].kind, LoopKind::Handle);
+  EXPECT_EQ(loops[1].kind, LoopKind::Tunnel);
+}
+
+TEST_F(TorusTest, WalkJoinsPiecesAndDropsBoundaries) {
+  // Two disjoint meridians (homologous: they cancel) plus a longitude plus a triangle's
+  // boundary: the class is the longitude's, and the walk must be a single closed walk.
+  std::vector<Index> cycle;
+  auto add = [&](const std::vector<Index>& edges) {
+    for (Index e : edges) {
+      auto it = std::find(cycle.begin(), cycle.end(), e);
+      if (it == cycle.end()) cycle.push_back(e); else cycle.erase(it);
+    }
+  };
+  add(walk_edges(mesh, meridian(2)));
+  add(walk_edges(mesh, longitude(4)));
+  add(walk_edges(mesh, meridian(9)));
+  EXPECT_GE(cycle_pieces(mesh, cycle).size(), 1u);
+  const std::vector<Index> walk = cycle_to_walk(mesh, homology, cycle);
+  const Bits target = homology.coordinates(cycle);
+  EXPECT_EQ(coords(walk), target);
+  // A lone meridian is one piece, and its walk is the meridian itself.
+  const std::vector<Index> m0 = cycle_to_walk(mesh, homology, walk_edges(mesh, meridian(0)));
+  EXPECT_EQ(m0.size(), static_cast<size_t>(nv));
+}
+
+TEST(Pairing, TwoToriGetOneLoopPairEach) {
+  const Surface s = validate_surface(
+      disjoint_union(make_torus(12, 6), make_torus(12, 6, 2.0, 0.7, {10, 0, 0})), "two");
+  const LoopSet set = compute_loops_hantun(s, "two");
+  ASSERT_EQ(set.components.size(), 2u);
+  for (const auto& c : set.components) {
+    ASSERT_EQ(c.loops.size(), 2u);
+    for (const Loop& l : c.loops) {
+      EXPECT_EQ(l.component, c.component);
+      for (Index v : l.vertices) EXPECT_EQ(s.components[c.component].min_vertex <= v, true);
+    }
+  }
+}
+
+TEST(Volume, SelfIntersectionIsReportedNotCrashed) {
+  // Two interpenetrating tetrahedra: TetGen may abort or crash; we must get a typed error.
+  TriangleMesh m = disjoint_union(make_tetrahedron({0, 0, 0}, 1.0),
+                                  make_tetrahedron({0.2, 0.2, 0.2}, 1.0));
+  const Surface s = validate_surface(m, "overlap");
+  const ComponentMesh c0 = extract_component(s, 0);
+  std::vector<Point> pts = s.mesh.vertices;
+  std::vector<Triangle> tris = s.mesh.triangles;
+  try {
+    build_volume_tetgen(pts, tris, "overlap");
+    FAIL() << "self-intersection not detected";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::SelfIntersection) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace htloops
