@@ -54,12 +54,11 @@ bool contains(const Error& e, const std::string& part) {
   return std::string(e.what()).find(part) != std::string::npos;
 }
 
-#define EXPECT_ERROR(error_expr, expected_kind, part)                                \
-  do {                                                                               \
-    const Error err_ = (error_expr);                                                 \
-    EXPECT_EQ(err_.kind(), (expected_kind)) << err_.what();                          \
-    EXPECT_TRUE(contains(err_, (part))) << "message: " << err_.what() << "\nwanted: " \
-                                        << (part);                                   \
+#define EXPECT_ERROR(error_expr, expected_kind, part)                                            \
+  do {                                                                                           \
+    const Error err_ = (error_expr);                                                             \
+    EXPECT_EQ(err_.kind(), (expected_kind)) << err_.what();                                      \
+    EXPECT_TRUE(contains(err_, (part))) << "message: " << err_.what() << "\nwanted: " << (part); \
   } while (0)
 
 std::string slurp(const std::string& path) {
@@ -150,8 +149,8 @@ TEST(IoOff, CommentsColoursCountsOnHeaderLineAndCrlf) {
 }
 
 TEST(IoOff, NumberForms) {
-  const TriangleMesh m = parse(
-      "OFF\n3 1 0\n+1.5 -0.25 1e-3\n.5 5. -0\n1E2 -2.5e+1 0.0\n3 0 1 2\n", "off");
+  const TriangleMesh m =
+      parse("OFF\n3 1 0\n+1.5 -0.25 1e-3\n.5 5. -0\n1E2 -2.5e+1 0.0\n3 0 1 2\n", "off");
   ASSERT_EQ(m.vertices.size(), 3u);
   EXPECT_EQ(m.vertices[0], (Point{1.5, -0.25, 1e-3}));
   EXPECT_EQ(m.vertices[1], (Point{0.5, 5.0, 0.0}));
@@ -232,15 +231,13 @@ TEST(IoObj, TetrahedronWithAllIndexForms) {
 
 TEST(IoObj, RelativeIndicesUseTheCountSoFar) {
   // The second triangle's -1 is vertex 5 (0-based), defined after the first face.
-  const std::string data =
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nv 1 1 1\nf -1 -2 -3\n";
+  const std::string data = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nv 1 1 1\nf -1 -2 -3\n";
   const TriangleMesh m = parse(data, "obj");
   EXPECT_EQ(m.triangles, (std::vector<Triangle>{{0, 1, 2}, {4, 3, 2}}));
 }
 
 TEST(IoObj, CrlfAndQuads) {
-  const TriangleMesh m =
-      parse("v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\nf 1 2 3 4\r\n", "obj");
+  const TriangleMesh m = parse("v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\nf 1 2 3 4\r\n", "obj");
   EXPECT_EQ(m.triangles, (std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}}));
   EXPECT_EQ(m.source_line, (std::vector<std::int64_t>{5, 5}));
 }
@@ -306,8 +303,7 @@ TEST(IoPly, AsciiCrlf) {
 std::string tet_ply_binary(bool big_endian) {
   Bytes b;
   b.big_endian = big_endian;
-  b.text(std::string("ply\nformat ") +
-         (big_endian ? "binary_big_endian" : "binary_little_endian") +
+  b.text(std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
          " 1.0\n"
          "comment binary test\n"
          "element vertex 4\n"
@@ -446,6 +442,41 @@ TEST(IoStl, PlusAndMinusZeroAreWelded) {
   EXPECT_EQ(m.triangles, kTetStlTriangles);
 }
 
+// A strip of n facets over the points P(k) = (k, k % 2, -0): vertex k is P(k), facet i is
+// (i, i+1, i+2). Big enough for the weld table to grow several times.
+TEST(IoStl, LongStripWeldsInOrderInBothEncodings) {
+  constexpr int n = 5000;
+  auto point = [](int k) { return Point{static_cast<double>(k), k % 2 ? 1.0 : 0.0, -0.0}; };
+  std::string ascii = "solid strip\n";
+  Bytes binary;
+  binary.text(std::string(80, ' ')).put<std::uint32_t>(n);
+  for (int i = 0; i < n; ++i) {
+    ascii += "facet normal 0 0 1\nouter loop\n";
+    for (int j = 0; j < 3; ++j) binary.put<float>(0.f);
+    for (int k = i; k < i + 3; ++k) {
+      const Point p = point(k);
+      // The origin's later appearances are written as +0: still the same vertex.
+      const char* z = k == 0 && i > 0 ? "0" : "-0";
+      ascii += "vertex " + std::to_string(k) + " " + (k % 2 ? "1" : "0") + " " + z + "\n";
+      for (double c : p) binary.put<float>(static_cast<float>(c));
+    }
+    ascii += "endloop\nendfacet\n";
+    binary.put<std::uint16_t>(0);
+  }
+  ascii += "endsolid strip\n";
+  for (const std::string& data : {ascii, binary.data}) {
+    const TriangleMesh m = parse(data, "stl");
+    expect_consistent(m);
+    ASSERT_EQ(m.vertices.size(), static_cast<std::size_t>(n + 2));
+    EXPECT_EQ(m.welded_corners, 3 * n - (n + 2));
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(m.triangles[i], (Triangle{i, i + 1, i + 2})) << m.format << " facet " << i;
+    }
+    for (int k = 0; k < n + 2; ++k) ASSERT_EQ(m.vertices[k], point(k)) << m.format;
+    EXPECT_TRUE(std::signbit(m.vertices[0][2]));  // the first corner's -0 is kept
+  }
+}
+
 TEST(IoStl, MultipleSolidsAndUpperCaseKeywords) {
   std::string s = tet_stl_ascii();
   std::string upper;
@@ -482,8 +513,7 @@ TEST_F(IoFiles, ExtensionIsCaseInsensitive) {
   EXPECT_EQ(read_mesh(write("foo.STL", tet_stl_binary("x"))).format, "stl-binary");
   EXPECT_EQ(read_mesh(write("foo.Off", kTetOff)).format, "off");
   EXPECT_EQ(read_mesh(write("foo.PLY", tet_ply_binary(true))).format, "ply-binary");
-  EXPECT_EQ(read_mesh(write("foo.bar.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")).format,
-            "obj");
+  EXPECT_EQ(read_mesh(write("foo.bar.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")).format, "obj");
   EXPECT_EQ(read_mesh_from_string(kTetOff, ".OFF", "m").format, "off");
 }
 
@@ -531,7 +561,8 @@ TEST(IoErrors, OffMalformed) {
   EXPECT_ERROR(parse_error("OFX\n3 1 0\n", "off"), ErrorKind::Malformed,
                "x.off:1: not an OFF file");
   EXPECT_ERROR(parse_error("OFF BINARY\n", "off"), ErrorKind::Malformed, "binary OFF");
-  EXPECT_ERROR(parse_error("OFF\n3 x 0\n", "off"), ErrorKind::Malformed, "x.off:2: expected the counts");
+  EXPECT_ERROR(parse_error("OFF\n3 x 0\n", "off"), ErrorKind::Malformed,
+               "x.off:2: expected the counts");
   EXPECT_ERROR(parse_error("OFF\n-3 1 0\n", "off"), ErrorKind::Malformed, "x.off:2:");
   EXPECT_ERROR(parse_error("OFF\n", "off"), ErrorKind::Malformed, "truncated");
   EXPECT_ERROR(parse_error("OFF\n3 1 0\nabc 0 0\n", "off"), ErrorKind::Malformed,
@@ -544,26 +575,25 @@ TEST(IoErrors, OffMalformed) {
                "x.off: truncated: header announces 8 vertices, file ends after 2 (line 4)");
   EXPECT_ERROR(parse_error("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "off"),
                ErrorKind::Malformed, "x.off: truncated: header announces 2 faces, file has 1");
-  EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "off"),
-               ErrorKind::Malformed, "x.off:6: face 0 has 2 vertices");
+  EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "off"), ErrorKind::Malformed,
+               "x.off:6: face 0 has 2 vertices");
   EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "off"),
                ErrorKind::Malformed, "x.off:6: face 0 announces 4 vertices but lists 3");
   EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1.0 2\n", "off"),
                ErrorKind::Malformed, "x.off:6: face 0: expected a vertex index, got '1.0'");
-  EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 1 2\n", "off"),
-               ErrorKind::Malformed, "x.off:6:");
+  EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0 1 2\n", "off"), ErrorKind::Malformed,
+               "x.off:6:");
   // Huge counts are refused or reported as truncation, without allocating for them.
-  EXPECT_ERROR(parse_error("OFF\n2000000000 2000000000 0\n0 0 0\n", "off"),
-               ErrorKind::Malformed, "file ends after 1");
+  EXPECT_ERROR(parse_error("OFF\n2000000000 2000000000 0\n0 0 0\n", "off"), ErrorKind::Malformed,
+               "file ends after 1");
   EXPECT_ERROR(parse_error("OFF\n9000000000 1 0\n0 0 0\n", "off"), ErrorKind::Malformed,
                "more than htloops supports");
 }
 
 TEST(IoErrors, OffIndexOutOfRange) {
-  EXPECT_ERROR(
-      parse_error("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 7\n", "off"),
-      ErrorKind::IndexOutOfRange,
-      "x.off:8: face 1 refers to vertex 7, but the file has 4 vertices (0..3)");
+  EXPECT_ERROR(parse_error("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 7\n", "off"),
+               ErrorKind::IndexOutOfRange,
+               "x.off:8: face 1 refers to vertex 7, but the file has 4 vertices (0..3)");
   EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "off"),
                ErrorKind::IndexOutOfRange, "x.off:6: face 0 refers to vertex -1");
 }
@@ -577,8 +607,8 @@ TEST(IoErrors, NonFinite) {
                ErrorKind::NonFinite, "x.off:5: vertex 2 has a non-finite coordinate (-inf)");
   EXPECT_ERROR(parse_error("OFF\n3 1 0\n0 0 1e999\n1 0 0\n0 1 0\n3 0 1 2\n", "off"),
                ErrorKind::NonFinite, "(inf)");
-  EXPECT_ERROR(parse_error("v 0 0 0\nv NaN 0 0\nv 0 1 0\nf 1 2 3\n", "obj"),
-               ErrorKind::NonFinite, "x.obj:2: vertex 1");
+  EXPECT_ERROR(parse_error("v 0 0 0\nv NaN 0 0\nv 0 1 0\nf 1 2 3\n", "obj"), ErrorKind::NonFinite,
+               "x.obj:2: vertex 1");
   EXPECT_ERROR(parse_error("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                            "property float y\nproperty float z\nelement face 1\n"
                            "property list uchar int vertex_indices\nend_header\n"
@@ -586,9 +616,10 @@ TEST(IoErrors, NonFinite) {
                            "ply"),
                ErrorKind::NonFinite, "x.ply:12: vertex 2 has a non-finite coordinate (inf)");
   Bytes b;
-  b.text("ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\n"
-         "property float y\nproperty float z\nelement face 1\n"
-         "property list uchar int vertex_indices\nend_header\n");
+  b.text(
+      "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n");
   b.big_endian = true;
   for (float c : {0.f, 0.f, 0.f, 1.f, std::nanf(""), 0.f, 0.f, 1.f, 0.f}) b.put<float>(c);
   b.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
@@ -693,9 +724,10 @@ TEST(IoErrors, PlyAsciiData) {
 
 std::string binary_tri_ply(std::uint8_t k, std::int32_t last_index) {
   Bytes b;
-  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
-         "property float y\nproperty float z\nelement face 1\n"
-         "property list uchar int vertex_indices\nend_header\n");
+  b.text(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n");
   for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) b.put<float>(c);
   b.put<std::uint8_t>(k);
   for (std::uint8_t i = 0; i + 1 < k; ++i) b.put<std::int32_t>(i);
@@ -772,8 +804,8 @@ TEST(IoRealFiles, BadFilesGiveTheRightKind) {
 
 TEST(IoRealFiles, BadFilesWithValidSyntaxRead) {
   // These are refused later (topology / geometry), not by the reader.
-  for (const char* file : {"cfwen__eight.hole.off", "vhacd__crank.off", "gamer__klein.off",
-                           "cgal551__elk.off"}) {
+  for (const char* file :
+       {"cfwen__eight.hole.off", "vhacd__crank.off", "gamer__klein.off", "cgal551__elk.off"}) {
     const TriangleMesh m = read_mesh(kShared + "/data/bad/" + file);
     expect_consistent(m);
     EXPECT_FALSE(m.triangles.empty()) << file;
@@ -858,8 +890,8 @@ TEST(IoRealFiles, PolygonFacesAreTriangulated) {
 }
 
 TEST(IoRealFiles, TrickyFilesRead) {
-  for (const char* file : {"c3dtm__spot.obj", "vhacd__octopus.off",
-                           "gamer__complex-myocardial-surfacemesh.off"}) {
+  for (const char* file :
+       {"c3dtm__spot.obj", "vhacd__octopus.off", "gamer__complex-myocardial-surfacemesh.off"}) {
     const TriangleMesh m = read_mesh(kShared + "/data/tricky/" + file);
     expect_consistent(m);
     EXPECT_FALSE(m.triangles.empty()) << file;
@@ -945,8 +977,7 @@ TEST(IoRobustness, GarbageInEveryFormat) {
       std::string s(1 + rng() % 300, '\0');
       for (char& c : s) c = static_cast<char>(rng() % 256);
       parses_or_throws_error(s, ext);
-      parses_or_throws_error(std::string(ext == std::string("stl") ? "solid " : "ply\n") + s,
-                             ext);
+      parses_or_throws_error(std::string(ext == std::string("stl") ? "solid " : "ply\n") + s, ext);
     }
   }
 }

@@ -101,8 +101,8 @@ bool LineReader::next(std::string_view& line, std::int64_t& number) {
   return false;
 }
 
-void add_polygon(TriangleMesh& mesh, const Index* ids, std::size_t k, Index face,
-                 std::int64_t line, const std::string& name) {
+void add_polygon(TriangleMesh& mesh, const Index* ids, std::size_t k, Index face, std::int64_t line,
+                 const std::string& name) {
   if (mesh.triangles.size() + (k - 2) > static_cast<std::size_t>(kMaxElements)) {
     fail(ErrorKind::Malformed, name, line,
          "too many triangles (more than " + std::to_string(kMaxElements) + ")");
@@ -118,8 +118,7 @@ void require_faces(const TriangleMesh& mesh, const std::string& name) {
   if (mesh.triangles.empty()) fail(ErrorKind::Empty, name, 0, "no faces (mesh is empty)");
 }
 
-void check_finite(const Point& p, std::int64_t vertex, std::int64_t line,
-                  const std::string& name) {
+void check_finite(const Point& p, std::int64_t vertex, std::int64_t line, const std::string& name) {
   for (double c : p) {
     if (!std::isfinite(c)) {
       fail(ErrorKind::NonFinite, name, line,

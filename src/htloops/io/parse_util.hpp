@@ -117,15 +117,14 @@ class LineReader {
 };
 
 // Appends the fan triangulation (p0,p1,p2), (p0,p2,p3), ... of a polygon with k >= 3 ids.
-void add_polygon(TriangleMesh& mesh, const Index* ids, std::size_t k, Index face,
-                 std::int64_t line, const std::string& name);
+void add_polygon(TriangleMesh& mesh, const Index* ids, std::size_t k, Index face, std::int64_t line,
+                 const std::string& name);
 
 // Throws Error(Empty) when the mesh has no triangles.
 void require_faces(const TriangleMesh& mesh, const std::string& name);
 
 // Throws Error(NonFinite) unless all three coordinates are finite.
-void check_finite(const Point& p, std::int64_t vertex, std::int64_t line,
-                  const std::string& name);
+void check_finite(const Point& p, std::int64_t vertex, std::int64_t line, const std::string& name);
 
 // Highest vertex / face count we can index with Index.
 constexpr std::int64_t kMaxElements = 2147483647;

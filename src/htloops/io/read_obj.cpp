@@ -27,9 +27,9 @@ TriangleMesh read_obj(std::string_view data, const std::string& name) {
       Point p{};
       for (int c = 0; c < 3; ++c) {
         if (!tokens.next(token)) {
-          fail(ErrorKind::Malformed, name, number,
-               "vertex " + std::to_string(v) + ": expected 3 coordinates, got " +
-                   std::to_string(c));
+          fail(
+              ErrorKind::Malformed, name, number,
+              "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + std::to_string(c));
         }
         if (!parse_double(token, p[c])) {
           fail(ErrorKind::Malformed, name, number,
@@ -47,8 +47,7 @@ TriangleMesh read_obj(std::string_view data, const std::string& name) {
         std::int64_t i = 0;
         if (!parse_int(first, i)) {
           fail(ErrorKind::Malformed, name, number,
-               "face " + std::to_string(faces) + ": expected a vertex index, got " +
-                   quote(token));
+               "face " + std::to_string(faces) + ": expected a vertex index, got " + quote(token));
         }
         if (i == 0) {
           fail(ErrorKind::IndexOutOfRange, name, number,
@@ -58,9 +57,8 @@ TriangleMesh read_obj(std::string_view data, const std::string& name) {
         const std::int64_t id = i > 0 ? i - 1 : count + i;
         if (id < 0) {
           fail(ErrorKind::IndexOutOfRange, name, number,
-               "face " + std::to_string(faces) + " uses relative OBJ index " +
-                   std::to_string(i) + ", but only " + std::to_string(count) +
-                   " vertices precede it");
+               "face " + std::to_string(faces) + " uses relative OBJ index " + std::to_string(i) +
+                   ", but only " + std::to_string(count) + " vertices precede it");
         }
         // Positive indices may refer to vertices defined later: checked at the end.
         if (id >= kMaxElements) {

@@ -12,8 +12,8 @@ namespace htloops::io_detail {
 namespace {
 
 bool is_off_keyword(std::string_view word) {
-  return word == "OFF" || word == "COFF" || word == "NOFF" || word == "CNOFF" ||
-         word == "STOFF" || word == "NCOFF";
+  return word == "OFF" || word == "COFF" || word == "NOFF" || word == "CNOFF" || word == "STOFF" ||
+         word == "NCOFF";
 }
 
 std::size_t tokens_on_line(std::string_view line) {
@@ -28,8 +28,8 @@ std::size_t tokens_on_line(std::string_view line) {
 // file is refused, as the referee refuses it, but an out-of-range index is reported as such
 // first, being the more specific problem. `line` is the first face line.
 [[noreturn]] void refuse_countless_faces(LineReader& lines, std::string_view line,
-                                         std::int64_t number, std::int64_t nv,
-                                         std::int64_t nf, const std::string& name) {
+                                         std::int64_t number, std::int64_t nv, std::int64_t nf,
+                                         const std::string& name) {
   const std::string first = std::string(line);
   const std::int64_t first_number = number;
   std::string_view token;
@@ -40,15 +40,14 @@ std::size_t tokens_on_line(std::string_view line) {
     while (tokens.next(token) && parse_int(token, id)) {
       if (id < 0 || id >= nv) {
         fail(ErrorKind::IndexOutOfRange, name, number,
-             "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
-                 ", but " + vertex_range_text(nv) +
-                 " (and the face lines lack the leading vertex count)");
+             "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + ", but " +
+                 vertex_range_text(nv) + " (and the face lines lack the leading vertex count)");
       }
     }
   }
   fail(ErrorKind::Malformed, name, first_number,
-       "face 0: expected 'k i0 ... ik-1' with k >= 3 the number of vertices, got " +
-           quote(first) + " (face lines without the vertex count are not OFF)");
+       "face 0: expected 'k i0 ... ik-1' with k >= 3 the number of vertices, got " + quote(first) +
+           " (face lines without the vertex count are not OFF)");
 }
 
 }  // namespace
@@ -116,8 +115,7 @@ TriangleMesh read_off(std::string_view data, const std::string& name) {
     for (int c = 0; c < 3; ++c) {
       if (!tokens.next(token)) {
         fail(ErrorKind::Malformed, name, number,
-             "vertex " + std::to_string(v) + ": expected 3 coordinates, got " +
-                 std::to_string(c));
+             "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + std::to_string(c));
       }
       if (!parse_double(token, p[c])) {
         fail(ErrorKind::Malformed, name, number,

@@ -39,13 +39,17 @@ bool scalar_from_name(std::string_view s, Scalar& out) {
 std::size_t size_of(Scalar t) {
   switch (t) {
     case Scalar::I8:
-    case Scalar::U8: return 1;
+    case Scalar::U8:
+      return 1;
     case Scalar::I16:
-    case Scalar::U16: return 2;
+    case Scalar::U16:
+      return 2;
     case Scalar::I32:
     case Scalar::U32:
-    case Scalar::F32: return 4;
-    case Scalar::F64: return 8;
+    case Scalar::F32:
+      return 4;
+    case Scalar::F64:
+      return 8;
   }
   return 1;
 }
@@ -55,8 +59,10 @@ bool is_integer(Scalar t) { return t != Scalar::F32 && t != Scalar::F64; }
 // Reads one binary scalar as a double (exact for every integer type).
 double load(const unsigned char* p, Scalar t, bool swap) {
   switch (t) {
-    case Scalar::I8: return static_cast<std::int8_t>(p[0]);
-    case Scalar::U8: return p[0];
+    case Scalar::I8:
+      return static_cast<std::int8_t>(p[0]);
+    case Scalar::U8:
+      return p[0];
     case Scalar::I16:
     case Scalar::U16: {
       std::uint16_t u;
@@ -111,8 +117,8 @@ enum class Format { Ascii, BinaryLittle, BinaryBig };
 struct Header {
   Format format = Format::Ascii;
   std::vector<Element> elements;
-  std::size_t data_start = 0;      // first byte after the end_header line
-  std::int64_t header_lines = 0;   // number of the end_header line
+  std::size_t data_start = 0;     // first byte after the end_header line
+  std::int64_t header_lines = 0;  // number of the end_header line
   std::int64_t vertex_count = 0;
 };
 
@@ -158,7 +164,8 @@ Header parse_header(std::string_view data, const std::string& name) {
     const bool has_a = tokens.next(a);
     const bool has_b = has_a && tokens.next(b);
     if (token == "format") {
-      if (!has_a) fail(ErrorKind::Malformed, name, number, "bad PLY header: 'format' without a value");
+      if (!has_a)
+        fail(ErrorKind::Malformed, name, number, "bad PLY header: 'format' without a value");
       if (a == "ascii") {
         h.format = Format::Ascii;
       } else if (a == "binary_little_endian") {
@@ -196,8 +203,7 @@ Header parse_header(std::string_view data, const std::string& name) {
       h.elements.push_back(std::move(e));
     } else if (token == "property") {
       if (h.elements.empty()) {
-        fail(ErrorKind::Malformed, name, number,
-             "bad PLY header: 'property' before any 'element'");
+        fail(ErrorKind::Malformed, name, number, "bad PLY header: 'property' before any 'element'");
       }
       Property p;
       if (a == "list") {
@@ -231,8 +237,7 @@ Header parse_header(std::string_view data, const std::string& name) {
       }
       h.elements.back().props.push_back(std::move(p));
     } else {
-      fail(ErrorKind::Malformed, name, number,
-           "bad PLY header: unexpected line " + quote(line));
+      fail(ErrorKind::Malformed, name, number, "bad PLY header: unexpected line " + quote(line));
     }
   }
   if (!have_format) fail(ErrorKind::Malformed, name, 0, "bad PLY header: no 'format' line");
@@ -285,9 +290,9 @@ Header parse_header(std::string_view data, const std::string& name) {
 Index to_index(double v, std::int64_t nv, std::int64_t face, std::int64_t line,
                const std::string& name) {
   if (!std::isfinite(v) || v != std::floor(v)) {
-    fail(ErrorKind::Malformed, name, line,
-         "face " + std::to_string(face) + ": vertex index " + number_text(v) +
-             " is not an integer");
+    fail(
+        ErrorKind::Malformed, name, line,
+        "face " + std::to_string(face) + ": vertex index " + number_text(v) + " is not an integer");
   }
   if (v < 0 || v >= static_cast<double>(nv)) {
     fail(ErrorKind::IndexOutOfRange, name, line,
@@ -343,8 +348,8 @@ void read_ascii(const Header& h, std::string_view data, const std::string& name,
         }
         if (!parse_double(token, value)) {
           fail(ErrorKind::Malformed, name, number,
-               record_name(e, r) + ": expected a number for property '" + prop.name +
-                   "', got " + quote(token));
+               record_name(e, r) + ": expected a number for property '" + prop.name + "', got " +
+                   quote(token));
         }
         if (!prop.is_list) {
           if (prop.role == Role::X) p[0] = value;
@@ -361,8 +366,8 @@ void read_ascii(const Header& h, std::string_view data, const std::string& name,
         for (std::int64_t i = 0; i < k; ++i) {
           if (!tokens.next(token)) {
             fail(ErrorKind::Malformed, name, number,
-                 record_name(e, r) + ": list '" + prop.name + "' announces " +
-                     std::to_string(k) + " values but the line has " + std::to_string(i));
+                 record_name(e, r) + ": list '" + prop.name + "' announces " + std::to_string(k) +
+                     " values but the line has " + std::to_string(i));
           }
           if (!parse_double(token, value)) {
             fail(ErrorKind::Malformed, name, number,
@@ -440,8 +445,8 @@ void read_binary(const Header& h, std::string_view data, const std::string& name
         if ((size - pos) / isz < k) truncated();
         if (prop.role == Role::Indices) {
           for (std::size_t i = 0; i < k; ++i) {
-            poly.push_back(to_index(load(bytes + pos, prop.type, swap), h.vertex_count, r, 0,
-                                    name));
+            poly.push_back(
+                to_index(load(bytes + pos, prop.type, swap), h.vertex_count, r, 0, name));
             pos += isz;
           }
         } else {

@@ -1,9 +1,12 @@
 #include "htloops/loops/hantun.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/loops/geodesic_size.hpp"
 #include "htloops/loops/surface_homology.hpp"
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
@@ -58,31 +61,82 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   say("pairing (genus " + std::to_string(sc.genus) + ")");
   SidePairingResult sides[2];
   double side_seconds[2] = {0, 0};
-  auto run_side = [&](Side side) {
+  auto run_side = [&](Side side, const std::vector<double>* sizes) {
     const auto ts = Clock::now();
-    sides[side] = pair_side(skeleton, k, homology, mesh.num_edges(), side, sc.genus);
-    side_seconds[side] = since(ts);
+    SidePairingOptions po;
+    po.edge_size = sizes;
+    sides[side] = pair_side(skeleton, k, homology, mesh.num_edges(), side, sc.genus, po);
+    side_seconds[side] += since(ts);
   };
-  if (options.threads > 1) {
-    std::exception_ptr error;
-    std::thread worker([&] {
+  auto run_both = [&](bool inside, bool outside, const std::vector<double>* sizes) {
+    if (options.threads > 1 && inside && outside) {
+      std::exception_ptr error;
+      std::thread worker([&] {
+        try {
+          run_side(kOutside, sizes);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
       try {
-        run_side(kOutside);
+        run_side(kInside, sizes);
       } catch (...) {
-        error = std::current_exception();
+        worker.join();
+        throw;
       }
-    });
-    try {
-      run_side(kInside);
-    } catch (...) {
       worker.join();
-      throw;
+      if (error) std::rethrow_exception(error);
+    } else {
+      if (inside) run_side(kInside, sizes);
+      if (outside) run_side(kOutside, sizes);
     }
-    worker.join();
-    if (error) std::rethrow_exception(error);
+  };
+  if (!options.geodesic_order) {
+    run_both(true, true, nullptr);
   } else {
-    run_side(kInside);
-    run_side(kOutside);
+    // Sizes up to a radius; a side whose g-th class died at a finite size saw only exact
+    // sizes (everything beyond the radius sorts after), else the radius doubles.
+    Point lo = mesh.points[0], hi = mesh.points[0];
+    for (const Point& p : mesh.points)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], p[d]);
+        hi[d] = std::max(hi[d], p[d]);
+      }
+    const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    double radius = options.initial_radius * diagonal;
+    const double max_radius = std::max(radius, options.max_radius * diagonal);
+    bool need[2] = {true, true};
+    double geodesic_seconds = 0;
+    auto tg = Clock::now();
+    GeodesicSizer sizer(mesh, k, skeleton, options.threads);
+    for (int round = 0; need[kInside] || need[kOutside]; ++round) {
+      tg = Clock::now();
+      std::vector<char> want(skeleton.edges.size(), 0);
+      for (size_t e = 0; e < skeleton.edges.size(); ++e) {
+        const auto side = skeleton.edge_side[e];
+        want[e] = side != kSurface && need[side];
+      }
+      GeodesicSizeStats gs;
+      std::vector<double> sizes = sizer.sizes(want, radius, &gs);
+      const bool last = radius >= max_radius || gs.beyond_radius == 0;
+      if (last) {
+        // Beyond the largest radius: after every exact size, by Euclidean lower bound.
+        for (size_t e = 0; e < sizes.size(); ++e)
+          if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.euclidean(static_cast<Index>(e));
+      }
+      geodesic_seconds += since(tg);
+      say("geodesic sizes up to " + std::to_string(radius) + ": " + std::to_string(gs.searched) +
+          " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
+          std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
+          " beyond");
+      run_both(need[kInside], need[kOutside], &sizes);
+      out.geodesic_rounds = round + 1;
+      out.geodesic_radius = radius;
+      for (Side side : {kInside, kOutside})
+        if (need[side] && (last || sides[side].loops.back().death <= radius)) need[side] = false;
+      radius *= 2;
+    }
+    out.seconds["geodesic"] = geodesic_seconds;
   }
   out.seconds["pair-inside"] = side_seconds[kInside];
   out.seconds["pair-outside"] = side_seconds[kOutside];

@@ -14,7 +14,16 @@ namespace htloops {
 
 struct HantunOptions {
   VolumeOptions volume;
-  int threads = 2;  // the inside and outside pairings run side by side
+  int threads = 2;  // geodesic searches in parallel; the inside and outside pairings side by side
+  // Refinement 2: inside and outside simplices enter in increasing geodesic size (else in
+  // the order of the tetrahedralization).
+  bool geodesic_order = true;
+  // Geodesic sizes are computed up to this fraction of the component's bounding-box
+  // diagonal first, and the radius doubled while a pairing needs larger ones.
+  double initial_radius = 1.0 / 16;
+  // ... up to this fraction at most. Edges beyond it enter after all others, in order of
+  // the Euclidean distance of their endpoints (a lower bound of their geodesic size).
+  double max_radius = 1.0 / 4;
   // Progress messages for the CLI (the library itself prints nothing).
   std::function<void(const std::string&)> progress;
 };

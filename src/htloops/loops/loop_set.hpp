@@ -31,6 +31,8 @@ struct ComponentLoops {
   Index inside_tets = 0, outside_tets = 0;
   Index inside_triangles = 0, outside_triangles = 0;
   Index inside_reduced = 0, outside_reduced = 0;
+  int geodesic_rounds = 0;      // 0: no geodesic order
+  double geodesic_radius = 0;   // the last radius up to which sizes were computed
   std::vector<std::string> notes;
   std::map<std::string, double> seconds;  // per stage
   std::vector<Loop> loops;

@@ -1,0 +1,298 @@
+#include "htloops/loops/geodesic_size.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace htloops {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double dist2(const Point& p, const Point& q) {
+  const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// The surface's edge graph in CSR form, with edge lengths.
+struct SurfaceGraph {
+  std::vector<Index> begin, to;
+  std::vector<double> length;
+  explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
+    for (const Edge& e : m.edges) {
+      ++begin[e[0] + 1];
+      ++begin[e[1] + 1];
+    }
+    for (Index v = 0; v < m.num_vertices(); ++v) begin[v + 1] += begin[v];
+    to.resize(begin.back());
+    length.resize(begin.back());
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (Index e = 0; e < m.num_edges(); ++e) {
+      const double l = m.edge_length(e);
+      const Index a = m.edges[e][0], b = m.edges[e][1];
+      to[fill[a]] = b;
+      length[fill[a]++] = l;
+      to[fill[b]] = a;
+      length[fill[b]++] = l;
+    }
+  }
+};
+
+// Dijkstra from one source until every target is settled or the radius is passed. Per
+// thread state is reused across sources (stamps instead of clearing).
+class BoundedDijkstra {
+ public:
+  explicit BoundedDijkstra(const SurfaceGraph& g)
+      : g_(g), dist_(g.begin.size() - 1, kInf), stamp_(g.begin.size() - 1, 0),
+        target_(g.begin.size() - 1, 0) {}
+
+  // Writes the distance to targets[i] into out[i] (+inf beyond the radius).
+  std::int64_t run(Index source, const Index* targets, size_t count, double radius, double* out) {
+    ++generation_;
+    ++target_generation_;
+    size_t remaining = 0;
+    for (size_t i = 0; i < count; ++i)
+      if (target_[targets[i]] != target_generation_) {
+        target_[targets[i]] = target_generation_;
+        ++remaining;
+      }
+    heap_.clear();
+    set(source, 0.0);
+    heap_.push_back({0.0, source});
+    std::int64_t settled = 0;
+    while (!heap_.empty() && remaining > 0) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [d, v] = heap_.back();
+      heap_.pop_back();
+      if (d > get(v)) continue;  // stale entry
+      if (d > radius) break;
+      ++settled;
+      if (target_[v] == target_generation_) {
+        target_[v] = 0;
+        --remaining;
+      }
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        if (nd < get(w) && nd <= radius) {
+          set(w, nd);
+          heap_.push_back({nd, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+    }
+    for (size_t i = 0; i < count; ++i) {
+      const double d = get(targets[i]);
+      out[i] = d <= radius ? d : kInf;
+    }
+    return settled;
+  }
+
+ private:
+  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInf; }
+  void set(Index v, double d) {
+    stamp_[v] = generation_;
+    dist_[v] = d;
+  }
+  const SurfaceGraph& g_;
+  std::vector<double> dist_;
+  std::vector<std::uint32_t> stamp_, target_;
+  std::uint32_t generation_ = 0, target_generation_ = 0;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
+}  // namespace
+
+std::vector<Index> closest_surface_vertex(const ComponentMesh& m, const VolumeComplex& k) {
+  const Index n = m.num_vertices();
+  const Index np = static_cast<Index>(k.points.size());
+  std::vector<Index> rep(np);
+  for (Index v = 0; v < n; ++v) rep[v] = v;
+  if (np == n) return rep;
+  // A uniform grid over the surface vertices, searched in growing shells of cells.
+  Point lo = m.points[0], hi = m.points[0];
+  for (const Point& p : m.points)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
+  const int res = std::max(1, static_cast<int>(std::cbrt(static_cast<double>(n) / 4.0)));
+  double cell = 0;
+  for (int d = 0; d < 3; ++d) cell = std::max(cell, (hi[d] - lo[d]) / res);
+  if (cell <= 0) cell = 1;
+  auto cell_of = [&](const Point& p, int d) {
+    return std::clamp(static_cast<int>((p[d] - lo[d]) / cell), 0, res - 1);
+  };
+  const size_t ncell = static_cast<size_t>(res) * res * res;
+  std::vector<Index> begin(ncell + 1, 0), items(n);
+  auto index = [&](int x, int y, int z) { return (static_cast<size_t>(z) * res + y) * res + x; };
+  for (Index v = 0; v < n; ++v)
+    ++begin[index(cell_of(m.points[v], 0), cell_of(m.points[v], 1), cell_of(m.points[v], 2)) + 1];
+  for (size_t c = 0; c < ncell; ++c) begin[c + 1] += begin[c];
+  {
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (Index v = 0; v < n; ++v)
+      items[fill[index(cell_of(m.points[v], 0), cell_of(m.points[v], 1),
+                       cell_of(m.points[v], 2))]++] = v;
+  }
+  for (Index p = n; p < np; ++p) {
+    const Point& q = k.points[p];
+    const int c[3] = {cell_of(q, 0), cell_of(q, 1), cell_of(q, 2)};
+    // Distance from q to the grid's box, so that shells start counting from there.
+    double outside = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double e = std::max({lo[d] - q[d], q[d] - (lo[d] + res * cell), 0.0});
+      outside += e * e;
+    }
+    double best = kInf;
+    Index best_v = 0;
+    for (int r = 0; r < res; ++r) {
+      // Every point in shell r or beyond is at least (r - 1) cells away, and every point
+      // of the grid at least as far as the grid's box.
+      const double bound = std::max(std::sqrt(outside), std::max(0, r - 1) * cell);
+      if (bound * bound > best) break;
+      for (int z = c[2] - r; z <= c[2] + r; ++z)
+        for (int y = c[1] - r; y <= c[1] + r; ++y)
+          for (int x = c[0] - r; x <= c[0] + r; ++x) {
+            if (std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) != r)
+              continue;
+            if (x < 0 || y < 0 || z < 0 || x >= res || y >= res || z >= res) continue;
+            const size_t ci = index(x, y, z);
+            for (Index j = begin[ci]; j < begin[ci + 1]; ++j) {
+              const double d2 = dist2(q, m.points[items[j]]);
+              if (d2 < best || (d2 == best && items[j] < best_v)) {
+                best = d2;
+                best_v = items[j];
+              }
+            }
+          }
+    }
+    rep[p] = best_v;
+  }
+  return rep;
+}
+
+struct GeodesicSizer::Impl {
+  const ComponentMesh& mesh;
+  const Skeleton& skeleton;
+  int threads;
+  SurfaceGraph graph;
+  std::vector<Index> rep;                     // closest surface vertex of every point
+  std::vector<std::pair<Index, Index>> pairs;  // distinct (u < v), sorted
+  std::vector<Index> pair_of_edge;            // -1: endpoints share a surface vertex
+  std::vector<double> answer;                 // exact distance, or +inf
+  std::vector<double> searched_to;            // radius up to which the pair was searched
+
+  Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t)
+      : mesh(m), skeleton(sk), threads(t), graph(m), rep(closest_surface_vertex(m, k)) {
+    const Index ne = static_cast<Index>(sk.edges.size());
+    for (Index e = 0; e < ne; ++e) {
+      if (sk.edge_side[e] == kSurface) continue;
+      Index u = rep[sk.edges[e][0]], v = rep[sk.edges[e][1]];
+      if (u == v) continue;
+      pairs.push_back({std::min(u, v), std::max(u, v)});
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    pair_of_edge.assign(ne, -1);
+    for (Index e = 0; e < ne; ++e) {
+      if (sk.edge_side[e] == kSurface) continue;
+      Index u = rep[sk.edges[e][0]], v = rep[sk.edges[e][1]];
+      if (u == v) continue;
+      const auto key = std::make_pair(std::min(u, v), std::max(u, v));
+      pair_of_edge[e] =
+          static_cast<Index>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
+    }
+    answer.assign(pairs.size(), kInf);
+    searched_to.assign(pairs.size(), -1.0);
+  }
+};
+
+GeodesicSizer::GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& complex,
+                             const Skeleton& skeleton, int threads)
+    : impl_(new Impl(mesh, complex, skeleton, threads)) {}
+
+GeodesicSizer::~GeodesicSizer() { delete impl_; }
+
+double GeodesicSizer::euclidean(Index e) const {
+  const Index u = impl_->rep[impl_->skeleton.edges[e][0]];
+  const Index v = impl_->rep[impl_->skeleton.edges[e][1]];
+  return std::sqrt(dist2(impl_->mesh.points[u], impl_->mesh.points[v]));
+}
+
+std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double radius,
+                                         GeodesicSizeStats* stats) {
+  Impl& im = *impl_;
+  const Index ne = static_cast<Index>(im.skeleton.edges.size());
+  std::vector<char> wanted(im.pairs.size(), 0);
+  for (Index e = 0; e < ne; ++e)
+    if (want[e] && im.pair_of_edge[e] >= 0) wanted[im.pair_of_edge[e]] = 1;
+
+  // Pairs to search now: wanted, not known exactly, searched to a smaller radius so far,
+  // and not already farther apart in space than the radius.
+  std::vector<Index> todo;
+  for (size_t i = 0; i < im.pairs.size(); ++i) {
+    if (!wanted[i] || std::isfinite(im.answer[i]) || im.searched_to[i] >= radius) continue;
+    const auto [u, v] = im.pairs[i];
+    if (dist2(im.mesh.points[u], im.mesh.points[v]) > radius * radius) {
+      im.searched_to[i] = radius;  // geodesic >= Euclidean > radius
+      continue;
+    }
+    todo.push_back(static_cast<Index>(i));
+  }
+  // Group by source (pairs are sorted by u, so todo is too).
+  std::vector<Index> source_begin;
+  for (size_t i = 0; i < todo.size(); ++i)
+    if (i == 0 || im.pairs[todo[i]].first != im.pairs[todo[i - 1]].first)
+      source_begin.push_back(static_cast<Index>(i));
+  const size_t nsources = source_begin.size();
+  source_begin.push_back(static_cast<Index>(todo.size()));
+  std::vector<Index> targets(todo.size());
+  for (size_t i = 0; i < todo.size(); ++i) targets[i] = im.pairs[todo[i]].second;
+  std::vector<double> found(todo.size(), kInf);
+
+  std::atomic<size_t> next{0};
+  std::atomic<std::int64_t> settled{0};
+  auto worker = [&] {
+    BoundedDijkstra dijkstra(im.graph);
+    std::int64_t local = 0;
+    for (;;) {
+      const size_t first = next.fetch_add(16);
+      if (first >= nsources) break;
+      const size_t last = std::min(nsources, first + 16);
+      for (size_t s = first; s < last; ++s) {
+        const Index b = source_begin[s], e = source_begin[s + 1];
+        local += dijkstra.run(im.pairs[todo[b]].first, targets.data() + b,
+                              static_cast<size_t>(e - b), radius, found.data() + b);
+      }
+    }
+    settled += local;
+  };
+  const int nthreads = std::max(1, std::min<int>(im.threads, static_cast<int>(nsources / 16 + 1)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (size_t i = 0; i < todo.size(); ++i) {
+    im.answer[todo[i]] = found[i];
+    im.searched_to[todo[i]] = radius;
+  }
+
+  std::vector<double> size(ne, 0.0);
+  Index beyond = 0;
+  for (size_t i = 0; i < im.pairs.size(); ++i) beyond += wanted[i] && !std::isfinite(im.answer[i]);
+  for (Index e = 0; e < ne; ++e)
+    if (want[e] && im.pair_of_edge[e] >= 0) size[e] = im.answer[im.pair_of_edge[e]];
+  if (stats) {
+    stats->queries = static_cast<Index>(std::count(wanted.begin(), wanted.end(), 1));
+    stats->searched = static_cast<Index>(todo.size());
+    stats->sources = static_cast<Index>(nsources);
+    stats->settled = settled.load();
+    stats->beyond_radius = beyond;
+  }
+  return size;
+}
+
+}  // namespace htloops

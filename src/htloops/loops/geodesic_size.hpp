@@ -1,0 +1,49 @@
+// Geodesic sizes of the edges of a volume complex (section 5.2 of the HanTun paper): the
+// shortest-path distance, along the surface's edge graph, between the endpoints' closest
+// surface vertices (a surface vertex is its own; for a box corner or Steiner point the
+// closest surface vertex by Euclidean distance stands in for the closest surface point).
+//
+// Only sizes up to `radius` are computed exactly; larger ones come back as +infinity.
+// The pairing only looks at a prefix of the filtration, so a run whose g-th killing
+// triangle has a finite size is exactly the run with all sizes known (see docs/design.md).
+#pragma once
+
+#include <vector>
+
+#include "htloops/mesh/component_mesh.hpp"
+#include "htloops/volume/skeleton.hpp"
+
+namespace htloops {
+
+struct GeodesicSizeStats {
+  Index queries = 0;          // distinct surface vertex pairs asked for in this call
+  Index searched = 0;         // of them, searched in this call (the others were known)
+  Index sources = 0;          // Dijkstra runs in this call
+  std::int64_t settled = 0;   // vertices settled over these runs
+  Index beyond_radius = 0;    // wanted pairs whose distance exceeds the radius
+};
+
+// Computes geodesic sizes of skeleton edges incrementally: each call with a larger radius
+// searches only the vertex pairs that were beyond the previous radius, and skips pairs
+// whose Euclidean distance (a lower bound) already exceeds the radius.
+class GeodesicSizer {
+ public:
+  GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& complex,
+                const Skeleton& skeleton, int threads);
+  ~GeodesicSizer();
+  // Sizes for the skeleton edges with want[e] != 0 (others 0): exact up to `radius`,
+  // +infinity beyond. Deterministic for any number of threads.
+  std::vector<double> sizes(const std::vector<char>& want, double radius,
+                            GeodesicSizeStats* stats = nullptr);
+  // Euclidean distance between the edge's endpoints' closest surface vertices.
+  double euclidean(Index edge) const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+// For every point of the complex, its closest surface vertex (itself for surface vertices).
+std::vector<Index> closest_surface_vertex(const ComponentMesh& mesh, const VolumeComplex& complex);
+
+}  // namespace htloops
