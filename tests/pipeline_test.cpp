@@ -278,3 +278,47 @@ TEST(Volume, SelfIntersectionIsReportedNotCrashed) {
 
 }  // namespace
 }  // namespace htloops
+
+namespace htloops {
+namespace {
+
+// Refinement 2 on a torus of radii R > r: the handle loop is close to a meridian (2 pi r)
+// and the tunnel loop to the inner equator (2 pi (R - r)). A wandering loop is far longer.
+TEST(GeodesicOrder, TorusLoopsAreMeridianAndInnerEquator) {
+  const double R = 2.0, r = 0.7, pi = std::acos(-1.0);
+  const Surface s = validate_surface(testing::make_torus(96, 32, R, r), "torus");
+  HantunOptions options;
+  options.threads = 2;
+  const LoopSet set = compute_loops_hantun(s, "torus", options);
+  ASSERT_EQ(set.components[0].loops.size(), 2u);
+  for (const Loop& l : set.components[0].loops) {
+    if (l.kind == LoopKind::Handle) {
+      EXPECT_NEAR(l.length, 2 * pi * r, 0.03 * 2 * pi * r);
+    } else {
+      EXPECT_NEAR(l.length, 2 * pi * (R - r), 0.03 * 2 * pi * (R - r));
+      // On the inner equator: every vertex at distance R - r from the axis.
+      for (Index v : l.vertices) {
+        const Point& p = s.mesh.vertices[v];
+        EXPECT_NEAR(std::hypot(p[0], p[1]), R - r, 0.05);
+      }
+    }
+  }
+  EXPECT_GE(set.components[0].geodesic_rounds, 1);
+}
+
+TEST(GeodesicOrder, SameLoopsForAnyThreadCount) {
+  const Surface s = validate_surface(testing::make_torus(48, 16), "torus");
+  HantunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = compute_loops_hantun(s, "torus", one).all_loops();
+  const auto b = compute_loops_hantun(s, "torus", two).all_loops();
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].vertices, b[i].vertices);
+    EXPECT_EQ(a[i].death, b[i].death);
+  }
+}
+
+}  // namespace
+}  // namespace htloops

@@ -32,6 +32,10 @@ struct LoopsArgs {
   int threads = 2;
   double tetgen_timeout = 1800;
   bool no_perturb = false;
+  bool no_geodesic = false;
+  bool no_first_surface_loop = false;
+  bool no_shorten = false;
+  double max_radius = 0.25;
 };
 
 int run_loops(const LoopsArgs& a) {
@@ -62,6 +66,10 @@ int run_loops(const LoopsArgs& a) {
   options.volume.tetgen_timeout_seconds = a.tetgen_timeout;
   options.volume.allow_perturbation = !a.no_perturb;
   options.progress = progress;
+  options.geodesic_order = !a.no_geodesic;
+  options.first_surface_loop = !a.no_first_surface_loop;
+  options.shorten = !a.no_shorten;
+  options.max_radius = a.max_radius;
   t = Clock::now();
   const LoopSet loops = compute_loops_hantun(surface, a.mesh, options);
   info.seconds["loops"] = since(t);
@@ -96,6 +104,19 @@ int main(int argc, char** argv) {
                     "seconds per TetGen run before it is abandoned (0 = none)");
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
+  loops->add_flag("--no-geodesic", la.no_geodesic,
+                  "Refinement 2 off: inside/outside simplices in tetrahedralization order, "
+                  "not by geodesic size (topologically correct, geometrically wandering loops)");
+  loops->add_flag("--no-first-surface-loop", la.no_first_surface_loop,
+                  "Refinement 1 off: output the fully reduced loop of each killing triangle "
+                  "(as the paper's section 5.1), not the first one that lies on the surface");
+  loops->add_flag("--no-shorten", la.no_shorten,
+                  "keep the loops as the pairing finds them (no shortening within their "
+                  "homology class)");
+  loops->add_option("--geodesic-max-radius", la.max_radius,
+                    "geodesic sizes are exact up to this fraction of the bounding-box "
+                    "diagonal; larger ones are ordered by Euclidean lower bound")
+      ->check(CLI::PositiveNumber);
   loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
   try {
     app.parse(argc, argv);

@@ -1,4 +1,5 @@
 #include "htloops/loops/geodesic_size.hpp"
+#include "htloops/loops/surface_graph.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,99 +10,11 @@
 namespace htloops {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double dist2(const Point& p, const Point& q) {
   const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
   return dx * dx + dy * dy + dz * dz;
 }
-
-// The surface's edge graph in CSR form, with edge lengths.
-struct SurfaceGraph {
-  std::vector<Index> begin, to;
-  std::vector<double> length;
-  explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
-    for (const Edge& e : m.edges) {
-      ++begin[e[0] + 1];
-      ++begin[e[1] + 1];
-    }
-    for (Index v = 0; v < m.num_vertices(); ++v) begin[v + 1] += begin[v];
-    to.resize(begin.back());
-    length.resize(begin.back());
-    std::vector<Index> fill(begin.begin(), begin.end() - 1);
-    for (Index e = 0; e < m.num_edges(); ++e) {
-      const double l = m.edge_length(e);
-      const Index a = m.edges[e][0], b = m.edges[e][1];
-      to[fill[a]] = b;
-      length[fill[a]++] = l;
-      to[fill[b]] = a;
-      length[fill[b]++] = l;
-    }
-  }
-};
-
-// Dijkstra from one source until every target is settled or the radius is passed. Per
-// thread state is reused across sources (stamps instead of clearing).
-class BoundedDijkstra {
- public:
-  explicit BoundedDijkstra(const SurfaceGraph& g)
-      : g_(g), dist_(g.begin.size() - 1, kInf), stamp_(g.begin.size() - 1, 0),
-        target_(g.begin.size() - 1, 0) {}
-
-  // Writes the distance to targets[i] into out[i] (+inf beyond the radius).
-  std::int64_t run(Index source, const Index* targets, size_t count, double radius, double* out) {
-    ++generation_;
-    ++target_generation_;
-    size_t remaining = 0;
-    for (size_t i = 0; i < count; ++i)
-      if (target_[targets[i]] != target_generation_) {
-        target_[targets[i]] = target_generation_;
-        ++remaining;
-      }
-    heap_.clear();
-    set(source, 0.0);
-    heap_.push_back({0.0, source});
-    std::int64_t settled = 0;
-    while (!heap_.empty() && remaining > 0) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [d, v] = heap_.back();
-      heap_.pop_back();
-      if (d > get(v)) continue;  // stale entry
-      if (d > radius) break;
-      ++settled;
-      if (target_[v] == target_generation_) {
-        target_[v] = 0;
-        --remaining;
-      }
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-        const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
-        if (nd < get(w) && nd <= radius) {
-          set(w, nd);
-          heap_.push_back({nd, w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
-      }
-    }
-    for (size_t i = 0; i < count; ++i) {
-      const double d = get(targets[i]);
-      out[i] = d <= radius ? d : kInf;
-    }
-    return settled;
-  }
-
- private:
-  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInf; }
-  void set(Index v, double d) {
-    stamp_[v] = generation_;
-    dist_[v] = d;
-  }
-  const SurfaceGraph& g_;
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> stamp_, target_;
-  std::uint32_t generation_ = 0, target_generation_ = 0;
-  std::vector<std::pair<double, Index>> heap_;
-};
 
 }  // namespace
 
@@ -146,7 +59,7 @@ std::vector<Index> closest_surface_vertex(const ComponentMesh& m, const VolumeCo
       const double e = std::max({lo[d] - q[d], q[d] - (lo[d] + res * cell), 0.0});
       outside += e * e;
     }
-    double best = kInf;
+    double best = kInfinity;
     Index best_v = 0;
     for (int r = 0; r < res; ++r) {
       // Every point in shell r or beyond is at least (r - 1) cells away, and every point
@@ -205,7 +118,7 @@ struct GeodesicSizer::Impl {
       pair_of_edge[e] =
           static_cast<Index>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
     }
-    answer.assign(pairs.size(), kInf);
+    answer.assign(pairs.size(), kInfinity);
     searched_to.assign(pairs.size(), -1.0);
   }
 };
@@ -251,7 +164,7 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
   source_begin.push_back(static_cast<Index>(todo.size()));
   std::vector<Index> targets(todo.size());
   for (size_t i = 0; i < todo.size(); ++i) targets[i] = im.pairs[todo[i]].second;
-  std::vector<double> found(todo.size(), kInf);
+  std::vector<double> found(todo.size(), kInfinity);
 
   std::atomic<size_t> next{0};
   std::atomic<std::int64_t> settled{0};

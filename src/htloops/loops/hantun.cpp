@@ -1,12 +1,16 @@
 #include "htloops/loops/hantun.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <thread>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/loops/geodesic_size.hpp"
+#include "htloops/loops/shorten.hpp"
+#include "htloops/loops/surface_graph.hpp"
 #include "htloops/loops/surface_homology.hpp"
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
@@ -61,10 +65,17 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   say("pairing (genus " + std::to_string(sc.genus) + ")");
   SidePairingResult sides[2];
   double side_seconds[2] = {0, 0};
+  SurfaceReduction full_reduction;
+  if (!options.first_surface_loop) {
+    const auto ts = Clock::now();
+    full_reduction = reduce_surface(mesh);
+    out.seconds["surface-reduction"] = since(ts);
+  }
   auto run_side = [&](Side side, const std::vector<double>* sizes) {
     const auto ts = Clock::now();
     SidePairingOptions po;
     po.edge_size = sizes;
+    if (!options.first_surface_loop) po.full_reduction = &full_reduction;
     sides[side] = pair_side(skeleton, k, homology, mesh.num_edges(), side, sc.genus, po);
     side_seconds[side] += since(ts);
   };
@@ -144,18 +155,42 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   out.outside_reduced = sides[kOutside].reduced_triangles;
 
   t0 = Clock::now();
+  std::vector<std::pair<LoopKind, const KilledLoop*>> killed;
   for (Side side : {kInside, kOutside})
-    for (const KilledLoop& kl : sides[side].loops) {
-      Loop loop;
-      loop.kind = side == kInside ? LoopKind::Handle : LoopKind::Tunnel;
-      loop.component = c;
-      loop.death = kl.death;
-      const std::vector<Index> walk = cycle_to_walk(mesh, homology, kl.surface_edges);
-      loop.length = walk_length(mesh, walk);
-      loop.vertices.reserve(walk.size());
-      for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);
-      out.loops.push_back(std::move(loop));
+    for (const KilledLoop& kl : sides[side].loops)
+      killed.push_back({side == kInside ? LoopKind::Handle : LoopKind::Tunnel, &kl});
+  std::vector<Loop> loops(killed.size());
+  const SurfaceGraph graph(mesh);
+  std::atomic<size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    try {
+      for (size_t i; (i = next.fetch_add(1)) < killed.size();) {
+        Loop& loop = loops[i];
+        loop.kind = killed[i].first;
+        loop.component = c;
+        loop.death = killed[i].second->death;
+        std::vector<Index> walk = cycle_to_walk(mesh, homology, killed[i].second->surface_edges);
+        loop.unshortened_length = walk_length(mesh, walk);
+        if (options.shorten) walk = shorten_walk(mesh, graph, homology, std::move(walk));
+        loop.length = walk_length(mesh, walk);
+        loop.vertices.reserve(walk.size());
+        for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      error = std::current_exception();
     }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < options.threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  out.loops = std::move(loops);
   out.seconds["walks"] = since(t0);
   return out;
 }

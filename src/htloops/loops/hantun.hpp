@@ -18,6 +18,11 @@ struct HantunOptions {
   // Refinement 2: inside and outside simplices enter in increasing geodesic size (else in
   // the order of the tetrahedralization).
   bool geodesic_order = true;
+  // Refinement 1: output the first loop met during a reduction that lies on the surface
+  // (else the fully reduced one, as in the paper's section 5.1; slower).
+  bool first_surface_loop = true;
+  // Beyond the paper: shorten every loop within its homology class (loops/shorten.hpp).
+  bool shorten = true;
   // Geodesic sizes are computed up to this fraction of the component's bounding-box
   // diagonal first, and the radius doubled while a pairing needs larger ones.
   double initial_radius = 1.0 / 16;

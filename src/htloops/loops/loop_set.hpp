@@ -17,6 +17,7 @@ struct Loop {
   Index component = 0;
   std::vector<Index> vertices;  // input vertex ids; consecutive ones share an edge, last joins first
   double length = 0;
+  double unshortened_length = 0;  // before shortening (the paper's loop, Refinement 1)
   double death = 0;             // filtration value of the killing triangle
 };
 

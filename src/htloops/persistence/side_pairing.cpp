@@ -29,6 +29,27 @@ void add_columns(const std::vector<Index>& a, const std::vector<Index>& b, std::
 
 }  // namespace
 
+SurfaceReduction reduce_surface(const ComponentMesh& mesh) {
+  SurfaceReduction r;
+  r.column_of_pivot.assign(mesh.num_edges(), {});
+  std::vector<Index> column, scratch;
+  for (const auto& te : mesh.triangle_edges) {
+    column = {te[0], te[1], te[2]};
+    std::sort(column.begin(), column.end());
+    while (!column.empty()) {
+      std::vector<Index>& reducer = r.column_of_pivot[column.back()];
+      if (reducer.empty()) {
+        reducer = column;
+        break;
+      }
+      add_columns(column, reducer, scratch);
+      std::swap(column, scratch);
+      ++r.column_additions;
+    }
+  }
+  return r;
+}
+
 SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
                             const SurfaceHomology& homology, Index num_surface_edges, Side side,
                             int genus, const SidePairingOptions& options) {
@@ -91,6 +112,8 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
   // the first such column met is the loop of Refinement 1. Its class is new (else the
   // triangle would be positive), so it is one of the g classes this side kills.
   std::vector<std::vector<Index>> stored(side_edges.size());
+  std::vector<std::vector<Index>> surface_stored;  // this side's loops by surface pivot
+  if (options.full_reduction) surface_stored.resize(num_surface_edges);
   std::vector<Index> column, scratch;
   Z2Basis basis(homology.words());
   for (Index i = 0; i < nt && static_cast<int>(result.loops.size()) < genus; ++i) {
@@ -108,6 +131,23 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
         if (!basis.add(homology.coordinates(column)))
           throw Error(ErrorKind::Internal,
                       "pairing: a surface loop killed twice (dependent class)");
+        if (options.full_reduction) {
+          // Go on as the paper's Step 2/3: reduce by the surface columns and by this
+          // side's earlier loops until the pivot is an unpaired surface edge.
+          for (;;) {
+            const Index p = column.back();
+            const std::vector<Index>& a = options.full_reduction->column_of_pivot[p];
+            const std::vector<Index>& b = surface_stored[p];
+            const std::vector<Index>& reducer = !a.empty() ? a : b;
+            if (reducer.empty()) break;
+            add_columns(column, reducer, scratch);
+            std::swap(column, scratch);
+            ++result.column_additions;
+            if (column.empty())
+              throw Error(ErrorKind::Internal, "pairing: a killed class reduced to zero");
+          }
+          surface_stored[column.back()] = column;
+        }
         result.loops.push_back({column, tri_value[order[i]]});
         break;
       }

@@ -11,14 +11,27 @@
 #include <vector>
 
 #include "htloops/loops/surface_homology.hpp"
+#include "htloops/mesh/component_mesh.hpp"
 #include "htloops/volume/skeleton.hpp"
 
 namespace htloops {
+
+// Step 1 of the paper done literally: the reduced columns of the surface triangles (in
+// triangle order, rows in surface edge order), by pivot. Only needed with Refinement 1
+// off; the default path replaces it by tree-cotree coordinates.
+struct SurfaceReduction {
+  std::vector<std::vector<Index>> column_of_pivot;  // per surface edge; empty if unpaired
+  std::int64_t column_additions = 0;
+};
+SurfaceReduction reduce_surface(const ComponentMesh& mesh);
 
 struct SidePairingOptions {
   // Filtration value of every skeleton edge (e.g. its geodesic size); empty = index order.
   // A triangle enters at the largest value of its edges.
   const std::vector<double>* edge_size = nullptr;
+  // Refinement 1 off: instead of the first column that lies on the surface, output the
+  // fully reduced column (the paper's Step 2/3 loop), reduced further with these columns.
+  const SurfaceReduction* full_reduction = nullptr;
 };
 
 struct KilledLoop {

@@ -87,6 +87,7 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
       loops.push_back({{"kind", loop_kind_name(l.kind)},
                        {"component", l.component},
                        {"length", l.length},
+                       {"unshortened_length", l.unshortened_length},
                        {"death", l.death},
                        {"vertices", l.vertices}});
   }

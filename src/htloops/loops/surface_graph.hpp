@@ -1,0 +1,116 @@
+// The surface's edge graph with edge lengths, and a bounded multi-target Dijkstra on it.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "htloops/mesh/component_mesh.hpp"
+
+namespace htloops {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The surface's edge graph in CSR form, with edge lengths.
+struct SurfaceGraph {
+  std::vector<Index> begin, to;
+  std::vector<double> length;
+  explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
+    for (const Edge& e : m.edges) {
+      ++begin[e[0] + 1];
+      ++begin[e[1] + 1];
+    }
+    for (Index v = 0; v < m.num_vertices(); ++v) begin[v + 1] += begin[v];
+    to.resize(begin.back());
+    length.resize(begin.back());
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (Index e = 0; e < m.num_edges(); ++e) {
+      const double l = m.edge_length(e);
+      const Index a = m.edges[e][0], b = m.edges[e][1];
+      to[fill[a]] = b;
+      length[fill[a]++] = l;
+      to[fill[b]] = a;
+      length[fill[b]++] = l;
+    }
+  }
+};
+
+// Dijkstra from one source until every target is settled or the radius is passed. Per
+// thread state is reused across sources (stamps instead of clearing).
+class BoundedDijkstra {
+ public:
+  explicit BoundedDijkstra(const SurfaceGraph& g)
+      : g_(g), dist_(g.begin.size() - 1, kInfinity), prev_(g.begin.size() - 1, -1),
+        stamp_(g.begin.size() - 1, 0), target_(g.begin.size() - 1, 0) {}
+
+  // After run(): the shortest path from the source to v (which run() reached), as
+  // vertices from the source to v.
+  std::vector<Index> path_to(Index v) const {
+    std::vector<Index> path{v};
+    while (prev_[path.back()] != -1) path.push_back(prev_[path.back()]);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // Writes the distance to targets[i] into out[i] (+inf beyond the radius).
+  std::int64_t run(Index source, const Index* targets, size_t count, double radius, double* out) {
+    ++generation_;
+    ++target_generation_;
+    size_t remaining = 0;
+    for (size_t i = 0; i < count; ++i)
+      if (target_[targets[i]] != target_generation_) {
+        target_[targets[i]] = target_generation_;
+        ++remaining;
+      }
+    heap_.clear();
+    set(source, 0.0, -1);
+    heap_.push_back({0.0, source});
+    std::int64_t settled = 0;
+    while (!heap_.empty() && remaining > 0) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [d, v] = heap_.back();
+      heap_.pop_back();
+      if (d > get(v)) continue;  // stale entry
+      if (d > radius) break;
+      ++settled;
+      if (target_[v] == target_generation_) {
+        target_[v] = 0;
+        --remaining;
+      }
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        if (nd < get(w) && nd <= radius) {
+          set(w, nd, v);
+          heap_.push_back({nd, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+    }
+    for (size_t i = 0; i < count; ++i) {
+      const double d = get(targets[i]);
+      out[i] = d <= radius ? d : kInfinity;
+    }
+    return settled;
+  }
+
+  double distance(Index v) const { return get(v); }
+
+ private:
+  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
+  void set(Index v, double d, Index from) {
+    stamp_[v] = generation_;
+    dist_[v] = d;
+    prev_[v] = from;
+  }
+  const SurfaceGraph& g_;
+  std::vector<double> dist_;
+  std::vector<Index> prev_;
+  std::vector<std::uint32_t> stamp_, target_;
+  std::uint32_t generation_ = 0, target_generation_ = 0;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
+}  // namespace htloops
