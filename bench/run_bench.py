@@ -4,8 +4,9 @@
 usage: bench/run_bench.py [--htloops build/htloops] [--data DIR] [--only SUBSTR ...]
                           [--no-referee] [--markdown] [-- extra htloops options]
 
-Columns: faces, genus, seconds per stage (read, validate, volume = TetGen, skeleton,
-pairing inside / outside, walks), total seconds, peak memory (htloops and its TetGen
+Columns: faces, genus, seconds per stage (read, validate, surface = components and
+tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside, walks
+= cycles to walks and shortening), total seconds, peak memory (htloops and its TetGen
 children), total handle and tunnel length (absolute and over the bounding-box diagonal),
 and the verdict of ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
 """
@@ -69,6 +70,9 @@ def main():
     ap.add_argument("--only", nargs="*", default=[])
     ap.add_argument("--no-referee", action="store_true")
     ap.add_argument("--timeout", type=float, default=3600)
+    ap.add_argument("--compare", action="store_true",
+                    help="also run without refinements (section 5.1 of the paper) and with "
+                         "the paper's refinements only (no shortening): extra length columns")
     ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
     a = ap.parse_args()
     referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
@@ -76,10 +80,14 @@ def main():
     meshes = sorted(os.listdir(a.data))
     if a.only:
         meshes = [m for m in meshes if any(s in m for s in a.only)]
-    stage_names = ["read", "validate", "volume", "skeleton", "pair-inside", "pair-outside",
-                   "walks"]
+    stage_names = ["read", "validate", "surface", "volume", "skeleton", "geodesic",
+                   "pair-inside", "pair-outside", "walks"]
     header = (["mesh", "faces", "g"] + stage_names +
               ["total s", "peak MB", "handles", "tunnels", "h/diag", "t/diag", "referee"])
+    variants = [("topological", ["--no-geodesic", "--no-first-surface-loop", "--no-shorten"]),
+                ("paper R1+R2", ["--no-shorten"])] if a.compare else []
+    for name, _ in variants:
+        header += ["h %s" % name, "t %s" % name]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     sys.stdout.flush()
@@ -90,7 +98,8 @@ def main():
             if row["exit"] != 0:
                 cells = [m, "", ""] + [""] * len(stage_names) + \
                         ["%.1f" % row["wall"], "", "", "", "", "",
-                         "htloops exit %d: %s" % (row["exit"], row["error"])]
+                         "htloops exit %d: %s" % (row["exit"], row["error"])] + \
+                        [""] * (2 * len(variants))
             else:
                 s = row["stages"]
                 cells = ([m, str(row["faces"]), str(row["genus"])] +
@@ -100,6 +109,11 @@ def main():
                           "%.3f" % (row["handle"] / row["diag"]),
                           "%.3f" % (row["tunnel"] / row["diag"]),
                           row.get("referee", "not run")])
+                for _, flags in variants:
+                    v = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra + flags,
+                                None, a.timeout)
+                    cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0
+                              else ["exit %d" % v["exit"]] * 2)
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 

@@ -140,8 +140,10 @@ std::vector<Index> cycle_to_walk(const ComponentMesh& m, const SurfaceHomology& 
     std::vector<Index> joined = walk;
     joined.insert(joined.end(), path.begin(), path.end() - 1);
     joined.insert(joined.end(), next.begin(), next.end());
-    joined.push_back(path.back());
-    joined.insert(joined.end(), path.rbegin() + 1, path.rend() - 1);
+    if (path.size() > 1) {  // else the pieces touch (at a vertex of an earlier path)
+      joined.push_back(path.back());
+      joined.insert(joined.end(), path.rbegin() + 1, path.rend() - 1);
+    }
     walk = std::move(joined);
   }
   return walk;
