@@ -128,4 +128,21 @@ void check_finite(const Point& p, std::int64_t vertex, std::int64_t line, const 
   }
 }
 
+Point read_point(Tokens& tokens, std::int64_t v, std::int64_t number, const std::string& name) {
+  Point p{};
+  std::string_view token;
+  for (int c = 0; c < 3; ++c) {
+    if (!tokens.next(token)) {
+      fail(ErrorKind::Malformed, name, number,
+           "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + std::to_string(c));
+    }
+    if (!parse_double(token, p[c])) {
+      fail(ErrorKind::Malformed, name, number,
+           "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + quote(token));
+    }
+  }
+  check_finite(p, v, number, name);
+  return p;
+}
+
 }  // namespace htloops::io_detail

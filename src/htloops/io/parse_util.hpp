@@ -126,6 +126,10 @@ void require_faces(const TriangleMesh& mesh, const std::string& name);
 // Throws Error(NonFinite) unless all three coordinates are finite.
 void check_finite(const Point& p, std::int64_t vertex, std::int64_t line, const std::string& name);
 
+// Reads the x y z of vertex `vertex` from the next three tokens (text formats), checking
+// that they are numbers and finite; throws Malformed / NonFinite naming the line.
+Point read_point(Tokens& tokens, std::int64_t vertex, std::int64_t line, const std::string& name);
+
 // Highest vertex / face count we can index with Index.
 constexpr std::int64_t kMaxElements = 2147483647;
 

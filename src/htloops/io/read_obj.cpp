@@ -24,19 +24,7 @@ TriangleMesh read_obj(std::string_view data, const std::string& name) {
       if (v >= kMaxElements) {
         fail(ErrorKind::Malformed, name, number, "too many vertices");
       }
-      Point p{};
-      for (int c = 0; c < 3; ++c) {
-        if (!tokens.next(token)) {
-          fail(
-              ErrorKind::Malformed, name, number,
-              "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + std::to_string(c));
-        }
-        if (!parse_double(token, p[c])) {
-          fail(ErrorKind::Malformed, name, number,
-               "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + quote(token));
-        }
-      }
-      check_finite(p, v, number, name);
+      const Point p = read_point(tokens, v, number, name);
       mesh.vertices.push_back(p);
     } else if (token == "f") {
       if (faces >= kMaxElements) fail(ErrorKind::Malformed, name, number, "too many faces");

@@ -111,18 +111,7 @@ TriangleMesh read_off(std::string_view data, const std::string& name) {
                std::to_string(v) + " (line " + std::to_string(lines.line_count()) + ")");
     }
     Tokens tokens(line);
-    Point p{};
-    for (int c = 0; c < 3; ++c) {
-      if (!tokens.next(token)) {
-        fail(ErrorKind::Malformed, name, number,
-             "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + std::to_string(c));
-      }
-      if (!parse_double(token, p[c])) {
-        fail(ErrorKind::Malformed, name, number,
-             "vertex " + std::to_string(v) + ": expected 3 coordinates, got " + quote(token));
-      }
-    }
-    check_finite(p, v, number, name);
+    const Point p = read_point(tokens, v, number, name);
     mesh.vertices.push_back(p);
   }
 
