@@ -1,0 +1,104 @@
+// Geodesic sizes and loop shortening, checked against brute force on small meshes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "htloops/loops/geodesic_size.hpp"
+#include "htloops/loops/shorten.hpp"
+#include "htloops/loops/surface_graph.hpp"
+#include "htloops/loops/walk.hpp"
+#include "htloops/mesh/component_mesh.hpp"
+#include "htloops/volume/skeleton.hpp"
+#include "synthetic.hpp"
+
+namespace htloops {
+namespace {
+
+// All-pairs distances on the edge graph by Floyd-Warshall (small meshes only).
+std::vector<std::vector<double>> all_pairs(const ComponentMesh& m) {
+  const Index n = m.num_vertices();
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, kInfinity));
+  for (Index v = 0; v < n; ++v) d[v][v] = 0;
+  for (Index e = 0; e < m.num_edges(); ++e) {
+    const double l = m.edge_length(e);
+    d[m.edges[e][0]][m.edges[e][1]] = d[m.edges[e][1]][m.edges[e][0]] = l;
+  }
+  for (Index k = 0; k < n; ++k)
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j < n; ++j) d[i][j] = std::min(d[i][j], d[i][k] + d[k][j]);
+  return d;
+}
+
+class SmallTorus : public ::testing::Test {
+ protected:
+  Surface surface = validate_surface(testing::make_torus(20, 8), "torus");
+  ComponentMesh mesh = extract_component(surface, 0);
+  VolumeComplex k = build_volume_tetgen(mesh.points, mesh.triangles, "torus");
+  Skeleton sk = build_skeleton(k, mesh);
+};
+
+TEST_F(SmallTorus, SizesMatchAllPairsWithinTheRadius) {
+  const auto d = all_pairs(mesh);
+  const std::vector<Index> rep = closest_surface_vertex(mesh, k);
+  std::vector<char> want(sk.edges.size());
+  for (size_t e = 0; e < sk.edges.size(); ++e) want[e] = sk.edge_side[e] != kSurface;
+  for (int threads : {1, 2}) {
+    GeodesicSizer sizer(mesh, k, sk, threads);
+    for (double radius : {0.5, 1.0, 3.0, 100.0}) {  // growing, as the engine calls it
+      const std::vector<double> size = sizer.sizes(want, radius);
+      for (size_t e = 0; e < sk.edges.size(); ++e) {
+        if (!want[e]) continue;
+        const double exact = d[rep[sk.edges[e][0]]][rep[sk.edges[e][1]]];
+        if (exact <= radius)
+          EXPECT_NEAR(size[e], exact, 1e-12);
+        else
+          EXPECT_TRUE(std::isinf(size[e]));
+      }
+    }
+  }
+}
+
+TEST_F(SmallTorus, ClosestSurfaceVertexMatchesBruteForce) {
+  const std::vector<Index> rep = closest_surface_vertex(mesh, k);
+  ASSERT_GT(k.points.size(), mesh.points.size());  // at least the box corners
+  for (size_t p = 0; p < k.points.size(); ++p) {
+    double best = kInfinity;
+    for (const Point& q : mesh.points) {
+      const Point& a = k.points[p];
+      best = std::min(best, std::hypot(a[0] - q[0], a[1] - q[1], a[2] - q[2]));
+    }
+    const Point& a = k.points[p];
+    const Point& r = mesh.points[rep[p]];
+    EXPECT_NEAR(std::hypot(a[0] - r[0], a[1] - r[1], a[2] - r[2]), best, 1e-12);
+  }
+}
+
+TEST_F(SmallTorus, ShorteningKeepsTheClassAndNeverLengthens) {
+  const SurfaceHomology h(mesh);
+  const SurfaceGraph g(mesh);
+  // A meridian with detours: go around the tube at i = 3 but wander to i = 4 and back.
+  std::vector<Index> walk;
+  const int nv = 8;
+  for (int j = 0; j < nv; ++j) {
+    walk.push_back(3 * nv + j);
+    if (j % 2 == 1) walk.push_back(4 * nv + j), walk.push_back(3 * nv + j);
+  }
+  auto edges = [&](const std::vector<Index>& w) {
+    std::vector<Index> es;
+    for (size_t i = 0; i < w.size(); ++i) es.push_back(mesh.find_edge(w[i], w[(i + 1) % w.size()]));
+    return es;
+  };
+  for (Index e : edges(walk)) ASSERT_GE(e, 0);
+  const std::vector<Index> shorter = shorten_walk(mesh, g, h, walk);
+  for (Index e : edges(shorter)) EXPECT_GE(e, 0);
+  EXPECT_EQ(h.coordinates(edges(shorter)), h.coordinates(edges(walk)));
+  EXPECT_LT(walk_length(mesh, shorter), walk_length(mesh, walk) - 1e-9);
+  // The meridian polygon itself is the shortest in its class here: no longer than that.
+  std::vector<Index> meridian;
+  for (int j = 0; j < nv; ++j) meridian.push_back(3 * nv + j);
+  EXPECT_LE(walk_length(mesh, shorter), walk_length(mesh, meridian) + 1e-9);
+}
+
+}  // namespace
+}  // namespace htloops
