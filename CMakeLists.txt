@@ -32,7 +32,9 @@ target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE ${TETGEN_LIBRARY})
 
-add_executable(htloops src/cli/main.cpp)
+file(GLOB HTLOOPS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(htloops ${HTLOOPS_CLI_SOURCES})
+target_include_directories(htloops PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(htloops PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops PRIVATE htloops_lib CLI11::CLI11)
 

@@ -1,0 +1,13 @@
+// The CLI's subcommands: each registers its options and returns how to run it.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+struct Command {
+  CLI::App* app;               // the subcommand, to see whether it was chosen
+  std::function<int()> run;    // returns the exit code; throws htloops::Error
+};
+
+Command add_loops_command(CLI::App& app);
