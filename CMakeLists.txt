@@ -16,6 +16,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+# Pictures (src/htloops/render): OpenGL through EGL without a display (Mesa), PNG files.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PNG REQUIRED)
 
 set(HTLOOPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(HTLOOPS_WERROR)
@@ -30,7 +33,7 @@ target_include_directories(htloops_lib SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
 target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE ${TETGEN_LIBRARY})
+                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG)
 
 file(GLOB HTLOOPS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(htloops ${HTLOOPS_CLI_SOURCES})

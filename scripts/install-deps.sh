@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages htloops needs, if any is missing (run as root).
 #   scripts/install-deps.sh          build dependencies
-#   scripts/install-deps.sh --tests  also GoogleTest and the referee's (tetgen, numpy, PHAT)
+#   scripts/install-deps.sh --tests  also GoogleTest, the referee's (tetgen, numpy, PHAT) and
+#                                    Chromium for the viewer's browser test
 set -euo pipefail
-packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev)
+packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev
+          libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat)
+  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium)
 fi
 missing=()
 for p in "${packages[@]}"; do

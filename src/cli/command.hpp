@@ -11,3 +11,4 @@ struct Command {
 };
 
 Command add_loops_command(CLI::App& app);
+Command add_render_command(CLI::App& app);

@@ -1,0 +1,66 @@
+// `htloops render`: a PNG picture of a mesh and, from a report, its loops and features.
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/render/camera.hpp"
+#include "htloops/render/render_image.hpp"
+#include "htloops/report/report.hpp"
+
+namespace {
+
+struct RenderArgs {
+  std::string mesh, report, output;
+  std::string size = "1200x900", view = "auto", background = "white";
+  double tube_pixels = 0;
+  bool no_hidden = false;
+};
+
+int run_render(const RenderArgs& a) {
+  using namespace htloops;
+  RenderOptions options;
+  const auto size = parse_size(a.size);
+  options.width = size[0];
+  options.height = size[1];
+  options.view_direction = parse_view(a.view);
+  options.background = parse_color(a.background);
+  options.tube_pixels = a.tube_pixels;
+  options.show_hidden = !a.no_hidden;
+  check_writable(a.output);
+  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
+  write_png(a.output, render_picture(surface, picture, options));
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  RenderArgs& ra = *args;
+  CLI::App* render = app.add_subcommand(
+      "render", "draw a PNG picture of the mesh with its handle (green) and tunnel (red) loops");
+  render->add_option("MESH", ra.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  render->add_option("--report", ra.report,
+                     "JSON report of `htloops loops --json` for this mesh: its loops, and its "
+                     "\"features\" if any (docs/pictures.md)");
+  render->add_option("-o,--output", ra.output, "the PNG file to write")->required();
+  render->add_option("--size", ra.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
+  render->add_option("--view", ra.view,
+                     "direction from the mesh to the camera: " + htloops::view_names() +
+                         "; auto: the corner view (iso and its mirror images) that shows the most loops in front")
+      ->capture_default_str();
+  render->add_option("--background", ra.background,
+                     "white, black, grey, transparent, #rrggbb or #rrggbbaa")
+      ->capture_default_str();
+  render->add_option("--tube-pixels", ra.tube_pixels,
+                     "tube diameter in pixels (default: max(3, min(W,H)/170))")
+      ->check(CLI::PositiveNumber);
+  render->add_flag("--no-hidden", ra.no_hidden,
+                   "do not show the parts of loops hidden behind the surface");
+  return {render, [args] { return run_render(*args); }};
+}
