@@ -10,6 +10,8 @@
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
+#include "htloops/render/image.hpp"
+#include "htloops/render/render_image.hpp"
 #include "htloops/report/report.hpp"
 
 namespace {
@@ -25,7 +27,7 @@ double peak_rss_mb() {
 }
 
 struct LoopsArgs {
-  std::string mesh, json, polyline;
+  std::string mesh, json, polyline, png;
   bool quiet = false;
   int threads = 2;
   double tetgen_timeout = 1800;
@@ -42,6 +44,7 @@ int run_loops(const LoopsArgs& a) {
   // Fail on unwritable outputs now, not after the computation.
   if (!a.json.empty()) check_writable(a.json);
   if (!a.polyline.empty()) check_writable(a.polyline);
+  if (!a.png.empty()) check_writable(a.png);
   auto progress = [&](const std::string& s) {
     if (!a.quiet) std::cerr << "htloops: " << s << '\n';
   };
@@ -82,6 +85,7 @@ int run_loops(const LoopsArgs& a) {
   if (!a.json.empty())
     write_file_atomically(a.json, make_report(surface, loops, info).dump(1) + "\n");
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
+  if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
   std::cout << make_summary(surface, loops, info);
   return 0;
 }
@@ -97,6 +101,8 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("MESH", la.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
   loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
+  loops->add_option("--png", la.png,
+                    "write a picture of the loops (as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads (1 or more)")->check(CLI::PositiveNumber);
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
                     "seconds per TetGen run before it is abandoned (0 = none)");

@@ -29,6 +29,6 @@ std::vector<Point> vertex_normals(const TriangleMesh& mesh);
 // Per corner (3 per triangle), the area-weighted average of the normals of the triangles
 // around that vertex within `crease_degrees` of this triangle's: smooth on curved parts,
 // sharp along the creases of mechanical parts.
-std::vector<Point> corner_normals(const TriangleMesh& mesh, double crease_degrees = 40);
+std::vector<Point> corner_normals(const TriangleMesh& mesh, double crease_degrees = 55);
 
 }  // namespace htloops
