@@ -90,7 +90,9 @@ TEST_F(SmallTorus, ShorteningKeepsTheClassAndNeverLengthens) {
     return es;
   };
   for (Index e : edges(walk)) ASSERT_GE(e, 0);
-  const std::vector<Index> shorter = shorten_walk(mesh, g, h, walk);
+  const std::vector<std::uint64_t> fp = h.edge_fingerprints();
+  LoopShortener shortener(mesh, g, h, fp);
+  const std::vector<Index> shorter = shortener.shorten(walk);
   for (Index e : edges(shorter)) EXPECT_GE(e, 0);
   EXPECT_EQ(h.coordinates(edges(shorter)), h.coordinates(edges(walk)));
   EXPECT_LT(walk_length(mesh, shorter), walk_length(mesh, walk) - 1e-9);

@@ -45,8 +45,10 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   t0 = Clock::now();
   say("tetrahedralizing (" + std::to_string(mesh.triangles.size()) + " triangles)");
+  VolumeOptions volume_options = options.volume;
+  volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(options.threads, 2));
   VolumeComplex k =
-      build_volume_tetgen(mesh.points, mesh.triangles, cname, options.volume, &mesh.global_vertex);
+      build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
@@ -139,7 +141,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       say("geodesic sizes up to " + std::to_string(radius) + ": " + std::to_string(gs.searched) +
           " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
           std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
-          " beyond");
+          " beyond, " + std::to_string(gs.settled) + " vertices settled, " +
+          std::to_string(since(tg)) + " s");
       run_both(need[kInside], need[kOutside], &sizes);
       out.geodesic_rounds = round + 1;
       out.geodesic_radius = radius;
@@ -161,11 +164,14 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       killed.push_back({side == kInside ? LoopKind::Handle : LoopKind::Tunnel, &kl});
   std::vector<Loop> loops(killed.size());
   const SurfaceGraph graph(mesh);
+  const std::vector<std::uint64_t> fingerprints =
+      options.shorten ? homology.edge_fingerprints() : std::vector<std::uint64_t>{};
   std::atomic<size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
     try {
+      LoopShortener shortener(mesh, graph, homology, fingerprints);
       for (size_t i; (i = next.fetch_add(1)) < killed.size();) {
         Loop& loop = loops[i];
         loop.kind = killed[i].first;
@@ -173,7 +179,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         loop.death = killed[i].second->death;
         std::vector<Index> walk = cycle_to_walk(mesh, homology, killed[i].second->surface_edges);
         loop.unshortened_length = walk_length(mesh, walk);
-        if (options.shorten) walk = shorten_walk(mesh, graph, homology, std::move(walk));
+        if (options.shorten) walk = shortener.shorten(std::move(walk));
         loop.length = walk_length(mesh, walk);
         loop.vertices.reserve(walk.size());
         for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);

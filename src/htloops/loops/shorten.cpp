@@ -2,91 +2,138 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 
 #include "htloops/loops/walk.hpp"
 
 namespace htloops {
 namespace {
 
-double step_length(const ComponentMesh& m, Index a, Index b) {
-  const Point& p = m.points[a];
-  const Point& q = m.points[b];
-  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-}
-
-// Edge ids along a vertex sequence (open: no closing step).
-std::vector<Index> path_edges(const ComponentMesh& m, const std::vector<Index>& path) {
+std::vector<Index> walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
   std::vector<Index> edges;
-  for (size_t i = 0; i + 1 < path.size(); ++i) edges.push_back(m.find_edge(path[i], path[i + 1]));
+  edges.reserve(walk.size());
+  for (size_t i = 0; i < walk.size(); ++i) edges.push_back(m.find_edge(walk[i], walk[(i + 1) % walk.size()]));
   return edges;
 }
 
-bool bounds(const SurfaceHomology& h, std::vector<Index> edges) {
-  const Bits c = h.coordinates(edges);
-  return std::all_of(c.begin(), c.end(), [](std::uint64_t w) { return w == 0; });
-}
+struct State {
+  Index vertex;
+  std::uint64_t fingerprint;
+  double dist;
+  Index prev;       // previous state, -1 at the start
+  Index next_same;  // next state of the same vertex
+};
 
 }  // namespace
 
-std::vector<Index> shorten_walk(const ComponentMesh& m, const SurfaceGraph& g,
-                                const SurfaceHomology& h, std::vector<Index> walk,
-                                const ShortenOptions& o) {
-  BoundedDijkstra dijkstra(g);
-  std::vector<Index> targets;
-  std::vector<double> stretch, dist;
-  for (int pass = 0; pass < o.max_passes; ++pass) {
-    bool improved = false;
-    for (size_t i = 0; i < walk.size();) {
-      const size_t n = walk.size();
-      if (n < 3) return walk;
-      const double total = walk_length(m, walk);
-      // Stretches from walk[i] forward over k = 2 .. K steps, up to half the loop.
-      targets.clear();
-      stretch.clear();
-      double s = 0;
-      for (size_t k = 1; k < n && static_cast<int>(k) <= o.window; ++k) {
-        s += step_length(m, walk[(i + k - 1) % n], walk[(i + k) % n]);
-        if (s > 0.5 * total) break;
-        targets.push_back(walk[(i + k) % n]);
-        stretch.push_back(s);
-      }
-      if (targets.size() < 2) {
-        ++i;
-        continue;
-      }
-      dist.assign(targets.size(), kInfinity);
-      dijkstra.run(walk[i], targets.data(), targets.size(), stretch.back(), dist.data());
-      // Candidates by gain, largest first; the first that keeps the class wins.
-      std::vector<std::pair<double, size_t>> gains;
-      for (size_t k = 1; k < targets.size(); ++k)  // k + 1 steps
-        if (dist[k] < stretch[k] - 1e-9 * total) gains.push_back({stretch[k] - dist[k], k});
-      std::sort(gains.begin(), gains.end(), [](const auto& a, const auto& b) {
-        return a.first != b.first ? a.first > b.first : a.second < b.second;
-      });
-      bool replaced = false;
-      for (size_t c = 0; c < gains.size() && c < 8 && !replaced; ++c) {
-        const size_t k = gains[c].second + 1;  // steps in the stretch
-        std::vector<Index> rotated(walk.begin() + static_cast<std::ptrdiff_t>(i), walk.end());
-        rotated.insert(rotated.end(), walk.begin(), walk.begin() + static_cast<std::ptrdiff_t>(i));
-        const std::vector<Index> path = dijkstra.path_to(rotated[k]);
-        std::vector<Index> cycle = path_edges(m, {rotated.begin(), rotated.begin() + static_cast<std::ptrdiff_t>(k) + 1});
-        const std::vector<Index> shortcut = path_edges(m, path);
-        cycle.insert(cycle.end(), shortcut.begin(), shortcut.end());
-        if (!bounds(h, cycle)) continue;
-        std::vector<Index> next = path;
-        next.insert(next.end(), rotated.begin() + static_cast<std::ptrdiff_t>(k) + 1, rotated.end());
-        if (next.size() >= 2 && next.front() == next.back()) next.pop_back();
-        walk = std::move(next);
-        replaced = true;
-      }
-      if (replaced) {
-        improved = true;
-        i = 0;  // the walk now starts where the shortcut began
-      } else {
-        ++i;
+LoopShortener::LoopShortener(const ComponentMesh& mesh, const SurfaceGraph& graph,
+                             const SurfaceHomology& homology,
+                             const std::vector<std::uint64_t>& fingerprints, ShortenOptions options)
+    : m_(mesh), g_(graph), h_(homology), fp_(fingerprints), o_(options),
+      band_stamp_(mesh.num_vertices(), 0), state_stamp_(mesh.num_vertices(), 0),
+      band_dist_(mesh.num_vertices(), 0), first_state_(mesh.num_vertices(), -1) {}
+
+std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t target, double radius,
+                                                   const std::vector<Index>& walk) {
+  // The band: vertices within `radius` of the walk (multi-source Dijkstra).
+  ++band_gen_;
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (Index v : walk) {
+    band_stamp_[v] = band_gen_;
+    band_dist_[v] = 0;
+    heap.push({0.0, v});
+  }
+  while (!heap.empty()) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (d > band_dist_[v]) continue;
+    for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+      const Index w = g_.to[k];
+      const double nd = d + g_.length[k];
+      if (nd <= radius && (band_stamp_[w] != band_gen_ || nd < band_dist_[w])) {
+        band_stamp_[w] = band_gen_;
+        band_dist_[w] = nd;
+        heap.push({nd, w});
       }
     }
-    if (!improved) break;
+  }
+  // Dijkstra over (vertex, fingerprint) in the band, from (start, 0) to (start, target).
+  ++state_gen_;
+  std::vector<State> states;
+  auto find_or_add = [&](Index v, std::uint64_t f, double d, Index prev) -> Index {
+    if (state_stamp_[v] != state_gen_) {
+      state_stamp_[v] = state_gen_;
+      first_state_[v] = -1;
+    }
+    int count = 0;
+    for (Index s = first_state_[v]; s != -1; s = states[s].next_same, ++count)
+      if (states[s].fingerprint == f) {
+        if (d < states[s].dist) {
+          states[s].dist = d;
+          states[s].prev = prev;
+          return s;
+        }
+        return -1;
+      }
+    if (count >= o_.states_per_vertex) return -1;
+    states.push_back({v, f, d, prev, first_state_[v]});
+    first_state_[v] = static_cast<Index>(states.size() - 1);
+    return first_state_[v];
+  };
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> sheap;
+  sheap.push({0.0, find_or_add(start, 0, 0.0, -1)});
+  Index found = -1;
+  while (!sheap.empty()) {
+    const auto [d, s] = sheap.top();
+    sheap.pop();
+    if (d > states[s].dist) continue;
+    const Index v = states[s].vertex;
+    const std::uint64_t f = states[s].fingerprint;
+    if (v == start && f == target && s != 0) {
+      found = s;
+      break;
+    }
+    for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+      const Index w = g_.to[k];
+      if (band_stamp_[w] != band_gen_) continue;
+      const Index t = find_or_add(w, f ^ fp_[g_.edge[k]], d + g_.length[k], s);
+      if (t >= 0) sheap.push({d + g_.length[k], t});
+    }
+  }
+  if (found < 0) return {};
+  std::vector<Index> loop;
+  for (Index s = found; s != -1; s = states[s].prev) loop.push_back(states[s].vertex);
+  loop.pop_back();  // the start appears at both ends
+  std::reverse(loop.begin(), loop.end());
+  return loop;
+}
+
+std::vector<Index> LoopShortener::shorten(std::vector<Index> walk) {
+  if (walk.size() < 3) return walk;
+  const Bits cls = h_.coordinates(walk_edges(m_, walk));
+  for (int round = 0; round < o_.rounds; ++round) {
+    const std::vector<Index> edges = walk_edges(m_, walk);
+    std::uint64_t target = 0;
+    for (Index e : edges) target ^= fp_[e];
+    const double length = walk_length(m_, walk);
+    const double radius = o_.band_edges * length / static_cast<double>(walk.size());
+    std::vector<Index> best = walk;
+    double best_length = length;
+    const size_t tries = std::min<size_t>(static_cast<size_t>(o_.start_vertices), walk.size());
+    for (size_t t = 0; t < tries; ++t) {
+      const Index start = walk[t * walk.size() / tries];
+      std::vector<Index> candidate = shortest_through(start, target, radius, walk);
+      if (candidate.size() < 3) continue;
+      const double l = walk_length(m_, candidate);
+      if (l < best_length - 1e-12 * length &&
+          h_.coordinates(walk_edges(m_, candidate)) == cls) {
+        best = std::move(candidate);
+        best_length = l;
+      }
+    }
+    if (best_length >= length - 1e-9 * length) break;
+    walk = std::move(best);
   }
   return walk;
 }

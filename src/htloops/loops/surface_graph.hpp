@@ -15,7 +15,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The surface's edge graph in CSR form, with edge lengths.
 struct SurfaceGraph {
-  std::vector<Index> begin, to;
+  std::vector<Index> begin, to, edge;  // CSR: neighbour and edge id per slot
   std::vector<double> length;
   explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
     for (const Edge& e : m.edges) {
@@ -24,14 +24,17 @@ struct SurfaceGraph {
     }
     for (Index v = 0; v < m.num_vertices(); ++v) begin[v + 1] += begin[v];
     to.resize(begin.back());
+    edge.resize(begin.back());
     length.resize(begin.back());
     std::vector<Index> fill(begin.begin(), begin.end() - 1);
     for (Index e = 0; e < m.num_edges(); ++e) {
       const double l = m.edge_length(e);
       const Index a = m.edges[e][0], b = m.edges[e][1];
       to[fill[a]] = b;
+      edge[fill[a]] = e;
       length[fill[a]++] = l;
       to[fill[b]] = a;
+      edge[fill[b]] = e;
       length[fill[b]++] = l;
     }
   }

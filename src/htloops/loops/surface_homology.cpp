@@ -106,6 +106,24 @@ Bits SurfaceHomology::coordinates(const std::vector<Index>& edges) const {
   return out;
 }
 
+std::vector<std::uint64_t> SurfaceHomology::edge_fingerprints() const {
+  std::vector<std::uint64_t> random(rank_);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (auto& r : random) {  // splitmix64: fixed, so results are reproducible
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    r = z ^ (z >> 31);
+  }
+  const size_t ne = mask_.size() / words_;
+  std::vector<std::uint64_t> fp(ne, 0);
+  for (size_t e = 0; e < ne; ++e)
+    for (int j = 0; j < rank_; ++j)
+      if (mask_[e * words_ + j / 64] >> (j % 64) & 1) fp[e] ^= random[j];
+  return fp;
+}
+
 bool Z2Basis::add(Bits v) {
   auto lead = [&](const Bits& b) {
     for (int w = words_; w-- > 0;)

@@ -26,6 +26,10 @@ class SurfaceHomology {
   int words() const { return words_; }    // 64-bit words per coordinate vector
   // Coordinates of the mod-2 sum of these edges (local edge ids).
   Bits coordinates(const std::vector<Index>& edges) const;
+  // A 64-bit linear fingerprint of each edge's coordinates (XOR of fixed random words per
+  // basis bit): the fingerprint of a cycle is the XOR over its edges, equal fingerprints
+  // mean equal classes up to a 2^-64 chance (callers confirm with coordinates()).
+  std::vector<std::uint64_t> edge_fingerprints() const;
 
  private:
   int rank_ = 0;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include <tetgen.h>
@@ -135,96 +136,160 @@ class Reader {
   size_t pos_ = 0;
 };
 
-TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
-                                 const std::vector<Facet>& triangles, const std::string& flags,
-                                 double timeout_seconds) {
-  TetgenResult result;
-  int fds[2];
-  if (::pipe(fds) != 0) {
-    result.status = 100;
-    result.failure = std::string("cannot create a pipe: ") + std::strerror(errno);
-    return result;
-  }
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    result.status = 100;
-    result.failure = std::string("cannot fork: ") + std::strerror(errno);
-    return result;
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    child_run(fds[1], points, triangles, flags);
-  }
-  ::close(fds[1]);
-  std::vector<char> buf;
-  const auto start = std::chrono::steady_clock::now();
-  bool timed_out = false;
-  char chunk[1 << 16];
-  for (;;) {
-    int wait_ms = -1;
-    if (timeout_seconds > 0) {
-      const double left =
-          timeout_seconds -
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (left <= 0) {
-        timed_out = true;
-        break;
-      }
-      wait_ms = static_cast<int>(std::min(left * 1000.0, 1e9)) + 1;
+// A TetGen run in a forked child, whose result streams back through a pipe.
+class TetgenJob {
+ public:
+  TetgenJob(const std::vector<Point>& points, const std::vector<Facet>& facets,
+            const std::string& flags, double timeout_seconds)
+      : timeout_(timeout_seconds), start_(std::chrono::steady_clock::now()) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      fail(std::string("cannot create a pipe: ") + std::strerror(errno));
+      return;
     }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, wait_ms);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) continue;  // the deadline is checked above
-    const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    buf.insert(buf.end(), chunk, chunk + n);
+    pid_ = ::fork();
+    if (pid_ < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      fail(std::string("cannot fork: ") + std::strerror(errno));
+      return;
+    }
+    if (pid_ == 0) {
+      ::close(fds[0]);
+      child_run(fds[1], points, facets, flags);
+    }
+    ::close(fds[1]);
+    fd_ = fds[0];
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int wstatus = 0;
-  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  ~TetgenJob() { cancel(); }
+  TetgenJob(const TetgenJob&) = delete;
+  TetgenJob& operator=(const TetgenJob&) = delete;
+
+  bool done() const { return done_; }
+  int fd() const { return fd_; }
+  // Milliseconds until this job's deadline (-1: none), 0 when it has passed.
+  int wait_ms() const {
+    if (timeout_ <= 0) return -1;
+    const double left = timeout_ - std::chrono::duration<double>(
+                                       std::chrono::steady_clock::now() - start_).count();
+    return left <= 0 ? 0 : static_cast<int>(std::min(left * 1000.0, 1e9)) + 1;
   }
-  if (timed_out) {
-    result.status = 100;
-    result.failure = "timed out after " + std::to_string(static_cast<int>(timeout_seconds)) + " s";
-    return result;
+  // Reads what is available (after poll said so), or ends the job at its deadline.
+  void advance() {
+    if (done_) return;
+    if (wait_ms() == 0) {
+      ::kill(pid_, SIGKILL);
+      reap();
+      fail("timed out after " + std::to_string(static_cast<int>(timeout_)) + " s");
+      return;
+    }
+    char chunk[1 << 16];
+    const ssize_t n = ::read(fd_, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) return;
+    if (n > 0) {
+      buf_.insert(buf_.end(), chunk, chunk + n);
+      return;
+    }
+    finish();
   }
-  if (WIFSIGNALED(wstatus)) {
-    result.status = 100;
-    const int sig = WTERMSIG(wstatus);
-    result.failure = std::string("tetgen was killed by signal ") + std::to_string(sig) + " (" +
-                     (sig == SIGABRT ? "internal assertion" : strsignal(sig)) + ")";
-    return result;
+  // Stops a job whose result is no longer wanted.
+  void cancel() {
+    if (done_ || pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    reap();
+    fail("cancelled");
   }
-  Reader r(buf);
-  if (!r.read(result.status)) {
-    result.status = 100;
-    result.failure = "tetgen exited without a result";
-    return result;
+  TetgenResult take() { return std::move(result_); }
+
+ private:
+  void fail(const std::string& why) {
+    result_.status = 100;
+    result_.failure = why;
+    done_ = true;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
   }
-  if (result.status != 0) {
-    static const char* const reasons[] = {"",
-                                          "out of memory",
-                                          "internal error",
-                                          "self-intersection",
-                                          "very small input feature",
-                                          "two very close input facets"};
-    result.failure = "tetgen error " + std::to_string(result.status) +
-                     (result.status >= 1 && result.status <= 5
-                          ? std::string(" (") + reasons[result.status] + ")"
-                          : std::string());
-    return result;
+  int reap() {
+    int wstatus = 0;
+    while (::waitpid(pid_, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return wstatus;
   }
-  if (!r.read_groups<double, 3>(result.points) || !r.read_groups<int, 4>(result.tets) ||
-      !r.read_groups<int, 4>(result.neighbors) || !r.read_groups<int, 3>(result.faces)) {
-    result.status = 100;
-    result.failure = "truncated tetgen result";
+  void finish() {
+    const int wstatus = reap();
+    if (WIFSIGNALED(wstatus)) {
+      const int sig = WTERMSIG(wstatus);
+      fail(std::string("tetgen was killed by signal ") + std::to_string(sig) + " (" +
+           (sig == SIGABRT ? "internal assertion" : strsignal(sig)) + ")");
+      return;
+    }
+    Reader r(buf_);
+    TetgenResult& result = result_;
+    done_ = true;
+    ::close(fd_);
+    fd_ = -1;
+    if (!r.read(result.status)) {
+      result.status = 100;
+      result.failure = "tetgen exited without a result";
+      return;
+    }
+    if (result.status != 0) {
+      static const char* const reasons[] = {"",
+                                            "out of memory",
+                                            "internal error",
+                                            "self-intersection",
+                                            "very small input feature",
+                                            "two very close input facets"};
+      result.failure = "tetgen error " + std::to_string(result.status) +
+                       (result.status >= 1 && result.status <= 5
+                            ? std::string(" (") + reasons[result.status] + ")"
+                            : std::string());
+      return;
+    }
+    if (!r.read_groups<double, 3>(result.points) || !r.read_groups<int, 4>(result.tets) ||
+        !r.read_groups<int, 4>(result.neighbors) || !r.read_groups<int, 3>(result.faces)) {
+      result.status = 100;
+      result.failure = "truncated tetgen result";
+    }
+    buf_.clear();
+    buf_.shrink_to_fit();
   }
-  return result;
+
+  double timeout_;
+  std::chrono::steady_clock::time_point start_;
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  bool done_ = false;
+  std::vector<char> buf_;
+  TetgenResult result_;
+};
+
+// Waits until every job in `jobs` that is not done has made progress or ended.
+void wait_for_any(const std::vector<TetgenJob*>& jobs) {
+  std::vector<pollfd> fds;
+  std::vector<TetgenJob*> live;
+  int wait_ms = -1;
+  for (TetgenJob* j : jobs)
+    if (!j->done()) {
+      fds.push_back({j->fd(), POLLIN, 0});
+      live.push_back(j);
+      const int w = j->wait_ms();
+      if (w >= 0) wait_ms = wait_ms < 0 ? w : std::min(wait_ms, w);
+    }
+  if (live.empty()) return;
+  const int ready = ::poll(fds.data(), fds.size(), wait_ms);
+  if (ready < 0) return;  // EINTR: the caller loops
+  for (size_t i = 0; i < live.size(); ++i)
+    if (fds[i].revents != 0 || live[i]->wait_ms() == 0) live[i]->advance();
+}
+
+TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
+                                 const std::vector<Facet>& facets, const std::string& flags,
+                                 double timeout_seconds) {
+  TetgenJob job(points, facets, flags, timeout_seconds);
+  while (!job.done()) wait_for_any({&job});
+  return job.take();
 }
 
 std::vector<Facet> to_facets(const std::vector<Triangle>& triangles) {
@@ -280,44 +345,50 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     const char* flags;
     bool perturb;
   };
-  std::vector<Attempt> attempts = {{"pYMQFO0zJn", false},
-                                   {"pY1/3MQFO0zJn", false},
-                                   {"pY1/2/2MQFO0zJn", false}};
+  // In order of preference (exact input first; the perturbed copy is the last resort).
+  std::vector<Attempt> attempts = {
+      {"pYMQFO0zJn", false}, {"pY1/3MQFO0zJn", false}, {"pY1/2/2MQFO0zJn", false}};
   if (options.allow_perturbation) attempts.push_back({"pYMQFO0zJn", true});
 
-  VolumeComplex complex;
-  bool saw_self_intersection = false;
-  for (const Attempt& attempt : attempts) {
-    ++complex.attempts;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Point& a = points[t[k]];
+      const Point& b = points[t[(k + 1) % 3]];
+      shortest = std::min(shortest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+  auto input_of = [&](const Attempt& attempt) {
     std::vector<Point> input = plc_points;
     if (attempt.perturb) {
-      double shortest = std::numeric_limits<double>::infinity();
-      for (const Triangle& t : triangles)
-        for (int k = 0; k < 3; ++k) {
-          const Point& a = points[t[k]];
-          const Point& b = points[t[(k + 1) % 3]];
-          shortest = std::min(shortest, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
-        }
       std::mt19937_64 rng(12345);
       std::uniform_real_distribution<double> jitter(-1e-6 * shortest, 1e-6 * shortest);
       for (Index i = 0; i < n; ++i)
         for (int k = 0; k < 3; ++k) input[i][k] += jitter(rng);
     }
-    const std::string label = std::string("tetgen -") + attempt.flags +
-                              (attempt.perturb ? " on a perturbed copy" : "");
-    TetgenResult r = run_tetgen_isolated(input, plc_triangles, attempt.flags,
-                                         options.tetgen_timeout_seconds);
+    return input;
+  };
+  auto label_of = [](const Attempt& attempt) {
+    return std::string("tetgen -") + attempt.flags + (attempt.perturb ? " on a perturbed copy" : "");
+  };
+
+  VolumeComplex complex;
+  bool saw_self_intersection = false;
+  // Checks a finished run; on success fills `complex` and returns true.
+  auto accept = [&](const Attempt& attempt, TetgenResult r) {
+    ++complex.attempts;
+    const std::string label = label_of(attempt);
     if (r.status != 0) {
       if (r.status == 3) saw_self_intersection = true;
       complex.notes.push_back(label + ": " + r.failure);
-      continue;
+      return false;
     }
     // -J keeps the input points first and in order: check it rather than trust it.
+    const std::vector<Point> input = input_of(attempt);
     bool order_kept = r.points.size() >= input.size();
     for (size_t i = 0; order_kept && i < input.size(); ++i) order_kept = r.points[i] == input[i];
     if (!order_kept) {
       complex.notes.push_back(label + ": output does not keep the input points in order");
-      continue;
+      return false;
     }
     for (Index i = 0; i < n; ++i) r.points[i] = points[i];  // undo any perturbation
     complex.points = std::move(r.points);
@@ -329,10 +400,30 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::VolumeFailed) throw;
       complex.notes.push_back(label + ": " + e.what());
-      continue;
+      return false;
     }
     complex.method = label;
-    return complex;
+    return true;
+  };
+
+  // Runs `window` attempts at a time (each in its own process), and takes the first in
+  // order of preference that succeeds: the answer does not depend on the window.
+  const bool race = options.parallel_runs > 1 && triangles.size() <= options.parallel_max_triangles;
+  const size_t window = race ? static_cast<size_t>(options.parallel_runs) : 1;
+  for (size_t first = 0; first < attempts.size(); first += window) {
+    const size_t last = std::min(attempts.size(), first + window);
+    std::vector<std::unique_ptr<TetgenJob>> jobs;
+    for (size_t i = first; i < last; ++i)
+      jobs.push_back(std::make_unique<TetgenJob>(input_of(attempts[i]), plc_triangles,
+                                                 attempts[i].flags,
+                                                 options.tetgen_timeout_seconds));
+    std::vector<TetgenJob*> pending;
+    for (auto& j : jobs) pending.push_back(j.get());
+    for (size_t i = first; i < last; ++i) {
+      TetgenJob& job = *jobs[i - first];
+      while (!job.done()) wait_for_any(pending);
+      if (accept(attempts[i], job.take())) return complex;  // later jobs are cancelled
+    }
   }
 
   std::string history;

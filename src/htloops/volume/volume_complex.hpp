@@ -30,7 +30,11 @@ struct VolumeComplex {
 struct VolumeOptions {
   double box_padding = 0.5;          // the box is the bounding box grown by this x its size
   double tetgen_timeout_seconds = 1800;  // per tetgen run; 0 = none
-  bool allow_perturbation = true;    // last resort: -Y on a copy moved by 1e-6 x shortest edge
+  bool allow_perturbation = true;    // -Y on a copy moved by 1e-6 x shortest edge
+  // TetGen strategies run this many at a time (each a process); the result is the same.
+  int parallel_runs = 1;
+  // ... but one at a time above this many triangles (each run may need gigabytes).
+  size_t parallel_max_triangles = 600000;
 };
 
 // Builds K for the closed surface given by `points` and `triangles` (ids into points).
