@@ -174,3 +174,25 @@ TEST(Cli, MissingFileAndUsage) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ClassifyAgreesWithTheEngineAndRejectsBadLoops) {
+  const fs::path d = scratch();
+  ASSERT_EQ(run("loops -q " + data("good/vhacd__casting.off") + " --json " + (d / "c.json").string()).code, 0);
+  const CliRun r = run("classify -q " + data("good/vhacd__casting.off") + " " + (d / "c.json").string() +
+                       " --json " + (d / "k.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto given = nlohmann::json::parse(slurp(d / "c.json"));
+  const auto labels = nlohmann::json::parse(slurp(d / "k.json"));
+  ASSERT_EQ(labels["loops"].size(), given["loops"].size());
+  for (size_t i = 0; i < given["loops"].size(); ++i)
+    EXPECT_EQ(labels["loops"][i]["kind"], given["loops"][i]["kind"]) << i;
+  { std::ofstream(d / "bad.json") << R"({"loops": [{"vertices": [0, 1, 2, 3000]}]})"; }
+  const CliRun bad = run("classify -q " + data("good/vhacd__casting.off") + " " + (d / "bad.json").string());
+  EXPECT_EQ(bad.code, 4) << bad.err;
+  EXPECT_NE(bad.err.find("loop 0"), std::string::npos) << bad.err;
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+}
+
+}  // namespace

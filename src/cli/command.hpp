@@ -11,4 +11,5 @@ struct Command {
 };
 
 Command add_loops_command(CLI::App& app);
+Command add_classify_command(CLI::App& app);
 Command add_render_command(CLI::App& app);

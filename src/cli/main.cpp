@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {
       add_loops_command(app),
+      add_classify_command(app),
       add_render_command(app),
   };
   try {

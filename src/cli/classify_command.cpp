@@ -1,0 +1,114 @@
+// `htloops classify MESH LOOPS.json`: is each given loop a handle, a tunnel, or neither?
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/loops/classify.hpp"
+#include "htloops/loops/hantun.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/report/report.hpp"
+
+namespace {
+
+struct ClassifyArgs {
+  std::string mesh, loops, json;
+  bool quiet = false;
+  int threads = 2;
+};
+
+std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
+  using htloops::Error;
+  using htloops::ErrorKind;
+  std::ifstream f(path);
+  if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot open");
+  nlohmann::json j;
+  try {
+    f >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorKind::Malformed, path + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("loops") || !j["loops"].is_array())
+    throw Error(ErrorKind::Malformed, path + ": expected an object with a \"loops\" list");
+  std::vector<std::vector<htloops::Index>> loops;
+  for (size_t i = 0; i < j["loops"].size(); ++i) {
+    const auto& l = j["loops"][i];
+    if (!l.is_object() || !l.contains("vertices") || !l["vertices"].is_array())
+      throw Error(ErrorKind::Malformed,
+                  path + ": loop " + std::to_string(i) + " has no \"vertices\" list");
+    std::vector<htloops::Index> walk;
+    for (const auto& v : l["vertices"]) {
+      if (!v.is_number_integer())
+        throw Error(ErrorKind::Malformed,
+                    path + ": loop " + std::to_string(i) + ": vertex ids must be integers");
+      walk.push_back(v.get<htloops::Index>());
+    }
+    loops.push_back(std::move(walk));
+  }
+  return loops;
+}
+
+int run_classify(const ClassifyArgs& a) {
+  using namespace htloops;
+  if (!a.json.empty()) check_writable(a.json);
+  const std::vector<std::vector<Index>> loops = read_loops(a.loops);
+  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  // Any basis of the handle and tunnel spaces will do: the fastest settings.
+  HantunOptions options;
+  options.threads = a.threads;
+  options.geodesic_order = false;
+  options.shorten = false;
+  if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+  const LoopSet reference = compute_loops_hantun(surface, a.mesh, options);
+  std::vector<LoopClass> classes;
+  try {
+    classes = classify_loops(surface, reference, loops);
+  } catch (const Error& e) {
+    throw Error(e.kind(), a.loops + ": " + e.what());
+  }
+  nlohmann::json out;
+  out["mesh"] = {{"path", a.mesh}};
+  out["loops"] = nlohmann::json::array();
+  std::ostringstream summary;
+  for (size_t i = 0; i < classes.size(); ++i) {
+    const LoopClass& c = classes[i];
+    out["loops"].push_back({{"index", i},
+                            {"kind", c.kind},
+                            {"component", c.component},
+                            {"trivial", c.trivial},
+                            {"handle_part", c.handle_part},
+                            {"tunnel_part", c.tunnel_part},
+                            {"vertices", loops[i]}});
+    summary << "loop " << i << ": " << c.kind;
+    if (c.trivial) summary << " (null-homologous on the surface)";
+    else if (c.kind == "neither")
+      summary << " (sum of " << c.handle_part.size() << " handle and " << c.tunnel_part.size()
+              << " tunnel classes)";
+    summary << ", component " << c.component << '\n';
+  }
+  if (!a.json.empty()) write_file_atomically(a.json, out.dump(1) + "\n");
+  std::cout << summary.str();
+  return 0;
+}
+
+}  // namespace
+
+Command add_classify_command(CLI::App& app) {
+  auto args = std::make_shared<ClassifyArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "classify", "label each given loop handle, tunnel or neither (exact, over Z/2)");
+  sub->add_option("MESH", args->mesh, "the closed triangle mesh the loops lie on")->required();
+  sub->add_option("LOOPS", args->loops,
+                  "JSON with {\"loops\": [{\"vertices\": [...]}, ...]} (input vertex ids)")
+      ->required();
+  sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
+  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  return {sub, [args] { return run_classify(*args); }};
+}
