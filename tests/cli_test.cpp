@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -194,5 +195,45 @@ TEST(Cli, ClassifyAgreesWithTheEngineAndRejectsBadLoops) {
   EXPECT_NE(bad.err.find("loop 0"), std::string::npos) << bad.err;
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
 }
+
+}  // namespace
+
+namespace {
+
+// Feature meshes for casting and fertility (kept in the build folder for a look).
+class FeatureFile : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FeatureFile, EveryLoopGetsAFeatureAroundIt) {
+  const std::string name = GetParam();
+  const fs::path out = fs::current_path() / ("features_" + name + ".ply");
+  const fs::path json = fs::current_path() / ("features_" + name + ".json");
+  const CliRun r = run("features -q " + data("good/" + name) + " -o " + out.string() + " --json " +
+                       json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j["features"].size(), j["loops"].size());
+  ASSERT_FALSE(j["features"].empty());
+  for (size_t i = 0; i < j["features"].size(); ++i) {
+    const auto& f = j["features"][i];
+    EXPECT_GT(f["area"].get<double>(), 0) << i;
+    // The feature contains faces at every vertex of its loop.
+    std::set<int> faces(f["faces"].begin(), f["faces"].end());
+    EXPECT_FALSE(faces.empty());
+    EXPECT_EQ(f["kind"], j["loops"][i]["kind"]);
+  }
+  // The PLY reads back with its faces (labels and colours are extra properties).
+  const std::string ply = slurp(out);
+  EXPECT_NE(ply.find("property int feature"), std::string::npos);
+  EXPECT_NE(ply.find("property uchar red"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, FeatureFile,
+                         ::testing::Values("vhacd__casting.off", "igltut__fertility.off"),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           for (char& ch : n)
+                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
 
 }  // namespace

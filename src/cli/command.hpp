@@ -12,4 +12,5 @@ struct Command {
 
 Command add_loops_command(CLI::App& app);
 Command add_classify_command(CLI::App& app);
+Command add_features_command(CLI::App& app);
 Command add_render_command(CLI::App& app);

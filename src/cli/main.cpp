@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_loops_command(app),
       add_classify_command(app),
+      add_features_command(app),
       add_render_command(app),
   };
   try {

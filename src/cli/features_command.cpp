@@ -1,0 +1,122 @@
+// `htloops features MESH -o OUT.ply`: the surface region around each handle and tunnel.
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "htloops/apps/features.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/io/write_mesh.hpp"
+#include "htloops/loops/hantun.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/render/picture.hpp"
+#include "htloops/report/report.hpp"
+
+namespace {
+
+struct FeaturesArgs {
+  std::string mesh, output, report, json;
+  double ratio = 1.2;
+  int threads = 2;
+  bool quiet = false;
+};
+
+int run_features(const FeaturesArgs& a) {
+  using namespace htloops;
+  const std::string ext = extension_of(a.output);
+  if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
+    throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
+  check_writable(a.output);
+  if (!a.json.empty()) check_writable(a.json);
+  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  LoopSet loops;
+  if (!a.report.empty()) {
+    // Loops from an earlier `htloops loops --json` (checked against the mesh).
+    const Picture p = read_picture_report(a.report, surface);
+    std::map<Index, ComponentLoops> by_component;
+    for (const PictureLoop& l : p.loops) {
+      ComponentLoops& c = by_component[l.component];
+      c.component = l.component;
+      c.loops.push_back({l.kind, l.component, l.vertices, l.length, l.length, 0.0});
+    }
+    for (auto& [id, c] : by_component) loops.components.push_back(std::move(c));
+  } else {
+    HantunOptions options;
+    options.threads = a.threads;
+    if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+    loops = compute_loops_hantun(surface, a.mesh, options);
+  }
+  FeatureOptions fo;
+  fo.ratio = a.ratio;
+  const FeatureSet features = compute_features(surface, loops, fo);
+
+  // Faces coloured by feature: handles in greens, tunnels in reds, the rest light grey.
+  FaceAttributes attributes;
+  attributes.label = std::vector<std::int32_t>(features.face_label.begin(), features.face_label.end());
+  attributes.rgb.resize(surface.mesh.triangles.size(), {200, 200, 200});
+  for (size_t t = 0; t < features.face_label.size(); ++t) {
+    const Index f = features.face_label[t];
+    if (f < 0) continue;
+    const bool handle = features.features[f].kind == LoopKind::Handle;
+    const auto shade = static_cast<std::uint8_t>(120 + (37 * f) % 120);
+    attributes.rgb[t] = handle ? std::array<std::uint8_t, 3>{40, shade, 40}
+                               : std::array<std::uint8_t, 3>{shade, 40, 40};
+  }
+  write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
+
+  nlohmann::json report;
+  report["mesh"] = {{"path", a.mesh}, {"triangles", surface.mesh.triangles.size()}};
+  report["ratio"] = a.ratio;
+  report["features"] = nlohmann::json::array();
+  report["loops"] = nlohmann::json::array();
+  std::ostringstream summary;
+  const std::vector<Loop> all = loops.all_loops();
+  for (size_t i = 0; i < features.features.size(); ++i) {
+    const Feature& f = features.features[i];
+    report["features"].push_back({{"loop", f.loop},
+                                  {"kind", loop_kind_name(f.kind)},
+                                  {"component", f.component},
+                                  {"area", f.area},
+                                  {"loop_length", f.loop_length},
+                                  {"sweep_radius", {f.radius[0], f.radius[1]}},
+                                  {"faces", f.faces}});
+    report["loops"].push_back({{"kind", loop_kind_name(all[i].kind)},
+                               {"component", all[i].component},
+                               {"length", all[i].length},
+                               {"vertices", all[i].vertices}});
+    summary << "feature " << i << ": " << loop_kind_name(f.kind) << ", component " << f.component
+            << ", " << f.faces.size() << " faces, area " << f.area << ", loop length "
+            << f.loop_length << '\n';
+  }
+  if (!a.json.empty()) write_file_atomically(a.json, report.dump(1) + "\n");
+  std::cout << summary.str();
+  return 0;
+}
+
+}  // namespace
+
+Command add_features_command(CLI::App& app) {
+  auto args = std::make_shared<FeaturesArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "features", "mark the surface region around each handle and tunnel loop");
+  sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
+  sub->add_option("-o,--output", args->output,
+                  "the mesh with per-face feature labels: .ply (property 'feature', -1 = none, "
+                  "and colours), .off .obj .stl (geometry only)")
+      ->required();
+  sub->add_option("--report", args->report, "use the loops of this `htloops loops --json` report");
+  sub->add_option("--json", args->json,
+                  "write the features (loop, kind, area, faces) and their loops as JSON; "
+                  "`htloops render MESH --report` shows them");
+  sub->add_option("--ratio", args->ratio,
+                  "stop a side's sweep when its front is longer than this times the loop")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  return {sub, [args] { return run_features(*args); }};
+}
