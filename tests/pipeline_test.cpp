@@ -322,3 +322,21 @@ TEST(GeodesicOrder, SameLoopsForAnyThreadCount) {
 
 }  // namespace
 }  // namespace htloops
+
+namespace htloops {
+namespace {
+
+TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
+  const Surface s = validate_surface(testing::make_torus(24, 8), "torus");
+  const ComponentMesh m = extract_component(s, 0);
+  VolumeOptions one, two;
+  two.parallel_runs = 2;
+  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", one);
+  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", two);
+  EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_EQ(a.inside, b.inside);
+}
+
+}  // namespace
+}  // namespace htloops
