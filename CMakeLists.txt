@@ -34,6 +34,17 @@ target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
 target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG)
+# The viewer script (built by viewer/build.mjs, committed) is embedded into the binary.
+set(HTLOOPS_VIEWER_JS ${CMAKE_SOURCE_DIR}/viewer/dist/viewer.js)
+set(HTLOOPS_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/htloops/viewer_bundle.inc)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/htloops)
+add_custom_command(OUTPUT ${HTLOOPS_VIEWER_INC}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${HTLOOPS_VIEWER_JS} -DOUTPUT=${HTLOOPS_VIEWER_INC}
+          -DNAME=kViewerJs -P ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS ${HTLOOPS_VIEWER_JS} ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+  COMMENT "Embedding viewer/dist/viewer.js")
+target_sources(htloops_lib PRIVATE ${HTLOOPS_VIEWER_INC})
+target_include_directories(htloops_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 file(GLOB HTLOOPS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(htloops ${HTLOOPS_CLI_SOURCES})

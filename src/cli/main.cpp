@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       add_classify_command(app),
       add_features_command(app),
       add_render_command(app),
+      add_view_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -119,8 +119,9 @@ void append_tube(const std::vector<Point>& input, double radius, int sides, Tube
   for (std::size_t i = 1; i <= n; ++i) {
     const Point& t = tangent[i % n];
     const Point& prev = u[i - 1];
-    Point next = unit(sub(prev, scale(t, dot(prev, t))));
-    if (norm(next) == 0) next = perpendicular(t);
+    // prev along t (a right-angle turn between rings) leaves nothing to transport.
+    const Point projected = sub(prev, scale(t, dot(prev, t)));
+    const Point next = norm(projected) > 1e-6 ? unit(projected) : perpendicular(t);
     if (i < n) {
       u[i] = next;
     } else {

@@ -1,0 +1,46 @@
+// `htloops view`: one self-contained HTML file to turn the mesh and its loops in a browser.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/render/viewer_html.hpp"
+#include "htloops/report/report.hpp"
+
+namespace {
+
+struct ViewArgs {
+  std::string mesh, report, output, title;
+};
+
+int run_view(const ViewArgs& a) {
+  using namespace htloops;
+  check_writable(a.output);
+  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
+  ViewerOptions options;
+  options.title = a.title.empty() ? std::filesystem::path(a.mesh).filename().string() : a.title;
+  write_file_atomically(a.output, make_viewer_html(surface, picture, options));
+  return 0;
+}
+
+}  // namespace
+
+Command add_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  ViewArgs& va = *args;
+  CLI::App* view = app.add_subcommand(
+      "view", "write one self-contained HTML file (opens offline) to turn the mesh and its "
+              "loops in a browser");
+  view->add_option("MESH", va.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  view->add_option("--report", va.report,
+                   "JSON report of `htloops loops --json` for this mesh: its loops, and its "
+                   "\"features\" if any (docs/pictures.md)");
+  view->add_option("-o,--output", va.output, "the HTML file to write")->required();
+  view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
+  return {view, [args] { return run_view(*args); }};
+}
