@@ -12,3 +12,6 @@ foreach(mesh ${REFEREE_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-out)
 endforeach()
+add_test(NAME referee.synthetic
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/synthetic-out)
