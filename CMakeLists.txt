@@ -61,7 +61,8 @@ if(HTLOOPS_BUILD_TESTS)
   target_compile_definitions(htloops_tests PRIVATE
     HTLOOPS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     HTLOOPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    HTLOOPS_BINARY="$<TARGET_FILE:htloops>")
+    HTLOOPS_BINARY="$<TARGET_FILE:htloops>"
+    HTLOOPS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   target_link_libraries(htloops_tests PRIVATE htloops_lib GTest::gtest_main)
   add_dependencies(htloops_tests htloops)
   include(GoogleTest)

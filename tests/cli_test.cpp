@@ -205,8 +205,10 @@ class FeatureFile : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FeatureFile, EveryLoopGetsAFeatureAroundIt) {
   const std::string name = GetParam();
-  const fs::path out = fs::current_path() / ("features_" + name + ".ply");
-  const fs::path json = fs::current_path() / ("features_" + name + ".json");
+  const fs::path dir = HTLOOPS_TEST_OUTPUT_DIR;
+  fs::create_directories(dir);
+  const fs::path out = dir / ("features_" + name + ".ply");
+  const fs::path json = dir / ("features_" + name + ".json");
   const CliRun r = run("features -q " + data("good/" + name) + " -o " + out.string() + " --json " +
                        json.string());
   ASSERT_EQ(r.code, 0) << r.err;
