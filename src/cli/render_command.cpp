@@ -14,7 +14,7 @@ namespace {
 
 struct RenderArgs {
   std::string mesh, report, output;
-  std::string size = "1200x900", view = "auto", background = "white";
+  std::string size = "1200x900", view = "auto", background = "white", loops = "all";
   double tube_pixels = 0;
   bool no_hidden = false;
 };
@@ -32,7 +32,12 @@ int run_render(const RenderArgs& a) {
   check_writable(a.output);
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
-  const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
+  Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
+  // Keeping one kind keeps the shades the loops have in the full picture.
+  if (a.loops != "all")
+    std::erase_if(picture.loops, [&](const PictureLoop& l) {
+      return (l.kind == LoopKind::Handle) != (a.loops == "handles");
+    });
   write_png(a.output, render_picture(surface, picture, options));
   return 0;
 }
@@ -60,6 +65,9 @@ Command add_render_command(CLI::App& app) {
   render->add_option("--tube-pixels", ra.tube_pixels,
                      "tube diameter in pixels (default: max(3, min(W,H)/170))")
       ->check(CLI::PositiveNumber);
+  render->add_option("--loops", ra.loops, "which loops to draw")
+      ->check(CLI::IsMember({"all", "handles", "tunnels"}))
+      ->capture_default_str();
   render->add_flag("--no-hidden", ra.no_hidden,
                    "do not show the parts of loops hidden behind the surface");
   return {render, [args] { return run_render(*args); }};

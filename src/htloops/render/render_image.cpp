@@ -108,7 +108,7 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   vec3 to_eye = normalize(-v_position);
   vec3 key = normalize(vec3(-0.45, 0.6, 0.65));
-  float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.4 * max(dot(n, to_eye), 0.0);
+  float diffuse = 0.45 * max(dot(n, key), 0.0) + 0.55 * max(dot(n, to_eye), 0.0);
   float highlight = u_specular * pow(max(dot(n, normalize(key + to_eye)), 0.0), 48.0);
   vec3 c = v_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(highlight);
   o_color = vec4(min(c, vec3(1.0)), u_alpha);
@@ -433,11 +433,16 @@ Image render_picture(const Surface& s, const Picture& picture, const RenderOptio
   Scene scene;
   build_surface(s, picture, false, scene);
   const Camera cam = frame_points(referenced_points(s), dir, o.width, o.height);
-  std::vector<Vertex> tv;
-  std::vector<std::uint32_t> ti;
-  build_tubes(s, picture, scene.vertex_normal, tube_radius(o, cam), false, tv, ti);
+  std::vector<Vertex> tv, hv;
+  std::vector<std::uint32_t> ti, hi;
+  const double radius = tube_radius(o, cam);
+  build_tubes(s, picture, scene.vertex_normal, radius, false, tv, ti);
+  // Hidden parts are drawn thinner (on the same centre line), so the loops in front stand
+  // out and the ones behind stay apart where many overlap.
+  if (o.show_hidden) build_tubes(s, picture, scene.vertex_normal, 0.6 * radius, false, hv, hi);
   const Drawable surface(scene.surface_vertices, scene.surface_indices);
   const Drawable tubes(tv, ti);
+  const Drawable hidden_tubes(hv, hi);
 
   Framebuffer ms(o.width, o.height, std::min(4, std::max(1, static_cast<int>(max_samples))));
   glViewport(0, 0, o.width, o.height);
@@ -450,11 +455,12 @@ Image render_picture(const Surface& s, const Picture& picture, const RenderOptio
   glDepthFunc(GL_LESS);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1, 1);
-  renderer.style(1, 0.25f, 0.12f, false);
+  renderer.style(1, 0.3f, 0.12f, false);
   surface.draw();
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // 2. Hidden parts of the tubes (behind the surface), blended over it, front faces only.
+  // 2. Hidden parts of the tubes (behind the surface), thinner, blended over it, front
+  //    faces only.
   if (o.show_hidden && !picture.loops.empty()) {
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
@@ -463,7 +469,7 @@ Image render_picture(const Surface& s, const Picture& picture, const RenderOptio
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     renderer.style(0.45f, 0.7f, 0, false);
-    tubes.draw();
+    hidden_tubes.draw();
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);

@@ -22,7 +22,8 @@ struct RenderOptions {
 
 // The image: the surface in light grey (features in their colours), loops as tubes in
 // their colours over it, every loop visible: the parts hidden behind the surface are
-// blended over it at 45% (unless !show_hidden). The camera frames the whole surface.
+// drawn thinner and blended over it at 45% (unless !show_hidden). The camera frames the
+// whole surface.
 // Throws Error(Output) if no OpenGL context can be made, Error(Usage) for a size outside
 // 1..8192.
 Image render_picture(const Surface& surface, const Picture& picture,
