@@ -51,6 +51,15 @@ class GlContext {
                                  EGL_NONE};
     context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
     if (context_ == EGL_NO_CONTEXT) {
+      // Without EGL_KHR_no_config_context, any OpenGL config will do: we draw into
+      // framebuffer objects, never into an EGL surface.
+      const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      EGLConfig config{};
+      EGLint count = 0;
+      if (eglChooseConfig(display_, wanted, &config, 1, &count) && count > 0)
+        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+    }
+    if (context_ == EGL_NO_CONTEXT) {
       eglTerminate(display_);
       no_render("no OpenGL 3.3 context (EGL error " + std::to_string(eglGetError()) + ")");
     }
