@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <thread>
 
 namespace htloops {
@@ -87,6 +88,87 @@ std::vector<Index> closest_surface_vertex(const ComponentMesh& m, const VolumeCo
   return rep;
 }
 
+// A* from one vertex to one target with the landmark heuristic (ALT): h(x) is the
+// landmark lower bound of d(x, target), consistent, so a popped target is exact. Nodes whose
+// g + h exceeds the radius are never expanded.
+class LandmarkTable {
+ public:
+  LandmarkTable() = default;
+  LandmarkTable(const std::vector<std::vector<double>>& fields, Index n)
+      : k_(static_cast<int>(fields.size())), d_(static_cast<size_t>(n) * fields.size()) {
+    double largest = 0;
+    for (int k = 0; k < k_; ++k)
+      for (Index v = 0; v < n; ++v) {
+        d_[static_cast<size_t>(v) * k_ + k] = static_cast<float>(fields[k][v]);
+        if (std::isfinite(fields[k][v])) largest = std::max(largest, fields[k][v]);
+      }
+    slack_ = 4e-7 * largest;  // two float roundings of values up to `largest`
+  }
+  double bound(Index u, Index v) const {
+    const float* a = d_.data() + static_cast<size_t>(u) * k_;
+    const float* b = d_.data() + static_cast<size_t>(v) * k_;
+    float m = 0;
+    for (int k = 0; k < k_; ++k) m = std::max(m, std::abs(a[k] - b[k]));
+    return std::max(0.0, (static_cast<double>(m) - slack_) * (1 - 1e-9));
+  }
+
+ private:
+  int k_ = 0;
+  std::vector<float> d_;
+  double slack_ = 0;
+};
+
+class LandmarkAStar {
+ public:
+  LandmarkAStar(const SurfaceGraph& g, const LandmarkTable& landmarks)
+      : g_(g), landmarks_(landmarks), dist_(g.begin.size() - 1, kInfinity),
+        stamp_(g.begin.size() - 1, 0) {}
+
+  // Distance from s to t, or +inf if it exceeds the radius; adds settled vertices to *count.
+  double run(Index s, Index t, double radius, std::int64_t* count) {
+    ++generation_;
+    heap_.clear();
+    auto h = [&](Index x) { return landmarks_.bound(x, t); };
+    set(s, 0.0);
+    heap_.push_back({h(s), s});
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [f, v] = heap_.back();
+      heap_.pop_back();
+      const double d = get(v);
+      if (f > radius) break;
+      if (f - h(v) > d * (1 + 1e-12) + 1e-300) continue;  // stale entry
+      ++*count;
+      if (v == t) return d <= radius ? d : kInfinity;
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        if (nd < get(w)) {
+          const double fw = nd + h(w);
+          if (fw > radius) continue;
+          set(w, nd);
+          heap_.push_back({fw, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+    }
+    return kInfinity;
+  }
+
+ private:
+  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
+  void set(Index v, double d) {
+    stamp_[v] = generation_;
+    dist_[v] = d;
+  }
+  const SurfaceGraph& g_;
+  const LandmarkTable& landmarks_;
+  std::vector<double> dist_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
 struct GeodesicSizer::Impl {
   const ComponentMesh& mesh;
   const Skeleton& skeleton;
@@ -97,6 +179,50 @@ struct GeodesicSizer::Impl {
   std::vector<Index> pair_of_edge;            // -1: endpoints share a surface vertex
   std::vector<double> answer;                 // exact distance, or +inf
   std::vector<double> searched_to;            // radius up to which the pair was searched
+  // Landmarks (farthest-point samples) and their distances to every vertex: by the
+  // triangle inequality |d(L, u) - d(L, v)| <= d(u, v), a lower bound that, unlike the
+  // Euclidean one, sees that a pair across a thin gap is far apart on the surface.
+  // Stored as floats, interleaved per vertex (one cache line for 16 landmarks); the
+  // bound is shrunk by more than the float rounding so that it stays a lower bound.
+  LandmarkTable landmarks;
+  int calls = 0;
+
+  double landmark_bound(Index u, Index v) const { return landmarks.bound(u, v); }
+
+  void compute_landmarks(int count) {
+    const Index n = mesh.num_vertices();
+    std::vector<std::vector<double>> fields;
+    std::vector<double> nearest(n, kInfinity);
+    Index next = 0;
+    for (int k = 0; k < count; ++k) {
+      std::vector<double> d(n, kInfinity);
+      using Item = std::pair<double, Index>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+      d[next] = 0;
+      heap.push({0.0, next});
+      while (!heap.empty()) {
+        const auto [dv, v] = heap.top();
+        heap.pop();
+        if (dv > d[v]) continue;
+        for (Index j = graph.begin[v]; j < graph.begin[v + 1]; ++j) {
+          const double nd = dv + graph.length[j];
+          if (nd < d[graph.to[j]]) {
+            d[graph.to[j]] = nd;
+            heap.push({nd, graph.to[j]});
+          }
+        }
+      }
+      Index far = 0;
+      for (Index v = 0; v < n; ++v) {
+        nearest[v] = std::min(nearest[v], d[v]);
+        if (nearest[v] > nearest[far]) far = v;
+      }
+      fields.push_back(std::move(d));
+      if (nearest[far] == 0) break;
+      next = far;
+    }
+    landmarks = LandmarkTable(fields, n);
+  }
 
   Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t)
       : mesh(m), skeleton(sk), threads(t), graph(m), rep(closest_surface_vertex(m, k)) {
@@ -120,6 +246,7 @@ struct GeodesicSizer::Impl {
     }
     answer.assign(pairs.size(), kInfinity);
     searched_to.assign(pairs.size(), -1.0);
+    compute_landmarks(16);
   }
 };
 
@@ -129,10 +256,14 @@ GeodesicSizer::GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& com
 
 GeodesicSizer::~GeodesicSizer() { delete impl_; }
 
-double GeodesicSizer::euclidean(Index e) const {
+double GeodesicSizer::lower_bound(Index e) const {
   const Index u = impl_->rep[impl_->skeleton.edges[e][0]];
   const Index v = impl_->rep[impl_->skeleton.edges[e][1]];
-  return std::sqrt(dist2(impl_->mesh.points[u], impl_->mesh.points[v]));
+  if (u == v) return 0;
+  const Index p = impl_->pair_of_edge[e];
+  if (p >= 0 && std::isfinite(impl_->answer[p])) return impl_->answer[p];
+  return std::max({std::sqrt(dist2(impl_->mesh.points[u], impl_->mesh.points[v])),
+                   impl_->landmark_bound(u, v), p >= 0 ? impl_->searched_to[p] : 0.0});
 }
 
 std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double radius,
@@ -149,8 +280,9 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
   for (size_t i = 0; i < im.pairs.size(); ++i) {
     if (!wanted[i] || std::isfinite(im.answer[i]) || im.searched_to[i] >= radius) continue;
     const auto [u, v] = im.pairs[i];
-    if (dist2(im.mesh.points[u], im.mesh.points[v]) > radius * radius) {
-      im.searched_to[i] = radius;  // geodesic >= Euclidean > radius
+    if (dist2(im.mesh.points[u], im.mesh.points[v]) > radius * radius ||
+        im.landmark_bound(u, v) > radius) {
+      im.searched_to[i] = radius;  // geodesic >= a lower bound > radius
       continue;
     }
     todo.push_back(static_cast<Index>(i));
@@ -168,8 +300,12 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
 
   std::atomic<size_t> next{0};
   std::atomic<std::int64_t> settled{0};
+  // The first call answers the many short pairs, where plain Dijkstra is cheapest; later
+  // calls are left with pairs that were farther than the last radius.
+  const bool goal_directed = im.calls++ > 0;
   auto worker = [&] {
     BoundedDijkstra dijkstra(im.graph);
+    LandmarkAStar astar(im.graph, im.landmarks);
     std::int64_t local = 0;
     for (;;) {
       const size_t first = next.fetch_add(16);
@@ -177,8 +313,13 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
       const size_t last = std::min(nsources, first + 16);
       for (size_t s = first; s < last; ++s) {
         const Index b = source_begin[s], e = source_begin[s + 1];
-        local += dijkstra.run(im.pairs[todo[b]].first, targets.data() + b,
-                              static_cast<size_t>(e - b), radius, found.data() + b);
+        const Index source = im.pairs[todo[b]].first;
+        if (goal_directed && e - b <= 4) {  // few, far targets: one A* search each
+          for (Index i = b; i < e; ++i) found[i] = astar.run(source, targets[i], radius, &local);
+        } else {
+          local += dijkstra.run(source, targets.data() + b, static_cast<size_t>(e - b), radius,
+                                found.data() + b);
+        }
       }
     }
     settled += local;

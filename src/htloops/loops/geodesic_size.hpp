@@ -25,7 +25,7 @@ struct GeodesicSizeStats {
 
 // Computes geodesic sizes of skeleton edges incrementally: each call with a larger radius
 // searches only the vertex pairs that were beyond the previous radius, and skips pairs
-// whose Euclidean distance (a lower bound) already exceeds the radius.
+// whose lower bound (Euclidean, or from 16 landmark distance fields) exceeds the radius.
 class GeodesicSizer {
  public:
   GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& complex,
@@ -35,8 +35,9 @@ class GeodesicSizer {
   // +infinity beyond. Deterministic for any number of threads.
   std::vector<double> sizes(const std::vector<char>& want, double radius,
                             GeodesicSizeStats* stats = nullptr);
-  // Euclidean distance between the edge's endpoints' closest surface vertices.
-  double euclidean(Index edge) const;
+  // The best known lower bound of the edge's size: exact if known, else the largest of the
+  // Euclidean distance, the landmark bound and the radius searched so far.
+  double lower_bound(Index edge) const;
 
  private:
   struct Impl;

@@ -133,9 +133,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       std::vector<double> sizes = sizer.sizes(want, radius, &gs);
       const bool last = radius >= max_radius || gs.beyond_radius == 0;
       if (last) {
-        // Beyond the largest radius: after every exact size, by Euclidean lower bound.
+        // Beyond the largest radius: after every exact size, by their lower bounds.
         for (size_t e = 0; e < sizes.size(); ++e)
-          if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.euclidean(static_cast<Index>(e));
+          if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.lower_bound(static_cast<Index>(e));
       }
       geodesic_seconds += since(tg);
       say("geodesic sizes up to " + std::to_string(radius) + ": " + std::to_string(gs.searched) +
