@@ -27,7 +27,7 @@ struct HantunOptions {
   // diagonal first, and the radius doubled while a pairing needs larger ones.
   double initial_radius = 1.0 / 16;
   // ... up to this fraction at most. Edges beyond it enter after all others, in order of
-  // the Euclidean distance of their endpoints (a lower bound of their geodesic size).
+  // a lower bound of their geodesic size (Euclidean or landmark).
   double max_radius = 1.0 / 4;
   // Progress messages for the CLI (the library itself prints nothing).
   std::function<void(const std::string&)> progress;
