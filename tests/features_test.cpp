@@ -31,7 +31,7 @@ TEST(Features, TorusFeaturesAreBandsAroundTheirLoops) {
   for (const Feature& f : fs.features) {
     EXPECT_GT(f.area, 0);
     EXPECT_LT(f.area, total);
-    const Loop& loop = loops.all_loops()[f.loop];
+    const Loop loop = loops.all_loops()[f.loop];  // a copy: all_loops() returns a temporary
     std::set<Index> faces(f.faces.begin(), f.faces.end());
     for (Index t = 0; t < static_cast<Index>(s.mesh.triangles.size()); ++t)
       for (Index v : s.mesh.triangles[t]) {
