@@ -116,14 +116,25 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         hi[d] = std::max(hi[d], p[d]);
       }
     const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-    double radius = options.initial_radius * diagonal;
+    double mean_edge = 0;
+    for (Index e = 0; e < mesh.num_edges(); ++e) mean_edge += mesh.edge_length(e);
+    mean_edge /= std::max<Index>(1, mesh.num_edges());
+    // Start small where the mesh is fine (the first round answers the many short pairs).
+    double radius = std::min(options.initial_radius * diagonal, 8 * mean_edge);
     const double max_radius = std::max(radius, options.max_radius * diagonal);
+    // Work budget in settled vertices: deterministic (counts, not seconds).
+    const double budget = options.geodesic_budget * mesh.num_vertices();
+    std::int64_t spent = 0, last_cost = 0;
     bool need[2] = {true, true};
     double geodesic_seconds = 0;
     auto tg = Clock::now();
     GeodesicSizer sizer(mesh, k, skeleton, options.threads);
     for (int round = 0; need[kInside] || need[kOutside]; ++round) {
       tg = Clock::now();
+      // A round costs about 4x the last (balls grow with the radius squared): if that
+      // would pass the budget, finish with the sizes known so far.
+      const bool over_budget = round > 0 && static_cast<double>(spent + 4 * last_cost) > budget;
+      if (over_budget) radius /= 2;
       std::vector<char> want(skeleton.edges.size(), 0);
       for (size_t e = 0; e < skeleton.edges.size(); ++e) {
         const auto side = skeleton.edge_side[e];
@@ -131,7 +142,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       }
       GeodesicSizeStats gs;
       std::vector<double> sizes = sizer.sizes(want, radius, &gs);
-      const bool last = radius >= max_radius || gs.beyond_radius == 0;
+      spent += gs.settled;
+      last_cost = gs.settled;
+      const bool last = over_budget || radius >= max_radius || gs.beyond_radius == 0;
       if (last) {
         // Beyond the largest radius: after every exact size, by their lower bounds.
         for (size_t e = 0; e < sizes.size(); ++e)
@@ -142,7 +155,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
           " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
           std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
           " beyond, " + std::to_string(gs.settled) + " vertices settled, " +
-          std::to_string(since(tg)) + " s");
+          std::to_string(since(tg)) + " s" + (over_budget ? " (work budget reached)" : ""));
       run_both(need[kInside], need[kOutside], &sizes);
       out.geodesic_rounds = round + 1;
       out.geodesic_radius = radius;

@@ -24,11 +24,15 @@ struct HantunOptions {
   // Beyond the paper: shorten every loop within its homology class (loops/shorten.hpp).
   bool shorten = true;
   // Geodesic sizes are computed up to this fraction of the component's bounding-box
-  // diagonal first, and the radius doubled while a pairing needs larger ones.
+  // diagonal (or 8 mean edge lengths, if less) first, and the radius doubled while a
+  // pairing needs larger ones.
   double initial_radius = 1.0 / 16;
   // ... up to this fraction at most. Edges beyond it enter after all others, in order of
   // a lower bound of their geodesic size (Euclidean or landmark).
   double max_radius = 1.0 / 4;
+  // ... and while the Dijkstra work stays under this many settled vertices per surface
+  // vertex (rounds whose predicted cost passes it are not run).
+  double geodesic_budget = 1000;
   // Progress messages for the CLI (the library itself prints nothing).
   std::function<void(const std::string&)> progress;
 };
