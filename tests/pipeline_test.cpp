@@ -40,14 +40,12 @@ std::string message_of(const TriangleMesh& m) {
   return "";
 }
 
-// Edge ids of the closed walk through these local vertices.
-std::vector<Index> walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
-  std::vector<Index> edges;
-  for (size_t i = 0; i < walk.size(); ++i) {
-    const Index e = m.find_edge(walk[i], walk[(i + 1) % walk.size()]);
-    EXPECT_GE(e, 0) << "step " << walk[i] << "-" << walk[(i + 1) % walk.size()] << " is no edge";
-    edges.push_back(e);
-  }
+// Edge ids of the closed walk through these local vertices; every step must be an edge.
+std::vector<Index> checked_walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
+  const std::vector<Index> edges = htloops::walk_edges(m, walk);
+  for (size_t i = 0; i < edges.size(); ++i)
+    EXPECT_GE(edges[i], 0) << "step " << walk[i] << "-" << walk[(i + 1) % walk.size()]
+                           << " is no edge";
   return edges;
 }
 
@@ -162,7 +160,7 @@ class TorusTest : public ::testing::Test {
     return w;
   }
   Bits coords(const std::vector<Index>& walk) const {
-    return homology.coordinates(walk_edges(mesh, walk));
+    return homology.coordinates(checked_walk_edges(mesh, walk));
   }
 };
 
@@ -234,15 +232,15 @@ TEST_F(TorusTest, WalkJoinsPiecesAndDropsBoundaries) {
       if (it == cycle.end()) cycle.push_back(e); else cycle.erase(it);
     }
   };
-  add(walk_edges(mesh, meridian(2)));
-  add(walk_edges(mesh, longitude(4)));
-  add(walk_edges(mesh, meridian(9)));
+  add(checked_walk_edges(mesh, meridian(2)));
+  add(checked_walk_edges(mesh, longitude(4)));
+  add(checked_walk_edges(mesh, meridian(9)));
   EXPECT_GE(cycle_pieces(mesh, cycle).size(), 1u);
   const std::vector<Index> walk = cycle_to_walk(mesh, homology, cycle);
   const Bits target = homology.coordinates(cycle);
   EXPECT_EQ(coords(walk), target);
   // A lone meridian is one piece, and its walk is the meridian itself.
-  const std::vector<Index> m0 = cycle_to_walk(mesh, homology, walk_edges(mesh, meridian(0)));
+  const std::vector<Index> m0 = cycle_to_walk(mesh, homology, checked_walk_edges(mesh, meridian(0)));
   EXPECT_EQ(m0.size(), static_cast<size_t>(nv));
 }
 

@@ -1,4 +1,5 @@
 #include "htloops/loops/geodesic_size.hpp"
+#include "htloops/core/box.hpp"
 #include "htloops/loops/surface_graph.hpp"
 
 #include <algorithm>
@@ -26,15 +27,10 @@ std::vector<Index> closest_surface_vertex(const ComponentMesh& m, const VolumeCo
   for (Index v = 0; v < n; ++v) rep[v] = v;
   if (np == n) return rep;
   // A uniform grid over the surface vertices, searched in growing shells of cells.
-  Point lo = m.points[0], hi = m.points[0];
-  for (const Point& p : m.points)
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], p[d]);
-      hi[d] = std::max(hi[d], p[d]);
-    }
+  const Box box = bounding_box(m.points);
+  const Point& lo = box.lo;
   const int res = std::max(1, static_cast<int>(std::cbrt(static_cast<double>(n) / 4.0)));
-  double cell = 0;
-  for (int d = 0; d < 3; ++d) cell = std::max(cell, (hi[d] - lo[d]) / res);
+  double cell = box.largest_side() / res;
   if (cell <= 0) cell = 1;
   auto cell_of = [&](const Point& p, int d) {
     return std::clamp(static_cast<int>((p[d] - lo[d]) / cell), 0, res - 1);

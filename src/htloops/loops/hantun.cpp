@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/loops/geodesic_size.hpp"
 #include "htloops/loops/shorten.hpp"
@@ -109,13 +110,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   } else {
     // Sizes up to a radius; a side whose g-th class died at a finite size saw only exact
     // sizes (everything beyond the radius sorts after), else the radius doubles.
-    Point lo = mesh.points[0], hi = mesh.points[0];
-    for (const Point& p : mesh.points)
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], p[d]);
-        hi[d] = std::max(hi[d], p[d]);
-      }
-    const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    const double diagonal = bounding_box(mesh.points).diagonal();
     double mean_edge = 0;
     for (Index e = 0; e < mesh.num_edges(); ++e) mean_edge += mesh.edge_length(e);
     mean_edge /= std::max<Index>(1, mesh.num_edges());
@@ -127,10 +122,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     std::int64_t spent = 0, last_cost = 0;
     bool need[2] = {true, true};
     double geodesic_seconds = 0;
-    auto tg = Clock::now();
     GeodesicSizer sizer(mesh, k, skeleton, options.threads);
     for (int round = 0; need[kInside] || need[kOutside]; ++round) {
-      tg = Clock::now();
+      const auto tg = Clock::now();
       // A round costs about 4x the last (balls grow with the radius squared): if that
       // would pass the budget, finish with the sizes known so far.
       const bool over_budget = round > 0 && static_cast<double>(spent + 4 * last_cost) > budget;

@@ -9,13 +9,6 @@
 namespace htloops {
 namespace {
 
-std::vector<Index> walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
-  std::vector<Index> edges;
-  edges.reserve(walk.size());
-  for (size_t i = 0; i < walk.size(); ++i) edges.push_back(m.find_edge(walk[i], walk[(i + 1) % walk.size()]));
-  return edges;
-}
-
 struct State {
   Index vertex;
   std::uint64_t fingerprint;

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/loops/surface_graph.hpp"
 
 namespace htloops {
 namespace {
@@ -54,12 +55,7 @@ std::vector<Index> euler_circuit(const ComponentMesh& m, const std::vector<Index
 std::vector<Index> shortest_path(const ComponentMesh& m, const std::vector<Index>& from,
                                  const std::vector<Index>& to) {
   const Index nv = m.num_vertices();
-  std::vector<std::vector<std::pair<Index, double>>> adj(nv);
-  for (Index e = 0; e < m.num_edges(); ++e) {
-    const double l = m.edge_length(e);
-    adj[m.edges[e][0]].push_back({m.edges[e][1], l});
-    adj[m.edges[e][1]].push_back({m.edges[e][0], l});
-  }
+  const SurfaceGraph g(m);
   std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
   std::vector<Index> prev(nv, -1);
   std::vector<char> target(nv, 0);
@@ -80,12 +76,15 @@ std::vector<Index> shortest_path(const ComponentMesh& m, const std::vector<Index
       std::reverse(path.begin(), path.end());
       return path;
     }
-    for (const auto& [w, l] : adj[v])
+    for (Index k = g.begin[v]; k < g.begin[v + 1]; ++k) {
+      const Index w = g.to[k];
+      const double l = g.length[k];
       if (d + l < dist[w]) {
         dist[w] = d + l;
         prev[w] = v;
         heap.push({d + l, w});
       }
+    }
   }
   throw Error(ErrorKind::Internal, "loop pieces lie on different components");
 }
@@ -147,6 +146,14 @@ std::vector<Index> cycle_to_walk(const ComponentMesh& m, const SurfaceHomology& 
     walk = std::move(joined);
   }
   return walk;
+}
+
+std::vector<Index> walk_edges(const ComponentMesh& m, const std::vector<Index>& walk) {
+  std::vector<Index> edges;
+  edges.reserve(walk.size());
+  for (size_t i = 0; i < walk.size(); ++i)
+    edges.push_back(m.find_edge(walk[i], walk[(i + 1) % walk.size()]));
+  return edges;
 }
 
 double walk_length(const ComponentMesh& m, const std::vector<Index>& walk) {

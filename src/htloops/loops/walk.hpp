@@ -21,4 +21,8 @@ std::vector<Index> cycle_to_walk(const ComponentMesh& mesh, const SurfaceHomolog
 
 double walk_length(const ComponentMesh& mesh, const std::vector<Index>& walk);
 
+// The edge id of every step of a closed walk (the last step joins the last vertex to the
+// first), -1 for a step that is not a mesh edge.
+std::vector<Index> walk_edges(const ComponentMesh& mesh, const std::vector<Index>& walk);
+
 }  // namespace htloops

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 
 namespace htloops {
@@ -44,20 +45,11 @@ std::vector<Index> read_ids(const nlohmann::json& a, Index limit, const std::str
   return ids;
 }
 
-struct Box {
-  Point lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  void add(const Point& p) {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  }
-  bool touches(const Box& o, double pad) const {
-    for (int k = 0; k < 3; ++k)
-      if (lo[k] > o.hi[k] + pad || o.lo[k] > hi[k] + pad) return false;
-    return true;
-  }
-};
+bool touches(const Box& a, const Box& b, double pad) {
+  for (int k = 0; k < 3; ++k)
+    if (a.lo[k] > b.hi[k] + pad || b.lo[k] > a.hi[k] + pad) return false;
+  return true;
+}
 
 // Greedy colouring: each item takes the shade least used among the earlier items it
 // touches (ties: the shade least used so far), so touching items differ while the
@@ -69,7 +61,7 @@ std::vector<std::size_t> greedy_shades(const std::vector<Box>& boxes, double pad
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     std::vector<std::size_t> near(shades, 0);
     for (std::size_t j = 0; j < i; ++j)
-      if (boxes[i].touches(boxes[j], pad)) ++near[shade[j]];
+      if (touches(boxes[i], boxes[j], pad)) ++near[shade[j]];
     std::size_t best = 0;
     for (std::size_t c = 1; c < shades; ++c)
       if (near[c] < near[best] || (near[c] == near[best] && used[c] < used[best])) best = c;
@@ -107,8 +99,7 @@ Rgb surface_color() { return {0.80f, 0.80f, 0.80f}; }
 void assign_colors(const Surface& s, Picture& picture) {
   Box all;
   for (const Point& p : s.mesh.vertices) all.add(p);
-  const double pad = 0.02 * std::hypot(all.hi[0] - all.lo[0], all.hi[1] - all.lo[1],
-                                       all.hi[2] - all.lo[2]);
+  const double pad = 0.02 * all.diagonal();
   for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
     const std::vector<Rgb>& palette = kind == LoopKind::Handle ? handle_palette() : tunnel_palette();
     std::vector<PictureLoop*> loops;

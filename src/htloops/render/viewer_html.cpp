@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/report/report.hpp"
 
@@ -59,14 +60,7 @@ std::string html_escape(const std::string& s) {
 
 std::string make_viewer_html(const Surface& s, const Picture& picture, const ViewerOptions& options) {
   // Positions relative to the bounding box centre: float32 keeps them precise.
-  Point lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (const Triangle& t : s.mesh.triangles)
-    for (Index v : t)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], s.mesh.vertices[v][k]);
-        hi[k] = std::max(hi[k], s.mesh.vertices[v][k]);
-      }
-  const Point centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  const Point centre = bounding_box(s.mesh).centre();
   const double diagonal = bounding_box_diagonal(s);
   std::vector<float> positions;
   positions.reserve(3 * s.mesh.vertices.size());

@@ -11,20 +11,12 @@
 #include <iomanip>
 #include <sstream>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 
 namespace htloops {
 
-double bounding_box_diagonal(const Surface& s) {
-  Point lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (const Triangle& t : s.mesh.triangles)
-    for (Index v : t)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], s.mesh.vertices[v][k]);
-        hi[k] = std::max(hi[k], s.mesh.vertices[v][k]);
-      }
-  return std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-}
+double bounding_box_diagonal(const Surface& s) { return bounding_box(s.mesh).diagonal(); }
 
 nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& info) {
   using nlohmann::json;

@@ -16,6 +16,7 @@
 
 #include <tetgen.h>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/volume/volume_complex.hpp"
 
@@ -303,14 +304,10 @@ std::vector<Facet> to_facets(const std::vector<Triangle>& triangles) {
 // the surface triangles, then the 6 box faces (as quadrilaterals, so that TetGen is free
 // to triangulate them).
 void add_box(std::vector<Point>& points, std::vector<Facet>& facets, double padding) {
-  Point lo = points[0], hi = points[0];
-  for (const Point& p : points)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-    }
-  double size = 0, magnitude = 0;
-  for (int k = 0; k < 3; ++k) size = std::max(size, hi[k] - lo[k]);
+  const Box box = bounding_box(points);
+  Point lo = box.lo, hi = box.hi;
+  const double size = box.largest_side();
+  double magnitude = 0;
   for (const Point& p : points)
     for (int k = 0; k < 3; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
   const double pad = padding * size + 1e-3 * (1.0 + magnitude);
