@@ -15,3 +15,4 @@ Command add_classify_command(CLI::App& app);
 Command add_features_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_simplify_command(CLI::App& app);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       add_loops_command(app),
       add_classify_command(app),
       add_features_command(app),
+      add_simplify_command(app),
       add_render_command(app),
       add_view_command(app),
   };

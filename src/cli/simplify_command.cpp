@@ -1,0 +1,153 @@
+// `htloops simplify MESH -o OUT.ply`: remove small handles and tunnels by surgery.
+#include <chrono>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "htloops/apps/simplify.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/io/write_mesh.hpp"
+#include "htloops/loops/hantun.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/report/report.hpp"
+
+namespace {
+
+struct SimplifyArgs {
+  std::string mesh, output, json;
+  double max_length = -1, max_relative_length = -1;
+  int count = -1;
+  bool handles = false, tunnels = false, genus0 = false, quiet = false;
+  int threads = 2;
+};
+
+int run_simplify(const SimplifyArgs& a) {
+  using namespace htloops;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string ext = extension_of(a.output);
+  if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
+    throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
+  if (!a.genus0 && a.count < 0 && a.max_length < 0 && a.max_relative_length < 0)
+    throw Error(ErrorKind::Usage,
+                "simplify: say what to remove: --genus0, --count K, --max-length L or "
+                "--max-relative-length F");
+  if (a.genus0 && (a.handles || a.tunnels))
+    throw Error(ErrorKind::Usage, "simplify: --genus0 removes both kinds; drop --handles/--tunnels");
+  check_writable(a.output);
+  if (!a.json.empty()) check_writable(a.json);
+  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+
+  SimplifyOptions options;
+  options.genus0 = a.genus0;
+  options.count = a.count;
+  if (a.handles || a.tunnels) {
+    options.handles = a.handles;
+    options.tunnels = a.tunnels;
+  }
+  const double diagonal = bounding_box_diagonal(surface);
+  options.max_length = std::numeric_limits<double>::infinity();
+  if (a.max_length >= 0) options.max_length = a.max_length;
+  if (a.max_relative_length >= 0)
+    options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
+  options.hantun.threads = a.threads;
+  if (!a.quiet) {
+    options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+    options.hantun.progress = options.progress;
+  }
+  const SimplifyResult result = simplify_topology(surface, a.mesh, options);
+  write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
+
+  int before = 0, after = 0;
+  for (const int g : result.genus_before) before += g;
+  for (const int g : result.genus_after) after += g;
+  std::ostringstream summary;
+  summary << a.output << ": genus " << before << " -> " << after << ", removed "
+          << result.removed.size() << " loop(s) in " << result.rounds << " round(s)";
+  if (!result.refused.empty()) summary << ", refused " << result.refused.size();
+  summary << '\n';
+  for (const Refusal& r : result.refused)
+    summary << "refused: " << loop_kind_name(r.kind) << " of length " << r.loop_length
+            << " in component " << r.component << ": " << r.reason << '\n';
+
+  if (!a.json.empty()) {
+    nlohmann::json report;
+    report["input"] = {{"path", a.mesh},
+                       {"vertices", surface.mesh.vertices.size()},
+                       {"triangles", surface.mesh.triangles.size()},
+                       {"genus", result.genus_before}};
+    report["output"] = {{"path", a.output},
+                        {"vertices", result.mesh.vertices.size()},
+                        {"triangles", result.mesh.triangles.size()},
+                        {"genus", result.genus_after}};
+    report["rounds"] = result.rounds;
+    report["removed"] = nlohmann::json::array();
+    for (const Removal& r : result.removed)
+      report["removed"].push_back({{"kind", loop_kind_name(r.kind)},
+                                   {"operation", r.kind == LoopKind::Handle ? "cut" : "fill"},
+                                   {"component", r.component},
+                                   {"round", r.round},
+                                   {"loop_length", r.loop_length},
+                                   {"loop_vertices", r.loop_vertices},
+                                   {"cap_area", r.cap_area},
+                                   {"vertices_added", r.vertices_added},
+                                   {"faces_added", r.faces_added}});
+    report["refused"] = nlohmann::json::array();
+    for (const Refusal& r : result.refused)
+      report["refused"].push_back({{"kind", loop_kind_name(r.kind)},
+                                   {"component", r.component},
+                                   {"round", r.round},
+                                   {"loop_length", r.loop_length},
+                                   {"reason", r.reason}});
+    // Input loops that survive unchanged (same vertex ids) on the output.
+    report["kept_loops"] = nlohmann::json::array();
+    for (const Loop& l : result.kept)
+      report["kept_loops"].push_back({{"kind", loop_kind_name(l.kind)},
+                                      {"component", l.component},
+                                      {"length", l.length},
+                                      {"vertices", l.vertices}});
+    report["seconds"] = {{"loops", result.seconds_loops},
+                         {"surgery", result.seconds_surgery},
+                         {"checks", result.seconds_checks},
+                         {"total", std::chrono::duration<double>(
+                                       std::chrono::steady_clock::now() - start)
+                                       .count()}};
+    write_file_atomically(a.json, report.dump(1) + "\n");
+  }
+  std::cout << summary.str();
+  return 0;
+}
+
+}  // namespace
+
+Command add_simplify_command(CLI::App& app) {
+  auto args = std::make_shared<SimplifyArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "simplify", "remove handles (cut) and tunnels (fill) by surgery along their loops");
+  sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
+  sub->add_option("-o,--output", args->output, "the simplified mesh: .ply .off .obj .stl")
+      ->required();
+  sub->add_flag("--genus0", args->genus0,
+                "remove every handle and tunnel, the shorter loop first (cut or fill, whichever "
+                "is cheaper), until each component is a sphere");
+  sub->add_option("--count", args->count, "remove the K shortest loops")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-length", args->max_length, "remove loops up to this length")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-relative-length", args->max_relative_length,
+                  "remove loops up to this fraction of the bounding-box diagonal")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--handles", args->handles, "remove handles only (cut)");
+  sub->add_flag("--tunnels", args->tunnels, "remove tunnels only (fill)");
+  sub->add_option("--json", args->json,
+                  "write what was removed (kind, loop length, cap area, vertices added), what "
+                  "was refused and why, and the input loops kept unchanged");
+  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  return {sub, [args] { return run_simplify(*args); }};
+}

@@ -1,0 +1,591 @@
+#include "htloops/apps/simplify.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/mesh/self_intersections.hpp"
+
+namespace htloops {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double norm(const Point& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+double triangle_area(const Point& a, const Point& b, const Point& c) {
+  const Point u = sub(b, a), v = sub(c, a);
+  const Point n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return 0.5 * norm(n);
+}
+
+std::uint64_t key(Index a, Index b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+// Directed edge a->b of a triangle -> that triangle (each directed edge is on one triangle
+// of an oriented closed manifold).
+class DirectedEdges {
+ public:
+  explicit DirectedEdges(const std::vector<Triangle>& triangles) {
+    face_.reserve(3 * triangles.size());
+    for (size_t t = 0; t < triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        face_.emplace(key(triangles[t][k], triangles[t][(k + 1) % 3]), static_cast<Index>(t));
+  }
+  Index face(Index a, Index b) const {
+    const auto it = face_.find(key(a, b));
+    return it == face_.end() ? -1 : it->second;
+  }
+
+ private:
+  std::unordered_map<std::uint64_t, Index> face_;
+};
+
+// How one loop is removed: the faces on each side at each loop vertex, where the two copies
+// of the vertex go, and the triangulation of the caps.
+struct Plan {
+  const Loop* loop = nullptr;
+  std::vector<std::vector<Index>> right_fan;  // per loop vertex: faces that take the new copy
+  std::vector<Index> left_faces;              // faces that keep the (moved) loop vertices
+  std::vector<Point> left_position, right_position;
+  // A ring of vertices just off the surface on the cap's side (inside for a handle,
+  // outside for a tunnel), in two copies: the caps leave the surface across it.
+  std::vector<Point> left_ring, right_ring;
+  std::vector<Point> ring;  // between the two copies, for the triangulation
+  std::vector<std::array<Index, 3>> cap;      // loop positions i < j < k
+  bool cap_has_centre = false;                // fan around an added centre vertex
+  double cap_area = 0;
+  std::vector<Index> touched_vertices;        // loop vertices and their neighbours
+};
+
+// Faces around v, turning from the face with directed edge v->first until the face whose
+// edge into v comes from `last`. Empty if the walk does not close (not a manifold star).
+std::vector<Index> fan(const std::vector<Triangle>& triangles, const DirectedEdges& directed,
+                       Index v, Index first, Index last) {
+  std::vector<Index> faces;
+  Index y = first;
+  for (int guard = 0; guard < 10000; ++guard) {
+    const Index f = directed.face(v, y);
+    if (f < 0) return {};
+    faces.push_back(f);
+    const Triangle& t = triangles[f];
+    // t is (v, y, x) up to rotation: x is the vertex after y.
+    int at = 0;
+    while (t[at] != v) ++at;
+    const Index x = t[(at + 2) % 3];
+    if (x == last) return faces;
+    y = x;
+  }
+  return {};
+}
+
+// Minimum-area triangulation of the polygon q_0..q_{n-1} (no new vertices), avoiding
+// triangles without area. O(n^3).
+bool triangulate_min_area(const std::vector<Point>& q, double& area,
+                          std::vector<std::array<Index, 3>>& out) {
+  const size_t n = q.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> best(n * n, inf);
+  std::vector<std::int32_t> split(n * n, -1);
+  auto at = [n](size_t i, size_t k) { return i * n + k; };
+  for (size_t i = 0; i + 1 < n; ++i) best[at(i, i + 1)] = 0;
+  for (size_t gap = 2; gap < n; ++gap)
+    for (size_t i = 0; i + gap < n; ++i) {
+      const size_t k = i + gap;
+      const double ik = norm(sub(q[k], q[i]));
+      for (size_t j = i + 1; j < k; ++j) {
+        const double sub_area = best[at(i, j)] + best[at(j, k)];
+        if (!(sub_area < best[at(i, k)])) continue;
+        const double a = triangle_area(q[i], q[j], q[k]);
+        const double longest = std::max({ik, norm(sub(q[j], q[i])), norm(sub(q[k], q[j]))});
+        if (!(a > 1e-9 * longest * longest)) continue;  // (nearly) collinear
+        if (sub_area + a < best[at(i, k)]) {
+          best[at(i, k)] = sub_area + a;
+          split[at(i, k)] = static_cast<std::int32_t>(j);
+        }
+      }
+    }
+  if (!(best[at(0, n - 1)] < inf)) return false;
+  area = best[at(0, n - 1)];
+  std::vector<std::pair<size_t, size_t>> stack = {{0, n - 1}};
+  while (!stack.empty()) {
+    const auto [i, k] = stack.back();
+    stack.pop_back();
+    if (k < i + 2) continue;
+    const auto j = static_cast<size_t>(split[at(i, k)]);
+    out.push_back({static_cast<Index>(i), static_cast<Index>(j), static_cast<Index>(k)});
+    stack.emplace_back(i, j);
+    stack.emplace_back(j, k);
+  }
+  return true;
+}
+
+constexpr size_t kMaxDynamicProgramVertices = 700;
+constexpr int kVariants = 2;  // vertex-copy offsets tried: options.offset, then a quarter of it
+
+// `outward` is +1 if the winding of the loop's component makes normals point out of the
+// solid, -1 if into it.
+std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& directed,
+                              const Loop& loop, double offset, double outward,
+                              std::string& reason) {
+  const std::vector<Index>& v = loop.vertices;
+  const size_t n = v.size();
+  if (n < 3) {
+    reason = "the loop has fewer than 3 vertices";
+    return std::nullopt;
+  }
+  if (std::set<Index>(v.begin(), v.end()).size() != n) {
+    reason = "the loop is not simple (it visits a vertex twice)";
+    return std::nullopt;
+  }
+  Plan plan;
+  plan.loop = &loop;
+  plan.right_fan.resize(n);
+  plan.left_position.resize(n);
+  plan.left_ring.resize(n);
+  plan.right_ring.resize(n);
+  plan.ring.resize(n);
+  plan.right_position.resize(n);
+  std::set<Index> touched;
+  std::vector<Point> unit_across(n), unit_normal(n);
+  double room = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Index prev = v[(i + n - 1) % n], cur = v[i], next = v[(i + 1) % n];
+    const std::vector<Index> left = fan(mesh.triangles, directed, cur, next, prev);
+    const std::vector<Index> right = fan(mesh.triangles, directed, cur, prev, next);
+    if (left.empty() || right.empty()) {
+      reason = "the loop does not follow mesh edges at vertex " + std::to_string(cur);
+      return std::nullopt;
+    }
+    // The copies move apart across the loop, within the surface: along n x t (n the vertex
+    // normal, t the loop's direction), which points into the left faces, by `offset` times
+    // the distance to the nearest neighbour, so that no face folds and the two caps stay
+    // parallel.
+    const Point& p = mesh.vertices[cur];
+    Point normal = {0, 0, 0}, centre_left = {0, 0, 0};
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const std::vector<Index>* side : {&left, &right})
+      for (const Index f : *side) {
+        const Triangle& t = mesh.triangles[f];
+        const Point u = sub(mesh.vertices[t[1]], mesh.vertices[t[0]]);
+        const Point w = sub(mesh.vertices[t[2]], mesh.vertices[t[0]]);
+        const Point fn = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        for (int k = 0; k < 3; ++k) normal[k] += fn[k];
+        for (const Index x : t) {
+          touched.insert(x);
+          if (x != cur) nearest = std::min(nearest, norm(sub(mesh.vertices[x], p)));
+          if (side == &left)
+            for (int k = 0; k < 3; ++k) centre_left[k] += mesh.vertices[x][k];
+        }
+      }
+    const Point tangent = sub(mesh.vertices[next], mesh.vertices[prev]);
+    Point across = {normal[1] * tangent[2] - normal[2] * tangent[1],
+                    normal[2] * tangent[0] - normal[0] * tangent[2],
+                    normal[0] * tangent[1] - normal[1] * tangent[0]};
+    for (int k = 0; k < 3; ++k) centre_left[k] = centre_left[k] / (3.0 * static_cast<double>(left.size())) - p[k];
+    double length = norm(across);
+    const double into_left = across[0] * centre_left[0] + across[1] * centre_left[1] + across[2] * centre_left[2];
+    if (!(length > 0) || !(into_left > 0)) {  // folded or flat star: towards the left faces
+      across = centre_left;
+      length = norm(across);
+    }
+    if (!(length > 0) || !std::isfinite(nearest)) {
+      reason = "the surface has no room to cut at vertex " + std::to_string(cur);
+      return std::nullopt;
+    }
+    // Off the surface along the normal (outward for a tunnel's cap, inward for a handle's).
+    const double normal_length = norm(normal);
+    if (!(normal_length > 0)) {
+      reason = "the surface has no normal at vertex " + std::to_string(cur);
+      return std::nullopt;
+    }
+    unit_across[i] = {across[0] / length, across[1] / length, across[2] / length};
+    unit_normal[i] = {normal[0] / normal_length, normal[1] / normal_length, normal[2] / normal_length};
+    room = std::min(room, nearest);
+    plan.right_fan[i] = right;
+    plan.left_faces.insert(plan.left_faces.end(), left.begin(), left.end());
+  }
+  plan.touched_vertices.assign(touched.begin(), touched.end());
+  // One step and one depth for the whole loop, so that the two caps are parallel copies.
+  const double step = offset * room;
+  const double depth = (loop.kind == LoopKind::Tunnel ? 0.5 : -0.5) * outward * room;
+  for (size_t i = 0; i < n; ++i) {
+    const Point& p = mesh.vertices[v[i]];
+    for (int k = 0; k < 3; ++k) {
+      plan.left_position[i][k] = p[k] + step * unit_across[i][k];
+      plan.right_position[i][k] = p[k] - step * unit_across[i][k];
+      plan.ring[i][k] = p[k] + depth * unit_normal[i][k];
+    }
+  }
+
+  const std::vector<Point>& q = plan.ring;
+  plan.cap_area = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Point& a = mesh.vertices[v[i]];
+    const Point& b = mesh.vertices[v[(i + 1) % n]];
+    plan.cap_area += triangle_area(a, b, q[i]) + triangle_area(b, q[(i + 1) % n], q[i]);
+  }
+  double inner_area = 0;
+  if (n > kMaxDynamicProgramVertices ||
+      !triangulate_min_area(q, inner_area, plan.cap)) {
+    // A fan around the loop's centre.
+    plan.cap.clear();
+    plan.cap_has_centre = true;
+    Point c = {0, 0, 0};
+    for (const Point& p : q)
+      for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(n);
+    inner_area = 0;
+    for (size_t i = 0; i < n; ++i) {
+      plan.cap.push_back({static_cast<Index>(i), static_cast<Index>((i + 1) % n), -1});
+      inner_area += triangle_area(c, q[i], q[(i + 1) % n]);
+    }
+  }
+  plan.cap_area += inner_area;
+
+  // The two copies of the ring move apart along the cap's mean normal D (of the right
+  // cap's orientation), not across the surface: where the cap is tangent to the surface
+  // (a tunnel loop on top of a torus), moving across would leave both caps in one plane.
+  // A handle's caps face each other across the removed slab, so the left one lies on the
+  // +D side; a tunnel's caps face away from the added slab, so the left one is on the -D side.
+  Point d = {0, 0, 0};
+  auto corner = [&](Index i, const Point& centre) { return i < 0 ? centre : q[static_cast<size_t>(i)]; };
+  Point centre = {0, 0, 0};
+  for (const Point& x : q)
+    for (int k = 0; k < 3; ++k) centre[k] += x[k] / static_cast<double>(n);
+  for (const auto& t : plan.cap) {
+    const Point a = plan.cap_has_centre ? centre : corner(t[0], centre);
+    const Point b = plan.cap_has_centre ? corner(t[0], centre) : corner(t[1], centre);
+    const Point c = plan.cap_has_centre ? corner(t[1], centre) : corner(t[2], centre);
+    const Point u = sub(b, a), w = sub(c, a);
+    d[0] += u[1] * w[2] - u[2] * w[1];
+    d[1] += u[2] * w[0] - u[0] * w[2];
+    d[2] += u[0] * w[1] - u[1] * w[0];
+  }
+  const double d_length = norm(d);
+  if (!(d_length > 0)) {
+    reason = "the loop spans no area";
+    return std::nullopt;
+  }
+  const double sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      plan.left_ring[i][k] = plan.ring[i][k] + sign * step * d[k] / d_length;
+      plan.right_ring[i][k] = plan.ring[i][k] - sign * step * d[k] / d_length;
+    }
+  return plan;
+}
+
+// The mesh with `plans` applied to `base`. owner[t] is the plan that made or changed
+// triangle t, or -1.
+TriangleMesh apply_plans(const TriangleMesh& base, const std::vector<const Plan*>& plans,
+                         std::vector<Index>& owner) {
+  TriangleMesh out;
+  out.vertices = base.vertices;
+  out.triangles = base.triangles;
+  out.format = base.format;
+  owner.assign(base.triangles.size(), -1);
+  for (size_t p = 0; p < plans.size(); ++p) {
+    const Plan& plan = *plans[p];
+    const std::vector<Index>& v = plan.loop->vertices;
+    const size_t n = v.size();
+    const auto first_copy = static_cast<Index>(out.vertices.size());
+    for (size_t i = 0; i < n; ++i) {
+      out.vertices[v[i]] = plan.left_position[i];
+      out.vertices.push_back(plan.right_position[i]);
+      for (const Index f : plan.right_fan[i]) {
+        for (Index& w : out.triangles[f])
+          if (w == v[i]) w = first_copy + static_cast<Index>(i);
+        owner[f] = static_cast<Index>(p);
+      }
+    }
+    for (const Index f : plan.left_faces) owner[f] = static_cast<Index>(p);
+    const auto first_ring = static_cast<Index>(out.vertices.size());
+    for (size_t i = 0; i < n; ++i) {
+      out.vertices.push_back(plan.left_ring[i]);
+      out.vertices.push_back(plan.right_ring[i]);
+    }
+    const auto m = static_cast<Index>(n);
+    auto left_id = [&](Index i) { return v[static_cast<size_t>(i % m)]; };
+    auto right_id = [&](Index i) { return first_copy + i % m; };
+    auto left_ring = [&](Index i) { return first_ring + 2 * (i % m); };
+    auto right_ring = [&](Index i) { return first_ring + 2 * (i % m) + 1; };
+    auto add = [&](Triangle t) {
+      out.triangles.push_back(t);
+      owner.push_back(static_cast<Index>(p));
+    };
+    // Left faces hold v_i -> v_i+1, so the left cap runs against the loop; the right faces
+    // hold v'_i+1 -> v'_i, so the right cap runs with it. First a strip from the loop to
+    // the ring, then the ring's triangulation.
+    for (Index i = 0; i < m; ++i) {
+      add({left_id(i + 1), left_id(i), left_ring(i)});
+      add({left_id(i + 1), left_ring(i), left_ring(i + 1)});
+      add({right_id(i), right_id(i + 1), right_ring(i + 1)});
+      add({right_id(i), right_ring(i + 1), right_ring(i)});
+    }
+    if (!plan.cap_has_centre) {
+      for (const auto& [i, j, k] : plan.cap) {
+        add({left_ring(k), left_ring(j), left_ring(i)});
+        add({right_ring(i), right_ring(j), right_ring(k)});
+      }
+    } else {
+      Point cl = {0, 0, 0}, cr = {0, 0, 0};
+      for (size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) {
+          cl[k] += plan.left_ring[i][k] / static_cast<double>(n);
+          cr[k] += plan.right_ring[i][k] / static_cast<double>(n);
+        }
+      const auto centre_left = static_cast<Index>(out.vertices.size());
+      out.vertices.push_back(cl);
+      const auto centre_right = static_cast<Index>(out.vertices.size());
+      out.vertices.push_back(cr);
+      for (const auto& c : plan.cap) {
+        add({centre_left, left_ring(c[1]), left_ring(c[0])});
+        add({centre_right, right_ring(c[0]), right_ring(c[1])});
+      }
+    }
+  }
+  out.source_face.assign(out.triangles.size(), -1);
+  out.source_line.assign(out.triangles.size(), 0);
+  for (size_t t = 0; t < std::min(base.source_face.size(), base.triangles.size()); ++t) {
+    out.source_face[t] = base.source_face[t];
+    out.source_line[t] = base.source_line[t];
+  }
+  return out;
+}
+
+std::vector<int> genus_by_component(const Surface& s) {
+  std::vector<int> g;
+  for (const SurfaceComponent& c : s.components) g.push_back(c.genus);
+  return g;
+}
+
+}  // namespace
+
+SimplifyResult simplify_topology(const Surface& input, const std::string& name,
+                                 const SimplifyOptions& options) {
+  SimplifyResult result;
+  result.genus_before = genus_by_component(input);
+  // Components keep their ids (their smallest vertex never moves to a new id), so the
+  // input component of a loop is its component id in any round.
+  std::map<Index, size_t> component_index;
+  for (size_t c = 0; c < input.components.size(); ++c) component_index[input.components[c].id] = c;
+
+  Surface current = input;
+  std::vector<int> genus = result.genus_before;
+  std::vector<Loop> first_loops;
+  std::unordered_set<Index> touched;  // vertices any surgery moved or re-linked
+  std::vector<Refusal> round_refusals;  // of the last round
+  int removed = 0;
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+
+  for (int round = 1; round <= options.max_rounds; ++round) {
+    if (options.count >= 0 && removed >= options.count) break;
+    bool any_genus = false;
+    for (const int g : genus) any_genus = any_genus || g > 0;
+    if (!any_genus) break;
+
+    auto t0 = std::chrono::steady_clock::now();
+    const LoopSet loops = compute_loops_hantun(current, name, options.hantun);
+    result.seconds_loops += seconds_since(t0);
+    std::vector<Loop> all = loops.all_loops();
+    if (round == 1) first_loops = all;
+
+    std::vector<size_t> order;
+    for (size_t i = 0; i < all.size(); ++i) {
+      const Loop& l = all[i];
+      const bool kind_ok = options.genus0 || (l.kind == LoopKind::Handle ? options.handles
+                                                                         : options.tunnels);
+      if (kind_ok && (options.genus0 || l.length <= options.max_length)) order.push_back(i);
+    }
+    if (order.empty()) break;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return all[a].length < all[b].length; });
+
+    // Choose the shortest loops that are apart from each other, operate, check, and drop
+    // the removals that broke something; a dropped one is tried again with the vertex
+    // copies closer to the loop, then given up for this round, and the loops it kept
+    // apart get their chance.
+    const DirectedEdges directed(current.mesh.triangles);
+    std::map<Index, double> outward;  // by component id
+    for (const SurfaceComponent& c : current.components) {
+      double volume = 0;
+      for (const Index t : c.triangles) {
+        const Triangle& tri = current.mesh.triangles[t];
+        const Point& a = current.mesh.vertices[tri[0]];
+        const Point& b = current.mesh.vertices[tri[1]];
+        const Point& d = current.mesh.vertices[tri[2]];
+        volume += a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+                  a[2] * (b[0] * d[1] - b[1] * d[0]);
+      }
+      outward[c.id] = volume >= 0 ? 1.0 : -1.0;
+    }
+    const int room = options.count >= 0 ? options.count - removed : static_cast<int>(order.size());
+    std::map<size_t, int> variant;  // candidate -> offset variant; kVariants = given up
+    round_refusals.clear();
+    auto give_up = [&](size_t i, const std::string& reason) {
+      variant[i] = kVariants;
+      const Loop& l = all[i];
+      round_refusals.push_back({l.kind, l.component, round, l.length, reason});
+    };
+    std::vector<Plan> plans;
+    std::vector<char> alive;
+    std::vector<size_t> chosen;  // into all, parallel to plans
+    std::optional<Surface> next;
+    while (!next) {
+      t0 = std::chrono::steady_clock::now();
+      plans.clear();
+      chosen.clear();
+      std::unordered_set<Index> blocked;
+      for (const size_t i : order) {
+        if (static_cast<int>(chosen.size()) >= room) break;
+        if (variant[i] >= kVariants) continue;
+        const Loop& l = all[i];
+        bool apart = true;
+        for (const Index w : l.vertices) apart = apart && !blocked.count(w);
+        if (!apart) continue;  // a later attempt or round
+        std::string reason;
+        const double offset = options.offset * (variant[i] == 0 ? 1.0 : 0.25);
+        std::optional<Plan> plan = make_plan(current.mesh, directed, l, offset,
+                                             outward.at(l.component), reason);
+        if (!plan) {
+          give_up(i, reason);
+          continue;
+        }
+        for (const Index w : plan->touched_vertices) blocked.insert(w);
+        plans.push_back(std::move(*plan));
+        chosen.push_back(i);
+      }
+      result.seconds_surgery += seconds_since(t0);
+      if (chosen.empty()) break;
+
+      t0 = std::chrono::steady_clock::now();
+      alive.assign(plans.size(), 1);
+      while (true) {
+        std::vector<const Plan*> batch;
+        std::vector<size_t> batch_plan;
+        for (size_t p = 0; p < plans.size(); ++p)
+          if (alive[p]) {
+            batch.push_back(&plans[p]);
+            batch_plan.push_back(p);
+          }
+        if (batch.empty()) break;
+        std::vector<Index> owner;
+        TriangleMesh mesh = apply_plans(current.mesh, batch, owner);
+        if (const char* dump = std::getenv("HTLOOPS_DEBUG_SIMPLIFY_DUMP")) {
+          static int attempt = 0;
+          const std::string path = std::string(dump) + "." + std::to_string(attempt++) + ".off";
+          std::fprintf(stderr, "attempt %s\n", path.c_str());
+          std::FILE* f = std::fopen(path.c_str(), "w");
+          std::fprintf(f, "OFF\n%zu %zu 0\n", mesh.vertices.size(), mesh.triangles.size());
+          for (const Point& x : mesh.vertices) std::fprintf(f, "%.17g %.17g %.17g\n", x[0], x[1], x[2]);
+          for (const Triangle& t : mesh.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
+          std::fclose(f);
+        }
+        std::set<size_t> bad;
+        std::string why = "its caps or moved faces would intersect the surface";
+        for (const auto& [a, b] : self_intersecting_pairs(mesh.vertices, mesh.triangles)) {
+          if (std::getenv("HTLOOPS_DEBUG_SIMPLIFY"))
+            std::fprintf(stderr, "pair %d (owner %d, %s) %d (owner %d, %s)\n", a, owner[a],
+                         a >= static_cast<Index>(current.mesh.triangles.size()) ? "cap" : "old", b,
+                         owner[b], b >= static_cast<Index>(current.mesh.triangles.size()) ? "cap" : "old");
+          if (owner[a] >= 0) bad.insert(batch_plan[owner[a]]);
+          if (owner[b] >= 0) bad.insert(batch_plan[owner[b]]);
+          if (owner[a] < 0 && owner[b] < 0)
+            throw Error(ErrorKind::SelfIntersection,
+                        name + ": surface intersects itself at triangles " + std::to_string(a) +
+                            " and " + std::to_string(b));
+        }
+        if (bad.empty()) {
+          auto expected_after = [&](const std::vector<const Plan*>& b) {
+            std::vector<int> expected = genus;
+            for (const Plan* q : b) --expected[component_index.at(q->loop->component)];
+            return expected;
+          };
+          try {
+            Surface s = validate_surface(mesh, name);
+            if (s.reoriented_triangles != 0 || genus_by_component(s) != expected_after(batch))
+              throw Error(ErrorKind::Internal, "the genus did not drop by one per removed loop");
+            next = std::move(s);
+            break;
+          } catch (const Error& e) {
+            // Not attributable by the checks above: try the removals one at a time.
+            why = "the result would not be a valid surface: " + std::string(e.what());
+            for (size_t q = 0; q < batch.size(); ++q) {
+              std::vector<Index> single_owner;
+              try {
+                const Surface s =
+                    validate_surface(apply_plans(current.mesh, {batch[q]}, single_owner), name);
+                if (s.reoriented_triangles != 0 || genus_by_component(s) != expected_after({batch[q]}))
+                  bad.insert(batch_plan[q]);
+              } catch (const Error&) {
+                bad.insert(batch_plan[q]);
+              }
+            }
+            if (bad.empty())  // each is fine alone: keep the first, the rest wait a round
+              for (size_t q = 1; q < batch.size(); ++q) alive[batch_plan[q]] = 0;
+          }
+        }
+        for (const size_t p : bad) {
+          alive[p] = 0;
+          if (++variant[chosen[p]] >= kVariants) give_up(chosen[p], why);
+        }
+      }
+      result.seconds_checks += seconds_since(t0);
+    }
+    if (!next) break;
+
+    int done = 0;
+    for (size_t p = 0; p < plans.size(); ++p) {
+      if (!alive[p]) continue;
+      const Plan& plan = plans[p];
+      const Loop& l = *plan.loop;
+      const auto n = static_cast<Index>(l.vertices.size());
+      Removal r;
+      r.kind = l.kind;
+      r.component = l.component;
+      r.round = round;
+      r.loop_length = l.length;
+      r.cap_area = plan.cap_area;
+      r.loop_vertices = n;
+      r.vertices_added = 3 * n + (plan.cap_has_centre ? 2 : 0);
+      r.faces_added = 2 * static_cast<Index>(plan.cap.size()) + 4 * n;
+      result.removed.push_back(r);
+      for (const Index w : l.vertices) touched.insert(w);
+      --genus[component_index.at(l.component)];
+      ++done;
+    }
+    removed += done;
+    say("round " + std::to_string(round) + ": removed " + std::to_string(done) + " loop(s), refused " +
+        std::to_string(round_refusals.size()));
+    current = std::move(*next);
+    result.rounds = round;
+  }
+
+  result.mesh = current.mesh;
+  result.genus_after = genus;
+  // The last round's refusals are the final word (earlier ones were tried again).
+  for (const Refusal& r : round_refusals)
+    if (genus[component_index.at(r.component)] > 0) result.refused.push_back(r);
+  for (const Loop& l : first_loops) {
+    bool untouched = true;
+    for (const Index w : l.vertices) untouched = untouched && !touched.count(w);
+    if (untouched) result.kept.push_back(l);
+  }
+  return result;
+}
+
+}  // namespace htloops

@@ -1,0 +1,78 @@
+// Topology simplification (section 6 of the HanTun paper, section 9 of DLS): remove chosen
+// handles and tunnels by surgery along their loops. A handle is cut: the surface is split
+// along its loop and both sides are capped with disks inside the solid. A tunnel is filled:
+// the same split, with the disks spanning the tunnel outside. Each removal lowers the genus
+// of its component by exactly one; the result is checked to be closed, manifold, oriented,
+// of the expected genus and free of self-intersections (exact predicates, CGAL) before it
+// is accepted. A removal that cannot be done validly is refused and named, never written.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "htloops/loops/hantun.hpp"
+#include "htloops/loops/loop_set.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops {
+
+struct SimplifyOptions {
+  bool handles = true;   // which kinds may be removed
+  bool tunnels = true;
+  // Remove loops up to this length (absolute units of the mesh).
+  double max_length = std::numeric_limits<double>::infinity();
+  // Remove at most this many loops, the shortest first (-1: no limit).
+  int count = -1;
+  // Remove until every component has genus 0; between a handle and a tunnel that cross,
+  // the shorter loop is removed (the cheaper of cut and fill).
+  bool genus0 = false;
+  // The two copies of a loop vertex move this fraction of the way towards the centre of
+  // their side's faces; the two caps are as far apart.
+  double offset = 0.2;
+  int max_rounds = 200;
+  HantunOptions hantun;  // loops are recomputed after each round of removals
+  std::function<void(const std::string&)> progress;
+};
+
+struct Removal {
+  LoopKind kind = LoopKind::Handle;
+  Index component = 0;        // component of the input surface
+  int round = 0;
+  double loop_length = 0;
+  double cap_area = 0;        // area of one of the two caps
+  Index loop_vertices = 0;
+  Index vertices_added = 0;
+  Index faces_added = 0;
+};
+
+struct Refusal {
+  LoopKind kind = LoopKind::Handle;
+  Index component = 0;
+  int round = 0;
+  double loop_length = 0;
+  std::string reason;
+};
+
+struct SimplifyResult {
+  TriangleMesh mesh;               // vertices [0, #input) keep their ids; new ones follow
+  std::vector<int> genus_before;   // per component, in Surface::components order
+  std::vector<int> genus_after;
+  std::vector<Removal> removed;
+  std::vector<Refusal> refused;    // the last refusal of each loop that was never removed
+  // Loops of the input that were not removed and that no surgery touched: closed walks on
+  // the output with the same vertex ids.
+  std::vector<Loop> kept;
+  int rounds = 0;
+  double seconds_loops = 0, seconds_surgery = 0, seconds_checks = 0;
+};
+
+// Removes the loops chosen by `options` in rounds: compute loops, pick the shortest eligible
+// ones that are simple and pairwise apart (no edge joins two of them), operate, check, and
+// recompute. Stops when no eligible loop is left, when `count` is reached or when every
+// eligible loop was refused.
+SimplifyResult simplify_topology(const Surface& surface, const std::string& name,
+                                 const SimplifyOptions& options = {});
+
+}  // namespace htloops

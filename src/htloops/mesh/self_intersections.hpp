@@ -1,0 +1,19 @@
+// Exact self-intersection test of a closed triangle surface (CGAL, exact predicates).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "htloops/core/types.hpp"
+
+namespace htloops {
+
+// Pairs of triangles (ids into `triangles`) that intersect other than in a shared edge or a
+// shared vertex, found with CGAL::Polygon_mesh_processing::self_intersections on the
+// Epick kernel (exact predicates). `triangles` must form a manifold, oriented surface, as
+// validate_surface leaves it. At most `max_pairs` pairs are returned (0 = all).
+std::vector<std::pair<Index, Index>> self_intersecting_pairs(
+    const std::vector<Point>& points, const std::vector<Triangle>& triangles,
+    size_t max_pairs = 0);
+
+}  // namespace htloops
