@@ -15,3 +15,18 @@ endforeach()
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
+
+# Topology simplification, judged by the referee and by `tetgen -d` (tests/simplify_check.sh).
+set(SIMPLIFY_MESHES
+  igltests__TinyTorus.obj cfwen__eight.off avax__Kitten.off trimesh__1002_tray_bottom.STL
+  trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off cgal551__knot2.off
+  cgal551__turbine.off c3dtm__rocker-arm.obj)
+foreach(mesh ${SIMPLIFY_MESHES})
+  add_test(NAME simplify.${mesh}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
+endforeach()
+# Cheese (genus 133): --genus0 stops at genus 1 (one class refused, see docs/design.md).
+add_test(NAME simplify.cgal551__cheese.off
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+                 ${HTLOOPS_SHARED}/data/good/cgal551__cheese.off ${CMAKE_BINARY_DIR}/simplify-out count1)

@@ -24,6 +24,7 @@ struct SimplifyArgs {
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false;
   int threads = 2;
+  double offset = 0.2;
 };
 
 int run_simplify(const SimplifyArgs& a) {
@@ -56,6 +57,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (a.max_relative_length >= 0)
     options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
   options.hantun.threads = a.threads;
+  options.offset = a.offset;
   if (!a.quiet) {
     options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
     options.hantun.progress = options.progress;
@@ -147,6 +149,10 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_option("--json", args->json,
                   "write what was removed (kind, loop length, cap area, vertices added), what "
                   "was refused and why, and the input loops kept unchanged");
+  sub->add_option("--offset", args->offset,
+                  "how far the two copies of a loop vertex move apart, times the distance to "
+                  "its nearest neighbour (then a quarter of it, if that fails)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_simplify(*args); }};

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -60,12 +58,12 @@ struct Plan {
   std::vector<std::vector<Index>> right_fan;  // per loop vertex: faces that take the new copy
   std::vector<Index> left_faces;              // faces that keep the (moved) loop vertices
   std::vector<Point> left_position, right_position;
-  // A ring of vertices just off the surface on the cap's side (inside for a handle,
-  // outside for a tunnel), in two copies: the caps leave the surface across it.
-  std::vector<Point> left_ring, right_ring;
-  std::vector<Point> ring;  // between the two copies, for the triangulation
-  std::vector<std::array<Index, 3>> cap;      // loop positions i < j < k
-  bool cap_has_centre = false;                // fan around an added centre vertex
+  // A ring of points just off the surface on the cap's side (inside for a handle, outside
+  // for a tunnel): the caps leave the surface across it. The cap is the ring [0, n) and
+  // interior points; it is made in two copies, one per side.
+  std::vector<Point> ring;
+  std::vector<Point> cap_points, left_cap, right_cap;
+  std::vector<std::array<Index, 3>> cap;      // into cap_points, as the right copy runs
   double cap_area = 0;
   std::vector<Index> touched_vertices;        // loop vertices and their neighbours
 };
@@ -133,13 +131,63 @@ bool triangulate_min_area(const std::vector<Point>& q, double& area,
 }
 
 constexpr size_t kMaxDynamicProgramVertices = 700;
-constexpr int kVariants = 2;  // vertex-copy offsets tried: options.offset, then a quarter of it
+
+// A disk spanning `ring`: `rings` - 1 concentric copies of it shrunk towards its centre,
+// relaxed (each interior point moved to the mean of its four neighbours, the ring fixed),
+// and the centre; triangles run as the ring does. Appends the interior points to `points`.
+void harmonic_disk(const std::vector<Point>& ring, int rings, std::vector<Point>& points,
+                   std::vector<std::array<Index, 3>>& triangles) {
+  const auto n = static_cast<Index>(ring.size());
+  Point centre = {0, 0, 0};
+  for (const Point& p : ring)
+    for (int k = 0; k < 3; ++k) centre[k] += p[k] / static_cast<double>(n);
+  // Point (r, i): ring r (0 = the given ring), position i; the centre comes last.
+  auto id = [n](int r, Index i) { return static_cast<Index>(r) * n + (i % n); };
+  points.resize(static_cast<size_t>(n) * static_cast<size_t>(rings) + 1);
+  for (int r = 1; r < rings; ++r)
+    for (Index i = 0; i < n; ++i) {
+      const double t = static_cast<double>(r) / rings;
+      for (int k = 0; k < 3; ++k) points[id(r, i)][k] = ring[i][k] + t * (centre[k] - ring[i][k]);
+    }
+  const auto c = static_cast<Index>(points.size() - 1);
+  points[c] = centre;
+  for (int iteration = 0; iteration < 60 && rings > 1; ++iteration) {
+    for (int r = 1; r < rings; ++r)
+      for (Index i = 0; i < n; ++i) {
+        const Point& inner = r + 1 < rings ? points[id(r + 1, i)] : points[c];
+        for (int k = 0; k < 3; ++k)
+          points[id(r, i)][k] = 0.25 * (points[id(r - 1, i)][k] + inner[k] +
+                                        points[id(r, i + n - 1)][k] + points[id(r, i + 1)][k]);
+      }
+    Point mean = {0, 0, 0};
+    for (Index i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) mean[k] += points[id(rings - 1, i)][k] / static_cast<double>(n);
+    points[c] = mean;
+  }
+  for (int r = 0; r + 1 < rings; ++r)
+    for (Index i = 0; i < n; ++i) {
+      triangles.push_back({id(r, i), id(r, i + 1), id(r + 1, i + 1)});
+      triangles.push_back({id(r, i), id(r + 1, i + 1), id(r + 1, i)});
+    }
+  for (Index i = 0; i < n; ++i) triangles.push_back({id(rings - 1, i), id(rings - 1, i + 1), c});
+}
+// How the two copies of the cap's ring move apart (see make_plan).
+enum class Separation { CapNormal, Across, Blend, CapVertexNormal };
+constexpr int kSeparations = 4;
+// The cap inside the ring: the minimum-area triangulation of the ring, a smooth disk of
+// rings relaxed towards a discrete harmonic surface, or a cone from the ring's centre.
+enum class CapShape { MinimumArea, Harmonic, Cone };
+constexpr int kCapShapes = 3;
+constexpr int kHarmonicRings = 4;
+// The variants tried for a loop, in order: for each cap shape, each separation with
+// options.offset, then with a quarter of it.
+constexpr int kVariants = 2 * kSeparations * kCapShapes;
 
 // `outward` is +1 if the winding of the loop's component makes normals point out of the
 // solid, -1 if into it.
 std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& directed,
                               const Loop& loop, double offset, double outward,
-                              std::string& reason) {
+                              Separation separation, CapShape cap, std::string& reason) {
   const std::vector<Index>& v = loop.vertices;
   const size_t n = v.size();
   if (n < 3) {
@@ -154,8 +202,6 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
   plan.loop = &loop;
   plan.right_fan.resize(n);
   plan.left_position.resize(n);
-  plan.left_ring.resize(n);
-  plan.right_ring.resize(n);
   plan.ring.resize(n);
   plan.right_position.resize(n);
   std::set<Index> touched;
@@ -230,60 +276,84 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
     }
   }
 
-  const std::vector<Point>& q = plan.ring;
   plan.cap_area = 0;
   for (size_t i = 0; i < n; ++i) {
-    const Point& a = mesh.vertices[v[i]];
-    const Point& b = mesh.vertices[v[(i + 1) % n]];
-    plan.cap_area += triangle_area(a, b, q[i]) + triangle_area(b, q[(i + 1) % n], q[i]);
+    const Point& pa = mesh.vertices[v[i]];
+    const Point& pb = mesh.vertices[v[(i + 1) % n]];
+    plan.cap_area += triangle_area(pa, pb, plan.ring[i]) +
+                     triangle_area(pb, plan.ring[(i + 1) % n], plan.ring[i]);
   }
-  double inner_area = 0;
-  if (n > kMaxDynamicProgramVertices ||
-      !triangulate_min_area(q, inner_area, plan.cap)) {
-    // A fan around the loop's centre.
-    plan.cap.clear();
-    plan.cap_has_centre = true;
-    Point c = {0, 0, 0};
-    for (const Point& p : q)
-      for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(n);
-    inner_area = 0;
-    for (size_t i = 0; i < n; ++i) {
-      plan.cap.push_back({static_cast<Index>(i), static_cast<Index>((i + 1) % n), -1});
-      inner_area += triangle_area(c, q[i], q[(i + 1) % n]);
+  // The cap inside the ring: points [0, n) are the ring, then interior points.
+  std::vector<Point>& q = plan.cap_points;
+  q = plan.ring;
+  plan.cap.clear();
+  if (cap == CapShape::MinimumArea) {
+    double area = 0;
+    if (n > kMaxDynamicProgramVertices || !triangulate_min_area(plan.ring, area, plan.cap)) {
+      reason = "no minimum-area cap";
+      return std::nullopt;
     }
+  } else {
+    harmonic_disk(plan.ring, cap == CapShape::Cone ? 1 : kHarmonicRings, q, plan.cap);
   }
-  plan.cap_area += inner_area;
+  for (const auto& t : plan.cap) plan.cap_area += triangle_area(q[t[0]], q[t[1]], q[t[2]]);
 
-  // The two copies of the ring move apart along the cap's mean normal D (of the right
-  // cap's orientation), not across the surface: where the cap is tangent to the surface
-  // (a tunnel loop on top of a torus), moving across would leave both caps in one plane.
-  // A handle's caps face each other across the removed slab, so the left one lies on the
-  // +D side; a tunnel's caps face away from the added slab, so the left one is on the -D side.
+  // Normals of the cap in the right cap's orientation: per point, and their sum D.
+  std::vector<Point> vertex_normal(q.size(), Point{0, 0, 0});
   Point d = {0, 0, 0};
-  auto corner = [&](Index i, const Point& centre) { return i < 0 ? centre : q[static_cast<size_t>(i)]; };
-  Point centre = {0, 0, 0};
-  for (const Point& x : q)
-    for (int k = 0; k < 3; ++k) centre[k] += x[k] / static_cast<double>(n);
   for (const auto& t : plan.cap) {
-    const Point a = plan.cap_has_centre ? centre : corner(t[0], centre);
-    const Point b = plan.cap_has_centre ? corner(t[0], centre) : corner(t[1], centre);
-    const Point c = plan.cap_has_centre ? corner(t[1], centre) : corner(t[2], centre);
-    const Point u = sub(b, a), w = sub(c, a);
-    d[0] += u[1] * w[2] - u[2] * w[1];
-    d[1] += u[2] * w[0] - u[0] * w[2];
-    d[2] += u[0] * w[1] - u[1] * w[0];
+    const Point u = sub(q[t[1]], q[t[0]]), w = sub(q[t[2]], q[t[0]]);
+    const Point fn = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    for (int k = 0; k < 3; ++k) d[k] += fn[k];
+    for (const Index c : t)
+      for (int k = 0; k < 3; ++k) vertex_normal[c][k] += fn[k];
   }
   const double d_length = norm(d);
   if (!(d_length > 0)) {
     reason = "the loop spans no area";
     return std::nullopt;
   }
-  const double sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
+  // A handle's caps face each other across the removed slab, so the left cap lies on the
+  // +D side; a tunnel's caps face away from the added slab, so it lies on the -D side
+  // (for outward winding). Where the surface's `across` directions say clearly otherwise,
+  // they decide, so that the strips do not cross.
+  double sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
+  double agreement = 0;
   for (size_t i = 0; i < n; ++i)
+    agreement += (unit_across[i][0] * d[0] + unit_across[i][1] * d[1] + unit_across[i][2] * d[2]) / d_length;
+  agreement /= static_cast<double>(n);
+  if (std::abs(agreement) > 0.3) sign = agreement > 0 ? 1.0 : -1.0;
+
+  // The two copies of the cap move apart by `step`: along D (parallel copies; but a strip
+  // may cross the other side's where `across` opposes D), along the cap's own normals (an
+  // offset surface), across the surface (parallel strips; but caps tangent to the surface
+  // would overlap), or a blend. The checks after the operation decide which one works.
+  plan.left_cap.resize(q.size());
+  plan.right_cap.resize(q.size());
+  for (size_t i = 0; i < q.size(); ++i) {
+    const double vn = norm(vertex_normal[i]);
+    const Point& lateral = i < n ? unit_across[i] : Point{0, 0, 0};
+    Point b = {0, 0, 0};
     for (int k = 0; k < 3; ++k) {
-      plan.left_ring[i][k] = plan.ring[i][k] + sign * step * d[k] / d_length;
-      plan.right_ring[i][k] = plan.ring[i][k] - sign * step * d[k] / d_length;
+      const double mean_normal = sign * d[k] / d_length;
+      const double own_normal = vn > 0 ? sign * vertex_normal[i][k] / vn : mean_normal;
+      switch (separation) {
+        case Separation::CapNormal: b[k] = mean_normal; break;
+        case Separation::CapVertexNormal: b[k] = own_normal; break;
+        case Separation::Across: b[k] = i < n ? lateral[k] : own_normal; break;
+        case Separation::Blend: b[k] = own_normal + lateral[k]; break;
+      }
     }
+    double b_length = norm(b);
+    if (!(b_length > 0)) {
+      b = {sign * d[0] / d_length, sign * d[1] / d_length, sign * d[2] / d_length};
+      b_length = 1;
+    }
+    for (int k = 0; k < 3; ++k) {
+      plan.left_cap[i][k] = q[i][k] + step * b[k] / b_length;
+      plan.right_cap[i][k] = q[i][k] - step * b[k] / b_length;
+    }
+  }
   return plan;
 }
 
@@ -311,49 +381,34 @@ TriangleMesh apply_plans(const TriangleMesh& base, const std::vector<const Plan*
       }
     }
     for (const Index f : plan.left_faces) owner[f] = static_cast<Index>(p);
-    const auto first_ring = static_cast<Index>(out.vertices.size());
-    for (size_t i = 0; i < n; ++i) {
-      out.vertices.push_back(plan.left_ring[i]);
-      out.vertices.push_back(plan.right_ring[i]);
+    // The two copies of the cap, interleaved: left copy of cap point c, then its right copy.
+    const auto first_cap = static_cast<Index>(out.vertices.size());
+    for (size_t c = 0; c < plan.cap_points.size(); ++c) {
+      out.vertices.push_back(plan.left_cap[c]);
+      out.vertices.push_back(plan.right_cap[c]);
     }
     const auto m = static_cast<Index>(n);
     auto left_id = [&](Index i) { return v[static_cast<size_t>(i % m)]; };
     auto right_id = [&](Index i) { return first_copy + i % m; };
-    auto left_ring = [&](Index i) { return first_ring + 2 * (i % m); };
-    auto right_ring = [&](Index i) { return first_ring + 2 * (i % m) + 1; };
+    auto left_cap = [&](Index c) { return first_cap + 2 * c; };
+    auto right_cap = [&](Index c) { return first_cap + 2 * c + 1; };
     auto add = [&](Triangle t) {
       out.triangles.push_back(t);
       owner.push_back(static_cast<Index>(p));
     };
     // Left faces hold v_i -> v_i+1, so the left cap runs against the loop; the right faces
     // hold v'_i+1 -> v'_i, so the right cap runs with it. First a strip from the loop to
-    // the ring, then the ring's triangulation.
+    // the ring (cap points [0, n)), then the cap.
     for (Index i = 0; i < m; ++i) {
-      add({left_id(i + 1), left_id(i), left_ring(i)});
-      add({left_id(i + 1), left_ring(i), left_ring(i + 1)});
-      add({right_id(i), right_id(i + 1), right_ring(i + 1)});
-      add({right_id(i), right_ring(i + 1), right_ring(i)});
+      const Index j = (i + 1) % m;
+      add({left_id(i + 1), left_id(i), left_cap(i)});
+      add({left_id(i + 1), left_cap(i), left_cap(j)});
+      add({right_id(i), right_id(i + 1), right_cap(j)});
+      add({right_id(i), right_cap(j), right_cap(i)});
     }
-    if (!plan.cap_has_centre) {
-      for (const auto& [i, j, k] : plan.cap) {
-        add({left_ring(k), left_ring(j), left_ring(i)});
-        add({right_ring(i), right_ring(j), right_ring(k)});
-      }
-    } else {
-      Point cl = {0, 0, 0}, cr = {0, 0, 0};
-      for (size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k) {
-          cl[k] += plan.left_ring[i][k] / static_cast<double>(n);
-          cr[k] += plan.right_ring[i][k] / static_cast<double>(n);
-        }
-      const auto centre_left = static_cast<Index>(out.vertices.size());
-      out.vertices.push_back(cl);
-      const auto centre_right = static_cast<Index>(out.vertices.size());
-      out.vertices.push_back(cr);
-      for (const auto& c : plan.cap) {
-        add({centre_left, left_ring(c[1]), left_ring(c[0])});
-        add({centre_right, right_ring(c[0]), right_ring(c[1])});
-      }
+    for (const auto& [i, j, k] : plan.cap) {
+      add({left_cap(k), left_cap(j), left_cap(i)});
+      add({right_cap(i), right_cap(j), right_cap(k)});
     }
   }
   out.source_face.assign(out.triangles.size(), -1);
@@ -392,6 +447,9 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     if (options.progress) options.progress(s);
   };
 
+  // When no loop of a round could be removed, the round is tried once more with the
+  // paper's loops (not shortened), whose different paths often allow a valid cap.
+  bool alternate = false;
   for (int round = 1; round <= options.max_rounds; ++round) {
     if (options.count >= 0 && removed >= options.count) break;
     bool any_genus = false;
@@ -399,10 +457,12 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     if (!any_genus) break;
 
     auto t0 = std::chrono::steady_clock::now();
-    const LoopSet loops = compute_loops_hantun(current, name, options.hantun);
+    HantunOptions hantun = options.hantun;
+    if (alternate) hantun.shorten = false;
+    const LoopSet loops = compute_loops_hantun(current, name, hantun);
     result.seconds_loops += seconds_since(t0);
     std::vector<Loop> all = loops.all_loops();
-    if (round == 1) first_loops = all;
+    if (round == 1 && !alternate) first_loops = all;
 
     std::vector<size_t> order;
     for (size_t i = 0; i < all.size(); ++i) {
@@ -457,10 +517,31 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         bool apart = true;
         for (const Index w : l.vertices) apart = apart && !blocked.count(w);
         if (!apart) continue;  // a later attempt or round
+        // The first variant that passes a local check (its own triangles against those
+        // near them); the whole batch is checked again below.
         std::string reason;
-        const double offset = options.offset * (variant[i] == 0 ? 1.0 : 0.25);
-        std::optional<Plan> plan = make_plan(current.mesh, directed, l, offset,
-                                             outward.at(l.component), reason);
+        std::optional<Plan> plan;
+        while (variant[i] < kVariants) {
+          const int v = variant[i];
+          const double offset = options.offset * ((v / kSeparations) % 2 == 0 ? 1.0 : 0.25);
+          const auto separation = static_cast<Separation>(v % kSeparations);
+          const auto shape = static_cast<CapShape>(v / (2 * kSeparations));
+          plan = make_plan(current.mesh, directed, l, offset, outward.at(l.component), separation,
+                           shape, reason);
+          if (!plan) {
+            if (shape != CapShape::MinimumArea) break;
+            variant[i] = 2 * kSeparations;  // too long for it: the next shape
+            continue;
+          }
+          std::vector<Index> trial_owner, focus;
+          const TriangleMesh trial = apply_plans(current.mesh, {&*plan}, trial_owner);
+          for (size_t t = 0; t < trial_owner.size(); ++t)
+            if (trial_owner[t] >= 0) focus.push_back(static_cast<Index>(t));
+          if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus).empty()) break;
+          reason = "every cap tried would intersect the surface or itself";
+          plan.reset();
+          ++variant[i];
+        }
         if (!plan) {
           give_up(i, reason);
           continue;
@@ -485,23 +566,9 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         if (batch.empty()) break;
         std::vector<Index> owner;
         TriangleMesh mesh = apply_plans(current.mesh, batch, owner);
-        if (const char* dump = std::getenv("HTLOOPS_DEBUG_SIMPLIFY_DUMP")) {
-          static int attempt = 0;
-          const std::string path = std::string(dump) + "." + std::to_string(attempt++) + ".off";
-          std::fprintf(stderr, "attempt %s\n", path.c_str());
-          std::FILE* f = std::fopen(path.c_str(), "w");
-          std::fprintf(f, "OFF\n%zu %zu 0\n", mesh.vertices.size(), mesh.triangles.size());
-          for (const Point& x : mesh.vertices) std::fprintf(f, "%.17g %.17g %.17g\n", x[0], x[1], x[2]);
-          for (const Triangle& t : mesh.triangles) std::fprintf(f, "3 %d %d %d\n", t[0], t[1], t[2]);
-          std::fclose(f);
-        }
         std::set<size_t> bad;
         std::string why = "its caps or moved faces would intersect the surface";
         for (const auto& [a, b] : self_intersecting_pairs(mesh.vertices, mesh.triangles)) {
-          if (std::getenv("HTLOOPS_DEBUG_SIMPLIFY"))
-            std::fprintf(stderr, "pair %d (owner %d, %s) %d (owner %d, %s)\n", a, owner[a],
-                         a >= static_cast<Index>(current.mesh.triangles.size()) ? "cap" : "old", b,
-                         owner[b], b >= static_cast<Index>(current.mesh.triangles.size()) ? "cap" : "old");
           if (owner[a] >= 0) bad.insert(batch_plan[owner[a]]);
           if (owner[b] >= 0) bad.insert(batch_plan[owner[b]]);
           if (owner[a] < 0 && owner[b] < 0)
@@ -546,7 +613,13 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       }
       result.seconds_checks += seconds_since(t0);
     }
-    if (!next) break;
+    if (!next) {
+      if (alternate || !options.hantun.shorten) break;
+      alternate = true;
+      --round;
+      continue;
+    }
+    alternate = false;
 
     int done = 0;
     for (size_t p = 0; p < plans.size(); ++p) {
@@ -561,7 +634,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       r.loop_length = l.length;
       r.cap_area = plan.cap_area;
       r.loop_vertices = n;
-      r.vertices_added = 3 * n + (plan.cap_has_centre ? 2 : 0);
+      r.vertices_added = n + 2 * static_cast<Index>(plan.cap_points.size());
       r.faces_added = 2 * static_cast<Index>(plan.cap.size()) + 4 * n;
       result.removed.push_back(r);
       for (const Index w : l.vertices) touched.insert(w);

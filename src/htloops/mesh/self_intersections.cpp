@@ -1,5 +1,6 @@
 #include "htloops/mesh/self_intersections.hpp"
 
+#include <algorithm>
 #include <iterator>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,25 +11,31 @@
 
 namespace htloops {
 
-std::vector<std::pair<Index, Index>> self_intersecting_pairs(const std::vector<Point>& points,
-                                                             const std::vector<Triangle>& triangles,
-                                                             size_t max_pairs) {
+namespace {
+
+// Self-intersecting pairs among the triangles `subset` (ids into `triangles`).
+std::vector<std::pair<Index, Index>> pairs_among(const std::vector<Point>& points,
+                                                 const std::vector<Triangle>& triangles,
+                                                 const std::vector<Index>& subset,
+                                                 size_t max_pairs) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Mesh = CGAL::Surface_mesh<K::Point_3>;
   Mesh mesh;
-  mesh.reserve(static_cast<Mesh::size_type>(points.size()),
-               static_cast<Mesh::size_type>(3 * triangles.size() / 2),
-               static_cast<Mesh::size_type>(triangles.size()));
-  std::vector<Mesh::Vertex_index> v(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-    v[i] = mesh.add_vertex(K::Point_3(points[i][0], points[i][1], points[i][2]));
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    const Triangle& tri = triangles[t];
-    const Mesh::Face_index f = mesh.add_face(v[tri[0]], v[tri[1]], v[tri[2]]);
-    // Faces are added in order, so face index t is triangle t.
-    if (f == Mesh::null_face() || static_cast<size_t>(f.idx()) != t)
+  std::vector<Mesh::Vertex_index> vertex(points.size());
+  std::vector<char> added(points.size(), 0);
+  for (const Index t : subset)
+    for (const Index v : triangles[t])
+      if (!added[v]) {
+        added[v] = 1;
+        vertex[v] = mesh.add_vertex(K::Point_3(points[v][0], points[v][1], points[v][2]));
+      }
+  for (size_t i = 0; i < subset.size(); ++i) {
+    const Triangle& tri = triangles[subset[i]];
+    const Mesh::Face_index f = mesh.add_face(vertex[tri[0]], vertex[tri[1]], vertex[tri[2]]);
+    // Faces are added in order, so face index i is subset[i].
+    if (f == Mesh::null_face() || static_cast<size_t>(f.idx()) != i)
       throw Error(ErrorKind::Internal,
-                  "self-intersection test: triangle " + std::to_string(t) +
+                  "self-intersection test: triangle " + std::to_string(subset[i]) +
                       " does not fit a manifold oriented surface");
   }
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> found;
@@ -40,8 +47,54 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs(const std::vector<P
     PMP::self_intersections(mesh, std::back_inserter(found));
   std::vector<std::pair<Index, Index>> pairs;
   pairs.reserve(found.size());
-  for (const auto& [a, b] : found)
-    pairs.emplace_back(static_cast<Index>(a.idx()), static_cast<Index>(b.idx()));
+  for (const auto& [a, b] : found) pairs.emplace_back(subset[a.idx()], subset[b.idx()]);
+  return pairs;
+}
+
+}  // namespace
+
+std::vector<std::pair<Index, Index>> self_intersecting_pairs(const std::vector<Point>& points,
+                                                             const std::vector<Triangle>& triangles,
+                                                             size_t max_pairs) {
+  std::vector<Index> all(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) all[t] = static_cast<Index>(t);
+  return pairs_among(points, triangles, all, max_pairs);
+}
+
+std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
+    const std::vector<Point>& points, const std::vector<Triangle>& triangles,
+    const std::vector<Index>& focus) {
+  if (focus.empty()) return {};
+  Point lo = points[triangles[focus[0]][0]], hi = lo;
+  for (const Index t : focus)
+    for (const Index v : triangles[t])
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], points[v][k]);
+        hi[k] = std::max(hi[k], points[v][k]);
+      }
+  std::vector<char> in_focus(triangles.size(), 0);
+  for (const Index t : focus) in_focus[t] = 1;
+  std::vector<Index> near;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    bool meets = true;
+    for (int k = 0; k < 3 && meets; ++k) {
+      const double a = points[triangles[t][0]][k], b = points[triangles[t][1]][k],
+                   c = points[triangles[t][2]][k];
+      meets = std::max({a, b, c}) >= lo[k] && std::min({a, b, c}) <= hi[k];
+    }
+    if (meets || in_focus[t]) near.push_back(static_cast<Index>(t));
+  }
+  std::vector<std::pair<Index, Index>> candidates;
+  try {
+    candidates = pairs_among(points, triangles, near, 0);
+  } catch (const Error&) {
+    // The nearby triangles do not form a surface CGAL can hold (two fans of one vertex
+    // without a shared edge): test them all.
+    candidates = self_intersecting_pairs(points, triangles);
+  }
+  std::vector<std::pair<Index, Index>> pairs;
+  for (const auto& pr : candidates)
+    if (in_focus[pr.first] || in_focus[pr.second]) pairs.push_back(pr);
   return pairs;
 }
 

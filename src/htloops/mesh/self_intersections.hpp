@@ -16,4 +16,11 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs(
     const std::vector<Point>& points, const std::vector<Triangle>& triangles,
     size_t max_pairs = 0);
 
+// The same, restricted to pairs with at least one triangle in `focus`: only the triangles
+// whose bounding boxes meet the focus's bounding box are tested, so that checking a local
+// change of a large mesh costs little.
+std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
+    const std::vector<Point>& points, const std::vector<Triangle>& triangles,
+    const std::vector<Index>& focus);
+
 }  // namespace htloops

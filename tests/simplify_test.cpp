@@ -1,0 +1,132 @@
+// Topology simplification: surgery along handle and tunnel loops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "htloops/apps/simplify.hpp"
+#include "htloops/mesh/self_intersections.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "synthetic.hpp"
+
+namespace htloops {
+namespace {
+
+int total_genus(const Surface& s) {
+  int g = 0;
+  for (const SurfaceComponent& c : s.components) g += c.genus;
+  return g;
+}
+
+// Checks what every output must be: closed, manifold, oriented (validate_surface throws
+// otherwise), without self-intersections, of the reported genus.
+Surface check_valid(const SimplifyResult& r) {
+  Surface out = validate_surface(r.mesh, "output");
+  EXPECT_EQ(out.reoriented_triangles, 0);
+  EXPECT_TRUE(self_intersecting_pairs(out.mesh.vertices, out.mesh.triangles).empty());
+  std::vector<int> genus;
+  for (const SurfaceComponent& c : out.components) genus.push_back(c.genus);
+  EXPECT_EQ(genus, r.genus_after);
+  return out;
+}
+
+TEST(Simplify, CuttingTheTorusHandleLeavesASphereWithTwoCaps) {
+  const double R = 2.0, r = 0.5;
+  const Surface s = validate_surface(testing::make_torus(48, 16, R, r), "torus");
+  SimplifyOptions o;
+  o.handles = true;
+  o.tunnels = false;
+  o.count = 1;
+  const SimplifyResult res = simplify_topology(s, "torus", o);
+  ASSERT_EQ(res.removed.size(), 1u);
+  const Removal& cut = res.removed[0];
+  EXPECT_EQ(cut.kind, LoopKind::Handle);
+  // The meridian has 16 vertices and length about 2 pi r; its cap is about the flat disk
+  // it bounds (a cap that wandered off the disk would be larger).
+  EXPECT_EQ(cut.loop_vertices, 16);
+  EXPECT_NEAR(cut.loop_length, 2 * std::numbers::pi * r, 0.05 * r);
+  const double disk = cut.loop_length * cut.loop_length / (4 * std::numbers::pi);
+  EXPECT_GT(cut.cap_area, 0.9 * disk);
+  EXPECT_LT(cut.cap_area, 1.05 * disk);
+  EXPECT_EQ(res.genus_before, std::vector<int>{1});
+  EXPECT_EQ(res.genus_after, std::vector<int>{0});
+  const Surface out = check_valid(res);
+  EXPECT_EQ(total_genus(out), 0);
+  EXPECT_EQ(out.mesh.vertices.size(), s.mesh.vertices.size() + static_cast<size_t>(cut.vertices_added));
+  EXPECT_EQ(out.mesh.triangles.size(), s.mesh.triangles.size() + static_cast<size_t>(cut.faces_added));
+}
+
+TEST(Simplify, FillingTheTorusTunnelSpansTheHole) {
+  const double R = 2.0, r = 0.5;
+  const Surface s = validate_surface(testing::make_torus(48, 16, R, r), "torus");
+  SimplifyOptions o;
+  o.handles = false;
+  o.tunnels = true;
+  const SimplifyResult res = simplify_topology(s, "torus", o);
+  ASSERT_EQ(res.removed.size(), 1u);
+  EXPECT_EQ(res.removed[0].kind, LoopKind::Tunnel);
+  // A loop around the hole, near the inner equator (length about 2 pi (R - r)), bounding
+  // about a flat disk in the hole.
+  const double length = res.removed[0].loop_length;
+  EXPECT_GT(length, 2 * std::numbers::pi * (R - r) * 0.99);
+  EXPECT_LT(length, 2 * std::numbers::pi * (R - r) * 1.05);
+  const double disk = length * length / (4 * std::numbers::pi);
+  EXPECT_GT(res.removed[0].cap_area, 0.9 * disk);
+  EXPECT_LT(res.removed[0].cap_area, 1.05 * disk);
+  EXPECT_EQ(total_genus(check_valid(res)), 0);
+}
+
+TEST(Simplify, Genus0OnTwoTorusComponentsAndMaxLengthSelects) {
+  // Two tori of different sizes: --max-length between their handle lengths removes only
+  // the small one's handle (its tunnel is longer), --genus0 both components' genus.
+  TriangleMesh small = testing::make_torus(40, 12, 1.0, 0.2);
+  TriangleMesh big = testing::make_torus(40, 12, 3.0, 0.8);
+  for (Point& p : big.vertices) p[0] += 10;
+  const Surface s = validate_surface(testing::disjoint_union(small, big), "two");
+  SimplifyOptions o;
+  o.max_length = 2.0;  // small meridian 2*pi*0.2 = 1.26; all other loops are longer
+  const SimplifyResult one = simplify_topology(s, "two", o);
+  ASSERT_EQ(one.removed.size(), 1u);
+  EXPECT_EQ(one.removed[0].component, 0);
+  EXPECT_EQ(one.genus_after, (std::vector<int>{0, 1}));
+  check_valid(one);
+  // The big torus's loops were not touched: they are kept, with their vertex ids.
+  int kept_big = 0;
+  for (const Loop& l : one.kept) kept_big += l.component != 0;
+  EXPECT_EQ(kept_big, 2);
+
+  SimplifyOptions all;
+  all.genus0 = true;
+  const SimplifyResult zero = simplify_topology(s, "two", all);
+  EXPECT_EQ(zero.genus_after, (std::vector<int>{0, 0}));
+  EXPECT_EQ(zero.removed.size(), 2u);
+  check_valid(zero);
+}
+
+TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
+  // A tetrahedron floats in the torus's hole, across the plane of the inner equator: every
+  // cap tried for the tunnel runs through it, so the fill is refused and the output is the
+  // input, valid.
+  const TriangleMesh torus = testing::make_torus(48, 16, 2.0, 0.5);
+  const Surface s = validate_surface(
+      testing::disjoint_union(testing::make_tetrahedron({-0.3, -0.3, -0.3}, 0.6), torus), "t");
+  SimplifyOptions o;
+  o.handles = false;
+  o.tunnels = true;
+  const SimplifyResult res = simplify_topology(s, "t", o);
+  EXPECT_TRUE(res.removed.empty());
+  ASSERT_EQ(res.refused.size(), 1u);
+  EXPECT_EQ(res.refused[0].kind, LoopKind::Tunnel);
+  EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
+  EXPECT_EQ(res.genus_after, (std::vector<int>{0, 1}));
+  EXPECT_EQ(res.mesh.vertices, s.mesh.vertices);
+  EXPECT_EQ(res.mesh.triangles, s.mesh.triangles);
+  check_valid(res);
+  // Its handle can still be cut.
+  o.handles = true;
+  o.tunnels = false;
+  EXPECT_EQ(simplify_topology(s, "t", o).genus_after, (std::vector<int>{0, 0}));
+}
+
+}  // namespace
+}  // namespace htloops
