@@ -239,3 +239,47 @@ INSTANTIATE_TEST_SUITE_P(Shared, FeatureFile,
                          });
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SimplifyRefusesBadRequestsAndKeepsOutputs) {
+  const fs::path out = scratch() / "keep.off";
+  { std::ofstream(out) << "old"; }
+  // Nothing to remove was named.
+  CliRun r = run("simplify -q " + data("good/cfwen__eight.off") + " -o " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--genus0"), std::string::npos) << r.err;
+  // A broken input: its own exit code, and the old output stays.
+  r = run("simplify -q --genus0 " + data("bad/cfwen__eight.hole.off") + " -o " + out.string());
+  EXPECT_EQ(r.code, 8);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(slurp(out), "old");
+  // An output format that does not exist.
+  r = run("simplify -q --genus0 " + data("good/cfwen__eight.off") + " -o " + (scratch() / "x.xyz").string());
+  EXPECT_EQ(r.code, 15);
+  EXPECT_NE(r.err.find("unknown mesh format"), std::string::npos) << r.err;
+}
+
+TEST(Cli, SimplifyReportsWhatItRemoved) {
+  const fs::path out = scratch() / "eight0.ply", json = scratch() / "eight0.json";
+  const CliRun r = run("simplify -q --count 1 --handles " + data("good/cfwen__eight.off") + " -o " +
+                       out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json rep = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(rep["input"]["genus"], nlohmann::json::array({2}));
+  EXPECT_EQ(rep["output"]["genus"], nlohmann::json::array({1}));
+  ASSERT_EQ(rep["removed"].size(), 1u);
+  const auto& removed = rep["removed"][0];
+  EXPECT_EQ(removed["kind"], "handle");
+  EXPECT_EQ(removed["operation"], "cut");
+  EXPECT_GT(removed["loop_length"].get<double>(), 0);
+  EXPECT_GT(removed["cap_area"].get<double>(), 0);
+  EXPECT_GT(removed["vertices_added"].get<int>(), 0);
+  // The written mesh is the one reported.
+  const CliRun loops = run("loops -q " + out.string());
+  EXPECT_EQ(loops.code, 0);
+  EXPECT_NE(loops.out.find("genus 1"), std::string::npos) << loops.out;
+}
+
+}  // namespace

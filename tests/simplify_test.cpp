@@ -128,5 +128,47 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   EXPECT_EQ(simplify_topology(s, "t", o).genus_after, (std::vector<int>{0, 0}));
 }
 
+TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
+  // The papers' method on a torus: a loop's feature is a band around it; the tets on the
+  // band's side move to the other side, and the torus becomes a sphere (outward, valid).
+  // Here the handle's band leaves edges on four faces and the tunnel's works.
+  const Surface s = validate_surface(testing::make_torus(64, 16, 2.0, 0.3), "torus");
+  SimplifyOptions o;
+  o.method = SimplifyMethod::Volume;
+  o.genus0 = true;
+  const SimplifyResult res = simplify_topology(s, "torus", o);
+  ASSERT_EQ(res.removed.size(), 1u) << (res.refused.empty() ? "" : res.refused[0].reason);
+  EXPECT_GT(res.removed[0].faces_added, 0);
+  EXPECT_EQ(res.genus_after, std::vector<int>{0});
+  const Surface out = check_valid(res);
+  double volume = 0;
+  for (const Triangle& t : out.mesh.triangles) {
+    const Point &a = out.mesh.vertices[t[0]], &b = out.mesh.vertices[t[1]], &c = out.mesh.vertices[t[2]];
+    volume += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+              a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  // Outward (positive), and more than the torus's 2 pi^2 R r^2 after a fill (tets of the
+  // hole joined the solid), less after a cut.
+  const double torus = 2 * std::numbers::pi * std::numbers::pi * 2.0 * 0.09;
+  EXPECT_GT(volume / 6, 0);
+  if (res.removed[0].kind == LoopKind::Tunnel)
+    EXPECT_GT(volume / 6, 1.05 * torus);
+  else
+    EXPECT_LT(volume / 6, 0.99 * torus);
+  EXPECT_EQ(out.unreferenced_vertices, 0);
+
+  // On a coarser torus both loops' moved tets leave edges on four faces: refused, mesh
+  // unchanged, while surgery removes one.
+  const Surface coarse = validate_surface(testing::make_torus(48, 16, 2.0, 0.5), "coarse");
+  const SimplifyResult refused = simplify_topology(coarse, "coarse", o);
+  EXPECT_TRUE(refused.removed.empty());
+  ASSERT_FALSE(refused.refused.empty());
+  EXPECT_NE(refused.refused[0].reason.find("not manifold"), std::string::npos)
+      << refused.refused[0].reason;
+  EXPECT_EQ(refused.mesh.triangles, coarse.mesh.triangles);
+  o.method = SimplifyMethod::Surgery;
+  EXPECT_EQ(simplify_topology(coarse, "coarse", o).genus_after, std::vector<int>{0});
+}
+
 }  // namespace
 }  // namespace htloops

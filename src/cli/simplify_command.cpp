@@ -19,7 +19,7 @@
 namespace {
 
 struct SimplifyArgs {
-  std::string mesh, output, json;
+  std::string mesh, output, json, method = "surgery";
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false;
@@ -58,6 +58,7 @@ int run_simplify(const SimplifyArgs& a) {
     options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
   options.hantun.threads = a.threads;
   options.offset = a.offset;
+  options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
     options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
     options.hantun.progress = options.progress;
@@ -92,6 +93,7 @@ int run_simplify(const SimplifyArgs& a) {
     for (const Removal& r : result.removed)
       report["removed"].push_back({{"kind", loop_kind_name(r.kind)},
                                    {"operation", r.kind == LoopKind::Handle ? "cut" : "fill"},
+                                   {"method", a.method},
                                    {"component", r.component},
                                    {"round", r.round},
                                    {"loop_length", r.loop_length},
@@ -149,6 +151,11 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_option("--json", args->json,
                   "write what was removed (kind, loop length, cap area, vertices added), what "
                   "was refused and why, and the input loops kept unchanged");
+  sub->add_option("--method", args->method,
+                  "surgery: cut along the loop and cap both sides (default); volume: the papers' "
+                  "method, move the tetrahedra whose four vertices are on the loop's feature to "
+                  "the other side")
+      ->check(CLI::IsMember({"surgery", "volume"}));
   sub->add_option("--offset", args->offset,
                   "how far the two copies of a loop vertex move apart, times the distance to "
                   "its nearest neighbour (then a quarter of it, if that fails)")

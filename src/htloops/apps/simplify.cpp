@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "htloops/apps/features.hpp"
+#include "htloops/apps/simplify_volume.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 
@@ -411,12 +413,10 @@ TriangleMesh apply_plans(const TriangleMesh& base, const std::vector<const Plan*
       add({right_cap(i), right_cap(j), right_cap(k)});
     }
   }
-  out.source_face.assign(out.triangles.size(), -1);
+  // Faces are named by their index in the new mesh (messages about it say "face N").
+  out.source_face.resize(out.triangles.size());
+  for (size_t t = 0; t < out.triangles.size(); ++t) out.source_face[t] = static_cast<Index>(t);
   out.source_line.assign(out.triangles.size(), 0);
-  for (size_t t = 0; t < std::min(base.source_face.size(), base.triangles.size()); ++t) {
-    out.source_face[t] = base.source_face[t];
-    out.source_line[t] = base.source_line[t];
-  }
   return out;
 }
 
@@ -474,6 +474,63 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     if (order.empty()) break;
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return all[a].length < all[b].length; });
+
+    if (options.method == SimplifyMethod::Volume) {
+      // One loop per round: the shortest whose feature's tets can move.
+      round_refusals.clear();
+      FeatureOptions fo;
+      fo.ratio = options.feature_ratio;
+      const FeatureSet features = compute_features(current, loops, fo);
+      t0 = std::chrono::steady_clock::now();
+      std::optional<Surface> next;
+      for (const size_t i : order) {
+        const Loop& l = all[i];
+        const size_t c = component_index.at(l.component);
+        std::string reason;
+        std::optional<VolumeRemoval> vr = remove_feature_by_tets(
+            current, static_cast<Index>(c), features.features[i], options.hantun.volume, name, reason);
+        if (vr) {
+          try {
+            Surface s = validate_surface(vr->mesh, name);
+            std::vector<int> expected = genus;
+            --expected[c];
+            if (s.reoriented_triangles != 0 || genus_by_component(s) != expected)
+              reason = "moving the feature's tetrahedra does not lower the genus by one";
+            else if (!self_intersecting_pairs(s.mesh.vertices, s.mesh.triangles).empty())
+              reason = "moving the feature's tetrahedra gives a self-intersecting surface";
+            else
+              next = std::move(s);
+          } catch (const Error& e) {
+            reason = std::string("moving the feature's tetrahedra leaves no valid surface: ") + e.what();
+          }
+        }
+        if (!next) {
+          round_refusals.push_back({l.kind, l.component, round, l.length, reason});
+          continue;
+        }
+        Removal r;
+        r.kind = l.kind;
+        r.component = l.component;
+        r.round = round;
+        r.loop_length = l.length;
+        r.cap_area = vr->new_area;
+        r.loop_vertices = static_cast<Index>(l.vertices.size());
+        r.vertices_added = vr->vertices_added;
+        r.faces_added = vr->faces_added;
+        result.removed.push_back(r);
+        for (const Index f : features.features[i].faces)
+          for (const Index w : current.mesh.triangles[f]) touched.insert(w);
+        --genus[c];
+        ++removed;
+        break;
+      }
+      result.seconds_checks += seconds_since(t0);
+      if (!next) break;
+      say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra");
+      current = std::move(*next);
+      result.rounds = round;
+      continue;
+    }
 
     // Choose the shortest loops that are apart from each other, operate, check, and drop
     // the removals that broke something; a dropped one is tried again with the vertex
@@ -657,6 +714,28 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     bool untouched = true;
     for (const Index w : l.vertices) untouched = untouched && !touched.count(w);
     if (untouched) result.kept.push_back(l);
+  }
+  // Moving tets can leave surface vertices inside the solid (or outside it), on no face:
+  // they are dropped, and the remaining ids renumbered in order (TetGen, for one, refuses
+  // files with unused vertices). Vertices the input itself left unused stay.
+  if (options.method == SimplifyMethod::Volume) {
+    std::vector<char> used_before(input.mesh.vertices.size(), 0), used(result.mesh.vertices.size(), 0);
+    for (const Triangle& t : input.mesh.triangles)
+      for (const Index v : t) used_before[v] = 1;
+    for (const Triangle& t : result.mesh.triangles)
+      for (const Index v : t) used[v] = 1;
+    result.vertex_map.assign(result.mesh.vertices.size(), -1);
+    std::vector<Point> kept_points;
+    for (size_t v = 0; v < result.mesh.vertices.size(); ++v)
+      if (used[v] || (v < used_before.size() && !used_before[v])) {
+        result.vertex_map[v] = static_cast<Index>(kept_points.size());
+        kept_points.push_back(result.mesh.vertices[v]);
+      }
+    result.mesh.vertices = std::move(kept_points);
+    for (Triangle& t : result.mesh.triangles)
+      for (Index& v : t) v = result.vertex_map[v];
+    for (Loop& l : result.kept)
+      for (Index& v : l.vertices) v = result.vertex_map[v];
   }
   return result;
 }

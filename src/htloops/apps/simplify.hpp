@@ -18,7 +18,14 @@
 
 namespace htloops {
 
+enum class SimplifyMethod {
+  Surgery,  // cut along the loop, cap both sides (default)
+  Volume,   // the papers' method: move the feature's tetrahedra to the other side
+};
+
 struct SimplifyOptions {
+  SimplifyMethod method = SimplifyMethod::Surgery;
+  double feature_ratio = 1.2;  // Volume: the features' sweep ratio (apps/features.hpp)
   bool handles = true;   // which kinds may be removed
   bool tunnels = true;
   // Remove loops up to this length (absolute units of the mesh).
@@ -41,7 +48,7 @@ struct Removal {
   Index component = 0;        // component of the input surface
   int round = 0;
   double loop_length = 0;
-  double cap_area = 0;        // area of one of the two caps
+  double cap_area = 0;        // area of one of the two caps (Volume: of all new faces)
   Index loop_vertices = 0;
   Index vertices_added = 0;
   Index faces_added = 0;
@@ -56,7 +63,10 @@ struct Refusal {
 };
 
 struct SimplifyResult {
-  TriangleMesh mesh;               // vertices [0, #input) keep their ids; new ones follow
+  // Surgery: vertices [0, #input) keep their ids, new ones follow. Volume: vertices left on
+  // no face are dropped, and vertex_map gives each old id's new one (-1: dropped).
+  TriangleMesh mesh;
+  std::vector<Index> vertex_map;
   std::vector<int> genus_before;   // per component, in Surface::components order
   std::vector<int> genus_after;
   std::vector<Removal> removed;

@@ -1,0 +1,112 @@
+#include "htloops/apps/simplify_volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/core/predicates.hpp"
+#include "htloops/loops/loop_set.hpp"
+#include "htloops/mesh/component_mesh.hpp"
+
+namespace htloops {
+
+std::optional<VolumeRemoval> remove_feature_by_tets(const Surface& surface, Index component,
+                                                    const Feature& feature,
+                                                    const VolumeOptions& volume,
+                                                    const std::string& name,
+                                                    std::string& reason) {
+  const ComponentMesh mesh = extract_component(surface, component);
+  VolumeComplex complex =
+      build_volume_tetgen(mesh.points, mesh.triangles, name, volume, &mesh.global_vertex);
+  const Index n = complex.num_surface_vertices;
+
+  // Local ids of the feature's vertices.
+  std::vector<char> on_feature(complex.points.size(), 0);
+  std::vector<Index> local_of(surface.mesh.vertices.size(), -1);
+  for (Index v = 0; v < n; ++v) local_of[mesh.global_vertex[v]] = v;
+  for (const Index f : feature.faces)
+    for (const Index g : surface.mesh.triangles[f])
+      if (local_of[g] >= 0) on_feature[local_of[g]] = 1;
+
+  const std::int8_t from = feature.kind == LoopKind::Handle ? 1 : 0;
+  VolumeRemoval result;
+  for (size_t t = 0; t < complex.tets.size(); ++t) {
+    if (complex.inside[t] != from) continue;
+    bool all = true;
+    for (const Index v : complex.tets[t]) all = all && v < n && on_feature[v];
+    if (!all) continue;
+    complex.inside[t] = static_cast<std::int8_t>(1 - from);
+    ++result.tets_moved;
+  }
+  if (result.tets_moved == 0) {
+    reason = "no tetrahedron has its four vertices on the feature";
+    return std::nullopt;
+  }
+
+  // The new surface: faces of inside tets whose neighbour is outside, turned so that the
+  // inside tet's fourth vertex lies behind them (exact orientation).
+  std::vector<Index> global_of(complex.points.size(), -1);
+  for (Index v = 0; v < n; ++v) global_of[v] = mesh.global_vertex[v];
+  TriangleMesh out;
+  out.vertices = surface.mesh.vertices;
+  out.format = surface.mesh.format;
+  for (size_t t = 0; t < surface.mesh.triangles.size(); ++t)
+    if (surface.component_of_triangle[t] != surface.components[component].id)
+      out.triangles.push_back(surface.mesh.triangles[t]);
+  auto global = [&](Index v) {
+    if (global_of[v] < 0) {  // a Steiner point becomes a surface vertex
+      global_of[v] = static_cast<Index>(out.vertices.size());
+      out.vertices.push_back(complex.points[v]);
+      ++result.vertices_added;
+    }
+    return global_of[v];
+  };
+  for (size_t t = 0; t < complex.tets.size(); ++t) {
+    if (complex.inside[t] != 1) continue;
+    for (int i = 0; i < 4; ++i) {
+      const Index u = complex.neighbors[t][i];
+      if (u >= 0 && complex.inside[u] == 1) continue;
+      Triangle f = {complex.tets[t][(i + 1) % 4], complex.tets[t][(i + 2) % 4],
+                    complex.tets[t][(i + 3) % 4]};
+      const Index apex = complex.tets[t][i];
+      // orient3d(a, b, c, d) > 0 when d lies below the plane of (a, b, c) seen with a, b, c
+      // counterclockwise (Shewchuk); the apex must lie behind an outward face.
+      if (orient3d_exact(complex.points[f[0]], complex.points[f[1]], complex.points[f[2]],
+                         complex.points[apex]) < 0)
+        std::swap(f[1], f[2]);
+      const Triangle g = {global(f[0]), global(f[1]), global(f[2])};
+      out.triangles.push_back(g);
+    }
+  }
+  // New faces and their area: those that are not faces of the input.
+  {
+    std::vector<std::array<Index, 3>> input;
+    for (const Triangle& t : surface.mesh.triangles) {
+      std::array<Index, 3> k = t;
+      std::sort(k.begin(), k.end());
+      input.push_back(k);
+    }
+    std::sort(input.begin(), input.end());
+    for (const Triangle& t : out.triangles) {
+      std::array<Index, 3> k = t;
+      std::sort(k.begin(), k.end());
+      if (std::binary_search(input.begin(), input.end(), k)) continue;
+      ++result.faces_added;
+      const Point& a = out.vertices[t[0]];
+      const Point& b = out.vertices[t[1]];
+      const Point& c = out.vertices[t[2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      result.new_area += 0.5 * std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) +
+                                         std::pow(u[2] * w[0] - u[0] * w[2], 2) +
+                                         std::pow(u[0] * w[1] - u[1] * w[0], 2));
+    }
+  }
+  out.source_face.resize(out.triangles.size());
+  for (size_t t = 0; t < out.triangles.size(); ++t) out.source_face[t] = static_cast<Index>(t);
+  out.source_line.assign(out.triangles.size(), 0);
+  result.mesh = std::move(out);
+  return result;
+}
+
+}  // namespace htloops
