@@ -9,6 +9,10 @@ tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside
 = cycles to walks and shortening), total seconds, peak memory (htloops and its TetGen
 children), total handle and tunnel length (absolute and over the bounding-box diagonal),
 and the verdict of ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
+
+--simplify adds `htloops simplify` columns: seconds and resulting genus of --genus0 by
+surgery (the default) and by the papers' volume method, and seconds of --count 1
+(meshes above 150k faces are skipped: each round recomputes the loops).
 """
 import argparse
 import json
@@ -63,6 +67,20 @@ def run_one(htloops, mesh, out_dir, extra, referee, timeout):
     return row
 
 
+def simplify_one(htloops, mesh, out_dir, flags, timeout):
+    """[seconds, "genus before -> after (refused)"] of one `htloops simplify` run."""
+    out = os.path.join(out_dir, "simplified.off")
+    report = os.path.join(out_dir, "simplified.json")
+    r = subprocess.run([htloops, "simplify", mesh, "-o", out, "--json", report, "-q"] + flags,
+                       capture_output=True, text=True, timeout=timeout)
+    if r.returncode != 0:
+        return ["exit %d" % r.returncode, ""]
+    j = json.load(open(report))
+    refused = " (%d refused)" % len(j["refused"]) if j["refused"] else ""
+    return ["%.2f" % j["seconds"]["total"],
+            "%d -> %d%s" % (sum(j["input"]["genus"]), sum(j["output"]["genus"]), refused)]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
@@ -73,6 +91,9 @@ def main():
     ap.add_argument("--compare", action="store_true",
                     help="also run without refinements (section 5.1 of the paper) and with "
                          "the paper's refinements only (no shortening): extra length columns")
+    ap.add_argument("--simplify", action="store_true",
+                    help="also time `htloops simplify` (--genus0 by surgery and by the volume "
+                         "method, --count 1)")
     ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
     a = ap.parse_args()
     referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
@@ -88,6 +109,10 @@ def main():
                 ("paper R1+R2", ["--no-shorten"])] if a.compare else []
     for name, _ in variants:
         header += ["h %s" % name, "t %s" % name]
+    simplify_runs = [("genus0", ["--genus0"]), ("volume genus0", ["--genus0", "--method", "volume"]),
+                     ("count 1", ["--count", "1"])] if a.simplify else []
+    for name, _ in simplify_runs:
+        header += ["%s s" % name, "%s genus" % name]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     sys.stdout.flush()
@@ -99,7 +124,7 @@ def main():
                 cells = [m, "", ""] + [""] * len(stage_names) + \
                         ["%.1f" % row["wall"], "", "", "", "", "",
                          "htloops exit %d: %s" % (row["exit"], row["error"])] + \
-                        [""] * (2 * len(variants))
+                        [""] * (2 * len(variants) + 2 * len(simplify_runs))
             else:
                 s = row["stages"]
                 cells = ([m, str(row["faces"]), str(row["genus"])] +
@@ -117,6 +142,12 @@ def main():
                                 None, a.timeout)
                     cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0
                               else ["exit %d" % v["exit"]] * 2)
+                for _, flags in simplify_runs:
+                    if row["faces"] > 150000:
+                        cells += ["skipped (large)"] * 2
+                        continue
+                    cells += simplify_one(a.htloops, os.path.join(a.data, m), out_dir, flags,
+                                          a.timeout)
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 

@@ -89,11 +89,14 @@ int run_simplify(const SimplifyArgs& a) {
                         {"triangles", result.mesh.triangles.size()},
                         {"genus", result.genus_after}};
     report["rounds"] = result.rounds;
+    report["vertex_ids"] = result.vertex_map.empty()
+                               ? "input ids kept; added vertices follow"
+                               : "renumbered: vertices left on no face by the volume method were dropped";
     report["removed"] = nlohmann::json::array();
     for (const Removal& r : result.removed)
       report["removed"].push_back({{"kind", loop_kind_name(r.kind)},
                                    {"operation", r.kind == LoopKind::Handle ? "cut" : "fill"},
-                                   {"method", a.method},
+                                   {"method", r.method == SimplifyMethod::Volume ? "volume" : "surgery"},
                                    {"component", r.component},
                                    {"round", r.round},
                                    {"loop_length", r.loop_length},

@@ -181,15 +181,32 @@ constexpr int kSeparations = 4;
 enum class CapShape { MinimumArea, Harmonic, Cone };
 constexpr int kCapShapes = 3;
 constexpr int kHarmonicRings = 4;
-// The variants tried for a loop, in order: for each cap shape, each separation with
-// options.offset, then with a quarter of it.
-constexpr int kVariants = 2 * kSeparations * kCapShapes;
+// How deep the ring lies below the surface, times the distance from a loop vertex to its
+// nearest neighbour: thin bridges and blades need shallow rings.
+constexpr double kDepths[] = {0.5, 0.1, 0.02};
+constexpr int kNumDepths = 3;
+constexpr int kPerShape = kSeparations * 2 * kNumDepths;
+// The variants tried for a loop, in order: for each cap shape and depth, each separation
+// with options.offset, then with a quarter of it.
+constexpr int kVariants = kPerShape * kCapShapes;
+
+struct Variant {
+  Separation separation;
+  double offset_factor;
+  double depth;
+  CapShape shape;
+};
+Variant variant_of(int v) {
+  return {static_cast<Separation>(v % kSeparations), (v / kSeparations) % 2 == 0 ? 1.0 : 0.25,
+          kDepths[(v / (2 * kSeparations)) % kNumDepths], static_cast<CapShape>(v / kPerShape)};
+}
 
 // `outward` is +1 if the winding of the loop's component makes normals point out of the
 // solid, -1 if into it.
 std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& directed,
-                              const Loop& loop, double offset, double outward,
-                              Separation separation, CapShape cap, std::string& reason) {
+                              const Loop& loop, double offset, double depth_factor,
+                              double outward, Separation separation, CapShape cap,
+                              std::string& reason) {
   const std::vector<Index>& v = loop.vertices;
   const size_t n = v.size();
   if (n < 3) {
@@ -268,7 +285,7 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
   plan.touched_vertices.assign(touched.begin(), touched.end());
   // One step and one depth for the whole loop, so that the two caps are parallel copies.
   const double step = offset * room;
-  const double depth = (loop.kind == LoopKind::Tunnel ? 0.5 : -0.5) * outward * room;
+  const double depth = (loop.kind == LoopKind::Tunnel ? 1.0 : -1.0) * depth_factor * outward * room;
   for (size_t i = 0; i < n; ++i) {
     const Point& p = mesh.vertices[v[i]];
     for (int k = 0; k < 3; ++k) {
@@ -447,9 +464,12 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     if (options.progress) options.progress(s);
   };
 
-  // When no loop of a round could be removed, the round is tried once more with the
-  // paper's loops (not shortened), whose different paths often allow a valid cap.
-  bool alternate = false;
+  // When no loop of a round could be removed by surgery, the round is tried again with the
+  // paper's loops (not shortened), whose different paths often allow a valid cap, and then
+  // with the volume method on the shortened loops.
+  enum Fallback { kNone, kUnshortened, kVolume };
+  int fallback = kNone;
+  bool used_volume = false;
   for (int round = 1; round <= options.max_rounds; ++round) {
     if (options.count >= 0 && removed >= options.count) break;
     bool any_genus = false;
@@ -458,11 +478,11 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
 
     auto t0 = std::chrono::steady_clock::now();
     HantunOptions hantun = options.hantun;
-    if (alternate) hantun.shorten = false;
+    if (fallback == kUnshortened) hantun.shorten = false;
     const LoopSet loops = compute_loops_hantun(current, name, hantun);
     result.seconds_loops += seconds_since(t0);
     std::vector<Loop> all = loops.all_loops();
-    if (round == 1 && !alternate) first_loops = all;
+    if (round == 1 && fallback == kNone) first_loops = all;
 
     std::vector<size_t> order;
     for (size_t i = 0; i < all.size(); ++i) {
@@ -475,9 +495,10 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return all[a].length < all[b].length; });
 
-    if (options.method == SimplifyMethod::Volume) {
+    if (options.method == SimplifyMethod::Volume || fallback == kVolume) {
       // One loop per round: the shortest whose feature's tets can move.
-      round_refusals.clear();
+      used_volume = true;
+      if (fallback != kVolume) round_refusals.clear();  // else keep surgery's reasons too
       FeatureOptions fo;
       fo.ratio = options.feature_ratio;
       const FeatureSet features = compute_features(current, loops, fo);
@@ -509,6 +530,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
           continue;
         }
         Removal r;
+        r.method = SimplifyMethod::Volume;
         r.kind = l.kind;
         r.component = l.component;
         r.round = round;
@@ -526,6 +548,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       }
       result.seconds_checks += seconds_since(t0);
       if (!next) break;
+      fallback = kNone;
       say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra");
       current = std::move(*next);
       result.rounds = round;
@@ -579,15 +602,12 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         std::string reason;
         std::optional<Plan> plan;
         while (variant[i] < kVariants) {
-          const int v = variant[i];
-          const double offset = options.offset * ((v / kSeparations) % 2 == 0 ? 1.0 : 0.25);
-          const auto separation = static_cast<Separation>(v % kSeparations);
-          const auto shape = static_cast<CapShape>(v / (2 * kSeparations));
-          plan = make_plan(current.mesh, directed, l, offset, outward.at(l.component), separation,
-                           shape, reason);
+          const Variant var = variant_of(variant[i]);
+          plan = make_plan(current.mesh, directed, l, options.offset * var.offset_factor,
+                           var.depth, outward.at(l.component), var.separation, var.shape, reason);
           if (!plan) {
-            if (shape != CapShape::MinimumArea) break;
-            variant[i] = 2 * kSeparations;  // too long for it: the next shape
+            if (var.shape != CapShape::MinimumArea) break;
+            variant[i] = kPerShape;  // too long for it: the next shape
             continue;
           }
           std::vector<Index> trial_owner, focus;
@@ -671,12 +691,16 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       result.seconds_checks += seconds_since(t0);
     }
     if (!next) {
-      if (alternate || !options.hantun.shorten) break;
-      alternate = true;
+      if (fallback == kNone && options.hantun.shorten)
+        fallback = kUnshortened;
+      else if (fallback != kVolume && options.volume_fallback)
+        fallback = kVolume;
+      else
+        break;
       --round;
       continue;
     }
-    alternate = false;
+    fallback = kNone;
 
     int done = 0;
     for (size_t p = 0; p < plans.size(); ++p) {
@@ -718,7 +742,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
   // Moving tets can leave surface vertices inside the solid (or outside it), on no face:
   // they are dropped, and the remaining ids renumbered in order (TetGen, for one, refuses
   // files with unused vertices). Vertices the input itself left unused stay.
-  if (options.method == SimplifyMethod::Volume) {
+  if (used_volume) {
     std::vector<char> used_before(input.mesh.vertices.size(), 0), used(result.mesh.vertices.size(), 0);
     for (const Triangle& t : input.mesh.triangles)
       for (const Index v : t) used_before[v] = 1;

@@ -26,6 +26,9 @@ enum class SimplifyMethod {
 struct SimplifyOptions {
   SimplifyMethod method = SimplifyMethod::Surgery;
   double feature_ratio = 1.2;  // Volume: the features' sweep ratio (apps/features.hpp)
+  // Surgery: when no loop of a round can be removed by surgery (even with the unshortened
+  // loops), try the volume method on them before giving up.
+  bool volume_fallback = true;
   bool handles = true;   // which kinds may be removed
   bool tunnels = true;
   // Remove loops up to this length (absolute units of the mesh).
@@ -44,6 +47,7 @@ struct SimplifyOptions {
 };
 
 struct Removal {
+  SimplifyMethod method = SimplifyMethod::Surgery;
   LoopKind kind = LoopKind::Handle;
   Index component = 0;        // component of the input surface
   int round = 0;
@@ -63,8 +67,9 @@ struct Refusal {
 };
 
 struct SimplifyResult {
-  // Surgery: vertices [0, #input) keep their ids, new ones follow. Volume: vertices left on
-  // no face are dropped, and vertex_map gives each old id's new one (-1: dropped).
+  // Surgery: vertices [0, #input) keep their ids, new ones follow. If the volume method
+  // was used: vertices left on no face are dropped, and vertex_map gives each old id's new
+  // one (-1: dropped); otherwise vertex_map is empty.
   TriangleMesh mesh;
   std::vector<Index> vertex_map;
   std::vector<int> genus_before;   // per component, in Surface::components order
