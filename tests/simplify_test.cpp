@@ -115,9 +115,11 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   o.tunnels = true;
   const SimplifyResult res = simplify_topology(s, "t", o);
   EXPECT_TRUE(res.removed.empty());
-  ASSERT_EQ(res.refused.size(), 1u);
-  EXPECT_EQ(res.refused[0].kind, LoopKind::Tunnel);
+  // Refused by surgery, then by the volume method it falls back on.
+  ASSERT_EQ(res.refused.size(), 2u);
+  for (const Refusal& r : res.refused) EXPECT_EQ(r.kind, LoopKind::Tunnel);
   EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
+  EXPECT_NE(res.refused[1].reason.find("tetrahedra"), std::string::npos) << res.refused[1].reason;
   EXPECT_EQ(res.genus_after, (std::vector<int>{0, 1}));
   EXPECT_EQ(res.mesh.vertices, s.mesh.vertices);
   EXPECT_EQ(res.mesh.triangles, s.mesh.triangles);
