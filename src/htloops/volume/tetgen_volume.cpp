@@ -336,15 +336,18 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
 
   // -p: the PLC; -Y: no Steiner points on the surface; -M: keep coplanar facets apart;
   // -O0: no optimisation; -z: 0-based; -J: keep the input points in order; -n: neighbours;
-  // -F: no face or edge lists; -Q: quiet. The -Y sub-options spend more effort on Steiner
-  // points in the volume when the plain run cannot recover every triangle.
+  // -F: no face or edge lists; -Q: quiet. -Y1/3 (Steiner point suppression level 3 instead
+  // of 2) goes first: it was as fast or faster than plain -Y on every shared mesh where both
+  // work (skull 4.1 s vs 5.0 s, turbine, casting, rocker arm equal) and it recovers the
+  // triangles plain -Y loses or aborts on (Teapot_subdiv2, cheese_subdiv2), so large inputs,
+  // which cannot race strategies, do not pay for a failed first run.
   struct Attempt {
     const char* flags;
     bool perturb;
   };
   // In order of preference (exact input first; the perturbed copy is the last resort).
   std::vector<Attempt> attempts = {
-      {"pYMQFO0zJn", false}, {"pY1/3MQFO0zJn", false}, {"pY1/2/2MQFO0zJn", false}};
+      {"pY1/3MQFO0zJn", false}, {"pYMQFO0zJn", false}, {"pY1/2/2MQFO0zJn", false}};
   if (options.allow_perturbation) attempts.push_back({"pYMQFO0zJn", true});
 
   double shortest = std::numeric_limits<double>::infinity();
