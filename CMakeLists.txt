@@ -19,6 +19,10 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 # Pictures (src/htloops/render): OpenGL through EGL without a display (Mesa), PNG files.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
+# Scalar volumes (src/htloops/io/volume.cpp): ITK's image readers and writers. ITK's
+# config looks for HDF5, whose CMake module needs the C compiler.
+enable_language(C)
+find_package(ITK 5 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta ITKIONIFTI ITKIOVTK)
 
 set(HTLOOPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(HTLOOPS_WERROR)
@@ -30,10 +34,11 @@ add_library(htloops_lib STATIC ${HTLOOPS_LIB_SOURCES})
 target_include_directories(htloops_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # tetgen.h is a third-party header: include it as a system header so its warnings stay out.
 target_include_directories(htloops_lib SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
+target_include_directories(htloops_lib SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
 target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG)
+                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG ${ITK_LIBRARIES})
 # The viewer script (built by viewer/build.mjs, committed) is embedded into the binary.
 set(HTLOOPS_VIEWER_JS ${CMAKE_SOURCE_DIR}/viewer/dist/viewer.js)
 set(HTLOOPS_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/htloops/viewer_bundle.inc)

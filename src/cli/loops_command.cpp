@@ -4,10 +4,15 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/read_mesh.hpp"
+#include "htloops/io/volume.hpp"
+#include "htloops/io/write_mesh.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/render/image.hpp"
@@ -36,7 +41,56 @@ struct LoopsArgs {
   bool no_first_surface_loop = false;
   bool no_shorten = false;
   double max_radius = 0.25;
+  // Volume inputs (issue 4): the iso-surface is the mesh.
+  std::string write_surface, inside = "above", raw_type, raw_endian = "little";
+  std::optional<double> iso;
+  std::vector<std::int64_t> raw_dims;
+  std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
 };
+
+// Reads the volume `a.mesh` and extracts its iso-surface; fills the report's "iso" entry.
+htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& info,
+                                       nlohmann::json& iso_report) {
+  using namespace htloops;
+  if (!a.iso) throw Error(ErrorKind::Usage, a.mesh + ": a volume input needs --iso VALUE");
+  RawVolumeSpec raw;
+  if (!a.raw_dims.empty()) {
+    if (a.raw_dims.size() != 3 || a.raw_spacing.size() != 3 || a.raw_origin.size() != 3)
+      throw Error(ErrorKind::Usage, "--dims, --spacing and --origin take three numbers each");
+    for (int d = 0; d < 3; ++d) {
+      raw.dims[d] = a.raw_dims[d];
+      raw.spacing[d] = a.raw_spacing[d];
+      raw.origin[d] = a.raw_origin[d];
+    }
+    if (a.raw_type.empty()) throw Error(ErrorKind::Usage, a.mesh + ": a .raw volume needs --type");
+    raw.type = parse_voxel_type(a.raw_type);
+    raw.big_endian = a.raw_endian == "big";
+  }
+  auto t = Clock::now();
+  const ScalarVolume volume = read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
+  info.seconds["read_volume"] = since(t);
+  t = Clock::now();
+  IsoOptions options;
+  options.iso = *a.iso;
+  options.inside_above = a.inside == "above";
+  IsoStats stats;
+  TriangleMesh mesh = extract_iso_surface(volume, options, &stats);
+  info.seconds["iso_surface"] = since(t);
+  iso_report = {{"iso", options.iso},
+                {"inside", a.inside},
+                {"format", volume.format},
+                {"voxel_type", voxel_type_name(volume.file_type)},
+                {"dims", volume.dims},
+                {"spacing", volume.spacing},
+                {"origin", volume.origin},
+                {"inside_points", stats.inside_points},
+                {"vertices_on_volume_boundary", stats.boundary_vertices},
+                {"surface", a.write_surface}};
+  if (mesh.triangles.empty())
+    throw Error(ErrorKind::Empty, a.mesh + ": no iso-surface at " + std::to_string(options.iso) +
+                                      " (every voxel is on the same side)");
+  return mesh;
+}
 
 int run_loops(const LoopsArgs& a) {
   using namespace htloops;
@@ -45,6 +99,16 @@ int run_loops(const LoopsArgs& a) {
   if (!a.json.empty()) check_writable(a.json);
   if (!a.polyline.empty()) check_writable(a.polyline);
   if (!a.png.empty()) check_writable(a.png);
+  const bool volume_input = is_volume_path(a.mesh);
+  if (!volume_input && (a.iso || !a.write_surface.empty() || !a.raw_dims.empty()))
+    throw Error(ErrorKind::Usage, a.mesh + ": --iso, --write-surface and --dims need a volume "
+                                           "input (.nrrd .nhdr .mha .mhd .nii .nii.gz .vtk .raw)");
+  if (!a.write_surface.empty()) {
+    const std::string ext = extension_of(a.write_surface);
+    if (ext != "ply" && ext != "off" && ext != "obj")
+      throw Error(ErrorKind::Usage, a.write_surface + ": --write-surface needs .ply, .off or .obj");
+    check_writable(a.write_surface);
+  }
   auto progress = [&](const std::string& s) {
     if (!a.quiet) std::cerr << "htloops: " << s << '\n';
   };
@@ -52,7 +116,8 @@ int run_loops(const LoopsArgs& a) {
   RunInfo info;
   info.input_path = a.mesh;
   auto t = Clock::now();
-  TriangleMesh mesh = read_mesh(a.mesh);
+  nlohmann::json iso_report;
+  TriangleMesh mesh = volume_input ? read_iso_surface(a, info, iso_report) : read_mesh(a.mesh);
   info.seconds["read"] = since(t);
   progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
            std::to_string(mesh.triangles.size()) + " triangles");
@@ -82,8 +147,13 @@ int run_loops(const LoopsArgs& a) {
 
   info.seconds["total"] = since(start);
   info.peak_rss_mb = peak_rss_mb();
-  if (!a.json.empty())
-    write_file_atomically(a.json, make_report(surface, loops, info).dump(1) + "\n");
+  if (!a.write_surface.empty())
+    write_file_atomically(a.write_surface, encode_mesh(surface.mesh, extension_of(a.write_surface)));
+  if (!a.json.empty()) {
+    nlohmann::json report = make_report(surface, loops, info);
+    if (volume_input) report["iso"] = iso_report;
+    write_file_atomically(a.json, report.dump(1) + "\n");
+  }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
   if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
   std::cout << make_summary(surface, loops, info);
@@ -98,7 +168,25 @@ Command add_loops_command(CLI::App& app) {
   LoopsArgs& la = *args;
   CLI::App* loops = app.add_subcommand(
       "loops", "compute g handle and g tunnel loops for every component of genus g");
-  loops->add_option("MESH", la.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  loops->add_option("MESH", la.mesh,
+                    "closed triangle mesh: .off .obj .ply .stl, or a scalar volume: .nrrd .nhdr "
+                    ".mha .mhd .nii .nii.gz .vtk .raw (with --iso)")
+      ->required();
+  loops->add_option("--iso", la.iso, "volume input: the iso-value of the surface");
+  loops->add_option("--inside", la.inside,
+                    "volume input: inside is where values are >= iso (above) or < iso (below)")
+      ->check(CLI::IsMember({"above", "below"}));
+  loops->add_option("--write-surface", la.write_surface,
+                    "volume input: write the iso-surface (.ply .off .obj); the report's vertex "
+                    "ids index into it");
+  loops->add_option("--dims", la.raw_dims, ".raw input: points along x y z")->expected(3);
+  loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")->expected(3);
+  loops->add_option("--origin", la.raw_origin, ".raw input: world position of voxel 0 0 0")
+      ->expected(3);
+  loops->add_option("--type", la.raw_type,
+                    ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
+  loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
+      ->check(CLI::IsMember({"little", "big"}));
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
   loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
   loops->add_option("--png", la.png,

@@ -1,0 +1,44 @@
+// Iso-surfaces of scalar volumes by marching tetrahedra on the Kuhn (Freudenthal)
+// subdivision: each grid cube is split into 6 tets around its main diagonal
+// (0,0,0)-(1,1,1), the same way in every cube, so the tets form a triangulation of the
+// grid and the piecewise-linear level set is a closed 2-manifold by construction.
+#pragma once
+
+#include <cstdint>
+
+#include "htloops/core/types.hpp"
+#include "htloops/io/volume.hpp"
+
+namespace htloops {
+
+struct IsoOptions {
+  double iso = 0.5;
+  bool inside_above = true;  // inside = {value >= iso} (true) or {value < iso} (false)
+};
+
+struct IsoStats {
+  std::int64_t cut_edges = 0;      // grid (Kuhn) edges crossed by the surface = vertices
+  std::int64_t inside_points = 0;  // grid points inside
+  std::int64_t boundary_vertices = 0;  // vertices on edges to the padding layer
+};
+
+// The iso-surface of `volume` as a closed, manifold triangle mesh, every triangle wound
+// counter-clockwise seen from outside (normals point from inside to outside).
+//
+// Rules (docs/design.md, "Iso-surfaces"):
+//  * a point is inside iff value >= iso (--inside above) or value < iso (below): a value
+//    exactly at the iso-value counts as above, as if the iso-value were iso - 0;
+//  * one vertex per cut Kuhn edge (so the mesh is welded and watertight), placed by linear
+//    interpolation clamped to [0.01, 0.99] of the edge, so no vertex lies on a grid point
+//    and no triangle is degenerate;
+//  * the volume is padded by one layer of outside points, so surfaces that reach the volume
+//    boundary are closed there; vertices on edges to the padding lie halfway (half a voxel
+//    beyond the boundary);
+//  * quads (two inside, two outside corners) are split along the diagonal joining the
+//    cut edges of the lower-numbered inside and lower-numbered outside corner;
+//  * every component is kept.
+// Positions are world coordinates: origin + direction * (index .* spacing).
+TriangleMesh extract_iso_surface(const ScalarVolume& volume, const IsoOptions& options,
+                                 IsoStats* stats = nullptr);
+
+}  // namespace htloops

@@ -1,0 +1,396 @@
+// Volumes and iso-surfaces (issue 4): ITK readers and writers, marching tetrahedra on
+// synthetic implicit volumes of known genus, the CLI on volumes judged by the referee,
+// and bad volume files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/grid/iso_surface.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/io/volume.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace htloops;
+using Field = std::function<double(double, double, double)>;
+
+fs::path scratch() {
+  const fs::path d = fs::path(HTLOOPS_TEST_OUTPUT_DIR) / ("iso_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// Samples f at world points origin + index * spacing.
+ScalarVolume sample(std::array<std::int64_t, 3> dims, double spacing, Point origin, const Field& f) {
+  ScalarVolume v;
+  v.dims = dims;
+  v.spacing = {spacing, spacing, spacing};
+  v.origin = origin;
+  v.values.resize(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  for (std::int64_t k = 0; k < dims[2]; ++k)
+    for (std::int64_t j = 0; j < dims[1]; ++j)
+      for (std::int64_t i = 0; i < dims[0]; ++i)
+        v.values[v.index(i, j, k)] = f(origin[0] + static_cast<double>(i) * spacing,
+                                       origin[1] + static_cast<double>(j) * spacing,
+                                       origin[2] + static_cast<double>(k) * spacing);
+  return v;
+}
+
+// Positive inside a torus around the z axis (radii R, r) centred at c.
+Field torus(double R, double r, Point c = {0, 0, 0}) {
+  return [=](double x, double y, double z) {
+    x -= c[0], y -= c[1], z -= c[2];
+    const double q = std::sqrt(x * x + y * y) - R;
+    return r * r - q * q - z * z;
+  };
+}
+Field ball(double r, Point c) {
+  return [=](double x, double y, double z) {
+    x -= c[0], y -= c[1], z -= c[2];
+    return r * r - x * x - y * y - z * z;
+  };
+}
+Field unite(std::vector<Field> fs) {
+  return [fs](double x, double y, double z) {
+    double m = -1e300;
+    for (const Field& f : fs) m = std::max(m, f(x, y, z));
+    return m;
+  };
+}
+// A slab |x|<a, |y|<b, |z|<h with nx * ny round holes of radius rh along z.
+Field holey_slab(double a, double b, double h, int nx, int ny, double rh) {
+  return [=](double x, double y, double z) {
+    double f = std::min({a - std::abs(x), b - std::abs(y), h - std::abs(z)});
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
+        const double cx = -a + (2 * a) * (i + 0.5) / nx, cy = -b + (2 * b) * (j + 0.5) / ny;
+        f = std::min(f, std::hypot(x - cx, y - cy) - rh);
+      }
+    return f;
+  };
+}
+
+// Genus of each component, sorted.
+std::multiset<int> genera(const Surface& s) {
+  std::multiset<int> g;
+  for (const SurfaceComponent& c : s.components) g.insert(c.genus);
+  return g;
+}
+
+// Every directed edge appears exactly once and its reverse exactly once: closed, manifold
+// along edges, consistently oriented (before any re-winding by validate_surface).
+void expect_consistent(const TriangleMesh& m) {
+  std::map<std::pair<Index, Index>, int> directed;
+  for (const Triangle& t : m.triangles)
+    for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
+  for (const auto& [e, n] : directed) {
+    ASSERT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " used twice in one direction";
+    ASSERT_EQ(directed.count({e.second, e.first}), 1u) << "boundary edge";
+  }
+}
+
+double signed_volume(const TriangleMesh& m) {
+  double v = 0;
+  for (const Triangle& t : m.triangles) {
+    const Point &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+          a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  return v;
+}
+
+Surface extract(const ScalarVolume& v, double iso, bool above, TriangleMesh* raw = nullptr) {
+  IsoOptions o;
+  o.iso = iso;
+  o.inside_above = above;
+  TriangleMesh m = extract_iso_surface(v, o);
+  expect_consistent(m);
+  if (raw) *raw = m;
+  return validate_surface(std::move(m), "iso");
+}
+
+TEST(IsoSurface, TorusHasGenusOneAndPointsOutwards) {
+  const ScalarVolume v = sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45));
+  TriangleMesh m;
+  const Surface s = extract(v, 0, true, &m);
+  EXPECT_EQ(genera(s), (std::multiset<int>{1}));
+  EXPECT_EQ(s.reoriented_triangles, 0);
+  // The enclosed volume is close to the torus's 2 pi^2 R r^2, and positive (outward normals).
+  const double exact = 2 * M_PI * M_PI * 1.2 * 0.45 * 0.45;
+  EXPECT_NEAR(signed_volume(m), exact, 0.05 * exact);
+}
+
+TEST(IsoSurface, InsideBelowIsTheComplementClosedAtTheBoundary) {
+  // Inside = values < 0: the box minus the solid torus, bounded by the box and the torus.
+  const ScalarVolume v = sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45));
+  TriangleMesh m;
+  const Surface s = extract(v, 0, false, &m);
+  EXPECT_EQ(genera(s), (std::multiset<int>{0, 1}));
+  EXPECT_GT(signed_volume(m), 0);  // box minus torus: outward overall
+}
+
+TEST(IsoSurface, SlabWithSixHolesHasGenusSix) {
+  const ScalarVolume v =
+      sample({70, 50, 16}, 0.05, {-1.75, -1.25, -0.4}, holey_slab(1.5, 1.0, 0.2, 3, 2, 0.2));
+  EXPECT_EQ(genera(extract(v, 0, true)), (std::multiset<int>{6}));
+}
+
+TEST(IsoSurface, ManySmallAndNestedComponentsAreKept) {
+  // A hollow ball (two spheres), a ball in its cavity, 27 tiny balls of about 1.5 voxels and
+  // single voxels: every component is a sphere.
+  std::vector<Field> parts;
+  parts.push_back([](double x, double y, double z) {
+    const double r = std::sqrt(x * x + y * y + z * z);
+    return std::min(1.0 - r, r - 0.7);
+  });
+  parts.push_back(ball(0.3, {0, 0, 0}));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) parts.push_back(ball(0.08, {1.3 + 0.25 * i, -0.6 + 0.3 * j, -0.6 + 0.3 * k}));
+  ScalarVolume v = sample({60, 30, 30}, 0.05, {-1.2, -0.75, -0.75}, unite(parts));
+  v.values[v.index(2, 2, 2)] = 1;  // a lone voxel inside: an octahedron-like sphere
+  v.values[v.index(2, 27, 27)] = 1;
+  const Surface s = extract(v, 0, true);
+  const std::vector<int> zeros(2 + 1 + 27 + 2, 0);
+  EXPECT_EQ(genera(s), (std::multiset<int>(zeros.begin(), zeros.end())));
+}
+
+TEST(IsoSurface, ShapesCutByTheVolumeBoundaryAreClosed) {
+  // The grid stops at z = 0, the torus's equator: half a solid torus, still genus 1; the
+  // slab is wider than the grid: still one hole per hole.
+  const ScalarVolume half = sample({40, 40, 10}, 0.1, {-2, -2, 0}, torus(1.2, 0.45));
+  EXPECT_EQ(genera(extract(half, 0, true)), (std::multiset<int>{1}));
+  const ScalarVolume cut =
+      sample({50, 40, 16}, 0.05, {-1.25, -1.0, -0.4}, holey_slab(1.5, 1.2, 0.2, 3, 2, 0.2));
+  EXPECT_EQ(genera(extract(cut, 0, true)), (std::multiset<int>{6}));
+}
+
+TEST(IsoSurface, ValuesExactlyAtTheIsoValueCountAsAbove) {
+  // A binary torus mask (0/1) at iso 1: every inside value equals the iso-value.
+  ScalarVolume v = sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45));
+  for (double& x : v.values) x = x >= 0 ? 1 : 0;
+  TriangleMesh above_mesh, below_mesh;
+  const Surface above = extract(v, 1, true, &above_mesh);
+  EXPECT_EQ(genera(above), (std::multiset<int>{1}));
+  const Surface below = extract(v, 1, false, &below_mesh);
+  EXPECT_EQ(genera(below), (std::multiset<int>{0, 1}));
+  // A checkerboard of values all equal to the iso-value but one: the rule decides, no
+  // degenerate triangle (validate_surface checks zero area and coincident vertices).
+  ScalarVolume flat = sample({6, 6, 6}, 1, {0, 0, 0}, [](double, double, double) { return 2.0; });
+  flat.values[flat.index(3, 3, 3)] = 1;
+  EXPECT_EQ(genera(extract(flat, 2, false)), (std::multiset<int>{0}));
+  EXPECT_EQ(genera(extract(flat, 2, true)), (std::multiset<int>{0, 0}));  // box and the hole
+}
+
+TEST(IsoSurface, DirectionWithNegativeDeterminantKeepsNormalsOutwards) {
+  ScalarVolume v = sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45));
+  v.direction = {-1, 0, 0, 0, 1, 0, 0, 0, 1};
+  TriangleMesh m;
+  extract(v, 0, true, &m);
+  EXPECT_GT(signed_volume(m), 0);
+}
+
+// ---- files -------------------------------------------------------------------------
+
+TEST(VolumeIo, RoundTripThroughEveryWriter) {
+  ScalarVolume v = sample({7, 5, 4}, 1, {0, 0, 0}, [](double x, double y, double z) {
+    return x + 10 * y + 100 * z;
+  });
+  v.spacing = {0.5, 0.25, 2};
+  v.origin = {1, -2, 3};
+  const fs::path d = scratch();
+  for (const char* name : {"a.nrrd", "a.nhdr", "a.mha", "a.mhd", "a.nii", "a.nii.gz", "a.vtk"}) {
+    SCOPED_TRACE(name);
+    const std::string p = (d / name).string();
+    write_volume(v, p, VoxelType::Int16, std::string(name) == "a.nrrd");
+    const ScalarVolume r = read_volume(p);
+    EXPECT_EQ(r.dims, v.dims);
+    EXPECT_EQ(r.file_type, VoxelType::Int16);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(r.spacing[i], v.spacing[i], 1e-6);
+      EXPECT_NEAR(r.origin[i], v.origin[i], 1e-5);
+    }
+    EXPECT_EQ(r.values, v.values);
+  }
+}
+
+TEST(VolumeIo, RawNeedsTheRightSize) {
+  const fs::path d = scratch();
+  const std::string p = (d / "v.raw").string();
+  {
+    std::ofstream f(p, std::ios::binary);
+    for (int i = 0; i < 2 * 3 * 4; ++i) {
+      const std::uint16_t x = static_cast<std::uint16_t>(256 * i + 1);
+      f.write(reinterpret_cast<const char*>(&x), 2);
+    }
+  }
+  RawVolumeSpec spec;
+  spec.dims = {2, 3, 4};
+  spec.type = VoxelType::UInt16;
+  ScalarVolume v = read_volume(p, &spec);
+  EXPECT_EQ(v.values[2], 513);  // 0x0201, written little-endian
+  spec.big_endian = true;
+  v = read_volume(p, &spec);
+  EXPECT_EQ(v.values[2], 258);  // the same bytes read big-endian: 0x0102
+  spec.dims = {2, 3, 5};
+  try {
+    read_volume(p, &spec);
+    FAIL() << "wrong size accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Malformed);
+    EXPECT_NE(std::string(e.what()).find("48 bytes"), std::string::npos) << e.what();
+  }
+}
+
+// ---- CLI ---------------------------------------------------------------------------
+
+struct CliRun {
+  int code = -1;
+  std::string err;
+};
+
+CliRun run(const std::string& args) {
+  const fs::path d = scratch();
+  const std::string cmd = std::string(HTLOOPS_BINARY) + " " + args + " >/dev/null 2>" + (d / "err").string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream f(d / "err");
+  std::stringstream s;
+  s << f.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+int referee(const std::string& surface, const std::string& report) {
+  const std::string cmd = "/usr/bin/python3 " + std::string(HTLOOPS_SHARED_DIR) +
+                          "/tools/verify_loops.py " + surface + " " + report + " --quiet >" +
+                          surface + ".verify 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs `htloops loops` on a volume and the referee on the written surface and report;
+// returns the report.
+nlohmann::json loops_on(const std::string& volume, const std::string& options) {
+  const std::string surf = volume + ".surf.ply", json = volume + ".json";
+  const CliRun r = run("loops " + volume + " " + options + " -q --json " + json +
+                    " --write-surface " + surf);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(referee(surf, json), 0) << "referee failed, see " << surf << ".verify";
+  std::ifstream f(json);
+  return nlohmann::json::parse(f);
+}
+
+std::multiset<int> report_genera(const nlohmann::json& report) {
+  std::multiset<int> g;
+  for (const auto& c : report["components"]) g.insert(c["genus"].get<int>());
+  return g;
+}
+
+TEST(IsoCli, TorusNrrdPassesTheReferee) {
+  const std::string p = (scratch() / "torus.nrrd").string();
+  write_volume(sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45)), p, VoxelType::Float32, true);
+  const nlohmann::json report = loops_on(p, "--iso 0");
+  EXPECT_EQ(report_genera(report), (std::multiset<int>{1}));
+  EXPECT_EQ(report["loops"].size(), 2u);
+  // The report's vertex ids index into the written surface.
+  const TriangleMesh m = read_mesh(p + ".surf.ply");
+  for (const auto& l : report["loops"])
+    for (const auto& id : l["vertices"]) EXPECT_LT(id.get<std::size_t>(), m.vertices.size());
+}
+
+TEST(IsoCli, GenusSixSlabMhaAndTwoToriNiftiPassTheReferee) {
+  const fs::path d = scratch();
+  const std::string slab = (d / "slab.mha").string();
+  write_volume(sample({70, 50, 16}, 0.05, {-1.75, -1.25, -0.4}, holey_slab(1.5, 1.0, 0.2, 3, 2, 0.2)),
+               slab, VoxelType::Float32);
+  EXPECT_EQ(report_genera(loops_on(slab, "--iso 0")), (std::multiset<int>{6}));
+  // Two linked-free tori and a few small balls, as uint8 0/1 at iso 1 (equal values).
+  const std::string tori = (d / "tori.nii.gz").string();
+  ScalarVolume v = sample({60, 30, 16}, 0.1, {-3, -1.5, -0.8},
+                          unite({torus(1.0, 0.35, {-1.4, 0, 0}), torus(1.0, 0.35, {1.4, 0, 0}),
+                                 ball(0.15, {0, 1.1, 0}), ball(0.15, {0, -1.1, 0})}));
+  for (double& x : v.values) x = x >= 0 ? 1 : 0;
+  write_volume(v, tori, VoxelType::UInt8);
+  EXPECT_EQ(report_genera(loops_on(tori, "--iso 1")), (std::multiset<int>{0, 0, 1, 1}));
+}
+
+TEST(IsoCli, RawVolumeBelowIso) {
+  // The complement of a torus at --inside below: the box (closed at the boundary) and the torus.
+  const ScalarVolume v = sample({30, 30, 14}, 0.14, {-2.1, -2.1, -0.98}, torus(1.2, 0.45));
+  const std::string p = (scratch() / "torus.raw").string();
+  {
+    std::ofstream f(p, std::ios::binary);
+    for (double x : v.values) {
+      const float y = static_cast<float>(x);
+      f.write(reinterpret_cast<const char*>(&y), 4);
+    }
+  }
+  const nlohmann::json report =
+      loops_on(p, "--iso 0 --inside below --dims 30 30 14 --spacing 0.14 0.14 0.14 --type float32");
+  EXPECT_EQ(report_genera(report), (std::multiset<int>{0, 1}));
+}
+
+struct BadVolume {
+  const char* name;
+  const char* content;  // written as is
+  const char* options;
+  int code;
+  const char* phrase;
+};
+
+class BadVolumeFile : public ::testing::TestWithParam<BadVolume> {};
+
+TEST_P(BadVolumeFile, IsRefusedWithOneLine) {
+  const BadVolume& b = GetParam();
+  const fs::path p = scratch() / b.name;
+  if (b.content) {
+    std::ofstream f(p, std::ios::binary);
+    f << b.content;
+  }
+  const CliRun r = run("loops " + p.string() + " " + b.options);
+  EXPECT_EQ(r.code, b.code) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("htloops: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(b.phrase), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Volumes, BadVolumeFile,
+    ::testing::Values(
+        BadVolume{"missing.nrrd", nullptr, "--iso 1", 3, "no such file"},
+        BadVolume{"garbage.nrrd", "hello world\n", "--iso 1", 4, "garbage.nrrd"},
+        BadVolume{"badtype.nrrd", "NRRD0004\ntype: quaternion\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n12345678", "--iso 1", 4, "badtype.nrrd"},
+        BadVolume{"short.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\n12345678", "--iso 1", 4, "short.nrrd"},
+        BadVolume{"flat.nrrd", "NRRD0004\ntype: uint8\ndimension: 2\nsizes: 2 2\nencoding: raw\n\n1234", "--iso 1", 4, "2-dimensional"},
+        BadVolume{"vector.nrrd", "NRRD0004\ntype: uint8\ndimension: 4\nsizes: 3 2 2 2\nkinds: vector domain domain domain\nencoding: raw\n\n123456789012345678901234", "--iso 1", 3, "components per voxel"},
+        BadVolume{"short.mha", "ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n12345678", "--iso 1", 4, "short.mha"},
+        BadVolume{"badheader.mha", "ObjectType = Image\nNDims = 3\nDimSize = 4 4\nElementType = MET_NOPE\nElementDataFile = LOCAL\n12345678", "--iso 1", 4, "badheader.mha"},
+        BadVolume{"short.nii", "not a nifti header", "--iso 1", 4, "short.nii"},
+        BadVolume{"image.vti", "<VTKFile type=\"ImageData\"></VTKFile>", "--iso 1", 3, ".vti"},
+        BadVolume{"wrongsize.raw", "1234567", "--iso 1 --dims 2 2 2 --type uint8", 4, "need 8"},
+        BadVolume{"notype.raw", "12345678", "--iso 1 --dims 2 2 2", 2, "--type"},
+        BadVolume{"noiso.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n12345678", "", 2, "--iso"},
+        BadVolume{"uniform.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n00000000", "--iso 100", 7, "no iso-surface"},
+        BadVolume{"nan.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nencoding: ascii\n\nnan\n", "--iso 1", 6, "NaN"}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.name;
+      for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
+
+}  // namespace
