@@ -2,12 +2,12 @@
 # Installs the Debian 12 packages htloops needs, if any is missing (run as root).
 #   scripts/install-deps.sh          build dependencies
 #   scripts/install-deps.sh --tests  also GoogleTest, the referee's (tetgen, numpy, PHAT) and
-#                                    Chromium for the viewer's browser test
+#                                    Chromium for the viewer's browser test, ITK's example data (a real MRI)
 set -euo pipefail
 packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev libinsighttoolkit5-dev
           libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium)
+  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium insighttoolkit5-examples)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -15,3 +15,14 @@ endforeach()
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
+# Iso-surfaces of volumes (issue 4): a small run of the benchmark's volume (slab with 9
+# holes and tiny balls, NRRD with a hand-written header) must give the known genera and
+# pass the referee; a real MRI from Debian's insighttoolkit5-examples, when installed.
+add_test(NAME iso.bench_small
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/iso_bench.py
+                 --htloops $<TARGET_FILE:htloops> --n 72 --holes 3 --balls 12 --referee --check
+                 --out ${CMAKE_BINARY_DIR}/iso-bench-small)
+add_test(NAME iso.real_mri
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/iso_real.sh $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/iso-real-out)
+set_tests_properties(iso.real_mri PROPERTIES SKIP_RETURN_CODE 77)

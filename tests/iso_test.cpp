@@ -168,6 +168,16 @@ TEST(IsoSurface, ManySmallAndNestedComponentsAreKept) {
   EXPECT_EQ(genera(s), (std::multiset<int>(zeros.begin(), zeros.end())));
 }
 
+TEST(IsoSurface, OneInsidePointGivesItsKuhnLink) {
+  ScalarVolume v = sample({3, 3, 3}, 1, {0, 0, 0}, [](double, double, double) { return 0.0; });
+  v.values[v.index(1, 1, 1)] = 1;
+  TriangleMesh m;
+  const Surface s = extract(v, 0.5, true, &m);
+  EXPECT_EQ(m.vertices.size(), 14u);  // the 14 Kuhn edges at a grid point
+  EXPECT_EQ(m.triangles.size(), 24u);  // the 24 tets around it
+  EXPECT_EQ(genera(s), (std::multiset<int>{0}));
+}
+
 TEST(IsoSurface, ShapesCutByTheVolumeBoundaryAreClosed) {
   // The grid stops at z = 0, the torus's equator: half a solid torus, still genus 1; the
   // slab is wider than the grid: still one hole per hole.
