@@ -16,7 +16,9 @@
 #include <sstream>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/grid_volume.hpp"
 #include "htloops/grid/iso_surface.hpp"
+#include "htloops/mesh/component_mesh.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/volume.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -213,6 +215,46 @@ TEST(IsoSurface, DirectionWithNegativeDeterminantKeepsNormalsOutwards) {
   EXPECT_GT(signed_volume(m), 0);
 }
 
+// K from the grid is a triangulated ball (Euler characteristic 1) in which the surface is a
+// subcomplex (label_sides checks each triangle is a face of two tets on opposite sides); its
+// inside tets form a solid of the component's genus g (chi = 1 - g).
+TEST(GridVolume, IsATriangulatedBallAroundEachComponent) {
+  ScalarVolume v = sample({70, 50, 16}, 0.05, {-1.75, -1.25, -0.4},
+                          unite({holey_slab(1.3, 1.0, 0.2, 3, 1, 0.2), ball(0.1, {1.55, 0, 0})}));
+  IsoGrid grid;
+  grid.volume = &v;
+  grid.options.iso = 0;
+  Surface s = validate_surface(extract_iso_surface(v, grid.options, nullptr, &grid.vertex_edges), "iso");
+  ASSERT_EQ(genera(s), (std::multiset<int>{0, 3}));
+  for (const SurfaceComponent& c : s.components) {
+    const ComponentMesh m = extract_component(s, c.id);
+    const VolumeComplex k = build_volume_grid(grid, m, "iso");
+    auto euler = [&](bool only_inside) {
+      std::set<std::array<Index, 2>> edges;
+      std::set<std::array<Index, 3>> faces;
+      std::set<Index> points;
+      std::int64_t tets = 0;
+      for (std::size_t t = 0; t < k.tets.size(); ++t) {
+        if (only_inside && !k.inside[t]) continue;
+        ++tets;
+        Tet q = k.tets[t];
+        std::sort(q.begin(), q.end());
+        for (int a = 0; a < 4; ++a) {
+          points.insert(q[a]);
+          for (int b = a + 1; b < 4; ++b) {
+            edges.insert({q[a], q[b]});
+            for (int d = b + 1; d < 4; ++d) faces.insert({q[a], q[b], q[d]});
+          }
+        }
+      }
+      return static_cast<std::int64_t>(points.size()) - static_cast<std::int64_t>(edges.size()) +
+             static_cast<std::int64_t>(faces.size()) - tets;
+    };
+    EXPECT_EQ(euler(false), 1) << "component " << c.id;
+    EXPECT_EQ(euler(true), 1 - c.genus) << "component " << c.id;
+  }
+}
+
 // ---- files -------------------------------------------------------------------------
 
 TEST(VolumeIo, RoundTripThroughEveryWriter) {
@@ -337,6 +379,19 @@ TEST(IsoCli, GenusSixSlabMhaAndTwoToriNiftiPassTheReferee) {
   for (double& x : v.values) x = x >= 0 ? 1 : 0;
   write_volume(v, tori, VoxelType::UInt8);
   EXPECT_EQ(report_genera(loops_on(tori, "--iso 1")), (std::multiset<int>{0, 0, 1, 1}));
+}
+
+TEST(IsoCli, GridAndTetgenComplexesGiveTheSameCounts) {
+  const std::string p = (scratch() / "slab_both.nrrd").string();
+  write_volume(sample({70, 50, 16}, 0.05, {-1.75, -1.25, -0.4}, holey_slab(1.5, 1.0, 0.2, 2, 2, 0.2)),
+               p, VoxelType::Float32);
+  const nlohmann::json grid = loops_on(p, "--iso 0");
+  const nlohmann::json tetgen = loops_on(p, "--iso 0 --volume-complex tetgen");
+  EXPECT_EQ(grid["components"][0]["volume"]["method"], "grid (Kuhn tets)");
+  EXPECT_NE(tetgen["components"][0]["volume"]["method"], "grid (Kuhn tets)");
+  EXPECT_EQ(report_genera(grid), (std::multiset<int>{4}));
+  EXPECT_EQ(report_genera(tetgen), (std::multiset<int>{4}));
+  EXPECT_EQ(grid["loops"].size(), tetgen["loops"].size());
 }
 
 TEST(IsoCli, RawVolumeBelowIso) {

@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/grid_volume.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/volume.hpp"
@@ -43,13 +44,16 @@ struct LoopsArgs {
   double max_radius = 0.25;
   // Volume inputs (issue 4): the iso-surface is the mesh.
   std::string write_surface, inside = "above", raw_type, raw_endian = "little";
+  std::string volume_complex = "grid";
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
 };
 
-// Reads the volume `a.mesh` and extracts its iso-surface; fills the report's "iso" entry.
+// Reads the volume `a.mesh` into `volume` and extracts its iso-surface; fills `grid` (for
+// the volume complex from the grid) and the report's "iso" entry.
 htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& info,
+                                       htloops::ScalarVolume& volume, htloops::IsoGrid& grid,
                                        nlohmann::json& iso_report) {
   using namespace htloops;
   if (!a.iso) throw Error(ErrorKind::Usage, a.mesh + ": a volume input needs --iso VALUE");
@@ -67,14 +71,16 @@ htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& inf
     raw.big_endian = a.raw_endian == "big";
   }
   auto t = Clock::now();
-  const ScalarVolume volume = read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
+  volume = read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
   info.seconds["read_volume"] = since(t);
   t = Clock::now();
   IsoOptions options;
   options.iso = *a.iso;
   options.inside_above = a.inside == "above";
   IsoStats stats;
-  TriangleMesh mesh = extract_iso_surface(volume, options, &stats);
+  TriangleMesh mesh = extract_iso_surface(volume, options, &stats, &grid.vertex_edges);
+  grid.volume = &volume;
+  grid.options = options;
   info.seconds["iso_surface"] = since(t);
   iso_report = {{"iso", options.iso},
                 {"inside", a.inside},
@@ -85,7 +91,8 @@ htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& inf
                 {"origin", volume.origin},
                 {"inside_points", stats.inside_points},
                 {"vertices_on_volume_boundary", stats.boundary_vertices},
-                {"surface", a.write_surface}};
+                {"surface", a.write_surface},
+                {"volume_complex", a.volume_complex}};
   if (mesh.triangles.empty())
     throw Error(ErrorKind::Empty, a.mesh + ": no iso-surface at " + std::to_string(options.iso) +
                                       " (every voxel is on the same side)");
@@ -117,7 +124,10 @@ int run_loops(const LoopsArgs& a) {
   info.input_path = a.mesh;
   auto t = Clock::now();
   nlohmann::json iso_report;
-  TriangleMesh mesh = volume_input ? read_iso_surface(a, info, iso_report) : read_mesh(a.mesh);
+  ScalarVolume volume;
+  IsoGrid grid;
+  TriangleMesh mesh =
+      volume_input ? read_iso_surface(a, info, volume, grid, iso_report) : read_mesh(a.mesh);
   info.seconds["read"] = since(t);
   progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
            std::to_string(mesh.triangles.size()) + " triangles");
@@ -136,6 +146,10 @@ int run_loops(const LoopsArgs& a) {
   options.first_surface_loop = !a.no_first_surface_loop;
   options.shorten = !a.no_shorten;
   options.max_radius = a.max_radius;
+  if (volume_input && a.volume_complex == "grid")
+    options.volume_builder = [&grid](const ComponentMesh& m, const std::string& name) {
+      return build_volume_grid(grid, m, name);
+    };
   t = Clock::now();
   const LoopSet loops = compute_loops_hantun(surface, a.mesh, options);
   info.seconds["loops"] = since(t);
@@ -187,6 +201,10 @@ Command add_loops_command(CLI::App& app) {
                     ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
   loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
       ->check(CLI::IsMember({"little", "big"}));
+  loops->add_option("--volume-complex", la.volume_complex,
+                    "volume input: the volume complex from the grid's Kuhn tets (grid, "
+                    "default) or from TetGen as for meshes (tetgen)")
+      ->check(CLI::IsMember({"grid", "tetgen"}));
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
   loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
   loops->add_option("--png", la.png,

@@ -64,6 +64,7 @@ class Extractor {
   }
 
   IsoStats stats() const { return stats_; }
+  std::vector<std::int64_t> take_vertex_edges() { return std::move(vertex_edge_); }
 
  private:
   std::size_t pidx(std::int64_t i, std::int64_t j, std::int64_t k) const {
@@ -96,6 +97,7 @@ class Extractor {
     if (mesh_.vertices.size() >= static_cast<std::size_t>(std::numeric_limits<Index>::max()))
       throw Error(ErrorKind::Malformed, "iso-surface has too many vertices");
     id = static_cast<Index>(mesh_.vertices.size());
+    vertex_edge_.push_back(static_cast<std::int64_t>(pidx(bi, bj, bk)) * 7 + (d - 1));
     // Unpadded index coordinates, then world coordinates.
     const Vec x = {static_cast<double>(bi - 1) + t * (d & 1),
                    static_cast<double>(bj - 1) + t * ((d >> 1) & 1),
@@ -157,11 +159,17 @@ class Extractor {
         emit(cut(i, j, k, lone, others[0]), cut(i, j, k, lone, others[1]),
              cut(i, j, k, lone, others[2]), outside);
       } else {
-        // Inside A < B, outside C < D (tet order): the quad AC, AD, BD, BC, split along AC-BD.
+        // Inside A, B, outside C, D: the quad AC, AD, BD, BC, split along the diagonal at its
+        // smallest vertex id (the rule grid_volume uses for the faces of its prisms).
         const CutPoint ac = cut(i, j, k, in[0], out[0]), ad = cut(i, j, k, in[0], out[1]),
                        bd = cut(i, j, k, in[1], out[1]), bc = cut(i, j, k, in[1], out[0]);
-        emit(ac, ad, bd, outside);
-        emit(ac, bd, bc, outside);
+        if (std::min(ac.id, bd.id) < std::min(ad.id, bc.id)) {
+          emit(ac, ad, bd, outside);
+          emit(ac, bd, bc, outside);
+        } else {
+          emit(ad, bd, bc, outside);
+          emit(ad, bc, ac, outside);
+        }
       }
     }
   }
@@ -174,18 +182,20 @@ class Extractor {
   bool flip_ = false;
   TriangleMesh mesh_;
   IsoStats stats_;
+  std::vector<std::int64_t> vertex_edge_;
 };
 
 }  // namespace
 
 TriangleMesh extract_iso_surface(const ScalarVolume& volume, const IsoOptions& options,
-                                 IsoStats* stats) {
+                                 IsoStats* stats, std::vector<std::int64_t>* vertex_edges) {
   if (volume.values.size() !=
       static_cast<std::size_t>(volume.dims[0] * volume.dims[1] * volume.dims[2]))
     throw Error(ErrorKind::Internal, "volume values do not match its dimensions");
   Extractor e(volume, options);
   TriangleMesh mesh = e.run();
   if (stats) *stats = e.stats();
+  if (vertex_edges) *vertex_edges = e.take_vertex_edges();
   return mesh;
 }
 

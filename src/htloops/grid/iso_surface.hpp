@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "htloops/core/types.hpp"
 #include "htloops/io/volume.hpp"
@@ -34,11 +35,15 @@ struct IsoStats {
 //  * the volume is padded by one layer of outside points, so surfaces that reach the volume
 //    boundary are closed there; vertices on edges to the padding lie halfway (half a voxel
 //    beyond the boundary);
-//  * quads (two inside, two outside corners) are split along the diagonal joining the
-//    cut edges of the lower-numbered inside and lower-numbered outside corner;
+//  * quads (two inside, two outside corners) are split along the diagonal at their
+//    smallest vertex id;
 //  * every component is kept.
 // Positions are world coordinates: origin + direction * (index .* spacing).
+// `vertex_edges`, if given, receives for each vertex the Kuhn edge it lies on, as
+// (padded point index) * 7 + direction - 1 (direction bits: 1 = +x, 2 = +y, 4 = +z; padded
+// index i + (nx + 2) * (j + (ny + 2) * k) of unpadded point (i - 1, j - 1, k - 1)).
 TriangleMesh extract_iso_surface(const ScalarVolume& volume, const IsoOptions& options,
-                                 IsoStats* stats = nullptr);
+                                 IsoStats* stats = nullptr,
+                                 std::vector<std::int64_t>* vertex_edges = nullptr);
 
 }  // namespace htloops

@@ -49,7 +49,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   VolumeOptions volume_options = options.volume;
   volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(options.threads, 2));
   VolumeComplex k =
-      build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
+      options.volume_builder
+          ? options.volume_builder(mesh, cname)
+          : build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;

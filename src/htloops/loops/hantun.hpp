@@ -12,6 +12,8 @@
 
 namespace htloops {
 
+struct ComponentMesh;
+
 struct HantunOptions {
   VolumeOptions volume;
   int threads = 2;  // geodesic searches in parallel; the inside and outside pairings side by side
@@ -33,6 +35,9 @@ struct HantunOptions {
   // ... and while the Dijkstra work stays under this many settled vertices per surface
   // vertex (rounds whose predicted cost passes it are not run).
   double geodesic_budget = 1000;
+  // If set, builds each component's volume complex instead of TetGen (iso-surfaces:
+  // grid/grid_volume.hpp). Arguments: the component and its name for messages.
+  std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder;
   // Progress messages for the CLI (the library itself prints nothing).
   std::function<void(const std::string&)> progress;
 };
