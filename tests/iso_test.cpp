@@ -180,6 +180,14 @@ TEST(IsoSurface, OneInsidePointGivesItsKuhnLink) {
   EXPECT_EQ(genera(s), (std::multiset<int>{0}));
 }
 
+TEST(IsoSurface, OneVoxelThickRingIsClosedOnBothSides) {
+  // 4 x 4 x 1 voxels, the border inside: only the padding closes it, above and below.
+  ScalarVolume v = sample({4, 4, 1}, 1, {0, 0, 0}, [](double x, double y, double) {
+    return (x == 0 || y == 0 || x == 3 || y == 3) ? 1.0 : 0.0;
+  });
+  EXPECT_EQ(genera(extract(v, 1, true)), (std::multiset<int>{1}));
+}
+
 TEST(IsoSurface, ShapesCutByTheVolumeBoundaryAreClosed) {
   // The grid stops at z = 0, the torus's equator: half a solid torus, still genus 1; the
   // slab is wider than the grid: still one hole per hole.
