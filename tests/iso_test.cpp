@@ -402,6 +402,26 @@ TEST(IsoCli, GridAndTetgenComplexesGiveTheSameCounts) {
   EXPECT_EQ(grid["loops"].size(), tetgen["loops"].size());
 }
 
+TEST(IsoCli, TorusCavityInABlockOnBothPaths) {
+  // A block with a torus-shaped hole inside: the cavity's surface is a genus-1 component
+  // whose bounded side is outside by the values; both complexes label it by flooding.
+  const std::string p = (scratch() / "cavity.mha").string();
+  const Field t = torus(1.0, 0.35);
+  write_volume(sample({40, 40, 40}, 0.1, {-1.95, -1.95, -1.95},
+                      [&](double x, double y, double z) {
+                        const double block = std::min({1.8 - std::abs(x), 1.8 - std::abs(y),
+                                                       1.8 - std::abs(z)});
+                        return std::min(block, -t(x, y, z));
+                      }),
+               p, VoxelType::Float32);
+  for (const char* path : {"grid", "tetgen"}) {
+    SCOPED_TRACE(path);
+    const nlohmann::json r = loops_on(p, std::string("--iso 0 --volume-complex ") + path);
+    EXPECT_EQ(report_genera(r), (std::multiset<int>{0, 1}));
+    EXPECT_EQ(r["loops"].size(), 2u);
+  }
+}
+
 TEST(IsoCli, RawVolumeBelowIso) {
   // The complement of a torus at --inside below: the box (closed at the boundary) and the torus.
   const ScalarVolume v = sample({30, 30, 14}, 0.14, {-2.1, -2.1, -0.98}, torus(1.2, 0.45));
