@@ -272,7 +272,7 @@ TEST(VolumeIo, RoundTripThroughEveryWriter) {
   v.spacing = {0.5, 0.25, 2};
   v.origin = {1, -2, 3};
   const fs::path d = scratch();
-  for (const char* name : {"a.nrrd", "a.nhdr", "a.mha", "a.mhd", "a.nii", "a.nii.gz", "a.vtk"}) {
+  for (const char* name : {"a.nrrd", "a.nhdr", "a.mha", "a.mhd", "a.nii", "a.nii.gz", "a.hdr", "a.vtk"}) {
     SCOPED_TRACE(name);
     const std::string p = (d / name).string();
     write_volume(v, p, VoxelType::Int16, std::string(name) == "a.nrrd");
