@@ -2,12 +2,14 @@
 """Benchmark: htloops on the iso-surface of a synthetic scalar volume (issue 4).
 
 usage: bench/iso_bench.py [--htloops build/htloops] [--n 256] [--holes 5] [--balls 40]
-                          [--out DIR] [--referee] [--check] [-- extra htloops options]
+                          [--paths grid,tetgen] [--out DIR] [--referee] [--check]
+                          [-- extra htloops options]
 
 Builds an n^3 float32 volume (written as NRRD with a hand-written header): a slab with
 holes x holes round holes (genus holes^2, 25 by default) plus `balls` tiny balls of 1 to 3
 voxels radius (genus 0 each), runs `htloops loops VOLUME --iso 0 --json --write-surface`
-and prints one table: the surface size, genus per component (the known values next to
+once per volume-complex path (--paths, default grid) and prints one table, a column per
+path: the surface size, genus per component (the known values next to
 them), seconds per stage (volume read, iso-surface, validate, then per-component stages
 summed over components) and total, peak memory (htloops and its TetGen children), and with
 --referee the verdict of ../shared/tools/verify_loops.py on the written surface. Not a
@@ -73,12 +75,52 @@ def write_nrrd(path, f):
         out.write(np.asfortranarray(f).astype("<f4").tobytes(order="F"))
 
 
+STAGES = ["surface", "volume", "skeleton", "geodesic", "pair-inside", "pair-outside", "walks"]
+
+
+def run_path(a, vol, path):
+    report, surf = "%s.%s.json" % (vol, path), "%s.%s.surf.ply" % (vol, path)
+    t0 = time.time()
+    r = subprocess.run([a.htloops, "loops", vol, "--iso", "0", "--json", report, "--write-surface",
+                        surf, "--volume-complex", path, "-q"] + a.extra, capture_output=True, text=True)
+    wall = time.time() - t0
+    if r.returncode != 0:
+        return {"error": "htloops failed (exit %d): %s" % (r.returncode, r.stderr.strip())}
+    j = json.load(open(report))
+    stages = {}
+    for c in j["components"]:
+        for k, v in c.get("timings", {}).items():
+            stages[k] = stages.get(k, 0.0) + v
+    t = j["timings"]
+    rows = {"read volume": t.get("read_volume", 0), "iso-surface": t.get("iso_surface", 0),
+            "validate": t.get("validate", 0)}
+    for k in STAGES:
+        rows[k + " (sum over components)"] = stages.get(k, 0.0)
+    rows["loops (all components)"] = t.get("loops", 0)
+    rows["total (htloops)"] = t["total"]
+    rows["wall clock (process)"] = wall
+    big = max(j["components"], key=lambda c: c["triangles"])
+    res = {"rows": rows, "json": j, "report": report, "surf": surf,
+           "genera": sorted((c["genus"] for c in j["components"]), reverse=True),
+           "tets": big.get("volume", {}).get("tets", 0), "peak": j.get("peak_rss_mb", 0)}
+    if a.referee:
+        t0 = time.time()
+        v = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "..", "shared", "tools",
+                            "verify_loops.py"), surf, report, "--quiet"], capture_output=True, text=True)
+        last = (v.stdout.strip().splitlines() or ["?"])[-1]
+        res["referee"] = "%s %s (%.0f s)" % ({0: "PASS", 1: "FAIL"}.get(v.returncode, "CANNOT VERIFY"),
+                                           last.replace("verify: ", ""), time.time() - t0)
+        res["referee_ok"] = v.returncode == 0
+    return res
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
     ap.add_argument("--n", type=int, default=256)
     ap.add_argument("--holes", type=int, default=5)
     ap.add_argument("--balls", type=int, default=40)
+    ap.add_argument("--paths", default="grid", help="comma-separated: grid, tetgen")
     ap.add_argument("--out", default=None)
     ap.add_argument("--referee", action="store_true")
     ap.add_argument("--check", action="store_true",
@@ -91,50 +133,32 @@ def main():
     f, genus, nballs = make_volume(a.n, a.holes, a.balls)
     vol = os.path.join(out, "slab%d_%d.nrrd" % (a.n, genus))
     write_nrrd(vol, f)
-    gen_s = time.time() - t0
-    report, surf = vol + ".json", vol + ".surf.ply"
-    t0 = time.time()
-    r = subprocess.run([a.htloops, "loops", vol, "--iso", "0", "--json", report,
-                        "--write-surface", surf, "-q"] + a.extra, capture_output=True, text=True)
-    wall = time.time() - t0
-    if r.returncode != 0:
-        print("htloops failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
-        return 1
-    j = json.load(open(report))
-    stages = {}
-    for c in j["components"]:
-        for k, v in c.get("timings", {}).items():
-            stages[k] = stages.get(k, 0.0) + v
-    genera = sorted((c["genus"] for c in j["components"]), reverse=True)
+    print("volume %s: %d^3 float32, generated in %.1f s" % (vol, a.n, time.time() - t0))
     want = [genus] + [0] * nballs
-    print("volume %s: %d^3 float32, generated in %.1f s" % (vol, a.n, gen_s))
-    print("known: 1 component of genus %d + %d tiny balls; found: %d components, genera %s%s"
-          % (genus, nballs, len(genera), genera[:3] + (["..."] if len(genera) > 3 else []),
-             "  (as known)" if genera == want else "  (DIFFERENT from the known genera)"))
-    t = j["timings"]
-    rows = [("read volume", t.get("read_volume", 0)), ("iso-surface", t.get("iso_surface", 0)),
-            ("validate", t.get("validate", 0))]
-    for k in ["surface", "volume", "skeleton", "geodesic", "pair-inside", "pair-outside", "walks"]:
-        if k in stages:
-            rows.append((k + " (sum over components)", stages[k]))
-    rows.append(("loops (all components)", t.get("loops", 0)))
-    rows.append(("total (htloops)", t["total"]))
-    rows.append(("wall clock (process)", wall))
-    print("| surface | vertices %d | triangles %d | genus %d |" % (j["mesh"]["vertices"], j["mesh"]["triangles"], j["genus"]))
-    print("| stage | seconds |")
-    print("|---|---:|")
-    for name, s in rows:
-        print("| %s | %.2f |" % (name, s))
-    print("| peak memory | %.0f MB |" % j.get("peak_rss_mb", 0))
-    ok = genera == want
+    paths = a.paths.split(",")
+    res = {}
+    ok = True
+    for p in paths:
+        res[p] = run_path(a, vol, p)
+        if "error" in res[p]:
+            print(p + ": " + res[p]["error"])
+            return 1
+        g = res[p]["genera"]
+        print("%s: known 1 component of genus %d + %d tiny balls; found %d components, genera %s%s"
+              % (p, genus, nballs, len(g), g[:3] + (["..."] if len(g) > 3 else []),
+                 "  (as known)" if g == want else "  (DIFFERENT from the known genera)"))
+        ok = ok and g == want and res[p].get("referee_ok", True)
+    j = res[paths[0]]["json"]
+    print("surface: %d vertices, %d triangles, %d components, genus %d"
+          % (j["mesh"]["vertices"], j["mesh"]["triangles"], len(j["components"]), j["genus"]))
+    print("| stage | " + " | ".join("%s (s)" % p for p in paths) + " |")
+    print("|---|" + "---:|" * len(paths))
+    for name in res[paths[0]]["rows"]:
+        print("| %s | " % name + " | ".join("%.2f" % res[p]["rows"][name] for p in paths) + " |")
+    print("| tets in K (largest component) | " + " | ".join("%d" % res[p]["tets"] for p in paths) + " |")
+    print("| peak memory (MB) | " + " | ".join("%.0f" % res[p]["peak"] for p in paths) + " |")
     if a.referee:
-        t0 = time.time()
-        v = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "..", "shared", "tools", "verify_loops.py"),
-                            surf, report, "--quiet"], capture_output=True, text=True)
-        last = (v.stdout.strip().splitlines() or ["?"])[-1]
-        print("| referee | %s %s (%.0f s) |" % ({0: "PASS", 1: "FAIL"}.get(v.returncode, "CANNOT VERIFY"),
-                                             last, time.time() - t0))
-        ok = ok and v.returncode == 0
+        print("| referee | " + " | ".join(res[p]["referee"] for p in paths) + " |")
     return 0 if ok or not a.check else 1
 
 
