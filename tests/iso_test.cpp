@@ -263,6 +263,22 @@ TEST(GridVolume, IsATriangulatedBallAroundEachComponent) {
   }
 }
 
+TEST(GridVolume, AutoPrefersTheGridUnlessItsBoxIsLargeForTheSurface) {
+  // A torus: small box (true). A big ball in a 64^3 box: 250k grid points for some 30k
+  // triangles (false).
+  const ScalarVolume small = sample({40, 40, 20}, 0.1, {-2, -2, -1}, torus(1.2, 0.45));
+  const ScalarVolume big = sample({64, 64, 64}, 1, {-32, -32, -32}, ball(30, {0, 0, 0}));
+  for (const ScalarVolume* v : {&small, &big}) {
+    IsoGrid grid;
+    grid.volume = v;
+    grid.options.iso = 0;
+    const Surface s = validate_surface(extract_iso_surface(*v, grid.options, nullptr, &grid.vertex_edges), "iso");
+    ASSERT_EQ(s.components.size(), 1u);
+    const ComponentMesh m = extract_component(s, 0);
+    EXPECT_EQ(prefer_grid_volume(grid, m), v == &small) << m.triangles.size() << " triangles";
+  }
+}
+
 // ---- files -------------------------------------------------------------------------
 
 TEST(VolumeIo, RoundTripThroughEveryWriter) {
@@ -393,7 +409,7 @@ TEST(IsoCli, GridAndTetgenComplexesGiveTheSameCounts) {
   const std::string p = (scratch() / "slab_both.nrrd").string();
   write_volume(sample({70, 50, 16}, 0.05, {-1.75, -1.25, -0.4}, holey_slab(1.5, 1.0, 0.2, 2, 2, 0.2)),
                p, VoxelType::Float32);
-  const nlohmann::json grid = loops_on(p, "--iso 0");
+  const nlohmann::json grid = loops_on(p, "--iso 0 --volume-complex grid");
   const nlohmann::json tetgen = loops_on(p, "--iso 0 --volume-complex tetgen");
   EXPECT_EQ(grid["components"][0]["volume"]["method"], "grid (Kuhn tets)");
   EXPECT_NE(tetgen["components"][0]["volume"]["method"], "grid (Kuhn tets)");

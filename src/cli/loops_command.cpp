@@ -44,7 +44,7 @@ struct LoopsArgs {
   double max_radius = 0.25;
   // Volume inputs (issue 4): the iso-surface is the mesh.
   std::string write_surface, inside = "above", raw_type, raw_endian = "little";
-  std::string volume_complex = "grid";
+  std::string volume_complex = "auto";
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
@@ -146,9 +146,14 @@ int run_loops(const LoopsArgs& a) {
   options.first_surface_loop = !a.no_first_surface_loop;
   options.shorten = !a.no_shorten;
   options.max_radius = a.max_radius;
-  if (volume_input && a.volume_complex == "grid")
-    options.volume_builder = [&grid](const ComponentMesh& m, const std::string& name) {
-      return build_volume_grid(grid, m, name);
+  if (volume_input && a.volume_complex != "tetgen")
+    options.volume_builder = [&grid, &a, volume = options.volume](const ComponentMesh& m,
+                                                                  const std::string& name) {
+      if (a.volume_complex == "grid" || prefer_grid_volume(grid, m))
+        return build_volume_grid(grid, m, name);
+      VolumeOptions v = volume;  // as compute_loops_hantun does without a builder
+      v.parallel_runs = std::max(v.parallel_runs, std::min(a.threads, 2));
+      return build_volume_tetgen(m.points, m.triangles, name, v, &m.global_vertex);
     };
   t = Clock::now();
   const LoopSet loops = compute_loops_hantun(surface, a.mesh, options);
@@ -202,9 +207,10 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
       ->check(CLI::IsMember({"little", "big"}));
   loops->add_option("--volume-complex", la.volume_complex,
-                    "volume input: the volume complex from the grid's Kuhn tets (grid, "
-                    "default) or from TetGen as for meshes (tetgen)")
-      ->check(CLI::IsMember({"grid", "tetgen"}));
+                    "volume input: the volume complex from the grid's Kuhn tets (grid), from "
+                    "TetGen as for meshes (tetgen), or per component the grid when its box "
+                    "has at most one grid point per surface triangle (auto)")
+      ->check(CLI::IsMember({"auto", "grid", "tetgen"}));
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
   loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
   loops->add_option("--png", la.png,

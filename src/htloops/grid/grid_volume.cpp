@@ -36,7 +36,35 @@ void split_prism(std::array<Index, 3> a, std::array<Index, 3> b, std::vector<Tet
   }
 }
 
+// The padded grid points [lo, hi] (inclusive) of the component's box.
+void component_box(const IsoGrid& grid, const ComponentMesh& mesh, std::int64_t lo[3],
+                   std::int64_t hi[3]) {
+  const ScalarVolume& vol = *grid.volume;
+  const std::int64_t P[3] = {vol.dims[0] + 2, vol.dims[1] + 2, vol.dims[2] + 2};
+  for (int a = 0; a < 3; ++a) lo[a] = P[a], hi[a] = -1;
+  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    const std::int64_t key = grid.vertex_edges.at(static_cast<std::size_t>(mesh.global_vertex[v]));
+    const std::int64_t p = key / 7, d = key % 7 + 1;
+    const std::int64_t c[3] = {p % P[0], (p / P[0]) % P[1], p / (P[0] * P[1])};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a] + ((d >> a) & 1));
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max<std::int64_t>(lo[a] - 1, 0);
+    hi[a] = std::min<std::int64_t>(hi[a] + 1, P[a] - 1);
+  }
+}
+
 }  // namespace
+
+bool prefer_grid_volume(const IsoGrid& grid, const ComponentMesh& mesh) {
+  std::int64_t lo[3], hi[3];
+  component_box(grid, mesh, lo, hi);
+  const std::int64_t points = (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+  return points <= std::max<std::int64_t>(100000, static_cast<std::int64_t>(mesh.triangles.size()));
+}
 
 VolumeComplex build_volume_grid(const IsoGrid& grid, const ComponentMesh& mesh,
                                 const std::string& name) {
@@ -53,21 +81,10 @@ VolumeComplex build_volume_grid(const IsoGrid& grid, const ComponentMesh& mesh,
   // The component's cut edges and its box of grid points.
   std::unordered_map<std::int64_t, Index> cut_vertex;
   cut_vertex.reserve(static_cast<std::size_t>(nsv) * 2);
-  std::int64_t lo[3] = {P[0], P[1], P[2]}, hi[3] = {-1, -1, -1};
-  for (Index v = 0; v < nsv; ++v) {
-    const std::int64_t key = grid.vertex_edges.at(static_cast<std::size_t>(mesh.global_vertex[v]));
-    cut_vertex.emplace(key, v);
-    const std::int64_t p = key / 7, d = key % 7 + 1;
-    const std::int64_t c[3] = {p % P[0], (p / P[0]) % P[1], p / (P[0] * P[1])};
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a] + ((d >> a) & 1));
-    }
-  }
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = std::max<std::int64_t>(lo[a] - 1, 0);
-    hi[a] = std::min<std::int64_t>(hi[a] + 1, P[a] - 1);
-  }
+  for (Index v = 0; v < nsv; ++v)
+    cut_vertex.emplace(grid.vertex_edges.at(static_cast<std::size_t>(mesh.global_vertex[v])), v);
+  std::int64_t lo[3], hi[3];
+  component_box(grid, mesh, lo, hi);
   const std::int64_t B[3] = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
 
   VolumeComplex k;

@@ -33,4 +33,11 @@ struct IsoGrid {
 VolumeComplex build_volume_grid(const IsoGrid& grid, const ComponentMesh& mesh,
                                 const std::string& name);
 
+// The rule of `--volume-complex auto`: the grid when its box has at most as many grid
+// points as the component has triangles (or at most 100k points), else TetGen, whose
+// complex adapts to the surface. Measured (docs/design.md): the grid wins at 0.57-0.61
+// points per triangle (test slabs, a real MRI), TetGen at 1.25 (the 256^3 benchmark slab,
+// where the grid's K has 3.4x as many tets).
+bool prefer_grid_volume(const IsoGrid& grid, const ComponentMesh& mesh);
+
 }  // namespace htloops
