@@ -5,7 +5,8 @@
 #                                    Chromium for the viewer's browser test
 set -euo pipefail
 packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev
-          libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri)
+          libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri
+          libcgal-dev libgmp-dev libmpfr-dev libboost-dev)
 if [[ "${1:-}" == "--tests" ]]; then
   packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium)
 fi

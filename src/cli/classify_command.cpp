@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/dls_classify.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
@@ -18,6 +19,7 @@ namespace {
 
 struct ClassifyArgs {
   std::string mesh, loops, json;
+  std::string engine = "exact";
   bool quiet = false;
   int threads = 2;
 };
@@ -59,6 +61,7 @@ int run_classify(const ClassifyArgs& a) {
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
   // Any basis of the handle and tunnel spaces will do: the fastest settings.
   HantunOptions options;
   options.threads = a.threads;
@@ -109,6 +112,10 @@ Command add_classify_command(CLI::App& app) {
       ->required();
   sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
   sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+  sub->add_option("--engine", args->engine,
+                  "exact: Z/2 classes against the HanTun subspaces (any surface); dls: "
+                  "linking numbers with core-graph knots (graph-retractable surfaces)")
+      ->check(CLI::IsMember({"exact", "dls"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_classify(*args); }};
 }

@@ -19,6 +19,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::VolumeFailed: return "volume-failed";
     case ErrorKind::Output: return "output";
     case ErrorKind::Internal: return "internal";
+    case ErrorKind::NotGraphRetractable: return "not-graph-retractable";
   }
   return "unknown";
 }

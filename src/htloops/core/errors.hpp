@@ -23,6 +23,7 @@ enum class ErrorKind : int {
   VolumeFailed = 14,     // no volume complex could be built (tetgen failure)
   Output = 15,           // an output file could not be written
   Internal = 16,         // an internal consistency check failed: a bug
+  NotGraphRetractable = 17,  // the DLS engine found no core graphs it can certify
 };
 
 const char* error_kind_name(ErrorKind kind);

@@ -1,0 +1,708 @@
+#include "htloops/dls/core_graph.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <sstream>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "htloops/core/box.hpp"
+#include "htloops/core/errors.hpp"
+#include "htloops/dls/cgal.hpp"
+#include "htloops/dls/linking.hpp"
+#include "htloops/loops/surface_graph.hpp"
+#include "htloops/mesh/component_mesh.hpp"
+#include "htloops/util/union_find.hpp"
+
+namespace htloops::dls {
+namespace {
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<Index, Kernel>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<Index, Kernel,
+                                                     CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
+using Mesh = CGAL::Surface_mesh<KPoint>;
+using SideOf = CGAL::Side_of_triangle_mesh<Mesh, Kernel>;
+using Tree = SideOf::AABB_tree;
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+constexpr int kInside = 0, kOutside = 1, kNone = 2;
+const char* side_name(int s) { return s == kInside ? "inside" : "outside"; }
+
+Point to_point(const KPoint& p) { return {p.x(), p.y(), p.z()}; }
+
+// A Voronoi edge: dual of a Delaunay facet (the triangle `tri`), between the Voronoi
+// vertices of two cells; b == infinity for a ray (dual of a hull facet).
+struct VEdge {
+  Index a = 0, b = 0;
+  std::array<Index, 3> tri{};  // local surface vertex ids
+  int side = kNone;
+  Point exit{};                // rays: where the ray leaves the routing sphere
+};
+
+// Rays are routed to one point beyond the bounding box: along the ray to the sphere of
+// radius r (>= 2x the box's half diagonal) around the box centre, then on that sphere to
+// its north pole, then down the axis to the common point. Everything after the exit point
+// is farther from the centre than 0.98 r, so it misses the surface.
+struct Routing {
+  Point centre{};
+  double rho = 1;  // the sphere of the common point
+  Point north() const { return {centre[0], centre[1], centre[2] + rho}; }
+
+  // Points after `exit` (radius r) up to and including the common point.
+  std::vector<Point> route_from(const Point& exit) const {
+    std::vector<Point> out;
+    double u[3], r = 0;
+    for (int k = 0; k < 3; ++k) {
+      u[k] = exit[k] - centre[k];
+      r += u[k] * u[k];
+    }
+    r = std::sqrt(r);
+    for (double& x : u) x /= r;
+    const double n[3] = {0, 0, 1};
+    const double c = std::clamp(u[2], -1.0, 1.0);
+    double w[3] = {n[0] - c * u[0], n[1] - c * u[1], n[2] - c * u[2]};
+    double wl = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (wl < 1e-9) {  // at a pole: any direction perpendicular to u
+      w[0] = 1;
+      w[1] = w[2] = 0;
+      wl = 1;
+    }
+    for (double& x : w) x /= wl;
+    const double theta = std::acos(c);
+    const double pi = std::acos(-1.0);
+    const int steps = std::max(1, static_cast<int>(std::ceil(theta / (pi / 9))));  // <= 20 deg
+    if (theta > 1e-12)
+      for (int s = 1; s <= steps; ++s) {
+        const double phi = theta * s / steps;
+        Point p;
+        for (int k = 0; k < 3; ++k) p[k] = centre[k] + r * (std::cos(phi) * u[k] + std::sin(phi) * w[k]);
+        out.push_back(p);
+      }
+    out.push_back({centre[0], centre[1], centre[2] + r});
+    out.push_back(north());
+    return out;
+  }
+
+  // The exit point of the ray from p in direction d (unit).
+  Point exit_point(const Point& p, const double d[3]) const {
+    double wv[3], wd = 0, ww = 0;
+    for (int k = 0; k < 3; ++k) {
+      wv[k] = p[k] - centre[k];
+      wd += wv[k] * d[k];
+      ww += wv[k] * wv[k];
+    }
+    const double r = std::max(rho, 2 * std::sqrt(ww));
+    const double t = -wd + std::sqrt(wd * wd + r * r - ww);
+    return {p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]};
+  }
+};
+
+// Bareiss fraction-free determinant; throws on overflow.
+std::int64_t determinant(std::vector<std::vector<std::int64_t>> m) {
+  const size_t n = m.size();
+  if (n == 0) return 1;
+  std::int64_t sign = 1, prev = 1;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if (m[k][k] == 0) {
+      size_t p = k + 1;
+      while (p < n && m[p][k] == 0) ++p;
+      if (p == n) return 0;
+      std::swap(m[p], m[k]);
+      sign = -sign;
+    }
+    for (size_t i = k + 1; i < n; ++i)
+      for (size_t j = k + 1; j < n; ++j) {
+        std::int64_t a, b;
+        if (__builtin_mul_overflow(m[i][j], m[k][k], &a) ||
+            __builtin_mul_overflow(m[i][k], m[k][j], &b) || __builtin_sub_overflow(a, b, &a))
+          throw Error(ErrorKind::Internal, "linking matrix determinant overflows 64 bits");
+        m[i][j] = a / prev;
+      }
+    prev = m[k][k];
+  }
+  return sign * m[n - 1][n - 1];
+}
+
+struct Voronoi {
+  Index finite_cells = 0;  // Voronoi vertex ids 0..finite_cells-1; infinity = finite_cells
+  std::vector<Point> centre;  // circumcentres
+  std::vector<int> side;      // per Voronoi vertex (infinity: outside)
+  std::vector<VEdge> edges;
+  // Facets (duals of finite Delaunay edges) on a side: their edges (CSR) and collapse key.
+  struct Facets {
+    std::vector<Index> begin{0}, edges;
+    std::vector<double> key;
+  } facets[2];
+};
+
+// Collapses one side's complex and builds its core graph and knots.
+void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::vector<Index>& rep,
+                 const Routing& routing, CoreGraph& g) {
+  const auto& F = vor.facets[s];
+  const Index nf = static_cast<Index>(F.key.size());
+  const Index ne = static_cast<Index>(vor.edges.size());
+  const Index nv = vor.finite_cells + 1;
+  // Edge -> facets.
+  std::vector<Index> count(ne, 0);
+  for (Index e : F.edges) ++count[e];
+  std::vector<Index> eb(ne + 1, 0);
+  for (Index e = 0; e < ne; ++e) eb[e + 1] = eb[e] + count[e];
+  std::vector<Index> ef(eb.back());
+  {
+    std::vector<Index> fill(eb.begin(), eb.end() - 1);
+    for (Index f = 0; f < nf; ++f)
+      for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) ef[fill[F.edges[k]]++] = f;
+  }
+  std::vector<char> in_closure(ne, 0), vertex_seen(nv, 0);
+  for (Index e = 0; e < ne; ++e)
+    if (count[e] > 0) {
+      in_closure[e] = 1;
+      ++g.complex_edges;
+      for (Index v : {vor.edges[e].a, vor.edges[e].b})
+        if (!vertex_seen[v]) {
+          vertex_seen[v] = 1;
+          ++g.complex_vertices;
+        }
+    }
+  g.complex_facets = nf;
+
+  // Collapse facets through free edges, smallest key first.
+  std::vector<char> facet_alive(nf, 1), edge_removed(ne, 0);
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  auto has_free = [&](Index f) {
+    for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k)
+      if (count[F.edges[k]] == 1) return true;
+    return false;
+  };
+  for (Index f = 0; f < nf; ++f)
+    if (has_free(f)) heap.push({F.key[f], f});
+  Index left = nf;
+  while (!heap.empty()) {
+    const Index f = heap.top().second;
+    heap.pop();
+    if (!facet_alive[f]) continue;
+    Index free_edge = -1;
+    for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k)
+      if (count[F.edges[k]] == 1) {
+        free_edge = F.edges[k];
+        break;
+      }
+    if (free_edge < 0) continue;
+    facet_alive[f] = 0;
+    --left;
+    edge_removed[free_edge] = 1;
+    for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) {
+      const Index e = F.edges[k];
+      if (--count[e] == 1)
+        for (Index j = eb[e]; j < eb[e + 1]; ++j)
+          if (facet_alive[ef[j]]) heap.push({F.key[ef[j]], ef[j]});
+    }
+  }
+  g.facets_left = left;
+  if (left > 0) return;
+
+  // Collapse free edges (degree-1 vertices) until only cycles remain.
+  std::vector<Index> deg(nv, 0);
+  std::vector<std::vector<Index>> inc(nv);
+  std::vector<char> edge_alive(ne, 0);
+  for (Index e = 0; e < ne; ++e)
+    if (in_closure[e] && !edge_removed[e]) {
+      edge_alive[e] = 1;
+      ++deg[vor.edges[e].a];
+      ++deg[vor.edges[e].b];
+      inc[vor.edges[e].a].push_back(e);
+      inc[vor.edges[e].b].push_back(e);
+    }
+  std::vector<Index> leaves;
+  for (Index v = 0; v < nv; ++v)
+    if (deg[v] == 1) leaves.push_back(v);
+  while (!leaves.empty()) {
+    const Index v = leaves.back();
+    leaves.pop_back();
+    if (deg[v] != 1) continue;
+    for (Index e : inc[v])
+      if (edge_alive[e]) {
+        edge_alive[e] = 0;
+        --deg[v];
+        const Index w = vor.edges[e].a == v ? vor.edges[e].b : vor.edges[e].a;
+        if (--deg[w] == 1) leaves.push_back(w);
+        break;
+      }
+  }
+
+  // The skeleton with local ids.
+  std::vector<Index> local(nv, -1), skel_edge_of;  // skeleton edge -> Voronoi edge
+  std::vector<Index> vor_of_local;
+  for (Index e = 0; e < ne; ++e)
+    if (edge_alive[e]) {
+      for (Index v : {vor.edges[e].a, vor.edges[e].b})
+        if (local[v] < 0) {
+          local[v] = static_cast<Index>(vor_of_local.size());
+          vor_of_local.push_back(v);
+          g.points.push_back(v == vor.finite_cells ? routing.north() : vor.centre[v]);
+        }
+      g.edges.push_back({local[vor.edges[e].a], local[vor.edges[e].b]});
+      skel_edge_of.push_back(e);
+    }
+  const Index sv = static_cast<Index>(vor_of_local.size());
+  const Index se = static_cast<Index>(g.edges.size());
+  g.skeleton_vertices = sv;
+  g.skeleton_edges = se;
+
+  // Geodesic size of each skeleton edge: the geodesic circle through the three vertices of
+  // its dual Delaunay triangle, on the surface's edge graph.
+  const SurfaceGraph sg(cm);
+  BoundedDijkstra dijkstra(sg);
+  g.edge_size.resize(se);
+  for (Index k = 0; k < se; ++k) {
+    const auto& ts = vor.edges[skel_edge_of[k]].tri;
+    const std::array<Index, 3> t = {rep[ts[0]], rep[ts[1]], rep[ts[2]]};
+    double d[2];
+    const Index tb[2] = {t[1], t[2]};
+    dijkstra.run(t[0], tb, 2, kInfinity, d);
+    double d12;
+    dijkstra.run(t[1], &t[2], 1, kInfinity, &d12);
+    g.edge_size[k] = d[0] + d[1] + d12;
+  }
+
+  // Graph structure: nodes of degree > 2, chains between them.
+  std::vector<Index> sdeg(sv, 0);
+  for (const auto& e : g.edges) {
+    ++sdeg[e[0]];
+    ++sdeg[e[1]];
+  }
+  UnionFind uf(sv);
+  for (const auto& e : g.edges) uf.unite(e[0], e[1]);
+  std::vector<char> comp_has_node(sv, 0), comp_seen(sv, 0);
+  for (Index v = 0; v < sv; ++v) {
+    if (sdeg[v] > 2) {
+      ++g.nodes;
+      comp_has_node[uf.find(v)] = 1;
+    }
+    if (!comp_seen[uf.find(v)]) {
+      comp_seen[uf.find(v)] = 1;
+      ++g.graph_components;
+    }
+  }
+  g.graph_edges = se - (sv - g.nodes);
+  for (Index v = 0; v < sv; ++v)
+    if (uf.find(v) == v && !comp_has_node[v]) {  // a plain cycle: one node, one edge
+      ++g.nodes;
+      ++g.graph_edges;
+    }
+  g.cycle_rank = static_cast<int>(se - sv + g.graph_components);
+
+  // Maximum spanning forest by geodesic size; each edge left out closes one knot. (On the
+  // skeleton this is the paper's maximum spanning tree of the graph with g(E) = min over
+  // the chain E: Kruskal meets a chain's smallest edge last, and that is the edge left out.)
+  std::vector<Index> order(se);
+  for (Index k = 0; k < se; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Index a, Index b) { return g.edge_size[a] > g.edge_size[b]; });
+  UnionFind forest(sv);
+  std::vector<std::vector<Index>> tree_inc(sv);
+  std::vector<Index> closing;
+  for (Index k : order) {
+    if (forest.unite(g.edges[k][0], g.edges[k][1])) {
+      tree_inc[g.edges[k][0]].push_back(k);
+      tree_inc[g.edges[k][1]].push_back(k);
+    } else {
+      closing.push_back(k);
+    }
+  }
+  std::vector<Index> parent_edge(sv, -1), depth(sv, -1);
+  for (Index r = 0; r < sv; ++r) {
+    if (depth[r] >= 0) continue;
+    depth[r] = 0;
+    std::vector<Index> stack{r};
+    while (!stack.empty()) {
+      const Index v = stack.back();
+      stack.pop_back();
+      for (Index k : tree_inc[v]) {
+        const Index w = g.edges[k][0] == v ? g.edges[k][1] : g.edges[k][0];
+        if (depth[w] >= 0) continue;
+        depth[w] = depth[v] + 1;
+        parent_edge[w] = k;
+        stack.push_back(w);
+      }
+    }
+  }
+  auto other = [&](Index k, Index v) { return g.edges[k][0] == v ? g.edges[k][1] : g.edges[k][0]; };
+  const Index inf_local = local[vor.finite_cells];
+  for (Index c : closing) {
+    // The cycle as (vertex, edge to the next vertex): u -> ... -> lca -> ... -> v -> u.
+    Index u = g.edges[c][0], v = g.edges[c][1];
+    std::vector<std::pair<Index, Index>> up, down;  // u side forwards, v side backwards
+    Index x = u, y = v;
+    while (x != y) {
+      if (depth[x] >= depth[y]) {
+        up.push_back({x, parent_edge[x]});
+        x = other(parent_edge[x], x);
+      } else {
+        down.push_back({y, parent_edge[y]});
+        y = other(parent_edge[y], y);
+      }
+    }
+    std::vector<std::pair<Index, Index>> cycle = up;
+    // From the lca down to v: vertex then the edge towards v.
+    Index cur = x;
+    for (auto it = down.rbegin(); it != down.rend(); ++it) {
+      cycle.push_back({cur, it->second});
+      cur = it->first;
+    }
+    cycle.push_back({cur, c});  // cur == v, closing edge back to u
+    Knot knot;
+    for (size_t i = 0; i < cycle.size(); ++i) {
+      const auto [vx, ed] = cycle[i];
+      const Index next = other(ed, vx);
+      const VEdge& ve = vor.edges[skel_edge_of[ed]];
+      if (vx != inf_local) knot.polyline.push_back(g.points[vx]);
+      if (next == inf_local) {
+        knot.polyline.push_back(ve.exit);
+        for (const Point& p : routing.route_from(ve.exit)) knot.polyline.push_back(p);
+      } else if (vx == inf_local) {
+        std::vector<Point> r = routing.route_from(ve.exit);
+        r.pop_back();  // the common point is already there
+        std::reverse(r.begin(), r.end());
+        for (const Point& p : r) knot.polyline.push_back(p);
+        knot.polyline.push_back(ve.exit);
+      }
+    }
+    knot.size = g.edge_size[c];
+    const auto& t = vor.edges[skel_edge_of[c]].tri;
+    for (int k = 0; k < 3; ++k) knot.base_triangle[k] = cm.global_vertex[rep[t[k]]];
+    g.knots.push_back(std::move(knot));
+  }
+  // Smallest geodesic size first (the most significant handles and tunnels last).
+  std::stable_sort(g.knots.begin(), g.knots.end(),
+                   [](const Knot& a, const Knot& b) { return a.size < b.size; });
+}
+
+// One attempt with the given sample points (the surface vertices first); rep[i] is the
+// surface vertex standing in for sample i in geodesic sizes.
+CoreGraphs attempt(const ComponentMesh& cm, const Tree& tree, const SideOf& side_of,
+                   const std::vector<Point>& samples, const std::vector<Index>& rep, bool strict) {
+  CoreGraphs out;
+  out.genus = cm.genus;
+  const Index n = static_cast<Index>(samples.size());
+  auto t0 = Clock::now();
+
+  // Delaunay triangulation of the surface vertices.
+  std::vector<std::pair<KPoint, Index>> pts(n);
+  for (Index v = 0; v < n; ++v)
+    pts[v] = {KPoint(samples[v][0], samples[v][1], samples[v][2]), v};
+  Delaunay dt(pts.begin(), pts.end());
+  if (dt.dimension() < 3) {
+    out.problem = "the surface vertices are coplanar";
+    return out;
+  }
+  out.seconds["delaunay"] = since(t0);
+  t0 = Clock::now();
+
+  Voronoi vor;
+  std::vector<Delaunay::Cell_handle> cells;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    c->info() = static_cast<Index>(cells.size());
+    cells.push_back(c);
+  }
+  std::vector<Index> cell_vertex(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (!dt.is_infinite(cells[i])) cell_vertex[i] = vor.finite_cells++;
+  const Index inf = vor.finite_cells;
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (dt.is_infinite(cells[i])) cell_vertex[i] = inf;
+  out.delaunay_tets = vor.finite_cells;
+  vor.centre.resize(inf);
+  vor.side.assign(inf + 1, kNone);
+  vor.side[inf] = kOutside;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (cell_vertex[i] == inf) continue;
+    const KPoint c = dt.dual(cells[i]);
+    const Index v = cell_vertex[i];
+    vor.centre[v] = to_point(c);
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !std::isfinite(c.z())) continue;
+    const CGAL::Bounded_side b = side_of(c);
+    vor.side[v] = b == CGAL::ON_BOUNDED_SIDE ? kInside : b == CGAL::ON_UNBOUNDED_SIDE ? kOutside : kNone;
+    if (vor.side[v] == kInside) ++out.voronoi_inside;
+    else if (vor.side[v] == kOutside) ++out.voronoi_outside;
+    else ++out.voronoi_on_surface;
+  }
+  out.seconds["voronoi_sides"] = since(t0);
+  t0 = Clock::now();
+
+  const Box box = bounding_box(cm.points);
+  Routing routing;
+  routing.centre = box.centre();
+  routing.rho = std::max(box.diagonal(), 1e-300);  // 2x the half diagonal
+
+  // Voronoi edges.
+  std::vector<Index> edge_of(4 * cells.size(), -1);
+  for (size_t ci = 0; ci < cells.size(); ++ci) {
+    const auto c = cells[ci];
+    for (int i = 0; i < 4; ++i) {
+      const auto nb = c->neighbor(i);
+      if (static_cast<size_t>(nb->info()) < ci) continue;
+      VEdge e;
+      e.a = cell_vertex[ci];
+      e.b = cell_vertex[nb->info()];
+      Delaunay::Cell_handle fc = c;
+      int fi = i;
+      if (e.a == inf) {
+        std::swap(e.a, e.b);
+        fc = nb;
+        fi = nb->index(c);
+      }
+      const Index id = static_cast<Index>(vor.edges.size());
+      edge_of[4 * ci + i] = id;
+      edge_of[4 * nb->info() + nb->index(c)] = id;
+      if (e.a != inf) {
+        for (int k = 0, m = 0; k < 4; ++k)
+          if (k != fi) e.tri[m++] = fc->vertex(k)->info();
+        const int s = vor.side[e.a];
+        if (e.b != inf && s != kNone && vor.side[e.b] == s) {
+          const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
+          const KPoint q(vor.centre[e.b][0], vor.centre[e.b][1], vor.centre[e.b][2]);
+          if (p == q || !tree.do_intersect(KSegment(p, q))) e.side = s;
+        } else if (e.b == inf && s == kOutside) {
+          // A ray, perpendicular to the hull facet, away from the cell.
+          const Point& p0 = samples[e.tri[0]];
+          const Point& p1 = samples[e.tri[1]];
+          const Point& p2 = samples[e.tri[2]];
+          const Point& pi = samples[fc->vertex(fi)->info()];
+          double u[3], w[3], d[3];
+          for (int k = 0; k < 3; ++k) {
+            u[k] = p1[k] - p0[k];
+            w[k] = p2[k] - p0[k];
+          }
+          d[0] = u[1] * w[2] - u[2] * w[1];
+          d[1] = u[2] * w[0] - u[0] * w[2];
+          d[2] = u[0] * w[1] - u[1] * w[0];
+          const double dot = d[0] * (pi[0] - p0[0]) + d[1] * (pi[1] - p0[1]) + d[2] * (pi[2] - p0[2]);
+          const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          if (len > 0) {
+            for (double& x : d) x = (dot > 0 ? -x : x) / len;
+            e.exit = routing.exit_point(vor.centre[e.a], d);
+            const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
+            const KPoint q(e.exit[0], e.exit[1], e.exit[2]);
+            if (!tree.do_intersect(KSegment(p, q))) e.side = kOutside;
+          }
+        }
+      }
+      vor.edges.push_back(e);
+    }
+  }
+
+  // Voronoi facets: duals of finite Delaunay edges, on a side if all their edges are.
+  for (auto de = dt.finite_edges_begin(); de != dt.finite_edges_end(); ++de) {
+    std::vector<Index> ring;
+    int s = -1;
+    bool ok = true;
+    auto circ = dt.incident_cells(*de), done = circ;
+    do {
+      const Delaunay::Cell_handle c = circ;
+      ++circ;
+      const Delaunay::Cell_handle c_next = circ;
+      const Index e = edge_of[4 * static_cast<size_t>(c->info()) + static_cast<size_t>(c->index(c_next))];
+      const VEdge& ve = vor.edges[e];
+      if (ve.a == inf && ve.b == inf) continue;  // the two infinite cells of a hull edge
+      if (ve.side == kNone || (s >= 0 && ve.side != s)) {
+        ok = false;
+        break;
+      }
+      s = ve.side;
+      ring.push_back(e);
+    } while (circ != done);
+    if (!ok || s < 0 || ring.size() < 2) continue;
+    auto& F = vor.facets[s];
+    F.edges.insert(F.edges.end(), ring.begin(), ring.end());
+    F.begin.push_back(static_cast<Index>(F.edges.size()));
+    // Collapse order: the length of the dual Delaunay edge, a lower bound of the medial
+    // geodesic function (which is the geodesic distance between its ends).
+    const KPoint& p = de->first->vertex(de->second)->point();
+    const KPoint& q = de->first->vertex(de->third)->point();
+    F.key.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))));
+  }
+  out.seconds["voronoi_complex"] = since(t0);
+  t0 = Clock::now();
+
+  build_graph(vor, kInside, cm, rep, routing, out.inside);
+  build_graph(vor, kOutside, cm, rep, routing, out.outside);
+  out.seconds["collapse_and_knots"] = since(t0);
+  t0 = Clock::now();
+
+  std::ostringstream why;
+  for (int s : {kInside, kOutside}) {
+    const CoreGraph& g = s == kInside ? out.inside : out.outside;
+    if (!why.str().empty()) break;
+    if (g.facets_left > 0)
+      why << "the " << side_name(s) << " Voronoi 2-complex does not collapse to a graph ("
+          << g.facets_left << " of " << g.complex_facets
+          << " facets left): the surface is not graph-retractable, or its vertices sample it "
+             "too sparsely";
+    else if (g.cycle_rank < out.genus || (strict && g.cycle_rank != out.genus))
+      why << "the " << side_name(s) << " core graph has cycle rank " << g.cycle_rank
+          << ", not the genus " << out.genus;
+  }
+  if (why.str().empty()) {
+    // The linking matrix of all inside knots with all outside knots. Knots are tried from
+    // the largest geodesic size down: a row (column) is kept if it raises the rank (mod a
+    // prime); the kept g x g minor must then have determinant +-1 exactly.
+    const int g = out.genus;
+    const size_t ri = out.inside.knots.size(), ro = out.outside.knots.size();
+    std::vector<std::vector<std::int64_t>> L(ri, std::vector<std::int64_t>(ro, 0));
+    for (size_t i = 0; i < ri; ++i)
+      for (size_t j = 0; j < ro; ++j)
+        L[i][j] = linking_number(out.inside.knots[i].polyline, out.outside.knots[j].polyline);
+    auto pick = [&](size_t count, auto&& vec) {
+      constexpr std::int64_t p = 2147483647;
+      std::vector<std::vector<std::int64_t>> basis;  // echelon rows mod p
+      std::vector<size_t> pivots, kept;
+      for (size_t k = count; k-- > 0 && kept.size() < static_cast<size_t>(g);) {
+        std::vector<std::int64_t> v = vec(k);
+        for (auto& x : v) x = ((x % p) + p) % p;
+        for (size_t b = 0; b < basis.size(); ++b) {
+          const std::int64_t f = v[pivots[b]];
+          if (f == 0) continue;
+          for (size_t c = 0; c < v.size(); ++c) v[c] = ((v[c] - f * basis[b][c]) % p + p) % p;
+        }
+        size_t piv = 0;
+        while (piv < v.size() && v[piv] == 0) ++piv;
+        if (piv == v.size()) continue;
+        // normalise the pivot to 1: multiply by its inverse (Fermat)
+        std::int64_t inv = 1, base = v[piv], e = p - 2;
+        while (e > 0) {
+          if (e & 1) inv = inv * base % p;
+          base = base * base % p;
+          e >>= 1;
+        }
+        for (auto& x : v) x = x * inv % p;
+        basis.push_back(v);
+        pivots.push_back(piv);
+        kept.push_back(k);
+      }
+      std::sort(kept.begin(), kept.end());
+      return kept;
+    };
+    // knots are sorted by increasing size, so index order is size order
+    const std::vector<size_t> rows = pick(ri, [&](size_t i) { return L[i]; });
+    const std::vector<size_t> cols = pick(ro, [&](size_t j) {
+      std::vector<std::int64_t> c;
+      for (size_t i : rows) c.push_back(L[i][j]);
+      return c;
+    });
+    if (rows.size() != static_cast<size_t>(g) || cols.size() != static_cast<size_t>(g)) {
+      why << "the core-graph knots do not link with rank " << g << " (rank " << rows.size()
+          << " of " << ri << " inside and " << ro << " outside knots)";
+    } else {
+      out.knot_linking.assign(g, std::vector<std::int64_t>(g, 0));
+      for (int i = 0; i < g; ++i)
+        for (int j = 0; j < g; ++j) out.knot_linking[i][j] = L[rows[i]][cols[j]];
+      out.knot_linking_determinant = determinant(out.knot_linking);
+      if (std::llabs(out.knot_linking_determinant) != 1) {
+        why << "the core-graph knots are not bases of H1(I) and H1(O): their linking matrix "
+               "has determinant "
+            << out.knot_linking_determinant << ", not +-1";
+      } else {
+        std::vector<Knot> ki, ko;
+        for (size_t i : rows) ki.push_back(out.inside.knots[i]);
+        for (size_t j : cols) ko.push_back(out.outside.knots[j]);
+        out.inside.knots = std::move(ki);
+        out.outside.knots = std::move(ko);
+      }
+    }
+  }
+  out.seconds["certificate"] = since(t0);
+  out.problem = why.str();
+  return out;
+}
+
+// The surface vertices, then for level L >= 1 the points of barycentric coordinates
+// (i, j, k) / 2^L on every triangle (each edge's and each triangle's interior points once).
+void refine_samples(const ComponentMesh& cm, int level, std::vector<Point>& samples,
+                    std::vector<Index>& rep) {
+  samples = cm.points;
+  rep.resize(samples.size());
+  for (Index v = 0; v < cm.num_vertices(); ++v) rep[v] = v;
+  if (level == 0) return;
+  const int m = 1 << level;
+  auto lerp = [](const Point& a, const Point& b, const Point& c, double wa, double wb, double wc) {
+    return Point{wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1],
+                 wa * a[2] + wb * b[2] + wc * c[2]};
+  };
+  for (const Edge& e : cm.edges)
+    for (int i = 1; i < m; ++i) {
+      const double w = static_cast<double>(i) / m;
+      samples.push_back(lerp(cm.points[e[0]], cm.points[e[1]], cm.points[e[0]], 1 - w, w, 0));
+      rep.push_back(2 * i <= m ? e[0] : e[1]);
+    }
+  for (const Triangle& t : cm.triangles)
+    for (int i = 1; i < m; ++i)
+      for (int j = 1; i + j < m; ++j) {
+        const int k = m - i - j;
+        samples.push_back(lerp(cm.points[t[0]], cm.points[t[1]], cm.points[t[2]],
+                               static_cast<double>(i) / m, static_cast<double>(j) / m,
+                               static_cast<double>(k) / m));
+        rep.push_back(i >= j && i >= k ? t[0] : j >= k ? t[1] : t[2]);
+      }
+}
+
+}  // namespace
+
+CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level,
+                               bool strict) {
+  const ComponentMesh cm = extract_component(surface, component);
+  // The surface for point location and segment tests.
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vid(cm.points.size());
+  for (Index v = 0; v < cm.num_vertices(); ++v)
+    vid[v] = mesh.add_vertex(KPoint(cm.points[v][0], cm.points[v][1], cm.points[v][2]));
+  for (const Triangle& t : cm.triangles)
+    if (mesh.add_face(vid[t[0]], vid[t[1]], vid[t[2]]) == Mesh::null_face())
+      throw Error(ErrorKind::Internal, "DLS: the surface is not a valid halfedge mesh");
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.build();
+  const SideOf side_of(tree);
+  CoreGraphs out;
+  std::vector<std::string> tried;
+  for (int level = 0; level <= max_level; ++level) {
+    std::vector<Point> samples;
+    std::vector<Index> rep;
+    refine_samples(cm, level, samples, rep);
+    out = attempt(cm, tree, side_of, samples, rep, strict);
+    out.component = component;
+    out.sample_level = level;
+    out.samples = static_cast<Index>(samples.size());
+    if (out.problem.empty()) break;
+    tried.push_back("with " + std::to_string(samples.size()) + " samples: " + out.problem);
+    // A complex that does not collapse to a graph is the paper's failure case (a side that
+    // does not retract to a graph, or a "house with two rooms"): denser samples are not
+    // tried, the surface is refused.
+    if (out.inside.facets_left > 0 || out.outside.facets_left > 0) break;
+  }
+  if (!out.problem.empty()) {
+    std::string all;
+    for (size_t i = 0; i < tried.size(); ++i) all += (i ? "; " : "") + tried[i];
+    out.problem = all;
+  }
+  return out;
+}
+
+}  // namespace htloops::dls

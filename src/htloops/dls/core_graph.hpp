@@ -1,0 +1,67 @@
+// Core graphs of the inside and the outside of one surface component, and their knots
+// (sections 5 and 8.1 of the DLS paper): the Voronoi diagram of the surface vertices, the
+// 2-complexes of Voronoi facets on each side, collapsed to graphs, maximum spanning trees
+// by geodesic size, and one knot K_i per edge left out of the tree.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "htloops/core/types.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops::dls {
+
+struct Knot {
+  std::vector<Point> polyline;   // closed: the last point joins the first
+  double size = 0;               // geodesic size of the edge that closes it (its smallest)
+  // Input vertex ids of the Delaunay triangle dual to that edge (the paper's base points).
+  std::array<Index, 3> base_triangle{};
+};
+
+struct CoreGraph {
+  // The side's Voronoi 2-complex: vertices, edges and facets that lie on this side.
+  Index complex_vertices = 0, complex_edges = 0, complex_facets = 0;
+  Index facets_left = 0;          // facets no collapse removed (0 on success)
+  Index skeleton_vertices = 0, skeleton_edges = 0;  // after collapsing free edges
+  Index nodes = 0, graph_edges = 0;  // the graph: nodes of degree > 2 and chains between them
+  Index graph_components = 0;
+  int cycle_rank = 0;
+  // The skeleton (for pictures and tests): points and edges, with each edge's geodesic size.
+  std::vector<Point> points;
+  std::vector<std::array<Index, 2>> edges;
+  std::vector<double> edge_size;
+  std::vector<Knot> knots;
+};
+
+struct CoreGraphs {
+  Index component = 0;
+  int genus = 0;
+  int sample_level = 0;          // 0: the surface vertices; L: each triangle split 4^L ways
+  Index samples = 0;             // points of the Delaunay triangulation
+  Index delaunay_tets = 0;
+  Index voronoi_inside = 0, voronoi_outside = 0, voronoi_on_surface = 0;  // Voronoi vertices
+  CoreGraph inside, outside;
+  // lk(K^I_i, K^O_j); a g x g matrix of determinant +-1 certifies that the inside knots are
+  // a basis of H1(I) and the outside knots one of H1(O) (Alexander duality: the linking
+  // pairing H1(I) x H1(O) -> Z is perfect).
+  std::vector<std::vector<std::int64_t>> knot_linking;
+  std::int64_t knot_linking_determinant = 0;
+  // Empty if the knots are certified; otherwise why the DLS engine cannot answer here.
+  std::string problem;
+  std::map<std::string, double> seconds;
+};
+
+// Tries the surface vertices, then denser samples of the surface (levels 1..max_level:
+// the points of barycentric coordinates (i,j,k)/2^L of every triangle) until the knots are
+// certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
+// a non-empty `problem` instead, saying what each level found.
+// strict: the paper's condition, cycle rank == g on both sides. Otherwise a larger cycle
+// rank is allowed, and g knots per side are chosen whose g x g linking matrix is unimodular.
+CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 2,
+                               bool strict = false);
+
+}  // namespace htloops::dls
