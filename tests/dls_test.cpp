@@ -1,0 +1,223 @@
+// The DLS engine: linking numbers, core graphs and their knots, detection by linking
+// (Theorem 3), checked against the exact Z/2 classification.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/dls/core_graph.hpp"
+#include "htloops/dls/detect.hpp"
+#include "htloops/dls/linking.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/loops/classify.hpp"
+#include "htloops/loops/hantun.hpp"
+#include "synthetic.hpp"
+
+namespace htloops {
+namespace {
+
+std::vector<Point> circle(Point c, int axis, double r, int n, int turns = 1) {
+  // Circle around centre c in the plane perpendicular to `axis`.
+  std::vector<Point> p;
+  const double pi = std::acos(-1.0);
+  for (int t = 0; t < turns; ++t)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * pi * i / n, u = r * std::cos(a), v = r * std::sin(a);
+      Point q = c;
+      q[(axis + 1) % 3] += u;
+      q[(axis + 2) % 3] += v;
+      p.push_back(q);
+    }
+  return p;
+}
+
+TEST(DlsLinking, HopfLinkAndUnlink) {
+  const auto a = circle({0, 0, 0}, 2, 1.0, 24);   // in the xy-plane
+  const auto b = circle({1, 0, 0}, 1, 1.0, 17);   // in the zx-plane, through a's disc
+  const std::int64_t lk = dls::linking_number(a, b);
+  EXPECT_EQ(std::llabs(lk), 1);
+  EXPECT_EQ(dls::linking_number(b, a), lk);  // symmetric
+  std::vector<Point> rb(b.rbegin(), b.rend());
+  EXPECT_EQ(dls::linking_number(a, rb), -lk);  // orientation flips the sign
+  EXPECT_EQ(dls::linking_number(a, circle({3.5, 0, 0}, 1, 1.0, 17)), 0);
+  EXPECT_EQ(dls::linking_number(a, circle({1, 0, 0}, 1, 1.0, 17, 2)), 2 * lk);  // twice round
+}
+
+TEST(DlsLinking, CoplanarGridPointsAndRepeatedPoints) {
+  // A square in z = 0 and a square through it whose corners are in the grid's planes.
+  const std::vector<Point> a = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 0}};
+  const std::vector<Point> b = {{1, 1, -1}, {1, 1, 1}, {1, 3, 1}, {1, 3, 1}, {1, 3, -1}};
+  EXPECT_EQ(std::llabs(dls::linking_number(a, b)), 1);
+  const std::vector<Point> c = {{1, 3, -1}, {1, 3, 1}, {1, 5, 1}, {1, 5, -1}};
+  EXPECT_EQ(dls::linking_number(a, c), 0);
+}
+
+TEST(DlsLinking, RefusesIntersectingPolylines) {
+  const std::vector<Point> a = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  const std::vector<Point> b = {{1, 0, -1}, {1, 0, 1}, {1, -2, 1}, {1, -2, -1}};  // through a's edge
+  EXPECT_THROW(dls::linking_number(a, b), Error);
+}
+
+// Closed walk a, then a shortest edge path to b's start, b, and the path back: class a + b.
+std::vector<Index> concat(const Surface& s, const std::vector<Index>& a, const std::vector<Index>& b) {
+  const Index nv = static_cast<Index>(s.mesh.vertices.size());
+  std::vector<std::vector<Index>> adj(nv);
+  for (const Edge& e : s.edges) {
+    adj[e[0]].push_back(e[1]);
+    adj[e[1]].push_back(e[0]);
+  }
+  std::vector<Index> prev(nv, -2);
+  std::deque<Index> q{a[0]};
+  prev[a[0]] = -1;
+  while (!q.empty()) {
+    const Index v = q.front();
+    q.pop_front();
+    for (Index w : adj[v])
+      if (prev[w] == -2) {
+        prev[w] = v;
+        q.push_back(w);
+      }
+  }
+  std::vector<Index> path;  // from b[0] back to a[0]
+  if (prev[b[0]] == -2) throw Error(ErrorKind::Internal, "test: loops on two components");
+  for (Index v = b[0]; v != -1; v = prev[v]) path.push_back(v);
+  std::vector<Index> out = a;
+  out.push_back(a[0]);
+  for (auto it = path.rbegin() + 1; it != path.rend(); ++it) out.push_back(*it);  // a0 -> b0
+  out.insert(out.end(), b.begin() + 1, b.end());
+  for (size_t i = 0; i + 1 < path.size(); ++i) out.push_back(path[i]);            // b0 -> a0
+  if (out.back() == out.front()) out.pop_back();
+  return out;
+}
+
+// Every loop of the HanTun engine, and sums of pairs (handle+handle, tunnel+tunnel,
+// handle+tunnel): the DLS kinds must agree with the exact classification.
+void expect_agreement(const Surface& surface, const std::string& name) {
+  const LoopSet ref = compute_loops_hantun(surface, name);
+  std::vector<std::vector<Index>> loops;
+  std::vector<Loop> all = ref.all_loops();
+  for (const Loop& l : all) loops.push_back(l.vertices);
+  std::vector<Index> handles, tunnels;
+  for (size_t i = 0; i < all.size(); ++i)  // sums only within the first component
+    if (all[i].component == all[0].component)
+      (all[i].kind == LoopKind::Handle ? handles : tunnels).push_back(static_cast<Index>(i));
+  ASSERT_FALSE(handles.empty());
+  ASSERT_FALSE(tunnels.empty());
+  const size_t h2 = handles.size() > 1 ? 1 : 0, t2 = tunnels.size() > 1 ? 1 : 0;
+  loops.push_back(concat(surface, all[handles[0]].vertices, all[handles[h2]].vertices));
+  loops.push_back(concat(surface, all[tunnels[0]].vertices, all[tunnels[t2]].vertices));
+  loops.push_back(concat(surface, all[handles[0]].vertices, all[tunnels[0]].vertices));
+  loops.push_back(concat(surface, all[tunnels.back()].vertices, all[handles.back()].vertices));
+  const auto exact = classify_loops(surface, ref, loops);
+  const auto graphs = dls::core_graphs_for(surface, loops, name);
+  const auto got = dls::classify_loops_dls(surface, graphs, loops);
+  ASSERT_EQ(got.size(), loops.size());
+  int kinds[3] = {0, 0, 0};
+  for (size_t i = 0; i < loops.size(); ++i) {
+    EXPECT_EQ(got[i].kind_mod2, exact[i].kind) << name << " loop " << i;
+    if (!exact[i].trivial) {
+      EXPECT_EQ(got[i].kind, exact[i].kind) << name << " loop " << i;
+    }
+    kinds[exact[i].kind == "handle" ? 0 : exact[i].kind == "tunnel" ? 1 : 2]++;
+  }
+  EXPECT_GT(kinds[0], 0);
+  EXPECT_GT(kinds[1], 0);
+  EXPECT_GT(kinds[2], 0);  // the mixtures
+}
+
+TEST(DlsCoreGraphs, TorusKnotsAreCertifiedAndKnownLoopsClassified) {
+  constexpr int n = 48, m = 16;
+  const Surface s = validate_surface(testing::make_torus(n, m), "torus");
+  const dls::CoreGraphs g = dls::compute_core_graphs(s, 0);
+  ASSERT_TRUE(g.problem.empty()) << g.problem;
+  EXPECT_EQ(g.inside.facets_left, 0);
+  EXPECT_EQ(g.outside.facets_left, 0);
+  EXPECT_GE(g.inside.cycle_rank, 1);
+  EXPECT_GE(g.outside.cycle_rank, 1);
+  ASSERT_EQ(g.inside.knots.size(), 1u);
+  ASSERT_EQ(g.outside.knots.size(), 1u);
+  EXPECT_EQ(std::llabs(g.knot_linking_determinant), 1);
+  // The inside knot runs round the core circle (radius 2): all its points inside the tube.
+  for (const Point& p : g.inside.knots[0].polyline) {
+    const double rho = std::hypot(p[0], p[1]);
+    EXPECT_LT(std::hypot(rho - 2.0, p[2]), 0.7);
+  }
+  auto id = [&](int i, int j) { return static_cast<Index>(((i + n) % n) * m + (j + m) % m); };
+  std::vector<Index> meridian, longitude;
+  for (int j = 0; j < m; ++j) meridian.push_back(id(3, j));
+  for (int i = 0; i < n; ++i) longitude.push_back(id(i, 5));
+  const std::vector<Index> twice = concat(s, meridian, meridian);
+  const std::vector<Index> triangle = {id(0, 0), id(1, 0), id(1, 1)};
+  const std::vector<std::vector<Index>> loops = {meridian, longitude, concat(s, meridian, longitude),
+                                                 twice, triangle};
+  const auto c = dls::classify_loops_dls(s, {g}, loops);
+  EXPECT_EQ(c[0].kind, "handle");
+  EXPECT_EQ(std::llabs(c[0].inside_linking[0]), 1);
+  EXPECT_EQ(c[0].outside_linking[0], 0);
+  EXPECT_EQ(c[1].kind, "tunnel");
+  EXPECT_EQ(c[2].kind, "neither");
+  EXPECT_EQ(c[3].kind, "handle");  // twice a meridian: a handle class over Z...
+  EXPECT_EQ(std::llabs(c[3].inside_linking[0]), 2);
+  EXPECT_EQ(c[3].kind_mod2, "neither");  // ...but trivial over Z/2
+  EXPECT_EQ(c[4].kind, "neither");
+  // Agreement with the exact classifier (over Z/2).
+  const LoopSet ref = compute_loops_hantun(s, "torus");
+  const auto exact = classify_loops(s, ref, loops);
+  for (size_t i = 0; i < loops.size(); ++i) EXPECT_EQ(c[i].kind_mod2, exact[i].kind) << i;
+}
+
+TEST(DlsCoreGraphs, AgreesWithExactClassificationOnTwoTori) {
+  const Surface two = validate_surface(
+      testing::disjoint_union(testing::make_torus(40, 12),
+                              testing::make_torus(36, 12, 2, 0.7, {10, 0, 0})),
+      "two");
+  expect_agreement(two, "two");
+}
+
+class DlsSharedMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DlsSharedMesh, CertifiedKnotsAndAgreement) {
+  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/" + GetParam();
+  const Surface s = validate_surface(read_mesh(path), path);
+  ASSERT_EQ(s.components.size(), 1u);
+  const int genus = s.components[0].genus;
+  const dls::CoreGraphs g = dls::compute_core_graphs(s, 0);
+  ASSERT_TRUE(g.problem.empty()) << g.problem;
+  EXPECT_GE(g.inside.cycle_rank, genus);
+  EXPECT_GE(g.outside.cycle_rank, genus);
+  EXPECT_EQ(static_cast<int>(g.inside.knots.size()), genus);
+  EXPECT_EQ(static_cast<int>(g.outside.knots.size()), genus);
+  EXPECT_EQ(std::llabs(g.knot_linking_determinant), 1);
+  expect_agreement(s, path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, DlsSharedMesh,
+                         ::testing::Values("good/cfwen__eight.off",
+                                           "tricky/cgal551__double-torus-example.off",
+                                           "good/vhacd__casting.off"),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           n = n.substr(n.find("__") + 2);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(DlsCoreGraphs, SphereNeedsNoKnots) {
+  const Surface s = validate_surface(testing::make_tetrahedron(), "tet");
+  const std::vector<std::vector<Index>> loops = {{0, 1, 2}};
+  const auto graphs = dls::core_graphs_for(s, loops, "tet");
+  const auto c = dls::classify_loops_dls(s, graphs, loops);
+  EXPECT_EQ(c[0].kind, "neither");
+  EXPECT_TRUE(c[0].inside_linking.empty());
+}
+
+TEST(DlsDetect, RejectsAWalkThatLeavesTheEdges) {
+  const Surface s = validate_surface(testing::make_torus(12, 6), "torus");
+  EXPECT_THROW(dls::core_graphs_for(s, {{0, 14, 1}}, "torus"), Error);
+}
+
+}  // namespace
+}  // namespace htloops
