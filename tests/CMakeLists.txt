@@ -15,3 +15,6 @@ endforeach()
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
+add_test(NAME dls.synthetic
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_referee.sh $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/dls-synthetic-out)
