@@ -12,7 +12,7 @@
 namespace {
 nlohmann::json core_graph_json(const htloops::dls::CoreGraph& g) {
   return {{"complex_vertices", g.complex_vertices}, {"complex_edges", g.complex_edges},
-          {"complex_facets", g.complex_facets},     {"facets_left", g.facets_left},
+          {"complex_facets", g.complex_facets},     {"facets_left", g.facets_left}, {"pockets_punctured", g.pockets_punctured},
           {"skeleton_vertices", g.skeleton_vertices}, {"skeleton_edges", g.skeleton_edges},
           {"nodes", g.nodes},                       {"graph_edges", g.graph_edges},
           {"cycle_rank", g.cycle_rank},             {"knots", g.knots.size()}};
@@ -41,7 +41,12 @@ int run_classify_dls(const htloops::Surface& surface, const std::string& mesh_pa
     nlohmann::json seconds = g.seconds;
     out["core_graphs"].push_back({{"component", g.component},
                                   {"genus", g.genus},
+                                  {"sample_level", g.sample_level},
+                                  {"samples", g.samples},
                                   {"delaunay_tets", g.delaunay_tets},
+                                  {"voronoi_vertices", {{"inside", g.voronoi_inside},
+                                                        {"outside", g.voronoi_outside},
+                                                        {"on_surface", g.voronoi_on_surface}}},
                                   {"inside", core_graph_json(g.inside)},
                                   {"outside", core_graph_json(g.outside)},
                                   {"knot_linking", g.knot_linking},

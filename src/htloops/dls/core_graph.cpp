@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <queue>
 #include <sstream>
 
@@ -195,26 +196,60 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
   for (Index f = 0; f < nf; ++f)
     if (has_free(f)) heap.push({F.key[f], f});
   Index left = nf;
-  while (!heap.empty()) {
-    const Index f = heap.top().second;
-    heap.pop();
-    if (!facet_alive[f]) continue;
-    Index free_edge = -1;
-    for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k)
-      if (count[F.edges[k]] == 1) {
-        free_edge = F.edges[k];
-        break;
-      }
-    if (free_edge < 0) continue;
+  auto remove_facet = [&](Index f) {
     facet_alive[f] = 0;
     --left;
-    edge_removed[free_edge] = 1;
     for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) {
       const Index e = F.edges[k];
       if (--count[e] == 1)
         for (Index j = eb[e]; j < eb[e + 1]; ++j)
           if (facet_alive[ef[j]]) heap.push({F.key[ef[j]], ef[j]});
     }
+  };
+  for (;;) {
+    while (!heap.empty()) {
+      const Index f = heap.top().second;
+      heap.pop();
+      if (!facet_alive[f]) continue;
+      Index free_edge = -1;
+      for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k)
+        if (count[F.edges[k]] == 1) {
+          free_edge = F.edges[k];
+          break;
+        }
+      if (free_edge < 0) continue;
+      edge_removed[free_edge] = 1;
+      remove_facet(f);
+    }
+    if (left == 0) break;
+    // Stuck. Closed pockets (2-cycles, b2 > 0 over Z/2) cannot be part of a complex
+    // homotopy equivalent to a side (H2 of either side of a connected surface is 0): they
+    // are a sampling artefact, and removing the facet that closes each one (a zero column
+    // of the reduction, pivot = largest edge id) punctures them. Stuck facets without a
+    // pocket are a true obstruction.
+    std::vector<std::vector<Index>> cols;
+    std::vector<Index> pivot_col(ne, -1), closing_facets;
+    for (Index f = 0; f < nf; ++f) {
+      if (!facet_alive[f]) continue;
+      std::vector<Index> col(F.edges.begin() + F.begin[f], F.edges.begin() + F.begin[f + 1]);
+      std::sort(col.begin(), col.end());
+      while (!col.empty() && pivot_col[col.back()] >= 0) {
+        const std::vector<Index>& other = cols[pivot_col[col.back()]];
+        std::vector<Index> sum;
+        std::set_symmetric_difference(col.begin(), col.end(), other.begin(), other.end(),
+                                      std::back_inserter(sum));
+        col.swap(sum);
+      }
+      if (col.empty()) {
+        closing_facets.push_back(f);
+      } else {
+        pivot_col[col.back()] = static_cast<Index>(cols.size());
+        cols.push_back(std::move(col));
+      }
+    }
+    if (closing_facets.empty()) break;
+    g.pockets_punctured += static_cast<Index>(closing_facets.size());
+    for (Index f : closing_facets) remove_facet(f);
   }
   g.facets_left = left;
   if (left > 0) return;
@@ -551,12 +586,14 @@ CoreGraphs attempt(const ComponentMesh& cm, const Tree& tree, const SideOf& side
   std::ostringstream why;
   for (int s : {kInside, kOutside}) {
     const CoreGraph& g = s == kInside ? out.inside : out.outside;
-    if (!why.str().empty()) break;
+    const bool bad = g.facets_left > 0 || g.cycle_rank < out.genus ||
+                     (strict && g.cycle_rank != out.genus);
+    if (bad && !why.str().empty()) why << "; ";
     if (g.facets_left > 0)
       why << "the " << side_name(s) << " Voronoi 2-complex does not collapse to a graph ("
           << g.facets_left << " of " << g.complex_facets
-          << " facets left): the surface is not graph-retractable, or its vertices sample it "
-             "too sparsely";
+          << " facets left, and no closed pocket to puncture): the surface is not "
+             "graph-retractable";
     else if (g.cycle_rank < out.genus || (strict && g.cycle_rank != out.genus))
       why << "the " << side_name(s) << " core graph has cycle rank " << g.cycle_rank
           << ", not the genus " << out.genus;
@@ -692,9 +729,9 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
     out.samples = static_cast<Index>(samples.size());
     if (out.problem.empty()) break;
     tried.push_back("with " + std::to_string(samples.size()) + " samples: " + out.problem);
-    // A complex that does not collapse to a graph is the paper's failure case (a side that
-    // does not retract to a graph, or a "house with two rooms"): denser samples are not
-    // tried, the surface is refused.
+    // A complex that does not collapse to a graph even with its closed pockets punctured is
+    // the paper's failure case (a side that does not retract to a graph, or a "house with two
+    // rooms"): denser samples are not tried, the surface is refused.
     if (out.inside.facets_left > 0 || out.outside.facets_left > 0) break;
   }
   if (!out.problem.empty()) {

@@ -26,6 +26,7 @@ struct CoreGraph {
   // The side's Voronoi 2-complex: vertices, edges and facets that lie on this side.
   Index complex_vertices = 0, complex_edges = 0, complex_facets = 0;
   Index facets_left = 0;          // facets no collapse removed (0 on success)
+  Index pockets_punctured = 0;    // closed 2-cycles met when stuck, one facet removed each
   Index skeleton_vertices = 0, skeleton_edges = 0;  // after collapsing free edges
   Index nodes = 0, graph_edges = 0;  // the graph: nodes of degree > 2 and chains between them
   Index graph_components = 0;
