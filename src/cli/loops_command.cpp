@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "htloops/dls/generate.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/hantun.hpp"
@@ -36,6 +37,7 @@ struct LoopsArgs {
   bool no_first_surface_loop = false;
   bool no_shorten = false;
   double max_radius = 0.25;
+  std::string engine = "hantun";
 };
 
 int run_loops(const LoopsArgs& a) {
@@ -72,7 +74,9 @@ int run_loops(const LoopsArgs& a) {
   options.shorten = !a.no_shorten;
   options.max_radius = a.max_radius;
   t = Clock::now();
-  const LoopSet loops = compute_loops_hantun(surface, a.mesh, options);
+  const LoopSet loops = a.engine == "dls" ? dls::compute_loops_dls(surface, a.mesh)
+                                           : compute_loops_hantun(surface, a.mesh, options);
+  if (a.engine == "dls") info.engine = "dls";
   info.seconds["loops"] = since(t);
   for (const ComponentLoops& c : loops.components)
     if (!c.notes.empty())
@@ -104,6 +108,10 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--png", la.png,
                     "write a picture of the loops (as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads (1 or more)")->check(CLI::PositiveNumber);
+  loops->add_option("--engine", la.engine,
+                    "hantun (default, any surface) or dls (linking with core graphs; "
+                    "graph-retractable surfaces)")
+      ->check(CLI::IsMember({"hantun", "dls"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
                     "seconds per TetGen run before it is abandoned (0 = none)");
   loops->add_flag("--no-perturb", la.no_perturb,
