@@ -46,6 +46,21 @@ check genus2.ply genus2.bad-swapped-one.json handle,handle,tunnel,tunnel  # firs
 check two_tori.obj two_tori.loops.json same
 check two_tori.obj two_tori.bad-swapped-second.json handle,tunnel,tunnel,handle
 check nested.off nested.loops.json same
+# Generation: dls loops must pass the referee.
+for m in torus.off genus2.ply genus3.ply two_tori.obj nested.off torus_quads.obj; do
+  if "$htloops" loops "$out/$m" --engine dls -q --json "$out/$m.dls-loops.json" > /dev/null 2> "$out/$m.dls-loops.err" &&
+     /usr/bin/python3 "$tools/verify_loops.py" "$out/$m" "$out/$m.dls-loops.json" --quiet > "$out/$m.dls-verify" 2>&1; then
+    echo "ok   $m: dls loops pass the referee: $(tail -1 "$out/$m.dls-verify")"
+  else
+    echo "FAIL $m: dls loops: $(cat "$out/$m.dls-loops.err" "$out/$m.dls-verify" 2>/dev/null)"; fail=1
+  fi
+done
+"$htloops" loops "$out/trefoil.off" --engine dls -q > /dev/null 2> "$out/trefoil.loops.err"; got=$?
+if [[ $got == 17 && $(wc -l < "$out/trefoil.loops.err") == 1 ]]; then
+  echo "ok   trefoil.off: htloops loops --engine dls refused with exit 17"
+else
+  echo "FAIL trefoil.off: htloops loops --engine dls exit $got: $(cat "$out/trefoil.loops.err")"; fail=1
+fi
 # The trefoil tube: refused by dls, solved by hantun.
 "$htloops" classify "$out/trefoil.off" "$out/trefoil.loops.json" --engine dls -q > /dev/null 2> "$out/trefoil.err"; got=$?
 if [[ $got == 17 && $(wc -l < "$out/trefoil.err") == 1 ]] && grep -q "not graph-retractable" "$out/trefoil.err"; then

@@ -9,6 +9,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/dls/core_graph.hpp"
 #include "htloops/dls/detect.hpp"
+#include "htloops/dls/generate.hpp"
 #include "htloops/dls/linking.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
@@ -204,6 +205,91 @@ INSTANTIATE_TEST_SUITE_P(Meshes, DlsSharedMesh,
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
+
+// Generated loops: g handles and g tunnels per component, each of its kind by the exact
+// classifier, each linking its own knot once and the others not at all.
+void expect_generated(const Surface& s, const std::string& name) {
+  const LoopSet dls_loops = dls::compute_loops_dls(s, name);
+  const LoopSet ref = compute_loops_hantun(s, name);
+  std::vector<std::vector<Index>> walks;
+  const std::vector<Loop> all = dls_loops.all_loops();
+  int expected = 0;
+  for (const SurfaceComponent& c : s.components) expected += 2 * c.genus;
+  ASSERT_EQ(static_cast<int>(all.size()), expected);
+  for (const Loop& l : all) walks.push_back(l.vertices);
+  const auto exact = classify_loops(s, ref, walks);
+  const auto graphs = dls::core_graphs_for(s, walks, name);
+  const auto lk = dls::classify_loops_dls(s, graphs, walks);
+  for (size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(exact[i].kind, loop_kind_name(all[i].kind)) << name << " loop " << i;
+    EXPECT_EQ(lk[i].kind, loop_kind_name(all[i].kind)) << name << " loop " << i;
+    std::int64_t total = 0;
+    for (auto x : lk[i].inside_linking) total += std::llabs(x);
+    for (auto x : lk[i].outside_linking) total += std::llabs(x);
+    EXPECT_EQ(total, 1) << "minimally linked: " << name << " loop " << i;
+  }
+}
+
+TEST(DlsGenerate, TwoToriAndEight) {
+  expect_generated(validate_surface(testing::disjoint_union(testing::make_torus(40, 12),
+                                                            testing::make_torus(36, 12, 2, 0.7, {10, 0, 0})),
+                                    "two"),
+                   "two");
+  const std::string eight = std::string(HTLOOPS_SHARED_DIR) + "/data/good/cfwen__eight.off";
+  expect_generated(validate_surface(read_mesh(eight), eight), eight);
+}
+
+TEST(DlsGenerate, RefusesTheKnottedTube) {
+  // A tube around a trefoil (as the referee's gen_meshes.py builds it): not graph-retractable.
+  const int nu = 180, nv = 12;
+  const double pi = std::acos(-1.0), r = 0.25;
+  auto curve = [&](double t) {
+    return Point{std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t), -std::sin(3 * t)};
+  };
+  TriangleMesh m;
+  for (int i = 0; i < nu; ++i) {
+    const double t = 2 * pi * i / nu, h = 1e-4;
+    const Point p = curve(t), q = curve(t + h), o = curve(t - h);
+    double T[3], N[3], B[3];
+    for (int k = 0; k < 3; ++k) T[k] = q[k] - o[k];
+    const double tl = std::sqrt(T[0] * T[0] + T[1] * T[1] + T[2] * T[2]);
+    for (double& x : T) x /= tl;
+    // N: a fixed axis made perpendicular to T (the curve never runs along z here).
+    const double z[3] = {0, 0, 1}, d = T[2];
+    for (int k = 0; k < 3; ++k) N[k] = z[k] - d * T[k];
+    const double nl = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+    for (double& x : N) x /= nl;
+    B[0] = T[1] * N[2] - T[2] * N[1];
+    B[1] = T[2] * N[0] - T[0] * N[2];
+    B[2] = T[0] * N[1] - T[1] * N[0];
+    for (int j = 0; j < nv; ++j) {
+      const double a = 2 * pi * j / nv;
+      m.vertices.push_back({p[0] + r * (std::cos(a) * N[0] + std::sin(a) * B[0]),
+                            p[1] + r * (std::cos(a) * N[1] + std::sin(a) * B[1]),
+                            p[2] + r * (std::cos(a) * N[2] + std::sin(a) * B[2])});
+    }
+  }
+  auto id = [&](int i, int j) { return static_cast<Index>(((i + nu) % nu) * nv + (j + nv) % nv); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.source_face.push_back(static_cast<Index>(m.source_face.size()));
+      m.source_face.push_back(static_cast<Index>(m.source_face.size()));
+      m.source_line.push_back(0);
+      m.source_line.push_back(0);
+    }
+  m.format = "synthetic";
+  const Surface s = validate_surface(m, "trefoil");
+  ASSERT_EQ(s.components.size(), 1u);
+  ASSERT_EQ(s.components[0].genus, 1);
+  try {
+    dls::compute_loops_dls(s, "trefoil");
+    FAIL() << "a trefoil tube was answered";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::NotGraphRetractable) << e.what();
+  }
+}
 
 TEST(DlsCoreGraphs, SphereNeedsNoKnots) {
   const Surface s = validate_surface(testing::make_tetrahedron(), "tet");
