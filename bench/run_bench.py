@@ -8,7 +8,9 @@ Columns: faces, genus, seconds per stage (read, validate, surface = components a
 tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside, walks
 = cycles to walks and shortening), total seconds, peak memory (htloops and its TetGen
 children), total handle and tunnel length (absolute and over the bounding-box diagonal),
-and the verdict of ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
+and the verdict of ../shared/tools/verify_loops.py. With --dls, also the DLS engine
+(htloops loops --engine dls): its total seconds, loop lengths and referee verdict, or its
+refusal. Not a test: nothing here asserts.
 """
 import argparse
 import json
@@ -73,6 +75,9 @@ def main():
     ap.add_argument("--compare", action="store_true",
                     help="also run without refinements (section 5.1 of the paper) and with "
                          "the paper's refinements only (no shortening): extra length columns")
+    ap.add_argument("--dls", action="store_true",
+                    help="also run htloops loops --engine dls: extra columns")
+    ap.add_argument("--dls-timeout", type=float, default=900)
     ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
     a = ap.parse_args()
     referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
@@ -88,6 +93,8 @@ def main():
                 ("paper R1+R2", ["--no-shorten"])] if a.compare else []
     for name, _ in variants:
         header += ["h %s" % name, "t %s" % name]
+    if a.dls:
+        header += ["dls s", "dls handles", "dls tunnels", "dls referee"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     sys.stdout.flush()
@@ -117,6 +124,15 @@ def main():
                                 None, a.timeout)
                     cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0
                               else ["exit %d" % v["exit"]] * 2)
+            if a.dls:
+                try:
+                    d = run_one(a.htloops, os.path.join(a.data, m), out_dir,
+                                a.extra + ["--engine", "dls"], referee, a.dls_timeout)
+                    cells += (["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
+                               d.get("referee", "not run")] if d["exit"] == 0 else
+                              ["%.1f" % d["wall"], "", "", "exit %d: %s" % (d["exit"], d["error"])])
+                except subprocess.TimeoutExpired:
+                    cells += [">%.0f" % a.dls_timeout, "", "", "timed out"]
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 
