@@ -46,6 +46,16 @@ check genus2.ply genus2.bad-swapped-one.json handle,handle,tunnel,tunnel  # firs
 check two_tori.obj two_tori.loops.json same
 check two_tori.obj two_tori.bad-swapped-second.json handle,tunnel,tunnel,handle
 check nested.off nested.loops.json same
+# Bad loops: one line, the malformed-input exit code.
+for case in torus.bad-nonedge.json:4 torus.bad-out-of-range.json:4; do
+  f=${case%%:*} want=${case##*:}
+  "$htloops" classify "$out/torus.off" "$out/$f" --engine dls -q > /dev/null 2> "$out/$f.err"; got=$?
+  if [[ $got == "$want" && $(wc -l < "$out/$f.err") == 1 ]]; then
+    echo "ok   $f refused: $(cat "$out/$f.err")"
+  else
+    echo "FAIL $f: exit $got (want $want): $(cat "$out/$f.err")"; fail=1
+  fi
+done
 # Generation: dls loops must pass the referee.
 for m in torus.off genus2.ply genus3.ply two_tori.obj nested.off torus_quads.obj; do
   if "$htloops" loops "$out/$m" --engine dls -q --json "$out/$m.dls-loops.json" > /dev/null 2> "$out/$m.dls-loops.err" &&
