@@ -291,6 +291,25 @@ TEST(DlsGenerate, RefusesTheKnottedTube) {
   }
 }
 
+TEST(DlsCoreGraphs, StrictModeRefusesExtraCyclesTheCertificateAccepts) {
+  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const Surface s = validate_surface(read_mesh(path), path);
+  const dls::CoreGraphs relaxed = dls::compute_core_graphs(s, 0, 0, false);
+  ASSERT_TRUE(relaxed.problem.empty()) << relaxed.problem;
+  const int g = s.components[0].genus;
+  ASSERT_TRUE(relaxed.inside.cycle_rank != g || relaxed.outside.cycle_rank != g)
+      << "casting's vertices no longer give extra cycles: pick another mesh for this test";
+  const dls::CoreGraphs strict = dls::compute_core_graphs(s, 0, 0, true);
+  EXPECT_NE(strict.problem.find("cycle rank"), std::string::npos) << strict.problem;
+  // On eight the paper's condition holds as it is.
+  const std::string eight = std::string(HTLOOPS_SHARED_DIR) + "/data/good/cfwen__eight.off";
+  const Surface e = validate_surface(read_mesh(eight), eight);
+  const dls::CoreGraphs es = dls::compute_core_graphs(e, 0, 0, true);
+  EXPECT_TRUE(es.problem.empty()) << es.problem;
+  EXPECT_EQ(es.inside.cycle_rank, e.components[0].genus);
+  EXPECT_EQ(es.outside.cycle_rank, e.components[0].genus);
+}
+
 TEST(DlsCoreGraphs, SphereNeedsNoKnots) {
   const Surface s = validate_surface(testing::make_tetrahedron(), "tet");
   const std::vector<std::vector<Index>> loops = {{0, 1, 2}};
