@@ -19,7 +19,8 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 # Pictures (src/htloops/render): OpenGL through EGL without a display (Mesa), PNG files.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
-# Exact self-intersection tests (src/htloops/mesh/self_intersections.cpp).
+# Exact self-intersection tests (src/htloops/mesh/self_intersections.cpp) and the DLS
+# engine (src/htloops/dls: 3D Delaunay, AABB trees, exact predicates). Header-only.
 find_package(CGAL REQUIRED)
 # Scalar volumes (src/htloops/io/volume.cpp): ITK's image readers and writers. ITK's
 # config looks for HDF5, whose CMake module needs the C compiler.

@@ -8,7 +8,9 @@ Columns: faces, genus, seconds per stage (read, validate, surface = components a
 tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside, walks
 = cycles to walks and shortening), total seconds, peak memory (htloops and its TetGen
 children), total handle and tunnel length (absolute and over the bounding-box diagonal),
-and the verdict of ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
+and the verdict of ../shared/tools/verify_loops.py. With --dls, also the DLS engine
+(htloops loops --engine dls): its total seconds, loop lengths and referee verdict, or its
+refusal. Not a test: nothing here asserts.
 
 --simplify adds `htloops simplify` columns: seconds and resulting genus of --genus0 by
 surgery (the default) and by the papers' volume method, and seconds of --count 1
@@ -94,6 +96,9 @@ def main():
     ap.add_argument("--simplify", action="store_true",
                     help="also time `htloops simplify` (--genus0 by surgery and by the volume "
                          "method, --count 1)")
+    ap.add_argument("--dls", action="store_true",
+                    help="also run htloops loops --engine dls: extra columns")
+    ap.add_argument("--dls-timeout", type=float, default=900)
     ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
     a = ap.parse_args()
     referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
@@ -113,6 +118,8 @@ def main():
                      ("count 1", ["--count", "1"])] if a.simplify else []
     for name, _ in simplify_runs:
         header += ["%s s" % name, "%s genus" % name]
+    if a.dls:
+        header += ["dls s", "dls handles", "dls tunnels", "dls referee"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     sys.stdout.flush()
@@ -148,6 +155,15 @@ def main():
                         continue
                     cells += simplify_one(a.htloops, os.path.join(a.data, m), out_dir, flags,
                                           a.timeout)
+            if a.dls:
+                try:
+                    d = run_one(a.htloops, os.path.join(a.data, m), out_dir,
+                                a.extra + ["--engine", "dls"], referee, a.dls_timeout)
+                    cells += (["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
+                               d.get("referee", "not run")] if d["exit"] == 0 else
+                              ["%.1f" % d["wall"], "", "", "exit %d: %s" % (d["exit"], d["error"])])
+                except subprocess.TimeoutExpired:
+                    cells += [">%.0f" % a.dls_timeout, "", "", "timed out"]
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "htloops/dls/generate.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/grid_volume.hpp"
 #include "htloops/grid/iso_surface.hpp"
@@ -48,6 +49,7 @@ struct LoopsArgs {
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
+  std::string engine = "hantun";
 };
 
 // Reads the volume `a.mesh` into `volume` and extracts its iso-surface; fills `grid` (for
@@ -156,7 +158,9 @@ int run_loops(const LoopsArgs& a) {
       return build_volume_tetgen(m.points, m.triangles, name, v, &m.global_vertex);
     };
   t = Clock::now();
-  const LoopSet loops = compute_loops_hantun(surface, a.mesh, options);
+  const LoopSet loops = a.engine == "dls" ? dls::compute_loops_dls(surface, a.mesh)
+                                           : compute_loops_hantun(surface, a.mesh, options);
+  if (a.engine == "dls") info.engine = "dls";
   info.seconds["loops"] = since(t);
   for (const ComponentLoops& c : loops.components)
     if (!c.notes.empty())
@@ -216,6 +220,10 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--png", la.png,
                     "write a picture of the loops (as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads (1 or more)")->check(CLI::PositiveNumber);
+  loops->add_option("--engine", la.engine,
+                    "hantun (default, any surface) or dls (linking with core graphs; "
+                    "graph-retractable surfaces)")
+      ->check(CLI::IsMember({"hantun", "dls"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
                     "seconds per TetGen run before it is abandoned (0 = none)");
   loops->add_flag("--no-perturb", la.no_perturb,
