@@ -64,6 +64,7 @@ int run_simplify(const SimplifyArgs& a) {
     options.hantun.progress = options.progress;
   }
   const SimplifyResult result = simplify_topology(surface, a.mesh, options);
+  for (const std::string& n : result.notes) std::cerr << "htloops: warning: " << n << '\n';
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 
   int before = 0, after = 0;
@@ -89,6 +90,7 @@ int run_simplify(const SimplifyArgs& a) {
                         {"triangles", result.mesh.triangles.size()},
                         {"genus", result.genus_after}};
     report["rounds"] = result.rounds;
+    report["notes"] = result.notes;
     report["vertex_ids"] = result.vertex_map.empty()
                                ? "input ids kept; added vertices follow"
                                : "renumbered: vertices left on no face by the volume method were dropped";

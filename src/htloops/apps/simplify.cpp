@@ -479,7 +479,18 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     auto t0 = std::chrono::steady_clock::now();
     HantunOptions hantun = options.hantun;
     if (fallback == kUnshortened) hantun.shorten = false;
-    const LoopSet loops = compute_loops_hantun(current, name, hantun);
+    LoopSet loops;
+    try {
+      loops = compute_loops_hantun(current, name, hantun);
+    } catch (const Error& e) {
+      // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
+      // stop with it rather than lose it.
+      if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
+      result.notes.push_back("round " + std::to_string(round) +
+                             ": stopped, the loops of the surface so far cannot be computed (" +
+                             e.what() + ")");
+      break;
+    }
     result.seconds_loops += seconds_since(t0);
     std::vector<Loop> all = loops.all_loops();
     if (round == 1 && fallback == kNone) first_loops = all;

@@ -80,6 +80,7 @@ struct SimplifyResult {
   // the output with the same vertex ids.
   std::vector<Loop> kept;
   int rounds = 0;
+  std::vector<std::string> notes;  // why it stopped early, if it did
   double seconds_loops = 0, seconds_surgery = 0, seconds_checks = 0;
 };
 
