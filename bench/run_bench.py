@@ -14,7 +14,8 @@ refusal. Not a test: nothing here asserts.
 
 --simplify adds `htloops simplify` columns: seconds and resulting genus of --genus0 by
 surgery (the default) and by the papers' volume method, and seconds of --count 1
-(meshes above 150k faces are skipped: each round recomputes the loops).
+(meshes above 150k faces are skipped: each round recomputes the loops; the volume method,
+one loop per round, is skipped above genus 20).
 """
 import argparse
 import json
@@ -152,6 +153,9 @@ def main():
                 for _, flags in simplify_runs:
                     if row["faces"] > 150000:
                         cells += ["skipped (large)"] * 2
+                        continue
+                    if "volume" in flags and row["genus"] > 20:
+                        cells += ["skipped (one loop per round)"] * 2
                         continue
                     cells += simplify_one(a.htloops, os.path.join(a.data, m), out_dir, flags,
                                           a.timeout)
