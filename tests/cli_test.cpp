@@ -172,6 +172,12 @@ TEST(Cli, MissingFileAndUsage) {
   EXPECT_EQ(run("loops /no/such/mesh.off").code, 3);
   EXPECT_NE(run("").code, 0);
   EXPECT_NE(run("loops").code, 0);
+  // Options CLI11 cannot parse: the usage exit code and one line, as for other bad input.
+  const CliRun bad_value = run("loops " + data("good/cfwen__eight.off") + " --threads abc");
+  EXPECT_EQ(bad_value.code, 2);
+  EXPECT_EQ(lines(bad_value.err), 1) << bad_value.err;
+  EXPECT_EQ(run("loops " + data("good/cfwen__eight.off") + " --no-such-option").code, 2);
+  EXPECT_EQ(run("--help").code, 0);
 }
 
 }  // namespace

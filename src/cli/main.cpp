@@ -20,8 +20,14 @@ int main(int argc, char** argv) {
   };
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line and the usage exit code, like every other bad input.
+    std::cerr << "htloops: " << e.what() << " (see htloops --help)\n";
+    return static_cast<int>(htloops::ErrorKind::Usage);
   }
   try {
     for (const Command& c : commands)
