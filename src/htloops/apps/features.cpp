@@ -6,6 +6,7 @@
 #include <queue>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 
 namespace htloops {
 namespace {
@@ -14,13 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double distance(const Point& p, const Point& q) {
   return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-}
-
-double triangle_area(const Point& a, const Point& b, const Point& c) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
 // Length of the level set {dist = level} inside triangle t (dist linear on it).

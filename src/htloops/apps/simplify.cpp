@@ -12,6 +12,7 @@
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify_volume.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 
 namespace htloops {
@@ -19,14 +20,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double norm(const Point& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
-double triangle_area(const Point& a, const Point& b, const Point& c) {
-  const Point u = sub(b, a), v = sub(c, a);
-  const Point n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return 0.5 * norm(n);
 }
 
 std::uint64_t key(Index a, Index b) {
@@ -244,10 +237,8 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
     for (const std::vector<Index>* side : {&left, &right})
       for (const Index f : *side) {
         const Triangle& t = mesh.triangles[f];
-        const Point u = sub(mesh.vertices[t[1]], mesh.vertices[t[0]]);
-        const Point w = sub(mesh.vertices[t[2]], mesh.vertices[t[0]]);
-        const Point fn = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-        for (int k = 0; k < 3; ++k) normal[k] += fn[k];
+        normal = add(normal, triangle_normal(mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                             mesh.vertices[t[2]]));
         for (const Index x : t) {
           touched.insert(x);
           if (x != cur) nearest = std::min(nearest, norm(sub(mesh.vertices[x], p)));
@@ -256,13 +247,10 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
         }
       }
     const Point tangent = sub(mesh.vertices[next], mesh.vertices[prev]);
-    Point across = {normal[1] * tangent[2] - normal[2] * tangent[1],
-                    normal[2] * tangent[0] - normal[0] * tangent[2],
-                    normal[0] * tangent[1] - normal[1] * tangent[0]};
+    Point across = cross(normal, tangent);
     for (int k = 0; k < 3; ++k) centre_left[k] = centre_left[k] / (3.0 * static_cast<double>(left.size())) - p[k];
     double length = norm(across);
-    const double into_left = across[0] * centre_left[0] + across[1] * centre_left[1] + across[2] * centre_left[2];
-    if (!(length > 0) || !(into_left > 0)) {  // folded or flat star: towards the left faces
+    if (!(length > 0) || !(dot(across, centre_left) > 0)) {  // folded or flat star: towards the left faces
       across = centre_left;
       length = norm(across);
     }
@@ -321,11 +309,9 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
   std::vector<Point> vertex_normal(q.size(), Point{0, 0, 0});
   Point d = {0, 0, 0};
   for (const auto& t : plan.cap) {
-    const Point u = sub(q[t[1]], q[t[0]]), w = sub(q[t[2]], q[t[0]]);
-    const Point fn = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-    for (int k = 0; k < 3; ++k) d[k] += fn[k];
-    for (const Index c : t)
-      for (int k = 0; k < 3; ++k) vertex_normal[c][k] += fn[k];
+    const Point fn = triangle_normal(q[t[0]], q[t[1]], q[t[2]]);
+    d = add(d, fn);
+    for (const Index c : t) vertex_normal[c] = add(vertex_normal[c], fn);
   }
   const double d_length = norm(d);
   if (!(d_length > 0)) {
@@ -339,7 +325,7 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
   double sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
   double agreement = 0;
   for (size_t i = 0; i < n; ++i)
-    agreement += (unit_across[i][0] * d[0] + unit_across[i][1] * d[1] + unit_across[i][2] * d[2]) / d_length;
+    agreement += dot(unit_across[i], d) / d_length;
   agreement /= static_cast<double>(n);
   if (std::abs(agreement) > 0.3) sign = agreement > 0 ? 1.0 : -1.0;
 
@@ -443,6 +429,12 @@ std::vector<int> genus_by_component(const Surface& s) {
   return g;
 }
 
+// Whether a validated result kept its winding (so the operation's orientation was
+// consistent) and has the `expected` genus per component.
+bool as_expected(const Surface& s, const std::vector<int>& expected) {
+  return s.reoriented_triangles == 0 && genus_by_component(s) == expected;
+}
+
 }  // namespace
 
 SimplifyResult simplify_topology(const Surface& input, const std::string& name,
@@ -526,7 +518,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
             Surface s = validate_surface(vr->mesh, name);
             std::vector<int> expected = genus;
             --expected[c];
-            if (s.reoriented_triangles != 0 || genus_by_component(s) != expected)
+            if (!as_expected(s, expected))
               reason = "moving the feature's tetrahedra does not lower the genus by one";
             else if (!self_intersecting_pairs(s.mesh.vertices, s.mesh.triangles).empty())
               reason = "moving the feature's tetrahedra gives a self-intersecting surface";
@@ -567,25 +559,21 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     }
 
     // Choose the shortest loops that are apart from each other, operate, check, and drop
-    // the removals that broke something; a dropped one is tried again with the vertex
-    // copies closer to the loop, then given up for this round, and the loops it kept
-    // apart get their chance.
+    // the removals that broke something; a dropped one is tried again with its next
+    // variant, then given up for this round, and the loops it kept apart get their chance.
     const DirectedEdges directed(current.mesh.triangles);
     std::map<Index, double> outward;  // by component id
     for (const SurfaceComponent& c : current.components) {
       double volume = 0;
       for (const Index t : c.triangles) {
         const Triangle& tri = current.mesh.triangles[t];
-        const Point& a = current.mesh.vertices[tri[0]];
-        const Point& b = current.mesh.vertices[tri[1]];
-        const Point& d = current.mesh.vertices[tri[2]];
-        volume += a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
-                  a[2] * (b[0] * d[1] - b[1] * d[0]);
+        volume += dot(current.mesh.vertices[tri[0]],
+                      cross(current.mesh.vertices[tri[1]], current.mesh.vertices[tri[2]]));
       }
       outward[c.id] = volume >= 0 ? 1.0 : -1.0;
     }
     const int room = options.count >= 0 ? options.count - removed : static_cast<int>(order.size());
-    std::map<size_t, int> variant;  // candidate -> offset variant; kVariants = given up
+    std::map<size_t, int> variant;  // candidate -> next variant to try; kVariants = given up
     round_refusals.clear();
     auto give_up = [&](size_t i, const std::string& reason) {
       variant[i] = kVariants;
@@ -672,7 +660,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
           };
           try {
             Surface s = validate_surface(mesh, name);
-            if (s.reoriented_triangles != 0 || genus_by_component(s) != expected_after(batch))
+            if (!as_expected(s, expected_after(batch)))
               throw Error(ErrorKind::Internal, "the genus did not drop by one per removed loop");
             next = std::move(s);
             break;
@@ -684,7 +672,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
               try {
                 const Surface s =
                     validate_surface(apply_plans(current.mesh, {batch[q]}, single_owner), name);
-                if (s.reoriented_triangles != 0 || genus_by_component(s) != expected_after({batch[q]}))
+                if (!as_expected(s, expected_after({batch[q]})))
                   bad.insert(batch_plan[q]);
               } catch (const Error&) {
                 bad.insert(batch_plan[q]);

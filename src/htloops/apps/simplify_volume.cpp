@@ -1,10 +1,10 @@
 #include "htloops/apps/simplify_volume.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/loops/loop_set.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
@@ -92,14 +92,7 @@ std::optional<VolumeRemoval> remove_feature_by_tets(const Surface& surface, Inde
       std::sort(k.begin(), k.end());
       if (std::binary_search(input.begin(), input.end(), k)) continue;
       ++result.faces_added;
-      const Point& a = out.vertices[t[0]];
-      const Point& b = out.vertices[t[1]];
-      const Point& c = out.vertices[t[2]];
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      result.new_area += 0.5 * std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) +
-                                         std::pow(u[2] * w[0] - u[0] * w[2], 2) +
-                                         std::pow(u[0] * w[1] - u[1] * w[0], 2));
+      result.new_area += triangle_area(out.vertices[t[0]], out.vertices[t[1]], out.vertices[t[2]]);
     }
   }
   out.source_face.resize(out.triangles.size());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 
 namespace htloops {
 namespace {
@@ -16,12 +17,7 @@ namespace {
 constexpr int kTets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7},
                              {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
 
-using Vec = std::array<double, 3>;
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using Vec = Point;
 
 class Extractor {
  public:

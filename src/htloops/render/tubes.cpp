@@ -2,17 +2,11 @@
 
 #include <cmath>
 
+#include "htloops/core/vec.hpp"
+
 namespace htloops {
 namespace {
 
-Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Point add(const Point& a, const Point& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Point scale(const Point& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Point cross(const Point& a, const Point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const Point& a) { return std::sqrt(dot(a, a)); }
 Point unit(const Point& a) {
   const double n = norm(a);
   return n > 0 ? scale(a, 1 / n) : Point{0, 0, 0};
