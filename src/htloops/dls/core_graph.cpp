@@ -20,6 +20,7 @@
 
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/dls/cgal.hpp"
 #include "htloops/dls/linking.hpp"
 #include "htloops/loops/surface_graph.hpp"
@@ -113,56 +114,6 @@ struct Routing {
     const double t = -wd + std::sqrt(wd * wd + r * r - ww);
     return {p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]};
   }
-};
-
-// Shortest edge-path distances on the surface by A* (Euclidean heuristic); state reused.
-class AStar {
- public:
-  AStar(const SurfaceGraph& g, const std::vector<Point>& p)
-      : g_(g), p_(p), dist_(p.size(), kInfinity), stamp_(p.size(), 0) {}
-  double distance(Index s, Index t) {
-    if (s == t) return 0;
-    ++gen_;
-    heap_.clear();
-    auto h = [&](Index v) {
-      return std::sqrt((p_[v][0] - p_[t][0]) * (p_[v][0] - p_[t][0]) +
-                       (p_[v][1] - p_[t][1]) * (p_[v][1] - p_[t][1]) +
-                       (p_[v][2] - p_[t][2]) * (p_[v][2] - p_[t][2]));
-    };
-    set(s, 0);
-    heap_.push_back({h(s), s});
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [f, v] = heap_.back();
-      heap_.pop_back();
-      const double d = get(v);
-      if (f > d + h(v) + 1e-12 * (1 + d)) continue;  // stale
-      if (v == t) return d;
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-        const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
-        if (nd < get(w)) {
-          set(w, nd);
-          heap_.push_back({nd + h(w), w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
-      }
-    }
-    return kInfinity;
-  }
-
- private:
-  double get(Index v) const { return stamp_[v] == gen_ ? dist_[v] : kInfinity; }
-  void set(Index v, double d) {
-    stamp_[v] = gen_;
-    dist_[v] = d;
-  }
-  const SurfaceGraph& g_;
-  const std::vector<Point>& p_;
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t gen_ = 0;
-  std::vector<std::pair<double, Index>> heap_;
 };
 
 // Bareiss fraction-free determinant; throws on overflow.
@@ -357,13 +308,17 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
   // A* with the Euclidean distance as heuristic (admissible: an edge path is never shorter
   // than the straight segment), so each pair settles far fewer vertices than Dijkstra.
   const SurfaceGraph sg(cm);
-  AStar astar(sg, cm.points);
+  AStarSearch astar(sg);
+  auto distance = [&](Index a, Index b) {
+    const Point& pb = cm.points[b];
+    const auto euclidean = [&](Index v) { return norm(sub(cm.points[v], pb)); };
+    return astar.run(a, b, euclidean);
+  };
   g.edge_size.resize(se);
   for (Index k = 0; k < se; ++k) {
     const auto& ts = vor.edges[skel_edge_of[k]].tri;
     const std::array<Index, 3> t = {rep[ts[0]], rep[ts[1]], rep[ts[2]]};
-    g.edge_size[k] = astar.distance(t[0], t[1]) + astar.distance(t[1], t[2]) +
-                     astar.distance(t[2], t[0]);
+    g.edge_size[k] = distance(t[0], t[1]) + distance(t[1], t[2]) + distance(t[2], t[0]);
   }
 
   // Graph structure: nodes of degree > 2, chains between them.

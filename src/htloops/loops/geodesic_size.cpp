@@ -114,57 +114,6 @@ class LandmarkTable {
   double slack_ = 0;
 };
 
-class LandmarkAStar {
- public:
-  LandmarkAStar(const SurfaceGraph& g, const LandmarkTable& landmarks)
-      : g_(g), landmarks_(landmarks), dist_(g.begin.size() - 1, kInfinity),
-        stamp_(g.begin.size() - 1, 0) {}
-
-  // Distance from s to t, or +inf if it exceeds the radius; adds settled vertices to *count.
-  double run(Index s, Index t, double radius, std::int64_t* count) {
-    ++generation_;
-    heap_.clear();
-    auto h = [&](Index x) { return landmarks_.bound(x, t); };
-    set(s, 0.0);
-    heap_.push_back({h(s), s});
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [f, v] = heap_.back();
-      heap_.pop_back();
-      const double d = get(v);
-      if (f > radius) break;
-      if (f - h(v) > d * (1 + 1e-12) + 1e-300) continue;  // stale entry
-      ++*count;
-      if (v == t) return d <= radius ? d : kInfinity;
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-        const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
-        if (nd < get(w)) {
-          const double fw = nd + h(w);
-          if (fw > radius) continue;
-          set(w, nd);
-          heap_.push_back({fw, w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
-      }
-    }
-    return kInfinity;
-  }
-
- private:
-  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
-  void set(Index v, double d) {
-    stamp_[v] = generation_;
-    dist_[v] = d;
-  }
-  const SurfaceGraph& g_;
-  const LandmarkTable& landmarks_;
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t generation_ = 0;
-  std::vector<std::pair<double, Index>> heap_;
-};
-
 struct GeodesicSizer::Impl {
   const ComponentMesh& mesh;
   const Skeleton& skeleton;
@@ -301,7 +250,7 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
   const bool goal_directed = im.calls++ > 0;
   auto worker = [&] {
     BoundedDijkstra dijkstra(im.graph);
-    LandmarkAStar astar(im.graph, im.landmarks);
+    AStarSearch astar(im.graph);
     std::int64_t local = 0;
     for (;;) {
       const size_t first = next.fetch_add(16);
@@ -311,7 +260,11 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
         const Index b = source_begin[s], e = source_begin[s + 1];
         const Index source = im.pairs[todo[b]].first;
         if (goal_directed && e - b <= 4) {  // few, far targets: one A* search each
-          for (Index i = b; i < e; ++i) found[i] = astar.run(source, targets[i], radius, &local);
+          for (Index i = b; i < e; ++i) {
+            const Index t = targets[i];
+            const auto bound = [&](Index x) { return im.landmarks.bound(x, t); };
+            found[i] = astar.run(source, t, bound, radius, &local);
+          }
         } else {
           local += dijkstra.run(source, targets.data() + b, static_cast<size_t>(e - b), radius,
                                 found.data() + b);

@@ -1,4 +1,5 @@
-// The surface's edge graph with edge lengths, and a bounded multi-target Dijkstra on it.
+// The surface's edge graph with edge lengths, a bounded multi-target Dijkstra and a
+// goal-directed (A*) search on it.
 #pragma once
 
 #include <algorithm>
@@ -113,6 +114,60 @@ class BoundedDijkstra {
   std::vector<Index> prev_;
   std::vector<std::uint32_t> stamp_, target_;
   std::uint32_t generation_ = 0, target_generation_ = 0;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
+// A* from one source to one target, guided by a lower bound h(v) of the distance from v
+// to the target (admissible and consistent: Euclidean distance, landmark bounds). State is
+// reused across searches, as in BoundedDijkstra.
+class AStarSearch {
+ public:
+  explicit AStarSearch(const SurfaceGraph& g)
+      : g_(g), dist_(g.begin.size() - 1, kInfinity), stamp_(g.begin.size() - 1, 0) {}
+
+  // The distance from s to t, or +inf if it exceeds the radius; adds the vertices it
+  // settles to *settled, if given.
+  template <class LowerBound>
+  double run(Index s, Index t, const LowerBound& h, double radius = kInfinity,
+             std::int64_t* settled = nullptr) {
+    ++generation_;
+    heap_.clear();
+    set(s, 0.0);
+    heap_.push_back({h(s), s});
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [f, v] = heap_.back();
+      heap_.pop_back();
+      const double d = get(v);
+      if (f > radius) break;
+      if (f - h(v) > d * (1 + 1e-12) + 1e-300) continue;  // stale entry
+      if (settled) ++*settled;
+      if (v == t) return d <= radius ? d : kInfinity;
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        if (nd < get(w)) {
+          const double fw = nd + h(w);
+          if (fw > radius) continue;
+          set(w, nd);
+          heap_.push_back({fw, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+    }
+    return kInfinity;
+  }
+
+ private:
+  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
+  void set(Index v, double d) {
+    stamp_[v] = generation_;
+    dist_[v] = d;
+  }
+  const SurfaceGraph& g_;
+  std::vector<double> dist_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
   std::vector<std::pair<double, Index>> heap_;
 };
 
