@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <thread>
 
@@ -114,27 +115,16 @@ class LandmarkTable {
   double slack_ = 0;
 };
 
-struct GeodesicSizer::Impl {
-  const ComponentMesh& mesh;
-  const Skeleton& skeleton;
-  int threads;
+struct SurfaceDistances::Impl {
   SurfaceGraph graph;
-  std::vector<Index> rep;                     // closest surface vertex of every point
-  std::vector<std::pair<Index, Index>> pairs;  // distinct (u < v), sorted
-  std::vector<Index> pair_of_edge;            // -1: endpoints share a surface vertex
-  std::vector<double> answer;                 // exact distance, or +inf
-  std::vector<double> searched_to;            // radius up to which the pair was searched
   // Landmarks (farthest-point samples) and their distances to every vertex: by the
   // triangle inequality |d(L, u) - d(L, v)| <= d(u, v), a lower bound that, unlike the
   // Euclidean one, sees that a pair across a thin gap is far apart on the surface.
-  // Stored as floats, interleaved per vertex (one cache line for 16 landmarks); the
+  // Stored as floats, interleaved per vertex (two cache lines for 32 landmarks); the
   // bound is shrunk by more than the float rounding so that it stays a lower bound.
   LandmarkTable landmarks;
-  int calls = 0;
 
-  double landmark_bound(Index u, Index v) const { return landmarks.bound(u, v); }
-
-  void compute_landmarks(int count) {
+  Impl(const ComponentMesh& mesh, int count) : graph(mesh) {
     const Index n = mesh.num_vertices();
     std::vector<std::vector<double>> fields;
     std::vector<double> nearest(n, kInfinity);
@@ -168,9 +158,41 @@ struct GeodesicSizer::Impl {
     }
     landmarks = LandmarkTable(fields, n);
   }
+};
 
-  Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t)
-      : mesh(m), skeleton(sk), threads(t), graph(m), rep(closest_surface_vertex(m, k)) {
+SurfaceDistances::SurfaceDistances(const ComponentMesh& mesh, int landmarks)
+    : impl_(new Impl(mesh, landmarks)) {}
+
+SurfaceDistances::~SurfaceDistances() { delete impl_; }
+
+struct GeodesicSizer::Impl {
+  const ComponentMesh& mesh;
+  const Skeleton& skeleton;
+  int threads;
+  std::unique_ptr<SurfaceDistances> own_distances;
+  const SurfaceDistances::Impl& distances;
+  const SurfaceGraph& graph;
+  const LandmarkTable& landmarks;
+  std::vector<Index> rep;                     // closest surface vertex of every point
+  std::vector<std::pair<Index, Index>> pairs;  // distinct (u < v), sorted
+  std::vector<Index> pair_of_edge;            // -1: endpoints share a surface vertex
+  std::vector<double> answer;                 // exact distance, or +inf
+  std::vector<double> searched_to;            // radius up to which the pair was searched
+  int calls = 0;
+
+  double landmark_bound(Index u, Index v) const { return landmarks.bound(u, v); }
+  std::vector<Index> todo(const std::vector<char>& want, double radius, bool mark);
+
+  Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t,
+       const SurfaceDistances* given)
+      : mesh(m),
+        skeleton(sk),
+        threads(t),
+        own_distances(given ? nullptr : std::make_unique<SurfaceDistances>(m)),
+        distances(given ? given->impl() : own_distances->impl()),
+        graph(distances.graph),
+        landmarks(distances.landmarks),
+        rep(closest_surface_vertex(m, k)) {
     const Index ne = static_cast<Index>(sk.edges.size());
     for (Index e = 0; e < ne; ++e) {
       if (sk.edge_side[e] == kSurface) continue;
@@ -191,13 +213,13 @@ struct GeodesicSizer::Impl {
     }
     answer.assign(pairs.size(), kInfinity);
     searched_to.assign(pairs.size(), -1.0);
-    compute_landmarks(16);
   }
 };
 
 GeodesicSizer::GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& complex,
-                             const Skeleton& skeleton, int threads)
-    : impl_(new Impl(mesh, complex, skeleton, threads)) {}
+                             const Skeleton& skeleton, int threads,
+                             const SurfaceDistances* distances)
+    : impl_(new Impl(mesh, complex, skeleton, threads, distances)) {}
 
 GeodesicSizer::~GeodesicSizer() { delete impl_; }
 
@@ -211,6 +233,33 @@ double GeodesicSizer::lower_bound(Index e) const {
                    impl_->landmark_bound(u, v), p >= 0 ? impl_->searched_to[p] : 0.0});
 }
 
+// The pairs of `want`'s edges that a search up to `radius` must look at: not known
+// exactly, searched to a smaller radius so far, and with no lower bound beyond the radius.
+// Pairs whose lower bound passes the radius are marked as searched to it, if `mark`.
+std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& want, double radius,
+                                            bool mark) {
+  const Index ne = static_cast<Index>(skeleton.edges.size());
+  std::vector<char> wanted(pairs.size(), 0);
+  for (Index e = 0; e < ne; ++e)
+    if (want[e] && pair_of_edge[e] >= 0) wanted[pair_of_edge[e]] = 1;
+  std::vector<Index> out;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    if (!wanted[i] || std::isfinite(answer[i]) || searched_to[i] >= radius) continue;
+    const auto [u, v] = pairs[i];
+    if (dist2(mesh.points[u], mesh.points[v]) > radius * radius ||
+        landmark_bound(u, v) > radius) {
+      if (mark) searched_to[i] = radius;  // geodesic >= a lower bound > radius
+      continue;
+    }
+    out.push_back(static_cast<Index>(i));
+  }
+  return out;
+}
+
+Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius) const {
+  return static_cast<Index>(impl_->todo(want, radius, false).size());
+}
+
 std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double radius,
                                          GeodesicSizeStats* stats) {
   Impl& im = *impl_;
@@ -219,19 +268,7 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
   for (Index e = 0; e < ne; ++e)
     if (want[e] && im.pair_of_edge[e] >= 0) wanted[im.pair_of_edge[e]] = 1;
 
-  // Pairs to search now: wanted, not known exactly, searched to a smaller radius so far,
-  // and not already farther apart in space than the radius.
-  std::vector<Index> todo;
-  for (size_t i = 0; i < im.pairs.size(); ++i) {
-    if (!wanted[i] || std::isfinite(im.answer[i]) || im.searched_to[i] >= radius) continue;
-    const auto [u, v] = im.pairs[i];
-    if (dist2(im.mesh.points[u], im.mesh.points[v]) > radius * radius ||
-        im.landmark_bound(u, v) > radius) {
-      im.searched_to[i] = radius;  // geodesic >= a lower bound > radius
-      continue;
-    }
-    todo.push_back(static_cast<Index>(i));
-  }
+  const std::vector<Index> todo = im.todo(want, radius, true);
   // Group by source (pairs are sorted by u, so todo is too).
   std::vector<Index> source_begin;
   for (size_t i = 0; i < todo.size(); ++i)
@@ -259,7 +296,7 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
       for (size_t s = first; s < last; ++s) {
         const Index b = source_begin[s], e = source_begin[s + 1];
         const Index source = im.pairs[todo[b]].first;
-        if (goal_directed && e - b <= 4) {  // few, far targets: one A* search each
+        if (goal_directed && e - b <= 16) {  // far targets: one A* search each
           for (Index i = b; i < e; ++i) {
             const Index t = targets[i];
             const auto bound = [&](Index x) { return im.landmarks.bound(x, t); };

@@ -23,18 +23,38 @@ struct GeodesicSizeStats {
   Index beyond_radius = 0;    // wanted pairs whose distance exceeds the radius
 };
 
+// What geodesic sizes need from the surface alone: its edge graph and landmark distance
+// fields (32 full Dijkstra runs from farthest-point samples). It needs no volume complex,
+// so it can be built while the complex is (the pipeline does so while TetGen runs).
+class SurfaceDistances {
+ public:
+  explicit SurfaceDistances(const ComponentMesh& mesh, int landmarks = 32);
+  ~SurfaceDistances();
+  SurfaceDistances(const SurfaceDistances&) = delete;
+  SurfaceDistances& operator=(const SurfaceDistances&) = delete;
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  Impl* impl_;
+};
+
 // Computes geodesic sizes of skeleton edges incrementally: each call with a larger radius
 // searches only the vertex pairs that were beyond the previous radius, and skips pairs
-// whose lower bound (Euclidean, or from 16 landmark distance fields) exceeds the radius.
+// whose lower bound (Euclidean, or from 32 landmark distance fields) exceeds the radius.
 class GeodesicSizer {
  public:
+  // `distances`, if given, must be of `mesh` and outlive the sizer; else it is built here.
   GeodesicSizer(const ComponentMesh& mesh, const VolumeComplex& complex,
-                const Skeleton& skeleton, int threads);
+                const Skeleton& skeleton, int threads,
+                const SurfaceDistances* distances = nullptr);
   ~GeodesicSizer();
   // Sizes for the skeleton edges with want[e] != 0 (others 0): exact up to `radius`,
   // +infinity beyond. Deterministic for any number of threads.
   std::vector<double> sizes(const std::vector<char>& want, double radius,
                             GeodesicSizeStats* stats = nullptr);
+  // How many vertex pairs a call sizes(want, radius) would search (no search is done).
+  Index pairs_to_search(const std::vector<char>& want, double radius) const;
   // The best known lower bound of the edge's size: exact if known, else the largest of the
   // Euclidean distance, the landmark bound and the radius searched so far.
   double lower_bound(Index edge) const;

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include "htloops/core/box.hpp"
@@ -43,6 +44,24 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   const ComponentMesh mesh = extract_component(surface, c);
   const SurfaceHomology homology(mesh);
   out.seconds["surface"] = since(t0);
+
+  // The surface's distance fields need no volume complex: with a second thread they are
+  // computed while the complex is built (TetGen runs in a child process and one core).
+  std::unique_ptr<SurfaceDistances> distances;
+  std::thread distances_worker;
+  double distances_seconds = 0;
+  auto build_distances = [&] {
+    const auto td = Clock::now();
+    distances = std::make_unique<SurfaceDistances>(mesh);
+    distances_seconds = since(td);
+  };
+  if (options.geodesic_order && options.threads > 1) distances_worker = std::thread(build_distances);
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{distances_worker};
 
   t0 = Clock::now();
   say("tetrahedralizing (" + std::to_string(mesh.triangles.size()) + " triangles)");
@@ -110,8 +129,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   if (!options.geodesic_order) {
     run_both(true, true, nullptr);
   } else {
-    // Sizes up to a radius; a side whose g-th class died at a finite size saw only exact
-    // sizes (everything beyond the radius sorts after), else the radius doubles.
+    // Sizes up to a radius, exact; the others after all of them, in the order of their
+    // lower bounds. A side whose g-th class died at a size within the radius saw only
+    // exact sizes, so it is done. Otherwise its death, read on the lower bounds, predicts
+    // the radius it needs: the next round goes there at once (at least doubling), so the
+    // pairing runs two or three times rather than once per doubling.
     const double diagonal = bounding_box(mesh.points).diagonal();
     double mean_edge = 0;
     for (Index e = 0; e < mesh.num_edges(); ++e) mean_edge += mesh.edge_length(e);
@@ -121,43 +143,77 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     const double max_radius = std::max(radius, options.max_radius * diagonal);
     // Work budget in settled vertices: deterministic (counts, not seconds).
     const double budget = options.geodesic_budget * mesh.num_vertices();
-    std::int64_t spent = 0, last_cost = 0;
-    bool need[2] = {true, true};
+    std::int64_t spent = 0;
+    double per_pair = 0;  // settled vertices per searched pair in the last step
+    double searched = 0;  // sizes are exact up to here
+    bool need[2] = {true, true}, over_budget = false;
     double geodesic_seconds = 0;
-    GeodesicSizer sizer(mesh, k, skeleton, options.threads);
-    for (int round = 0; need[kInside] || need[kOutside]; ++round) {
+    if (distances_worker.joinable()) {
+      const auto tw = Clock::now();
+      distances_worker.join();
+      out.seconds["landmarks-wait"] = since(tw);
+    } else {
+      build_distances();
+    }
+    out.seconds["landmarks"] = distances_seconds;
+    const auto tz = Clock::now();
+    GeodesicSizer sizer(mesh, k, skeleton, options.threads, distances.get());
+    geodesic_seconds += since(tz);
+    for (int round = 0;; ++round) {
       const auto tg = Clock::now();
-      // A round costs about 4x the last (balls grow with the radius squared): if that
-      // would pass the budget, finish with the sizes known so far.
-      const bool over_budget = round > 0 && static_cast<double>(spent + 4 * last_cost) > budget;
-      if (over_budget) radius /= 2;
       std::vector<char> want(skeleton.edges.size(), 0);
       for (size_t e = 0; e < skeleton.edges.size(); ++e) {
         const auto side = skeleton.edge_side[e];
         want[e] = side != kSurface && need[side];
       }
+      // Up to `radius` by doubling from the radius searched so far: each step settles the
+      // pairs it can with balls no larger than needed (one jump would search every pair
+      // beyond the last radius with balls of the new one). A step's pairs cost at most
+      // about 4x the last step's per pair (balls grow with the radius squared): if that
+      // would pass the budget, stop there.
       GeodesicSizeStats gs;
-      std::vector<double> sizes = sizer.sizes(want, radius, &gs);
-      spent += gs.settled;
-      last_cost = gs.settled;
-      const bool last = over_budget || radius >= max_radius || gs.beyond_radius == 0;
-      if (last) {
-        // Beyond the largest radius: after every exact size, by their lower bounds.
-        for (size_t e = 0; e < sizes.size(); ++e)
-          if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.lower_bound(static_cast<Index>(e));
+      Index beyond = 0;
+      std::vector<double> sizes;
+      for (double r = searched > 0 ? std::min(radius, 2 * searched) : radius;;
+           r = std::min(radius, 2 * r)) {
+        if (searched > 0 &&
+            static_cast<double>(spent) + 4.0 * per_pair * sizer.pairs_to_search(want, r) > budget) {
+          over_budget = true;
+          break;
+        }
+        sizes = sizer.sizes(want, r, &gs);
+        spent += gs.settled;
+        per_pair = static_cast<double>(gs.settled) / std::max<Index>(1, gs.searched);
+        searched = r;
+        beyond = gs.beyond_radius;
+        say("geodesic sizes up to " + std::to_string(r) + ": " + std::to_string(gs.searched) +
+            " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
+            std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
+            " beyond, " + std::to_string(gs.settled) + " vertices settled");
+        if (r >= radius || beyond == 0) break;
       }
+      if (over_budget && sizes.empty()) break;  // this round's sizes are the last round's
+      radius = searched;
+      if (over_budget) say("geodesic work budget reached at radius " + std::to_string(radius));
+      for (size_t e = 0; e < sizes.size(); ++e)
+        if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.lower_bound(static_cast<Index>(e));
       geodesic_seconds += since(tg);
-      say("geodesic sizes up to " + std::to_string(radius) + ": " + std::to_string(gs.searched) +
-          " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
-          std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
-          " beyond, " + std::to_string(gs.settled) + " vertices settled, " +
-          std::to_string(since(tg)) + " s" + (over_budget ? " (work budget reached)" : ""));
       run_both(need[kInside], need[kOutside], &sizes);
       out.geodesic_rounds = round + 1;
       out.geodesic_radius = radius;
-      for (Side side : {kInside, kOutside})
-        if (need[side] && (last || sides[side].loops.back().death <= radius)) need[side] = false;
-      radius *= 2;
+      double wanted_radius = 0;
+      for (Side side : {kInside, kOutside}) {
+        if (!need[side]) continue;
+        const double death = sides[side].loops.back().death;
+        if (death <= radius)
+          need[side] = false;
+        else
+          wanted_radius = std::max(wanted_radius, death - radius);
+      }
+      // Past the last radius, edges enter by lower bound: that order is final.
+      if (!need[kInside] && !need[kOutside]) break;
+      if (over_budget || radius >= max_radius || beyond == 0) break;
+      radius = std::min(max_radius, std::max(2 * radius, 1.25 * wanted_radius));
     }
     out.seconds["geodesic"] = geodesic_seconds;
   }

@@ -34,7 +34,7 @@ struct HantunOptions {
   double max_radius = 1.0 / 4;
   // ... and while the Dijkstra work stays under this many settled vertices per surface
   // vertex (rounds whose predicted cost passes it are not run).
-  double geodesic_budget = 1000;
+  double geodesic_budget = 250;
   // If set, builds each component's volume complex instead of TetGen (iso-surfaces:
   // grid/grid_volume.hpp). Arguments: the component and its name for messages.
   std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder;

@@ -27,6 +27,16 @@ void add_columns(const std::vector<Index>& a, const std::vector<Index>& b, std::
   out.insert(out.end(), b.begin() + j, b.end());
 }
 
+// Sorts ids by value, ties by id (the order a stable sort of increasing ids gives), on
+// (value, id) pairs held together: no indirection in the comparisons.
+template <class Value>
+void sort_by_value(std::vector<Index>& ids, const Value& value) {
+  std::vector<std::pair<double, Index>> keyed(ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) keyed[i] = {value(ids[i]), ids[i]};
+  std::sort(keyed.begin(), keyed.end());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].second;
+}
+
 }  // namespace
 
 SurfaceReduction reduce_surface(const ComponentMesh& mesh) {
@@ -62,9 +72,7 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
   std::vector<Index> side_edges;
   for (Index e = 0; e < ne; ++e)
     if (sk.edge_side[e] == side) side_edges.push_back(e);
-  if (size)
-    std::stable_sort(side_edges.begin(), side_edges.end(),
-                     [&](Index a, Index b) { return (*size)[a] < (*size)[b]; });
+  if (size) sort_by_value(side_edges, [&](Index e) { return (*size)[e]; });
   result.side_edges = static_cast<Index>(side_edges.size());
   std::vector<Index> row(ne, -1);
   for (Index e = 0; e < ne; ++e)
@@ -81,9 +89,7 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
     for (Index e : tris[t].edges) tri_value[t] = std::max(tri_value[t], edge_value(e));
   std::vector<Index> order(nt);
   std::iota(order.begin(), order.end(), Index{0});
-  if (size)
-    std::stable_sort(order.begin(), order.end(),
-                     [&](Index a, Index b) { return tri_value[a] < tri_value[b]; });
+  if (size) sort_by_value(order, [&](Index t) { return tri_value[t]; });
 
   // Clearing by duality: a triangle creates a 2-cycle iff it splits a region of the
   // complement, i.e. iff, in reverse order, its dual edge joins two regions. The regions
