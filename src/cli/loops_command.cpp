@@ -43,6 +43,7 @@ struct LoopsArgs {
   bool no_first_surface_loop = false;
   bool no_shorten = false;
   double max_radius = 0.25;
+  double budget = htloops::HantunOptions{}.geodesic_budget;
   // Volume inputs (issue 4): the iso-surface is the mesh.
   std::string write_surface, inside = "above", raw_type, raw_endian = "little";
   std::string volume_complex = "auto";
@@ -148,6 +149,7 @@ int run_loops(const LoopsArgs& a) {
   options.first_surface_loop = !a.no_first_surface_loop;
   options.shorten = !a.no_shorten;
   options.max_radius = a.max_radius;
+  options.geodesic_budget = a.budget;
   if (volume_input && a.volume_complex != "tetgen")
     options.volume_builder = [&grid, &a, volume = options.volume](const ComponentMesh& m,
                                                                   const std::string& name) {
@@ -239,8 +241,15 @@ Command add_loops_command(CLI::App& app) {
                   "homology class)");
   loops->add_option("--geodesic-max-radius", la.max_radius,
                     "geodesic sizes are exact up to this fraction of the bounding-box "
-                    "diagonal; larger ones are ordered by Euclidean lower bound")
+                    "diagonal; larger ones are ordered by a lower bound (Euclidean or "
+                    "landmark)")
       ->check(CLI::PositiveNumber);
+  loops->add_option("--geodesic-budget", la.budget,
+                    "work for geodesic sizes beyond the first radius, in settled vertices "
+                    "per surface vertex; sizes it does not reach are ordered by a lower "
+                    "bound (more: exact further out, slower)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
   return {loops, [args] { return run_loops(*args); }};
 }

@@ -143,7 +143,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     const double max_radius = std::max(radius, options.max_radius * diagonal);
     // Work budget in settled vertices: deterministic (counts, not seconds).
     const double budget = options.geodesic_budget * mesh.num_vertices();
-    std::int64_t spent = 0;
+    std::int64_t spent = 0, first_step = 0;
     double per_pair = 0;  // settled vertices per searched pair in the last step
     double searched = 0;  // sizes are exact up to here
     bool need[2] = {true, true}, over_budget = false;
@@ -176,14 +176,16 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       std::vector<double> sizes;
       for (double r = searched > 0 ? std::min(radius, 2 * searched) : radius;;
            r = std::min(radius, 2 * r)) {
-        if (searched > 0 &&
-            static_cast<double>(spent) + 4.0 * per_pair * sizer.pairs_to_search(want, r) > budget) {
+        if (searched > 0 && static_cast<double>(spent - first_step) +
+                                    4.0 * per_pair * sizer.pairs_to_search(want, r) >
+                                budget) {
           over_budget = true;
           break;
         }
         sizes = sizer.sizes(want, r, &gs);
         spent += gs.settled;
         per_pair = static_cast<double>(gs.settled) / std::max<Index>(1, gs.searched);
+        if (searched == 0) first_step = gs.settled;
         searched = r;
         beyond = gs.beyond_radius;
         say("geodesic sizes up to " + std::to_string(r) + ": " + std::to_string(gs.searched) +

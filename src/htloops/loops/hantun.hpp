@@ -32,8 +32,9 @@ struct HantunOptions {
   // ... up to this fraction at most. Edges beyond it enter after all others, in order of
   // a lower bound of their geodesic size (Euclidean or landmark).
   double max_radius = 1.0 / 4;
-  // ... and while the Dijkstra work stays under this many settled vertices per surface
-  // vertex (rounds whose predicted cost passes it are not run).
+  // ... and while the work of the steps after the first (which answers the many short
+  // pairs in time linear in the surface) stays under this many settled vertices per
+  // surface vertex (steps whose predicted cost passes it are not run).
   double geodesic_budget = 250;
   // If set, builds each component's volume complex instead of TetGen (iso-surfaces:
   // grid/grid_volume.hpp). Arguments: the component and its name for messages.
