@@ -161,6 +161,9 @@ class TetgenJob {
     }
     ::close(fds[1]);
     fd_ = fds[0];
+#ifdef F_SETPIPE_SZ
+    ::fcntl(fd_, F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for a result of gigabytes
+#endif
   }
   ~TetgenJob() { cancel(); }
   TetgenJob(const TetgenJob&) = delete;
@@ -184,13 +187,15 @@ class TetgenJob {
       fail("timed out after " + std::to_string(static_cast<int>(timeout_)) + " s");
       return;
     }
-    char chunk[1 << 16];
-    const ssize_t n = ::read(fd_, chunk, sizeof chunk);
+    // Straight into the buffer (no bounce copy); it grows geometrically.
+    constexpr size_t kChunk = size_t{1} << 20;
+    const size_t used = buf_.size();
+    if (buf_.capacity() < used + kChunk) buf_.reserve(std::max(2 * buf_.capacity(), used + kChunk));
+    buf_.resize(used + kChunk);
+    const ssize_t n = ::read(fd_, buf_.data() + used, kChunk);
+    buf_.resize(used + static_cast<size_t>(std::max<ssize_t>(n, 0)));
     if (n < 0 && errno == EINTR) return;
-    if (n > 0) {
-      buf_.insert(buf_.end(), chunk, chunk + n);
-      return;
-    }
+    if (n > 0) return;
     finish();
   }
   // Stops a job whose result is no longer wanted.
