@@ -77,3 +77,8 @@ if(HTLOOPS_BUILD_TESTS)
   gtest_discover_tests(htloops_tests DISCOVERY_TIMEOUT 60)
   add_subdirectory(tests)
 endif()
+
+# Delaunay surfaces of known genus for the Delaunay path's tests and benchmark.
+add_executable(gen_delaunay_surface tools/gen_delaunay_surface.cpp)
+target_compile_options(gen_delaunay_surface PRIVATE ${HTLOOPS_WARNINGS})
+target_link_libraries(gen_delaunay_surface PRIVATE htloops_lib CGAL::CGAL)

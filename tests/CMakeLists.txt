@@ -59,3 +59,8 @@ foreach(mesh ${REFEREE_DLS_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee_dls.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-dls-out)
 endforeach()
+
+# The Delaunay path on generated Delaunay surfaces, against the TetGen path and the referee.
+add_test(NAME delaunay.generated
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/delaunay_referee.sh $<TARGET_FILE:htloops>
+                 $<TARGET_FILE:gen_delaunay_surface> ${CMAKE_BINARY_DIR}/delaunay-out)

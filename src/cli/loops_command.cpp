@@ -20,6 +20,7 @@
 #include "htloops/render/image.hpp"
 #include "htloops/render/render_image.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/volume/delaunay_volume.hpp"
 
 namespace {
 
@@ -46,6 +47,7 @@ struct LoopsArgs {
   // Volume inputs (issue 4): the iso-surface is the mesh.
   std::string write_surface, inside = "above", raw_type, raw_endian = "little";
   std::string volume_complex = "auto";
+  bool delaunay = false;  // = --volume-complex delaunay
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
@@ -148,14 +150,39 @@ int run_loops(const LoopsArgs& a) {
   options.first_surface_loop = !a.no_first_surface_loop;
   options.shorten = !a.no_shorten;
   options.max_radius = a.max_radius;
-  if (volume_input && a.volume_complex != "tetgen")
-    options.volume_builder = [&grid, &a, volume = options.volume](const ComponentMesh& m,
-                                                                  const std::string& name) {
-      if (a.volume_complex == "grid" || prefer_grid_volume(grid, m))
-        return build_volume_grid(grid, m, name);
-      VolumeOptions v = volume;  // as compute_loops_hantun does without a builder
-      v.parallel_runs = std::max(v.parallel_runs, std::min(a.threads, 2));
-      return build_volume_tetgen(m.points, m.triangles, name, v, &m.global_vertex);
+  std::string how = a.volume_complex;
+  if (a.delaunay) {
+    if (how != "auto" && how != "delaunay")
+      throw Error(ErrorKind::Usage, "--delaunay contradicts --volume-complex " + how);
+    how = "delaunay";
+  }
+  if (how == "grid" && !volume_input)
+    throw Error(ErrorKind::Usage, a.mesh + ": --volume-complex grid needs a volume input");
+  if (volume_input) iso_report["volume_complex"] = how;
+  VolumeOptions volume_options = options.volume;  // as compute_loops_hantun does without a builder
+  volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(a.threads, 2));
+  // The Delaunay path (volume/delaunay_volume.hpp): forced, or for meshes by default, since
+  // its test costs a few percent of TetGen's time (docs/design.md, "Delaunay surfaces").
+  const bool try_delaunay = how == "delaunay" || (how == "auto" && !volume_input);
+  if (try_delaunay)
+    options.volume_builder = [&, forced = how == "delaunay"](const ComponentMesh& m,
+                                                             const std::string& name) {
+      VolumeComplex k = build_volume_delaunay_or_tetgen(m.points, m.triangles, name,
+                                                        volume_options, &m.global_vertex);
+      if (k.delaunay_fallback.empty())
+        progress(name + ": a Delaunay subcomplex: the volume complex is its Delaunay triangulation");
+      else if (forced)
+        std::cerr << "htloops: warning: " << name << ": --delaunay: " << k.delaunay_fallback
+                  << "; using TetGen\n";
+      else
+        progress(name + ": " + k.delaunay_fallback + "; using TetGen");
+      return k;
+    };
+  else if (volume_input && how != "tetgen")
+    options.volume_builder = [&grid, &how, &volume_options](const ComponentMesh& m,
+                                                            const std::string& name) {
+      if (how == "grid" || prefer_grid_volume(grid, m)) return build_volume_grid(grid, m, name);
+      return build_volume_tetgen(m.points, m.triangles, name, volume_options, &m.global_vertex);
     };
   t = Clock::now();
   const LoopSet loops = a.engine == "dls" ? dls::compute_loops_dls(surface, a.mesh)
@@ -211,10 +238,16 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
       ->check(CLI::IsMember({"little", "big"}));
   loops->add_option("--volume-complex", la.volume_complex,
-                    "volume input: the volume complex from the grid's Kuhn tets (grid), from "
-                    "TetGen as for meshes (tetgen), or per component the grid when its box "
-                    "has at most one grid point per surface triangle (auto)")
-      ->check(CLI::IsMember({"auto", "grid", "tetgen"}));
+                    "how the volume complex is built: TetGen's constrained tetrahedralization "
+                    "(tetgen); the Delaunay triangulation of the vertices when the surface is "
+                    "a subcomplex of it, else TetGen (delaunay); volume input: the grid's Kuhn "
+                    "tets (grid). auto: meshes as delaunay (quietly), volumes per component "
+                    "the grid when its box has at most one grid point per surface triangle, "
+                    "else TetGen")
+      ->check(CLI::IsMember({"auto", "delaunay", "grid", "tetgen"}));
+  loops->add_flag("--delaunay", la.delaunay,
+                  "= --volume-complex delaunay, with a warning when the surface is not a "
+                  "Delaunay subcomplex and TetGen is used");
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
   loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
   loops->add_option("--png", la.png,

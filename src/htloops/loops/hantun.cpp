@@ -56,6 +56,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
   out.notes = k.notes;
+  out.delaunay_fallback = k.delaunay_fallback;
   out.volume_points = static_cast<Index>(k.points.size());
   out.volume_tets = static_cast<Index>(k.tets.size());
   out.steiner_points = out.volume_points - mesh.num_vertices() - 8;

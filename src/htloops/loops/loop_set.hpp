@@ -35,6 +35,7 @@ struct ComponentLoops {
   int geodesic_rounds = 0;      // 0: no geodesic order
   double geodesic_radius = 0;   // the last radius up to which sizes were computed
   std::vector<std::string> notes;
+  std::string delaunay_fallback;  // why the Delaunay path was tried and not taken, or empty
   std::map<std::string, double> seconds;  // per stage
   std::vector<Loop> loops;
 };

@@ -73,6 +73,7 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
                       {"inside_columns_reduced", c.inside_reduced},
                       {"outside_columns_reduced", c.outside_reduced},
                       {"failed_attempts", c.notes}};
+      if (!c.delaunay_fallback.empty()) jc["volume"]["delaunay_fallback"] = c.delaunay_fallback;
     }
     comps.push_back(jc);
     for (const Loop& l : c.loops)

@@ -304,6 +304,17 @@ std::vector<Facet> to_facets(const std::vector<Triangle>& triangles) {
 // the surface triangles, then the 6 box faces (as quadrilaterals, so that TetGen is free
 // to triangulate them).
 void add_box(std::vector<Point>& points, std::vector<Facet>& facets, double padding) {
+  const Index b = static_cast<Index>(points.size());
+  const std::array<Point, 8> corners = padded_box_corners(points, padding);
+  points.insert(points.end(), corners.begin(), corners.end());
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) facets.push_back({b + q[0], b + q[1], b + q[2], b + q[3]});
+}
+
+}  // namespace
+
+std::array<Point, 8> padded_box_corners(const std::vector<Point>& points, double padding) {
   const Box box = bounding_box(points);
   Point lo = box.lo, hi = box.hi;
   const double size = box.largest_side();
@@ -315,15 +326,11 @@ void add_box(std::vector<Point>& points, std::vector<Facet>& facets, double padd
     lo[k] -= pad;
     hi[k] += pad;
   }
-  const Index b = static_cast<Index>(points.size());
+  std::array<Point, 8> corners;
   for (int i = 0; i < 8; ++i)
-    points.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) facets.push_back({b + q[0], b + q[1], b + q[2], b + q[3]});
+    corners[i] = {(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]};
+  return corners;
 }
-
-}  // namespace
 
 VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
                                   const std::vector<Triangle>& triangles,

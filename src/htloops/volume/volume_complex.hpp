@@ -25,6 +25,8 @@ struct VolumeComplex {
   std::string method;       // how K was built, e.g. "tetgen -pYMQFO0zJn"
   int attempts = 0;         // tetgen runs it took
   std::vector<std::string> notes;  // what failed before (for the report and stderr)
+  // Why the Delaunay path (volume/delaunay_volume.hpp) was tried and not taken, else empty.
+  std::string delaunay_fallback;
 };
 
 struct VolumeOptions {
@@ -36,6 +38,11 @@ struct VolumeOptions {
   // ... but one at a time above this many triangles (each run may need gigabytes).
   size_t parallel_max_triangles = 600000;
 };
+
+// The 8 corners of the box around `points` grown by `padding` x its largest side (and a
+// little more, relative to the coordinates' magnitude), corner i at (x, y, z) = (hi or lo
+// by bits 0, 1, 2 of i). The box of both the TetGen and the Delaunay path.
+std::array<Point, 8> padded_box_corners(const std::vector<Point>& points, double padding);
 
 // Builds K for the closed surface given by `points` and `triangles` (ids into points).
 // TetGen runs in a forked child process, so that an abort inside it cannot take the caller
