@@ -53,6 +53,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
           ? options.volume_builder(mesh, cname)
           : build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
+  if (k.delaunay_seconds > 0) out.seconds["volume-delaunay-test"] = k.delaunay_seconds;
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
   out.notes = k.notes;

@@ -7,6 +7,7 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <chrono>
 #include <utility>
 
 #include "htloops/core/errors.hpp"
@@ -94,12 +95,17 @@ VolumeComplex build_volume_delaunay_or_tetgen(const std::vector<Point>& points,
                                               const VolumeOptions& options,
                                               const std::vector<Index>* vertex_ids) {
   std::string why;
-  if (std::optional<VolumeComplex> k =
-          build_volume_delaunay(points, triangles, name, options, why, vertex_ids))
-    return std::move(*k);
-  VolumeComplex k = build_volume_tetgen(points, triangles, name, options, vertex_ids);
-  k.delaunay_fallback = why;
-  return k;
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<VolumeComplex> k =
+      build_volume_delaunay(points, triangles, name, options, why, vertex_ids);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!k) {
+    k = build_volume_tetgen(points, triangles, name, options, vertex_ids);
+    k->delaunay_fallback = why;
+  }
+  k->delaunay_seconds = seconds;
+  return std::move(*k);
 }
 
 }  // namespace htloops

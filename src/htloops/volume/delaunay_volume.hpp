@@ -30,7 +30,8 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
                                                    const VolumeOptions& options, std::string& why,
                                                    const std::vector<Index>* vertex_ids = nullptr);
 
-// The Delaunay path, else build_volume_tetgen with the reason in `delaunay_fallback`.
+// The Delaunay path, else build_volume_tetgen with the reason in `delaunay_fallback`; the
+// Delaunay path's time (success or not) in `delaunay_seconds`.
 VolumeComplex build_volume_delaunay_or_tetgen(const std::vector<Point>& points,
                                               const std::vector<Triangle>& triangles,
                                               const std::string& name,

@@ -27,6 +27,7 @@ struct VolumeComplex {
   std::vector<std::string> notes;  // what failed before (for the report and stderr)
   // Why the Delaunay path (volume/delaunay_volume.hpp) was tried and not taken, else empty.
   std::string delaunay_fallback;
+  double delaunay_seconds = 0;  // time of the Delaunay path's test when tried, else 0
 };
 
 struct VolumeOptions {
