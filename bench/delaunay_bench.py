@@ -2,14 +2,15 @@
 """Benchmark: the Delaunay path against the TetGen path on a Delaunay surface (issue 4).
 
 usage: bench/delaunay_bench.py [--htloops build/htloops] [--gen build/gen_delaunay_surface]
-                               [--shape genus3] [--cells 300] [--paths delaunay,tetgen]
+                               [--shape genus3] [--cells 178] [--paths delaunay,tetgen]
                                [--out DIR] [--referee] [-- extra htloops options]
 
 Generates a surface that is a subcomplex of a 3D Delaunay triangulation, of known genus
-(tools/gen_delaunay_surface.cpp; about 100k faces for genus3 at 300 cells), runs
+(tools/gen_delaunay_surface.cpp; about 100k faces for genus3 at 178 cells), runs
 `htloops loops MESH --json --volume-complex PATH` once per path and prints one markdown
 table, a column per path: seconds per stage (read, validate, then the per-component stages
-summed over components) and total, the volume method, tets in K, peak memory (htloops and
+summed over components; volume-delaunay-test is the Delaunay test's share of volume) and
+total, the volume method, tets in K, peak memory (htloops and
 its TetGen children), loop counts, and with --referee the verdict of
 ../shared/tools/verify_loops.py. Not a test: nothing here asserts.
 """
@@ -23,7 +24,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-STAGES = ["surface", "volume", "skeleton", "geodesic", "pair-inside", "pair-outside", "walks"]
+STAGES = ["surface", "volume", "volume-delaunay-test", "skeleton", "geodesic", "pair-inside", "pair-outside", "walks"]
 
 
 def run_path(a, mesh, path):
@@ -66,7 +67,7 @@ def main():
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
     ap.add_argument("--gen", default=os.path.join(ROOT, "build", "gen_delaunay_surface"))
     ap.add_argument("--shape", default="genus3", help="torus, genus3 or two_tori")
-    ap.add_argument("--cells", type=int, default=300)
+    ap.add_argument("--cells", type=int, default=178)
     ap.add_argument("--paths", default="delaunay,tetgen")
     ap.add_argument("--out", default=None)
     ap.add_argument("--referee", action="store_true")

@@ -4,7 +4,7 @@
 // usage: gen_delaunay_surface SHAPE CELLS OUT.ply [SEED]
 //   SHAPE: torus (genus 1), genus3 (a slab with 3 holes), two_tori (genus 1 + 1);
 //   CELLS: grid cells along each axis of [-1.2, 1.2]^3 near the surface (the face count
-//   grows as CELLS^2: about 100k faces at 230 for the torus).
+//   grows as CELLS^2: 5.4k faces for the torus at 40, 100k for genus3 at 178).
 //
 // Points: a jittered grid of spacing h = 2.4 / CELLS within 4h of the shape's surface, and
 // one of spacing 3h elsewhere. The solid is the set of Delaunay tets (CGAL) whose centroid
