@@ -6,6 +6,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <chrono>
 #include <utility>
@@ -48,8 +51,19 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
     return std::nullopt;
   }
 
+  // Tets in Hilbert order of their centroids: CGAL's cell container is in no useful order,
+  // and the pairing and geodesic stages run faster on a local one (docs/design.md).
+  std::vector<std::pair<Kernel::Point_3, Delaunay::Cell_handle>> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    cells.emplace_back(CGAL::centroid(c->vertex(0)->point(), c->vertex(1)->point(),
+                                      c->vertex(2)->point(), c->vertex(3)->point()),
+                       c);
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<
+      Kernel, CGAL::First_of_pair_property_map<std::pair<Kernel::Point_3, Delaunay::Cell_handle>>>;
+  CGAL::hilbert_sort(cells.begin(), cells.end(), Traits());
   Index id = 0;
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) c->info() = id++;
+  for (const auto& [centroid, c] : cells) c->info() = id++;
   k.tets.resize(static_cast<size_t>(id));
   k.neighbors.resize(static_cast<size_t>(id));
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
