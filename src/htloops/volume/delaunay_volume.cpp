@@ -51,6 +51,29 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
     return std::nullopt;
   }
 
+  // Which surface triangles are Delaunay faces (each facet of the triangulation once),
+  // before K is built, so that a refusal costs little more than the triangulation.
+  const SurfaceTriangleLookup lookup(triangles, n);
+  std::vector<char> found(triangles.size(), 0);
+  for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f) {
+    const auto& [c, i] = *f;
+    const Index s = lookup.find(
+        {c->vertex((i + 1) % 4)->info(), c->vertex((i + 2) % 4)->info(), c->vertex((i + 3) % 4)->info()});
+    if (s >= 0) found[s] = 1;
+  }
+  size_t missing = 0, first = 0;
+  for (size_t s = 0; s < found.size(); ++s)
+    if (!found[s] && missing++ == 0) first = s;
+  if (missing > 0) {
+    auto vid = [&](Index v) { return std::to_string(vertex_ids ? (*vertex_ids)[v] : v); };
+    const Triangle& f = triangles[first];
+    why = "not a Delaunay subcomplex: " + std::to_string(missing) + " of " +
+          std::to_string(triangles.size()) +
+          " triangles are not Delaunay faces, first at vertices " + vid(f[0]) + " " + vid(f[1]) +
+          " " + vid(f[2]);
+    return std::nullopt;
+  }
+
   // Tets in Hilbert order of their centroids: CGAL's cell container is in no useful order,
   // and the pairing and geodesic stages run faster on a local one (docs/design.md).
   std::vector<std::pair<Kernel::Point_3, Delaunay::Cell_handle>> cells;
@@ -76,28 +99,6 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
     }
   }
 
-  // Which surface triangles are Delaunay faces: each face once, from its smaller tet.
-  const SurfaceTriangleLookup lookup(triangles, n);
-  std::vector<char> found(triangles.size(), 0);
-  for (Index t = 0; t < id; ++t)
-    for (int i = 0; i < 4; ++i) {
-      const Index u = k.neighbors[t][i];
-      if (u != -1 && u < t) continue;
-      const Index s = lookup.find(face_of_tet(k.tets[t], i));
-      if (s >= 0) found[s] = 1;
-    }
-  size_t missing = 0, first = 0;
-  for (size_t s = 0; s < found.size(); ++s)
-    if (!found[s] && missing++ == 0) first = s;
-  if (missing > 0) {
-    auto vid = [&](Index v) { return std::to_string(vertex_ids ? (*vertex_ids)[v] : v); };
-    const Triangle& f = triangles[first];
-    why = "not a Delaunay subcomplex: " + std::to_string(missing) + " of " +
-          std::to_string(triangles.size()) +
-          " triangles are not Delaunay faces, first at vertices " + vid(f[0]) + " " + vid(f[1]) +
-          " " + vid(f[2]);
-    return std::nullopt;
-  }
   label_sides(k, triangles, name);
   k.method = "delaunay (CGAL)";
   return k;
