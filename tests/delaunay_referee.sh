@@ -54,6 +54,19 @@ for case in torus:40 genus3:50 two_tori:70; do
   fi
 done
 
+# The default (auto) tries the Delaunay path on meshes: quietly taken on a Delaunay surface,
+# quietly (with -q) refused on the shared mesh, the reason in the report.
+for m in "$out/torus.ply" "$shared_mesh"; do
+  j=$out/auto.$(basename "$m").json
+  if ! "$htloops" loops "$m" -q --json "$j" > /dev/null 2> "$out/auto.err" || [[ -s $out/auto.err ]]; then
+    echo "FAIL auto $m: $(cat "$out/auto.err")"; fail=1; continue
+  fi
+  got=$(methods "$j")
+  if [[ $m == "$shared_mesh" ]]; then want="tetgen*| not a Delaunay subcomplex: *"; else want="delaunay (CGAL) | "; fi
+  # shellcheck disable=SC2053
+  if [[ $got != $want ]]; then echo "FAIL auto $m: $got"; fail=1; else echo "ok   auto $(basename "$m"): $got"; fi
+done
+
 # Not a Delaunay subcomplex: --delaunay falls back to TetGen and says so on one line.
 j=$out/fallback.json
 if ! "$htloops" loops "$shared_mesh" -q --delaunay --json "$j" > /dev/null 2> "$out/fallback.err"; then
