@@ -72,9 +72,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
           ? options.volume_builder(mesh, cname)
           : build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
+  if (k.delaunay_seconds > 0) out.seconds["volume-delaunay-test"] = k.delaunay_seconds;
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
   out.notes = k.notes;
+  out.delaunay_fallback = k.delaunay_fallback;
   out.volume_points = static_cast<Index>(k.points.size());
   out.volume_tets = static_cast<Index>(k.tets.size());
   out.steiner_points = out.volume_points - mesh.num_vertices() - 8;
