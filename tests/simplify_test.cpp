@@ -130,6 +130,41 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   EXPECT_EQ(simplify_topology(s, "t", o).genus_after, (std::vector<int>{0, 0}));
 }
 
+TEST(Simplify, LoopsFromTheSurfaceAloneNeedNoVolumeComplex) {
+  // Surgery along simple non-separating cycles of the surface (no TetGen): each removal
+  // lowers the genus by one, whichever side its cap is on, and the result is valid. Two
+  // tori side by side and a genus-2 surface (the eight), all to genus 0.
+  TriangleMesh small = testing::make_torus(40, 12, 1.0, 0.3);
+  TriangleMesh big = testing::make_torus(48, 16, 3.0, 0.8);
+  for (Point& p : big.vertices) p[0] += 10;
+  const Surface s = validate_surface(testing::disjoint_union(small, big), "two");
+  SimplifyOptions o;
+  o.genus0 = true;
+  o.surface_loops = true;
+  const SimplifyResult res = simplify_topology(s, "two", o);
+  EXPECT_EQ(res.genus_after, (std::vector<int>{0, 0}));
+  ASSERT_EQ(res.removed.size(), 2u);
+  for (const Removal& r : res.removed) {
+    EXPECT_EQ(r.loop_source, "surface");
+    EXPECT_EQ(r.method, SimplifyMethod::Surgery);
+    EXPECT_GT(r.cap_area, 0);
+  }
+  // One per component: the two loops of one batch are apart and independent.
+  EXPECT_NE(res.removed[0].component, res.removed[1].component);
+  check_valid(res);
+
+  // --count 1 on one torus: exactly one class goes.
+  SimplifyOptions one = o;
+  one.genus0 = false;
+  one.count = 1;
+  const Surface torus = validate_surface(testing::make_torus(48, 16, 2.0, 0.5), "torus");
+  const SimplifyResult r1 = simplify_topology(torus, "torus", one);
+  ASSERT_EQ(r1.removed.size(), 1u);
+  EXPECT_EQ(r1.genus_after, std::vector<int>{0});
+  const Surface out = check_valid(r1);
+  EXPECT_EQ(out.components.size(), 1u);
+}
+
 TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
   // The papers' method on a torus: a loop's feature is a band around it; the tets on the
   // band's side move to the other side, and the torus becomes a sphere (outward, valid).

@@ -22,7 +22,7 @@ struct SimplifyArgs {
   std::string mesh, output, json, method = "surgery";
   double max_length = -1, max_relative_length = -1;
   int count = -1;
-  bool handles = false, tunnels = false, genus0 = false, quiet = false;
+  bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
   int threads = 2;
   double offset = 0.2;
 };
@@ -58,6 +58,7 @@ int run_simplify(const SimplifyArgs& a) {
     options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
   options.hantun.threads = a.threads;
   options.offset = a.offset;
+  options.surface_loops = a.surface_loops;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
     options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
@@ -99,6 +100,7 @@ int run_simplify(const SimplifyArgs& a) {
       report["removed"].push_back({{"kind", loop_kind_name(r.kind)},
                                    {"operation", r.kind == LoopKind::Handle ? "cut" : "fill"},
                                    {"method", r.method == SimplifyMethod::Volume ? "volume" : "surgery"},
+                                   {"loop_source", r.loop_source},
                                    {"component", r.component},
                                    {"round", r.round},
                                    {"loop_length", r.loop_length},
@@ -161,6 +163,10 @@ Command add_simplify_command(CLI::App& app) {
                   "method, move the tetrahedra whose four vertices are on the loop's feature to "
                   "the other side")
       ->check(CLI::IsMember({"surgery", "volume"}));
+  sub->add_flag("--surface-loops", args->surface_loops,
+                "surgery along simple non-separating cycles found on the surface alone (no "
+                "volume complex, no TetGen) instead of HanTun's loops; otherwise they are the "
+                "last resort when every loop of a round is refused or TetGen fails");
   sub->add_option("--offset", args->offset,
                   "how far the two copies of a loop vertex move apart, times the distance to "
                   "its nearest neighbour (then a quarter of it, if that fails)")

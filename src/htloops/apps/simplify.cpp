@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <queue>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -13,6 +14,9 @@
 #include "htloops/apps/simplify_volume.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
+#include "htloops/loops/surface_graph.hpp"
+#include "htloops/loops/surface_homology.hpp"
+#include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 
 namespace htloops {
@@ -126,6 +130,8 @@ bool triangulate_min_area(const std::vector<Point>& q, double& area,
 }
 
 constexpr size_t kMaxDynamicProgramVertices = 700;
+// Base points per component for loops found on the surface alone (surface_candidates).
+constexpr int kSurfaceBases = 24;
 
 // A disk spanning `ring`: `rings` - 1 concentric copies of it shrunk towards its centre,
 // relaxed (each interior point moved to the mean of its four neighbours, the ring fixed),
@@ -423,6 +429,119 @@ TriangleMesh apply_plans(const TriangleMesh& base, const std::vector<const Plan*
   return out;
 }
 
+// Loops found on the surface alone, without a volume complex (for when TetGen fails on a
+// surface made by earlier rounds, or every loop of a round was refused): simple cycles whose
+// Z/2 class is not zero, which therefore do not separate their component. A removal along
+// such a loop lowers the genus by exactly one whichever side it is capped on; the checks
+// decide which side admits an embedded cap (a cap inside the solid shows that the loop
+// bounds there, i.e. that it is a handle loop; outside, a tunnel loop).
+struct SurfaceCandidate {
+  Loop loop;
+  Bits coordinates;  // class in H1 of its component, in that component's basis
+};
+
+// For `bases` base points per component of positive genus, spread by farthest-point
+// sampling (each from the ones before), the shortest-path tree from the point: an edge off
+// the tree closes a cycle (the two tree paths to their meeting point and the edge), simple
+// by construction. Per base point the shortest such cycles with independent non-zero
+// classes are kept, 2g of them (the greedy homology basis through the tree, after
+// Erickson and Whittlesey). Distinct cycles only, the shortest first.
+std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bases) {
+  std::vector<SurfaceCandidate> out;
+  for (Index c = 0; c < static_cast<Index>(surface.components.size()); ++c) {
+    if (surface.components[c].genus <= 0) continue;
+    const ComponentMesh mesh = extract_component(surface, c);
+    const SurfaceHomology homology(mesh);
+    const SurfaceGraph graph(mesh);
+    const std::vector<std::uint64_t> fp = homology.edge_fingerprints();
+    const Index nv = mesh.num_vertices();
+    std::vector<double> dist(nv), to_bases(nv, kInfinity);
+    std::vector<Index> parent(nv), parent_edge(nv), depth(nv);
+    std::vector<std::uint64_t> path_fp(nv);
+    std::set<std::vector<Index>> seen;
+    Index base = 0;
+    for (int b = 0; b < bases; ++b) {
+      std::fill(dist.begin(), dist.end(), kInfinity);
+      std::fill(parent.begin(), parent.end(), -1);
+      using Item = std::pair<double, Index>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+      std::vector<Index> settled;
+      dist[base] = 0;
+      heap.push({0.0, base});
+      while (!heap.empty()) {
+        const auto [d, v] = heap.top();
+        heap.pop();
+        if (d > dist[v]) continue;
+        settled.push_back(v);
+        if (parent[v] < 0) {
+          depth[v] = 0;
+          path_fp[v] = 0;
+        } else {
+          depth[v] = depth[parent[v]] + 1;
+          path_fp[v] = path_fp[parent[v]] ^ fp[parent_edge[v]];
+        }
+        for (Index k = graph.begin[v]; k < graph.begin[v + 1]; ++k) {
+          const Index w = graph.to[k];
+          if (d + graph.length[k] < dist[w]) {
+            dist[w] = d + graph.length[k];
+            parent[w] = v;
+            parent_edge[w] = graph.edge[k];
+            heap.push({dist[w], w});
+          }
+        }
+      }
+      // Off-tree edges whose cycle has a non-zero fingerprint (so a non-zero class), by
+      // the length of the cycle through the base point.
+      std::vector<std::pair<double, Index>> edges;
+      for (Index e = 0; e < mesh.num_edges(); ++e) {
+        const Index a = mesh.edges[e][0], z = mesh.edges[e][1];
+        if (parent_edge[a] == e && parent[a] == z) continue;
+        if (parent_edge[z] == e && parent[z] == a) continue;
+        if ((path_fp[a] ^ path_fp[z] ^ fp[e]) == 0) continue;
+        edges.push_back({dist[a] + dist[z] + mesh.edge_length(e), e});
+      }
+      std::sort(edges.begin(), edges.end());
+      Z2Basis basis(homology.words());
+      int found = 0;
+      for (const auto& [unused, e] : edges) {
+        if (found >= homology.rank()) break;
+        // The cycle: a up to the meeting point, down to z, and the edge z-a.
+        std::vector<Index> up{mesh.edges[e][0]}, down{mesh.edges[e][1]};
+        std::vector<Index> cycle_edges{e};
+        while (up.back() != down.back()) {
+          std::vector<Index>& deeper = depth[up.back()] >= depth[down.back()] ? up : down;
+          cycle_edges.push_back(parent_edge[deeper.back()]);
+          deeper.push_back(parent[deeper.back()]);
+        }
+        Bits coordinates = homology.coordinates(cycle_edges);
+        if (!basis.add(coordinates)) continue;
+        ++found;
+        std::vector<Index> walk = up;  // a ... meeting point
+        for (size_t k = down.size() - 1; k-- > 0;) walk.push_back(down[k]);  // ... z
+        std::vector<Index> key = walk;
+        std::sort(key.begin(), key.end());
+        if (!seen.insert(key).second) continue;
+        SurfaceCandidate candidate;
+        candidate.loop.component = c;
+        candidate.loop.length = 0;
+        for (size_t k = 0; k < walk.size(); ++k)
+          candidate.loop.length += norm(sub(mesh.points[walk[(k + 1) % walk.size()]], mesh.points[walk[k]]));
+        candidate.loop.unshortened_length = candidate.loop.length;
+        for (const Index v : walk) candidate.loop.vertices.push_back(mesh.global_vertex[v]);
+        candidate.coordinates = std::move(coordinates);
+        out.push_back(std::move(candidate));
+      }
+      // The next base point: the vertex farthest from all so far.
+      for (const Index v : settled) to_bases[v] = std::min(to_bases[v], dist[v]);
+      base = static_cast<Index>(std::max_element(to_bases.begin(), to_bases.end()) - to_bases.begin());
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SurfaceCandidate& a, const SurfaceCandidate& b) {
+    return a.loop.length < b.loop.length;
+  });
+  return out;
+}
+
 std::vector<int> genus_by_component(const Surface& s) {
   std::vector<int> g;
   for (const SurfaceComponent& c : s.components) g.push_back(c.genus);
@@ -459,7 +578,10 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
   // When no loop of a round could be removed by surgery, the round is tried again with the
   // paper's loops (not shortened), whose different paths often allow a valid cap, and then
   // with the volume method on the shortened loops.
-  enum Fallback { kNone, kUnshortened, kVolume };
+  // When that fails too, or TetGen cannot build the volume complex of a surface made by
+  // earlier rounds, the round uses loops found on the surface alone (surface_candidates).
+  enum Fallback { kNone, kUnshortened, kVolume, kSurface };
+  static const char* const kSource[] = {"hantun", "hantun-unshortened", "hantun", "surface"};
   int fallback = kNone;
   bool used_volume = false;
   for (int round = 1; round <= options.max_rounds; ++round) {
@@ -468,23 +590,38 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     for (const int g : genus) any_genus = any_genus || g > 0;
     if (!any_genus) break;
 
+    if (options.surface_loops && options.method == SimplifyMethod::Surgery) fallback = kSurface;
     auto t0 = std::chrono::steady_clock::now();
     HantunOptions hantun = options.hantun;
     if (fallback == kUnshortened) hantun.shorten = false;
     LoopSet loops;
-    try {
-      loops = compute_loops_hantun(current, name, hantun);
-    } catch (const Error& e) {
-      // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
-      // stop with it rather than lose it.
-      if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
-      result.notes.push_back("round " + std::to_string(round) +
-                             ": stopped, the loops of the surface so far cannot be computed (" +
-                             e.what() + ")");
-      break;
+    if (fallback != kSurface) {
+      try {
+        loops = compute_loops_hantun(current, name, hantun);
+      } catch (const Error& e) {
+        // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
+        // go on with loops found on the surface alone.
+        if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
+        result.notes.push_back("round " + std::to_string(round) +
+                               ": the volume complex of the surface so far cannot be built (" +
+                               e.what() + "); loops from the surface alone");
+        fallback = kSurface;
+      }
+    }
+    std::vector<Loop> all;
+    std::vector<Bits> classes;  // surface loops: their classes, to keep a batch independent
+    if (fallback == kSurface) {
+      // Each loop twice: to be cut (capped inside) or filled (capped outside).
+      for (SurfaceCandidate& sc : surface_candidates(current, kSurfaceBases))
+        for (const LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
+          sc.loop.kind = kind;
+          all.push_back(sc.loop);
+          classes.push_back(sc.coordinates);
+        }
+    } else {
+      all = loops.all_loops();
     }
     result.seconds_loops += seconds_since(t0);
-    std::vector<Loop> all = loops.all_loops();
     if (round == 1 && fallback == kNone) first_loops = all;
 
     std::vector<size_t> order;
@@ -534,6 +671,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         }
         Removal r;
         r.method = SimplifyMethod::Volume;
+        r.loop_source = kSource[kNone];
         r.kind = l.kind;
         r.component = l.component;
         r.round = round;
@@ -550,7 +688,12 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         break;
       }
       result.seconds_checks += seconds_since(t0);
-      if (!next) break;
+      if (!next) {
+        if (fallback != kVolume) break;  // --method volume
+        fallback = kSurface;
+        --round;
+        continue;
+      }
       fallback = kNone;
       say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra");
       current = std::move(*next);
@@ -574,6 +717,8 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     }
     const int room = options.count >= 0 ? options.count - removed : static_cast<int>(order.size());
     std::map<size_t, int> variant;  // candidate -> next variant to try; kVariants = given up
+    // If no surface loop can be removed, the reasons of the loops before stand.
+    const std::vector<Refusal> earlier_refusals = round_refusals;
     round_refusals.clear();
     auto give_up = [&](size_t i, const std::string& reason) {
       variant[i] = kVariants;
@@ -589,6 +734,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       plans.clear();
       chosen.clear();
       std::unordered_set<Index> blocked;
+      std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
       for (const size_t i : order) {
         if (static_cast<int>(chosen.size()) >= room) break;
         if (variant[i] >= kVariants) continue;
@@ -596,6 +742,15 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         bool apart = true;
         for (const Index w : l.vertices) apart = apart && !blocked.count(w);
         if (!apart) continue;  // a later attempt or round
+        // Surface loops of a batch must have independent classes (so that together they
+        // do not separate); a dependent one waits for a later attempt or round.
+        std::optional<Z2Basis> with_it;
+        if (!classes.empty()) {
+          const auto it = batch_classes.find(l.component);
+          with_it = it != batch_classes.end() ? it->second
+                                              : Z2Basis(static_cast<int>(classes[i].size()));
+          if (!with_it->add(classes[i])) continue;
+        }
         // The first variant that passes a local check (its own triangles against those
         // near them); the whole batch is checked again below.
         std::string reason;
@@ -623,6 +778,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
           continue;
         }
         for (const Index w : plan->touched_vertices) blocked.insert(w);
+        if (with_it) batch_classes.insert_or_assign(l.component, std::move(*with_it));
         plans.push_back(std::move(*plan));
         chosen.push_back(i);
       }
@@ -690,15 +846,23 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       result.seconds_checks += seconds_since(t0);
     }
     if (!next) {
-      if (fallback == kNone && options.hantun.shorten)
+      if (fallback == kNone && options.hantun.shorten) {
         fallback = kUnshortened;
-      else if (fallback != kVolume && options.volume_fallback)
+      } else if (fallback < kVolume && options.volume_fallback) {
         fallback = kVolume;
-      else
+      } else if (fallback != kSurface) {
+        fallback = kSurface;
+      } else {
+        result.notes.push_back("round " + std::to_string(round) + ": none of " +
+                               std::to_string(all.size() / 2) +
+                               " loops found on the surface alone can be cut or filled validly");
+        round_refusals = earlier_refusals;
         break;
+      }
       --round;
       continue;
     }
+    const char* const source = kSource[fallback];
     fallback = kNone;
 
     int done = 0;
@@ -709,6 +873,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       const auto n = static_cast<Index>(l.vertices.size());
       Removal r;
       r.kind = l.kind;
+      r.loop_source = source;
       r.component = l.component;
       r.round = round;
       r.loop_length = l.length;

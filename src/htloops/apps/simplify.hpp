@@ -29,6 +29,9 @@ struct SimplifyOptions {
   // Surgery: when no loop of a round can be removed by surgery (even with the unshortened
   // loops), try the volume method on them before giving up.
   bool volume_fallback = true;
+  // Surgery: take every round's loops from the surface alone (simple non-separating cycles,
+  // no volume complex, no TetGen) instead of HanTun's. Otherwise they are the last resort.
+  bool surface_loops = false;
   bool handles = true;   // which kinds may be removed
   bool tunnels = true;
   // Remove loops up to this length (absolute units of the mesh).
@@ -49,6 +52,10 @@ struct SimplifyOptions {
 struct Removal {
   SimplifyMethod method = SimplifyMethod::Surgery;
   LoopKind kind = LoopKind::Handle;
+  // Where the loop came from: "hantun" (the engine's loops, shortened), "hantun-unshortened"
+  // (the paper's loops), or "surface" (a simple non-separating cycle of the surface found
+  // without a volume complex; its kind is the side its valid cap lies on).
+  std::string loop_source = "hantun";
   Index component = 0;        // component of the input surface
   int round = 0;
   double loop_length = 0;
