@@ -16,20 +16,19 @@ add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
 
-# Topology simplification, judged by the referee and by `tetgen -d` (tests/simplify_check.sh).
+# Topology simplification, judged by the referee and by `tetgen -d` (tests/simplify_check.sh):
+# every mesh of data/good up to 100k faces (the skull has 100,002), --genus0 and --count 1.
+# Cheese (genus 133) needs loops from the surface alone in its last round (TetGen fails on
+# the surface made by the rounds before; see docs/design.md).
 set(SIMPLIFY_MESHES
   igltests__TinyTorus.obj cfwen__eight.off avax__Kitten.off trimesh__1002_tray_bottom.STL
   trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off cgal551__knot2.off
-  cgal551__turbine.off c3dtm__rocker-arm.obj)
+  cgal551__turbine.off c3dtm__rocker-arm.obj cgal551__cheese.off oded__skull.obj)
 foreach(mesh ${SIMPLIFY_MESHES})
   add_test(NAME simplify.${mesh}
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
 endforeach()
-# Cheese (genus 133): --genus0 stops at genus 1 (one class refused, see docs/design.md).
-add_test(NAME simplify.cgal551__cheese.off
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
-                 ${HTLOOPS_SHARED}/data/good/cgal551__cheese.off ${CMAKE_BINARY_DIR}/simplify-out count1)
 
 # Iso-surfaces of volumes (issue 4): a small run of the benchmark's volume (slab with 9
 # holes and tiny balls, NRRD with a hand-written header) must give the known genera and
