@@ -42,6 +42,21 @@ if [[ $what == genus0 || $what == both ]]; then
     echo "FAIL: $bad component(s) of $g0 have genus > 0"; grep '\] genus' <<<"$log"; exit 1
   fi
   no_intersections "$g0"
+  # The report is honest: one removal per unit of genus the referee saw go, each with its
+  # method and the source of its loop.
+  /usr/bin/python3 - "$g0.json" "$genus_in" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+removed = r["removed"]
+if len(removed) != int(sys.argv[2]):
+    sys.exit("FAIL: %d removals reported for a genus drop of %s" % (len(removed), sys.argv[2]))
+for x in removed:
+    assert x["method"] in ("surgery", "volume") and x["loop_source"] in (
+        "hantun", "hantun-unshortened", "surface"), x
+    assert x["operation"] == ("cut" if x["kind"] == "handle" else "fill"), x
+sources = sorted(set(x["loop_source"] for x in removed))
+print("removals: %d (loop sources: %s)" % (len(removed), ", ".join(sources) or "none"))
+EOF
   echo "genus0: PASS (every component genus 0, no intersections)"
 fi
 

@@ -121,6 +121,9 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
   EXPECT_NE(res.refused[1].reason.find("tetrahedra"), std::string::npos) << res.refused[1].reason;
   EXPECT_EQ(res.genus_after, (std::vector<int>{0, 1}));
+  // Loops from the surface alone were tried last, and none could be filled either.
+  ASSERT_EQ(res.notes.size(), 1u);
+  EXPECT_NE(res.notes[0].find("surface alone"), std::string::npos) << res.notes[0];
   EXPECT_EQ(res.mesh.vertices, s.mesh.vertices);
   EXPECT_EQ(res.mesh.triangles, s.mesh.triangles);
   check_valid(res);
