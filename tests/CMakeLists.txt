@@ -29,6 +29,13 @@ foreach(mesh ${SIMPLIFY_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
 endforeach()
+# --surface-loops: loops from the surface alone in every round (no TetGen), same checks.
+foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off
+             cgal551__turbine.off)
+  add_test(NAME simplify_surface.${mesh}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out surface)
+endforeach()
 
 # Iso-surfaces of volumes (issue 4): a small run of the benchmark's volume (slab with 9
 # holes and tiny balls, NRRD with a hand-written header) must give the known genera and

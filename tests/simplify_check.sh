@@ -3,10 +3,12 @@
 #   --genus0  : the referee (../shared/tools/verify_loops.py) reads the output as a closed,
 #               manifold, oriented surface and finds genus 0 on every component; TetGen's
 #               own `tetgen -d` finds no intersecting faces.
+#   --genus0 --surface-loops (surface): as --genus0, with loops from the surface alone in
+#               every round (no TetGen); every removal must report that source.
 #   --count 1 : the referee's genus of the output is the input's minus one; the loops htloops
 #               finds on the output pass the referee; `tetgen -d` finds no intersections; and
 #               the input loops reported as kept still classify as the same kind.
-# Usage: simplify_check.sh HTLOOPS MESH OUTDIR [genus0|count1|both]
+# Usage: simplify_check.sh HTLOOPS MESH OUTDIR [genus0|count1|both|surface]
 set -euo pipefail
 htloops=$1 mesh=$2 out=$3 what=${4:-both}
 mkdir -p "$out"
@@ -32,9 +34,12 @@ no_intersections() {
 genus_in=$(referee_genus "$mesh")
 echo "input genus (referee): $genus_in"
 
-if [[ $what == genus0 || $what == both ]]; then
-  g0="$out/${name%.*}.genus0.off"
-  "$htloops" simplify "$mesh" -o "$g0" --genus0 --json "$g0.json" -q
+if [[ $what == genus0 || $what == both || $what == surface ]]; then
+  flags=() g0="$out/${name%.*}.genus0.off" want_source=""
+  if [[ $what == surface ]]; then
+    flags=(--surface-loops) g0="$out/${name%.*}.genus0-surface.off" want_source=surface
+  fi
+  "$htloops" simplify "$mesh" -o "$g0" --genus0 "${flags[@]}" --json "$g0.json" -q
   log=$(/usr/bin/python3 "$referee" "$g0" "$out/$name.none.json" 2>&1) || {
     echo "FAIL: the referee rejects $g0:"; echo "$log"; exit 1; }
   bad=$(sed -n 's/^\[comp [0-9]*\] genus \([0-9]*\) .*/\1/p' <<<"$log" | grep -vc '^0$' || true)
@@ -44,7 +49,7 @@ if [[ $what == genus0 || $what == both ]]; then
   no_intersections "$g0"
   # The report is honest: one removal per unit of genus the referee saw go, each with its
   # method and the source of its loop.
-  /usr/bin/python3 - "$g0.json" "$genus_in" <<'EOF'
+  /usr/bin/python3 - "$g0.json" "$genus_in" "$want_source" <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))
 removed = r["removed"]
@@ -55,6 +60,8 @@ for x in removed:
         "hantun", "hantun-unshortened", "surface"), x
     assert x["operation"] == ("cut" if x["kind"] == "handle" else "fill"), x
 sources = sorted(set(x["loop_source"] for x in removed))
+if sys.argv[3] and sources != [sys.argv[3]] and removed:
+    sys.exit("FAIL: loop sources %s, expected only %s" % (sources, sys.argv[3]))
 print("removals: %d (loop sources: %s)" % (len(removed), ", ".join(sources) or "none"))
 EOF
   echo "genus0: PASS (every component genus 0, no intersections)"

@@ -717,6 +717,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     }
     const int room = options.count >= 0 ? options.count - removed : static_cast<int>(order.size());
     std::map<size_t, int> variant;  // candidate -> next variant to try; kVariants = given up
+    std::set<size_t> tried;         // candidates a cap was made for
     // If no surface loop can be removed, the reasons of the loops before stand.
     const std::vector<Refusal> earlier_refusals = round_refusals;
     round_refusals.clear();
@@ -755,6 +756,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         // near them); the whole batch is checked again below.
         std::string reason;
         std::optional<Plan> plan;
+        tried.insert(i);
         while (variant[i] < kVariants) {
           const Variant var = variant_of(variant[i]);
           plan = make_plan(current.mesh, directed, l, options.offset * var.offset_factor,
@@ -888,7 +890,10 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     }
     removed += done;
     say("round " + std::to_string(round) + ": removed " + std::to_string(done) + " loop(s), refused " +
-        std::to_string(round_refusals.size()));
+        std::to_string(round_refusals.size()) +
+        (source == kSource[kSurface] ? " (loops from the surface alone: " + std::to_string(tried.size()) +
+                                    " of " + std::to_string(order.size()) + " tried)"
+                              : std::string()));
     current = std::move(*next);
     result.rounds = round;
   }
