@@ -602,9 +602,11 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
         // go on with loops found on the surface alone.
         if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
+        const bool volume_only = options.method == SimplifyMethod::Volume;
         result.notes.push_back("round " + std::to_string(round) +
                                ": the volume complex of the surface so far cannot be built (" +
-                               e.what() + "); loops from the surface alone");
+                               e.what() + (volume_only ? "); stopped" : "); loops from the surface alone"));
+        if (volume_only) break;  // the volume method needs it
         fallback = kSurface;
       }
     }
