@@ -772,7 +772,8 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
           const TriangleMesh trial = apply_plans(current.mesh, {&*plan}, trial_owner);
           for (size_t t = 0; t < trial_owner.size(); ++t)
             if (trial_owner[t] >= 0) focus.push_back(static_cast<Index>(t));
-          if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus).empty()) break;
+          // The rest of the surface is embedded (checked), so one pair settles it.
+          if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus, 1).empty()) break;
           reason = "every cap tried would intersect the surface or itself";
           plan.reset();
           ++variant[i];

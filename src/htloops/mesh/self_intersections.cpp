@@ -63,7 +63,7 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs(const std::vector<P
 
 std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
     const std::vector<Point>& points, const std::vector<Triangle>& triangles,
-    const std::vector<Index>& focus) {
+    const std::vector<Index>& focus, size_t max_pairs) {
   if (focus.empty()) return {};
   Point lo = points[triangles[focus[0]][0]], hi = lo;
   for (const Index t : focus)
@@ -86,11 +86,11 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
   }
   std::vector<std::pair<Index, Index>> candidates;
   try {
-    candidates = pairs_among(points, triangles, near, 0);
+    candidates = pairs_among(points, triangles, near, max_pairs);
   } catch (const Error&) {
     // The nearby triangles do not form a surface CGAL can hold (two fans of one vertex
     // without a shared edge): test them all.
-    candidates = self_intersecting_pairs(points, triangles);
+    candidates = self_intersecting_pairs(points, triangles, max_pairs);
   }
   std::vector<std::pair<Index, Index>> pairs;
   for (const auto& pr : candidates)

@@ -18,9 +18,12 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs(
 
 // The same, restricted to pairs with at least one triangle in `focus`: only the triangles
 // whose bounding boxes meet the focus's bounding box are tested, so that checking a local
-// change of a large mesh costs little.
+// change of a large mesh costs little. With max_pairs > 0 the search stops after that many
+// pairs among the nearby triangles; when the triangles outside `focus` do not intersect
+// each other (a local change of an embedded surface), each of them involves the focus, so
+// max_pairs = 1 answers "does the change intersect anything" sooner when it does.
 std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
     const std::vector<Point>& points, const std::vector<Triangle>& triangles,
-    const std::vector<Index>& focus);
+    const std::vector<Index>& focus, size_t max_pairs = 0);
 
 }  // namespace htloops
