@@ -174,7 +174,7 @@ int run_loops(const LoopsArgs& a) {
       if (k.delaunay_fallback.empty())
         progress(name + ": a Delaunay subcomplex: the volume complex is its Delaunay triangulation");
       else if (forced)
-        std::cerr << "htloops: warning: " << name << ": --delaunay: " << k.delaunay_fallback
+        std::cerr << "htloops: warning: " << name << ": Delaunay path asked for, but " << k.delaunay_fallback
                   << "; using TetGen\n";
       else
         progress(name + ": " + k.delaunay_fallback + "; using TetGen");
