@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "htloops/volume/delaunay_volume.hpp"
+#include "synthetic.hpp"
 
 using namespace htloops;
 
@@ -57,4 +58,28 @@ TEST(DelaunayVolume, FlatTetrahedronFallsBackToTetgen) {
   EXPECT_EQ(k.method.rfind("tetgen", 0), 0u) << k.method;
   EXPECT_EQ(k.delaunay_fallback, why);
   EXPECT_EQ(std::count(k.inside.begin(), k.inside.end(), 1), 1);
+}
+
+// The quick test of --volume-complex auto is only a necessary condition: whenever it
+// refuses a surface, the full test (the triangulation) must refuse it too; and it must
+// accept what is Delaunay (the tetrahedron here, generated surfaces in
+// tests/delaunay_referee.sh, which go through auto).
+TEST(DelaunayVolume, QuickRejectionIsSound) {
+  std::string why;
+  EXPECT_TRUE(may_be_delaunay_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, kTetSurface,
+                                      why))
+      << why;
+  int refused = 0;
+  for (const auto& [nu, nv] : {std::pair{6, 3}, {8, 4}, {12, 6}, {24, 12}, {48, 16}, {64, 8}}) {
+    const TriangleMesh torus = htloops::testing::make_torus(nu, nv);
+    std::string quick, full;
+    if (may_be_delaunay_surface(torus.vertices, torus.triangles, quick, torus.triangles.size()))
+      continue;
+    ++refused;
+    EXPECT_NE(quick.find("has no empty sphere"), std::string::npos) << quick;
+    EXPECT_FALSE(build_volume_delaunay(torus.vertices, torus.triangles, "torus", {}, full))
+        << nu << " x " << nv << ": the quick test refused (" << quick
+        << ") what the triangulation accepts";
+  }
+  EXPECT_GT(refused, 0) << "no torus was refused: the quick test tests nothing";
 }

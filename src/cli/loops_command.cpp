@@ -170,7 +170,8 @@ int run_loops(const LoopsArgs& a) {
     options.volume_builder = [&, forced = how == "delaunay"](const ComponentMesh& m,
                                                              const std::string& name) {
       VolumeComplex k = build_volume_delaunay_or_tetgen(m.points, m.triangles, name,
-                                                        volume_options, &m.global_vertex);
+                                                        volume_options, &m.global_vertex,
+                                                        /*quick_rejection=*/!forced);
       if (k.delaunay_fallback.empty())
         progress(name + ": a Delaunay subcomplex: the volume complex is its Delaunay triangulation");
       else if (forced)

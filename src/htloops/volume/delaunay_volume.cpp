@@ -10,10 +10,15 @@
 #include <CGAL/spatial_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <utility>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/volume/surface_lookup.hpp"
 
 namespace htloops {
@@ -104,15 +109,93 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
   return k;
 }
 
+bool may_be_delaunay_surface(const std::vector<Point>& points,
+                             const std::vector<Triangle>& triangles, std::string& why,
+                             size_t sample, const std::vector<Index>* vertex_ids) {
+  const Index n = static_cast<Index>(points.size());
+  if (n == 0 || triangles.empty() || sample == 0) return true;
+  // A uniform grid of about 2 vertices per cell.
+  const Box box = bounding_box(points);
+  const double side = std::max(box.largest_side(), 1e-300);
+  const int res = std::clamp(static_cast<int>(std::cbrt(static_cast<double>(n) / 2.0)), 1, 1024);
+  const double cell = side / res;
+  auto coord = [&](double x, int d) {
+    return std::clamp(static_cast<int>((x - box.lo[d]) / cell), 0, res - 1);
+  };
+  auto index = [&](int x, int y, int z) { return (static_cast<size_t>(z) * res + y) * res + x; };
+  const size_t ncell = static_cast<size_t>(res) * res * res;
+  std::vector<Index> begin(ncell + 1, 0), items(n);
+  for (const Point& p : points) ++begin[index(coord(p[0], 0), coord(p[1], 1), coord(p[2], 2)) + 1];
+  for (size_t c = 0; c < ncell; ++c) begin[c + 1] += begin[c];
+  {
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (Index v = 0; v < n; ++v) {
+      const Point& p = points[v];
+      items[fill[index(coord(p[0], 0), coord(p[1], 1), coord(p[2], 2))]++] = v;
+    }
+  }
+  const size_t stride = std::max<size_t>(1, triangles.size() / sample);
+  for (size_t ti = 0; ti < triangles.size(); ti += stride) {
+    const Triangle& t = triangles[ti];
+    const Point &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
+    const Point ab = sub(b, a), ac = sub(c, a), nrm = cross(ab, ac);
+    const double nn = dot(nrm, nrm);
+    if (!(nn > 0)) continue;  // degenerate: left to the full test
+    // Circumcentre o of abc, and the unit axis u of its pencil of spheres.
+    const Point o = add(a, scale(add(scale(cross(nrm, ab), dot(ac, ac)),
+                                     scale(cross(ac, nrm), dot(ab, ab))),
+                                 1.0 / (2.0 * nn)));
+    const Point u = scale(nrm, 1.0 / std::sqrt(nn));
+    const double r2 = dot(sub(a, o), sub(a, o));
+    const double r = std::sqrt(r2);
+    const double margin = 1e-9 * (r + std::abs(o[0]) + std::abs(o[1]) + std::abs(o[2]));
+    // Centre o + s u: vertex p is inside iff 2 s h > |p - o|^2 - r^2, h = (p - a).u.
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    bool refused = false;
+    const int reach = static_cast<int>(std::ceil(1.5 * r / cell));
+    const int cx = coord(o[0], 0), cy = coord(o[1], 1), cz = coord(o[2], 2);
+    if (reach > 8) continue;  // a large sphere: too many neighbours for a quick test
+    for (int z = std::max(0, cz - reach); z <= std::min(res - 1, cz + reach) && !refused; ++z)
+      for (int y = std::max(0, cy - reach); y <= std::min(res - 1, cy + reach) && !refused; ++y)
+        for (int x = std::max(0, cx - reach); x <= std::min(res - 1, cx + reach) && !refused; ++x) {
+          const size_t ci = index(x, y, z);
+          for (Index j = begin[ci]; j < begin[ci + 1]; ++j) {
+            const Index v = items[j];
+            if (v == t[0] || v == t[1] || v == t[2]) continue;
+            const Point& p = points[v];
+            const double d = dot(sub(p, o), sub(p, o)) - r2;
+            const double h = dot(sub(p, a), u);
+            if (std::abs(h) <= margin) {
+              if (d < -margin * r) refused = true;  // in the plane, inside the circumcircle
+              continue;
+            }
+            const double s0 = d / (2 * h);
+            if (h > 0) hi = std::min(hi, s0);
+            else lo = std::max(lo, s0);
+          }
+          if (lo > hi + margin) refused = true;
+        }
+    if (refused) {
+      auto vid = [&](Index v) { return std::to_string(vertex_ids ? (*vertex_ids)[v] : v); };
+      why = "not a Delaunay subcomplex: the triangle at vertices " + vid(t[0]) + " " + vid(t[1]) +
+            " " + vid(t[2]) + " has no empty sphere through its corners (a sampled test)";
+      return false;
+    }
+  }
+  return true;
+}
+
 VolumeComplex build_volume_delaunay_or_tetgen(const std::vector<Point>& points,
                                               const std::vector<Triangle>& triangles,
                                               const std::string& name,
                                               const VolumeOptions& options,
-                                              const std::vector<Index>* vertex_ids) {
+                                              const std::vector<Index>* vertex_ids,
+                                              bool quick_rejection) {
   std::string why;
   const auto start = std::chrono::steady_clock::now();
-  std::optional<VolumeComplex> k =
-      build_volume_delaunay(points, triangles, name, options, why, vertex_ids);
+  std::optional<VolumeComplex> k;
+  if (!quick_rejection || may_be_delaunay_surface(points, triangles, why, 4096, vertex_ids))
+    k = build_volume_delaunay(points, triangles, name, options, why, vertex_ids);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!k) {

@@ -30,12 +30,27 @@ std::optional<VolumeComplex> build_volume_delaunay(const std::vector<Point>& poi
                                                    const VolumeOptions& options, std::string& why,
                                                    const std::vector<Index>* vertex_ids = nullptr);
 
+// A quick, sampled, necessary test: false (with `why`) when one of up to `sample` evenly
+// spread surface triangles has no empty sphere through its corners already among the
+// surface vertices near it (so it is not a Delaunay face); true otherwise, which proves
+// nothing. The spheres through a triangle's corners have centres on its axis; each nearby
+// vertex keeps the centre on one side of a threshold, and a triangle is refused when the
+// thresholds leave no centre (by a relative margin of 1e-9, so rounding refuses nothing
+// that is Delaunay). Costs a grid over the vertices and a few neighbours per sampled
+// triangle: milliseconds where the triangulation takes seconds.
+bool may_be_delaunay_surface(const std::vector<Point>& points,
+                             const std::vector<Triangle>& triangles, std::string& why,
+                             size_t sample = 4096, const std::vector<Index>* vertex_ids = nullptr);
+
 // The Delaunay path, else build_volume_tetgen with the reason in `delaunay_fallback`; the
-// Delaunay path's time (success or not) in `delaunay_seconds`.
+// Delaunay path's time (success or not) in `delaunay_seconds`. With `quick_rejection`,
+// may_be_delaunay_surface runs first and a surface it refuses goes to TetGen at once (for
+// `--volume-complex auto`, where most meshes are not Delaunay surfaces).
 VolumeComplex build_volume_delaunay_or_tetgen(const std::vector<Point>& points,
                                               const std::vector<Triangle>& triangles,
                                               const std::string& name,
                                               const VolumeOptions& options = {},
-                                              const std::vector<Index>* vertex_ids = nullptr);
+                                              const std::vector<Index>* vertex_ids = nullptr,
+                                              bool quick_rejection = false);
 
 }  // namespace htloops
