@@ -115,8 +115,49 @@ class LandmarkTable {
   double slack_ = 0;
 };
 
+// The surface graph renumbered in breadth-first order: a search's frontier then lies in a
+// few runs of memory, where the input order (e.g. an iso-surface's slices) scatters it
+// over the whole surface; at a million vertices the searches are bound by cache misses
+// (state, adjacency and two cache lines of landmark distances per vertex reached).
+// rank[v] is v's new id, order[i] the vertex with new id i.
+SurfaceGraph breadth_first(const SurfaceGraph& g, std::vector<Index>& rank,
+                           std::vector<Index>& order) {
+  const Index n = static_cast<Index>(g.begin.size()) - 1;
+  rank.assign(n, -1);
+  order.clear();
+  order.reserve(n);
+  for (Index root = 0; root < n; ++root) {
+    if (rank[root] >= 0) continue;
+    rank[root] = static_cast<Index>(order.size());
+    order.push_back(root);
+    for (size_t q = order.size() - 1; q < order.size(); ++q)
+      for (Index k = g.begin[order[q]]; k < g.begin[order[q] + 1]; ++k)
+        if (rank[g.to[k]] < 0) {
+          rank[g.to[k]] = static_cast<Index>(order.size());
+          order.push_back(g.to[k]);
+        }
+  }
+  SurfaceGraph out;
+  out.begin.assign(n + 1, 0);
+  for (Index i = 0; i < n; ++i) out.begin[i + 1] = out.begin[i] + (g.begin[order[i] + 1] - g.begin[order[i]]);
+  out.to.resize(g.to.size());
+  out.edge.resize(g.edge.size());
+  out.length.resize(g.length.size());
+  for (Index i = 0; i < n; ++i) {
+    Index slot = out.begin[i];
+    for (Index k = g.begin[order[i]]; k < g.begin[order[i] + 1]; ++k, ++slot) {
+      out.to[slot] = rank[g.to[k]];
+      out.edge[slot] = g.edge[k];
+      out.length[slot] = g.length[k];
+    }
+  }
+  return out;
+}
+
 struct SurfaceDistances::Impl {
-  SurfaceGraph graph;
+  std::vector<Index> rank, order;  // breadth-first ids (see breadth_first)
+  std::vector<Point> points;       // in breadth-first order
+  SurfaceGraph graph;              // in breadth-first ids
   // Landmarks (farthest-point samples) and their distances to every vertex: by the
   // triangle inequality |d(L, u) - d(L, v)| <= d(u, v), a lower bound that, unlike the
   // Euclidean one, sees that a pair across a thin gap is far apart on the surface.
@@ -124,8 +165,11 @@ struct SurfaceDistances::Impl {
   // bound is shrunk by more than the float rounding so that it stays a lower bound.
   LandmarkTable landmarks;
 
-  Impl(const ComponentMesh& mesh, int count) : graph(mesh) {
+  Impl(const ComponentMesh& mesh, int count) {
+    graph = breadth_first(SurfaceGraph(mesh), rank, order);
     const Index n = mesh.num_vertices();
+    points.resize(n);
+    for (Index i = 0; i < n; ++i) points[i] = mesh.points[order[i]];
     std::vector<std::vector<double>> fields;
     std::vector<double> nearest(n, kInfinity);
     Index next = 0;
@@ -173,7 +217,8 @@ struct GeodesicSizer::Impl {
   const SurfaceDistances::Impl& distances;
   const SurfaceGraph& graph;
   const LandmarkTable& landmarks;
-  std::vector<Index> rep;                     // closest surface vertex of every point
+  const std::vector<Point>& points;           // surface vertices, in breadth-first ids
+  std::vector<Index> rep;                     // closest surface vertex of every point (same ids)
   std::vector<std::pair<Index, Index>> pairs;  // distinct (u < v), sorted
   std::vector<Index> pair_of_edge;            // -1: endpoints share a surface vertex
   std::vector<double> answer;                 // exact distance, or +inf
@@ -192,7 +237,9 @@ struct GeodesicSizer::Impl {
         distances(given ? given->impl() : own_distances->impl()),
         graph(distances.graph),
         landmarks(distances.landmarks),
+        points(distances.points),
         rep(closest_surface_vertex(m, k)) {
+    for (Index& r : rep) r = distances.rank[r];  // searches run in breadth-first ids
     const Index ne = static_cast<Index>(sk.edges.size());
     for (Index e = 0; e < ne; ++e) {
       if (sk.edge_side[e] == kSurface) continue;
@@ -229,7 +276,7 @@ double GeodesicSizer::lower_bound(Index e) const {
   if (u == v) return 0;
   const Index p = impl_->pair_of_edge[e];
   if (p >= 0 && std::isfinite(impl_->answer[p])) return impl_->answer[p];
-  return std::max({std::sqrt(dist2(impl_->mesh.points[u], impl_->mesh.points[v])),
+  return std::max({std::sqrt(dist2(impl_->points[u], impl_->points[v])),
                    impl_->landmark_bound(u, v), p >= 0 ? impl_->searched_to[p] : 0.0});
 }
 
@@ -246,7 +293,7 @@ std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& want, doub
   for (size_t i = 0; i < pairs.size(); ++i) {
     if (!wanted[i] || std::isfinite(answer[i]) || searched_to[i] >= radius) continue;
     const auto [u, v] = pairs[i];
-    if (dist2(mesh.points[u], mesh.points[v]) > radius * radius ||
+    if (dist2(points[u], points[v]) > radius * radius ||
         landmark_bound(u, v) > radius) {
       if (mark) searched_to[i] = radius;  // geodesic >= a lower bound > radius
       continue;

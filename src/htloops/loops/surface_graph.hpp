@@ -18,6 +18,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 struct SurfaceGraph {
   std::vector<Index> begin, to, edge;  // CSR: neighbour and edge id per slot
   std::vector<double> length;
+  SurfaceGraph() = default;
   explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
     for (const Edge& e : m.edges) {
       ++begin[e[0] + 1];
@@ -46,14 +47,13 @@ struct SurfaceGraph {
 class BoundedDijkstra {
  public:
   explicit BoundedDijkstra(const SurfaceGraph& g)
-      : g_(g), dist_(g.begin.size() - 1, kInfinity), prev_(g.begin.size() - 1, -1),
-        stamp_(g.begin.size() - 1, 0), target_(g.begin.size() - 1, 0) {}
+      : g_(g), state_(g.begin.size() - 1), target_(g.begin.size() - 1, 0) {}
 
   // After run(): the shortest path from the source to v (which run() reached), as
   // vertices from the source to v.
   std::vector<Index> path_to(Index v) const {
     std::vector<Index> path{v};
-    while (prev_[path.back()] != -1) path.push_back(prev_[path.back()]);
+    while (state_[path.back()].prev != -1) path.push_back(state_[path.back()].prev);
     std::reverse(path.begin(), path.end());
     return path;
   }
@@ -103,16 +103,18 @@ class BoundedDijkstra {
   double distance(Index v) const { return get(v); }
 
  private:
-  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
-  void set(Index v, double d, Index from) {
-    stamp_[v] = generation_;
-    dist_[v] = d;
-    prev_[v] = from;
-  }
+  // Distance, predecessor and stamp side by side: one cache line per vertex reached (the
+  // searches of a large surface are bound by memory, not arithmetic).
+  struct State {
+    double dist = kInfinity;
+    Index prev = -1;
+    std::uint32_t stamp = 0;
+  };
+  double get(Index v) const { return state_[v].stamp == generation_ ? state_[v].dist : kInfinity; }
+  void set(Index v, double d, Index from) { state_[v] = {d, from, generation_}; }
   const SurfaceGraph& g_;
-  std::vector<double> dist_;
-  std::vector<Index> prev_;
-  std::vector<std::uint32_t> stamp_, target_;
+  std::vector<State> state_;
+  std::vector<std::uint32_t> target_;
   std::uint32_t generation_ = 0, target_generation_ = 0;
   std::vector<std::pair<double, Index>> heap_;
 };
@@ -122,8 +124,7 @@ class BoundedDijkstra {
 // reused across searches, as in BoundedDijkstra.
 class AStarSearch {
  public:
-  explicit AStarSearch(const SurfaceGraph& g)
-      : g_(g), dist_(g.begin.size() - 1, kInfinity), stamp_(g.begin.size() - 1, 0) {}
+  explicit AStarSearch(const SurfaceGraph& g) : g_(g), state_(g.begin.size() - 1) {}
 
   // The distance from s to t, or +inf if it exceeds the radius; adds the vertices it
   // settles to *settled, if given.
@@ -133,24 +134,23 @@ class AStarSearch {
     ++generation_;
     heap_.clear();
     set(s, 0.0);
-    heap_.push_back({h(s), s});
+    heap_.push_back({h(s), 0.0, s});
     while (!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [f, v] = heap_.back();
+      const Entry e = heap_.back();
       heap_.pop_back();
-      const double d = get(v);
-      if (f > radius) break;
-      if (f - h(v) > d * (1 + 1e-12) + 1e-300) continue;  // stale entry
+      if (e.f > radius) break;
+      if (e.g > get(e.v)) continue;  // stale entry (the heuristic is not evaluated again)
       if (settled) ++*settled;
-      if (v == t) return d <= radius ? d : kInfinity;
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+      if (e.v == t) return e.g <= radius ? e.g : kInfinity;
+      for (Index k = g_.begin[e.v]; k < g_.begin[e.v + 1]; ++k) {
         const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
+        const double nd = e.g + g_.length[k];
         if (nd < get(w)) {
           const double fw = nd + h(w);
           if (fw > radius) continue;
           set(w, nd);
-          heap_.push_back({fw, w});
+          heap_.push_back({fw, nd, w});
           std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
         }
       }
@@ -159,16 +159,23 @@ class AStarSearch {
   }
 
  private:
-  double get(Index v) const { return stamp_[v] == generation_ ? dist_[v] : kInfinity; }
-  void set(Index v, double d) {
-    stamp_[v] = generation_;
-    dist_[v] = d;
-  }
+  struct State {
+    double dist = kInfinity;
+    std::uint32_t stamp = 0;
+  };
+  // Heap entries carry g, so that a popped entry is recognised as stale without the
+  // heuristic (a landmark bound reads two cache lines of the vertex's distances).
+  struct Entry {
+    double f, g;
+    Index v;
+    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && v > o.v); }
+  };
+  double get(Index v) const { return state_[v].stamp == generation_ ? state_[v].dist : kInfinity; }
+  void set(Index v, double d) { state_[v] = {d, generation_}; }
   const SurfaceGraph& g_;
-  std::vector<double> dist_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<State> state_;
   std::uint32_t generation_ = 0;
-  std::vector<std::pair<double, Index>> heap_;
+  std::vector<Entry> heap_;
 };
 
 }  // namespace htloops
