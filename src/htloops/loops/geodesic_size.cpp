@@ -84,36 +84,6 @@ std::vector<Index> closest_surface_vertex(const ComponentMesh& m, const VolumeCo
   return rep;
 }
 
-// A* from one vertex to one target with the landmark heuristic (ALT): h(x) is the
-// landmark lower bound of d(x, target), consistent, so a popped target is exact. Nodes whose
-// g + h exceeds the radius are never expanded.
-class LandmarkTable {
- public:
-  LandmarkTable() = default;
-  LandmarkTable(const std::vector<std::vector<double>>& fields, Index n)
-      : k_(static_cast<int>(fields.size())), d_(static_cast<size_t>(n) * fields.size()) {
-    double largest = 0;
-    for (int k = 0; k < k_; ++k)
-      for (Index v = 0; v < n; ++v) {
-        d_[static_cast<size_t>(v) * k_ + k] = static_cast<float>(fields[k][v]);
-        if (std::isfinite(fields[k][v])) largest = std::max(largest, fields[k][v]);
-      }
-    slack_ = 4e-7 * largest;  // two float roundings of values up to `largest`
-  }
-  double bound(Index u, Index v) const {
-    const float* a = d_.data() + static_cast<size_t>(u) * k_;
-    const float* b = d_.data() + static_cast<size_t>(v) * k_;
-    float m = 0;
-    for (int k = 0; k < k_; ++k) m = std::max(m, std::abs(a[k] - b[k]));
-    return std::max(0.0, (static_cast<double>(m) - slack_) * (1 - 1e-9));
-  }
-
- private:
-  int k_ = 0;
-  std::vector<float> d_;
-  double slack_ = 0;
-};
-
 struct GeodesicSizer::Impl {
   const ComponentMesh& mesh;
   const Skeleton& skeleton;
@@ -134,40 +104,7 @@ struct GeodesicSizer::Impl {
 
   double landmark_bound(Index u, Index v) const { return landmarks.bound(u, v); }
 
-  void compute_landmarks(int count) {
-    const Index n = mesh.num_vertices();
-    std::vector<std::vector<double>> fields;
-    std::vector<double> nearest(n, kInfinity);
-    Index next = 0;
-    for (int k = 0; k < count; ++k) {
-      std::vector<double> d(n, kInfinity);
-      using Item = std::pair<double, Index>;
-      std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-      d[next] = 0;
-      heap.push({0.0, next});
-      while (!heap.empty()) {
-        const auto [dv, v] = heap.top();
-        heap.pop();
-        if (dv > d[v]) continue;
-        for (Index j = graph.begin[v]; j < graph.begin[v + 1]; ++j) {
-          const double nd = dv + graph.length[j];
-          if (nd < d[graph.to[j]]) {
-            d[graph.to[j]] = nd;
-            heap.push({nd, graph.to[j]});
-          }
-        }
-      }
-      Index far = 0;
-      for (Index v = 0; v < n; ++v) {
-        nearest[v] = std::min(nearest[v], d[v]);
-        if (nearest[v] > nearest[far]) far = v;
-      }
-      fields.push_back(std::move(d));
-      if (nearest[far] == 0) break;
-      next = far;
-    }
-    landmarks = LandmarkTable(fields, n);
-  }
+  void compute_landmarks(int count) { landmarks = farthest_point_landmarks(graph, count); }
 
   Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t)
       : mesh(m), skeleton(sk), threads(t), graph(m), rep(closest_surface_vertex(m, k)) {

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <queue>
 #include <vector>
 
 #include "htloops/mesh/component_mesh.hpp"
@@ -170,5 +172,76 @@ class AStarSearch {
   std::uint32_t generation_ = 0;
   std::vector<std::pair<double, Index>> heap_;
 };
+
+// Landmark lower bounds (ALT): by the triangle inequality |d(L, u) - d(L, v)| <= d(u, v)
+// for every landmark L, a lower bound that, unlike the Euclidean one, sees that a pair
+// across a thin gap is far apart on the surface. Admissible and consistent, so an A*
+// guided by it pops its target exact. Stored as floats, interleaved per vertex (one cache
+// line for 16 landmarks); the bound is shrunk by more than the float rounding so that it
+// stays a lower bound.
+class LandmarkTable {
+ public:
+  LandmarkTable() = default;
+  LandmarkTable(const std::vector<std::vector<double>>& fields, Index n)
+      : k_(static_cast<int>(fields.size())), d_(static_cast<size_t>(n) * fields.size()) {
+    double largest = 0;
+    for (int k = 0; k < k_; ++k)
+      for (Index v = 0; v < n; ++v) {
+        d_[static_cast<size_t>(v) * k_ + k] = static_cast<float>(fields[k][v]);
+        if (std::isfinite(fields[k][v])) largest = std::max(largest, fields[k][v]);
+      }
+    slack_ = 4e-7 * largest;  // two float roundings of values up to `largest`
+  }
+  double bound(Index u, Index v) const {
+    const float* a = d_.data() + static_cast<size_t>(u) * k_;
+    const float* b = d_.data() + static_cast<size_t>(v) * k_;
+    float m = 0;
+    for (int k = 0; k < k_; ++k) m = std::max(m, std::abs(a[k] - b[k]));
+    return std::max(0.0, (static_cast<double>(m) - slack_) * (1 - 1e-9));
+  }
+
+ private:
+  int k_ = 0;
+  std::vector<float> d_;
+  double slack_ = 0;
+};
+
+// `count` landmarks by farthest-point sampling from vertex 0 (each the vertex farthest from
+// those before; fewer if the graph runs out of distinct vertices), with their full
+// Dijkstra distance fields.
+inline LandmarkTable farthest_point_landmarks(const SurfaceGraph& graph, int count) {
+  const Index n = static_cast<Index>(graph.begin.size()) - 1;
+  std::vector<std::vector<double>> fields;
+  std::vector<double> nearest(n, kInfinity);
+  Index next = 0;
+  for (int k = 0; k < count && n > 0; ++k) {
+    std::vector<double> d(n, kInfinity);
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    d[next] = 0;
+    heap.push({0.0, next});
+    while (!heap.empty()) {
+      const auto [dv, v] = heap.top();
+      heap.pop();
+      if (dv > d[v]) continue;
+      for (Index j = graph.begin[v]; j < graph.begin[v + 1]; ++j) {
+        const double nd = dv + graph.length[j];
+        if (nd < d[graph.to[j]]) {
+          d[graph.to[j]] = nd;
+          heap.push({nd, graph.to[j]});
+        }
+      }
+    }
+    Index far = 0;
+    for (Index v = 0; v < n; ++v) {
+      nearest[v] = std::min(nearest[v], d[v]);
+      if (nearest[v] > nearest[far]) far = v;
+    }
+    fields.push_back(std::move(d));
+    if (nearest[far] == 0) break;
+    next = far;
+  }
+  return LandmarkTable(fields, n);
+}
 
 }  // namespace htloops
