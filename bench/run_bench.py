@@ -9,7 +9,7 @@ tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside
 = cycles to walks and shortening), total seconds, peak memory (htloops and its TetGen
 children), total handle and tunnel length (absolute and over the bounding-box diagonal),
 and the verdict of ../shared/tools/verify_loops.py. With --dls, also the DLS engine
-(htloops loops --engine dls): its total seconds, loop lengths and referee verdict, or its
+(htloops loops --engine dls): its seconds per stage and in total, loop lengths and referee verdict, or its
 refusal. Not a test: nothing here asserts.
 
 --simplify adds `htloops simplify` columns: seconds and resulting genus of --genus0 by
@@ -27,6 +27,13 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+
+
+# DLS stages (seconds summed over the sample levels tried): column name, timing key.
+DLS_STAGES = [("delaunay", "delaunay"), ("sides", "voronoi_sides"),
+              ("complex", "voronoi_complex"), ("mgf", "medial_geodesic"),
+              ("collapse", "collapse_and_knots"), ("certificate", "certificate"),
+              ("generation", "generation")]
 
 
 def run_one(htloops, mesh, out_dir, extra, referee, timeout):
@@ -120,7 +127,8 @@ def main():
     for name, _ in simplify_runs:
         header += ["%s s" % name, "%s genus" % name]
     if a.dls:
-        header += ["dls s", "dls handles", "dls tunnels", "dls referee"]
+        header += ["dls " + k for k, _ in DLS_STAGES] + \
+                  ["dls s", "dls handles", "dls tunnels", "dls referee"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     sys.stdout.flush()
@@ -163,11 +171,13 @@ def main():
                 try:
                     d = run_one(a.htloops, os.path.join(a.data, m), out_dir,
                                 a.extra + ["--engine", "dls"], referee, a.dls_timeout)
-                    cells += (["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
+                    cells += (["%.2f" % d["stages"].get("dls_" + k, 0.0) for _, k in DLS_STAGES] +
+                              ["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
                                d.get("referee", "not run")] if d["exit"] == 0 else
+                              [""] * len(DLS_STAGES) +
                               ["%.1f" % d["wall"], "", "", "exit %d: %s" % (d["exit"], d["error"])])
                 except subprocess.TimeoutExpired:
-                    cells += [">%.0f" % a.dls_timeout, "", "", "timed out"]
+                    cells += [""] * len(DLS_STAGES) + [">%.0f" % a.dls_timeout, "", "", "timed out"]
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 

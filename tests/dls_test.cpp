@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <random>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/dls/core_graph.hpp"
@@ -59,6 +61,144 @@ TEST(DlsLinking, RefusesIntersectingPolylines) {
   const std::vector<Point> a = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
   const std::vector<Point> b = {{1, 0, -1}, {1, 0, 1}, {1, -2, 1}, {1, -2, -1}};  // through a's edge
   EXPECT_THROW(dls::linking_number(a, b), Error);
+}
+
+// A circle of radius r around c in the plane spanned by u and v (unit, orthogonal), its
+// n vertices jittered by up to `jitter`, `turns` times round.
+std::vector<Point> ring(std::mt19937_64& rng, Point c, Point u, Point v, double r, int n,
+                        double jitter, int turns = 1) {
+  std::uniform_real_distribution<double> j(-jitter, jitter);
+  std::vector<Point> p;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n * turns; ++i) {
+    const double a = 2 * pi * i / n + 0.01 * (i / n);  // turns do not repeat vertices
+    Point q;
+    for (int k = 0; k < 3; ++k) q[k] = c[k] + r * (std::cos(a) * u[k] + std::sin(a) * v[k]) + j(rng);
+    p.push_back(q);
+  }
+  return p;
+}
+
+// The sweep against the cone method, pair by pair, on random rings: a chain of rings each
+// through the next (Hopf-like pairs), some twice round, some far away.
+TEST(DlsLinking, SweepMatchesConeOnRandomRings) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<std::vector<Point>> A, B;
+  for (int i = 0; i < 12; ++i) {
+    const double x = 2.0 * i;
+    A.push_back(ring(rng, {x, 0.1 * unit(rng), 0}, {1, 0, 0}, {0, 1, 0}, 1.0, 20 + i, 0.05));
+    // through A_i's disc and A_{i+1}'s; every third one twice round
+    B.push_back(ring(rng, {x + 1, 0, 0.1 * unit(rng)}, {1, 0, 0}, {0, 0, 1}, 0.9, 15 + i, 0.05,
+                     i % 3 == 0 ? 2 : 1));
+  }
+  B.push_back(ring(rng, {0, 30, 0}, {1, 0, 0}, {0, 1, 0}, 1.0, 9, 0.05));  // links nothing
+  const auto sweep = dls::linking_matrix(A, B, dls::LinkingMethod::Sweep);
+  const auto pairs = dls::linking_matrix(A, B, dls::LinkingMethod::AllPairs);
+  int nonzero = 0, twice = 0;
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t j = 0; j < B.size(); ++j) {
+      ASSERT_EQ(sweep[i][j], dls::linking_number_cone(A[i], B[j])) << i << " " << j;
+      EXPECT_EQ(pairs[i][j], sweep[i][j]);
+      nonzero += sweep[i][j] != 0;
+      twice += std::llabs(sweep[i][j]) == 2;
+    }
+  EXPECT_GE(nonzero, 20);  // the chain links: the comparison is not all zeros
+  EXPECT_GE(twice, 4);
+  // Reversing a polyline flips its row.
+  std::vector<std::vector<Point>> rA = A;
+  std::reverse(rA[3].begin(), rA[3].end());
+  const auto flipped = dls::linking_matrix(rA, B, dls::LinkingMethod::Sweep);
+  for (size_t j = 0; j < B.size(); ++j) EXPECT_EQ(flipped[3][j], -sweep[3][j]);
+}
+
+// Lattice rectangles (subdivided at every integer point: collinear vertices) in
+// orthogonal planes, on integer and half-integer offsets: vertices of one in the planes of
+// the other's segments and on its lines, segments parallel to each other, vertices on each
+// other's segments in axis projections. The sweep must agree with the cone method, or both
+// must report that the polylines meet.
+std::vector<Point> lattice_rectangle(int axis, double level, int u0, int u1, int v0, int v1,
+                                     int start, bool reverse) {
+  std::vector<std::array<double, 2>> uv;
+  for (int u = u0; u < u1; ++u) uv.push_back({double(u), double(v0)});
+  for (int v = v0; v < v1; ++v) uv.push_back({double(u1), double(v)});
+  for (int u = u1; u > u0; --u) uv.push_back({double(u), double(v1)});
+  for (int v = v1; v > v0; --v) uv.push_back({double(u0), double(v)});
+  std::rotate(uv.begin(), uv.begin() + start % static_cast<int>(uv.size()), uv.end());
+  if (reverse) std::reverse(uv.begin(), uv.end());
+  std::vector<Point> p;
+  for (const auto& [u, v] : uv) {
+    Point q;
+    q[axis] = level;
+    q[(axis + 1) % 3] = u;
+    q[(axis + 2) % 3] = v;
+    p.push_back(q);
+  }
+  return p;
+}
+
+TEST(DlsLinking, SweepMatchesConeOnDegenerateLatticePolylines) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> small(-2, 2), len(1, 3), any(0, 100), half(-4, 4);
+  int compared = 0, linked = 0, met = 0, axis_generic = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int axis = trial % 3;
+    const int au = small(rng), av = small(rng);
+    const std::vector<Point> a = lattice_rectangle(axis, 0, au, au + len(rng), av, av + len(rng),
+                                                   any(rng), any(rng) % 2);
+    // b in a plane orthogonal to a's, at an integer or half-integer level
+    const int baxis = (axis + 1 + any(rng) % 2) % 3;
+    const int bu = small(rng) / 2 - 1, bv = small(rng) / 2 - 1;  // near a, often through it
+    const std::vector<Point> b = lattice_rectangle(baxis, half(rng) / 2.0, bu, bu + len(rng), bv,
+                                                   bv + len(rng), any(rng), any(rng) % 2);
+    std::int64_t cone = 0;
+    bool cone_threw = false;
+    try {
+      cone = dls::linking_number_cone(a, b);
+    } catch (const Error&) {
+      cone_threw = true;
+    }
+    if (cone_threw) {
+      EXPECT_THROW(dls::linking_matrix({a}, {b}, dls::LinkingMethod::Sweep), Error);
+      ++met;
+      continue;
+    }
+    ASSERT_EQ(dls::linking_matrix({a}, {b}, dls::LinkingMethod::Sweep)[0][0], cone) << trial;
+    std::vector<std::vector<std::int64_t>> m;  // along (-1, 0, 1): often not generic
+    if (dls::linking_matrix_along({a}, {b}, 1, 0, m)) {
+      EXPECT_EQ(m[0][0], cone) << trial;
+      ++axis_generic;
+    }
+    ++compared;
+    linked += cone != 0;
+  }
+  std::printf("lattice: %d compared, %d linked, %d meet, %d generic along (-1,0,1)\n", compared,
+              linked, met, axis_generic);
+  EXPECT_GE(compared, 300);
+  EXPECT_GE(linked, 10);
+  EXPECT_GE(met, 10);
+  EXPECT_GE(axis_generic, 10);
+  EXPECT_LT(axis_generic, compared);  // some axis projections are degenerate and refused
+}
+
+// Projecting along z: a vertex of b exactly above a segment of a, and an overlap, are not
+// generic; a tilted direction is, and gives the cone's answer.
+TEST(DlsLinking, DegenerateProjectionsAreRefused) {
+  const std::vector<Point> a = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  // b's vertex (1, 0, 1) is above a's edge (0,0,0)-(2,0,0)
+  const std::vector<Point> b = {{1, 1, -1}, {1, 1, 1}, {1, 0, 1}, {1, -1, 1}, {1, -1, -1}};
+  std::vector<std::vector<std::int64_t>> m;
+  EXPECT_FALSE(dls::linking_matrix_along({a}, {b}, 0, 0, m));
+  // c's segment (0,2,1)-(2,2,1) is above a's edge (2,2,0)-(0,2,0): an overlap
+  const std::vector<Point> c = {{1, 1, -1}, {1, 1, 1}, {1, 2, 1}, {2, 2, 1}, {1, 3, 1}, {1, 3, -1}};
+  EXPECT_FALSE(dls::linking_matrix_along({a}, {c}, 0, 0, m));
+  ASSERT_TRUE(dls::linking_matrix_along({a}, {b}, 0.3125, -0.1875, m));
+  EXPECT_EQ(m[0][0], dls::linking_number_cone(a, b));
+  EXPECT_EQ(std::llabs(m[0][0]), 1);
+  ASSERT_TRUE(dls::linking_matrix_along({a}, {c}, 0.3125, -0.1875, m));
+  EXPECT_EQ(m[0][0], dls::linking_number_cone(a, c));
+  EXPECT_EQ(dls::linking_matrix({a}, {b, c}, dls::LinkingMethod::Sweep)[0],
+            (std::vector<std::int64_t>{dls::linking_number_cone(a, b), dls::linking_number_cone(a, c)}));
 }
 
 // Closed walk a, then a shortest edge path to b's start, b, and the path back: class a + b.

@@ -26,6 +26,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+htloops::dls::CollapseOrder dls_collapse_order(const std::string& name) {
+  namespace dls = htloops::dls;
+  if (name == "euclidean") return dls::CollapseOrder::Euclidean;
+  if (name == "geodesic-euclidean-astar") return dls::CollapseOrder::GeodesicEuclideanAStar;
+  if (name == "geodesic-dijkstra") return dls::CollapseOrder::GeodesicDijkstra;
+  return dls::CollapseOrder::Geodesic;
+}
+
 double peak_rss_mb() {
   rusage self{}, children{};
   getrusage(RUSAGE_SELF, &self);
@@ -50,6 +58,7 @@ struct LoopsArgs {
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
   std::string engine = "hantun";
+  std::string dls_collapse = "geodesic";
 };
 
 // Reads the volume `a.mesh` into `volume` and extracts its iso-surface; fills `grid` (for
@@ -158,7 +167,9 @@ int run_loops(const LoopsArgs& a) {
       return build_volume_tetgen(m.points, m.triangles, name, v, &m.global_vertex);
     };
   t = Clock::now();
-  const LoopSet loops = a.engine == "dls" ? dls::compute_loops_dls(surface, a.mesh)
+  const LoopSet loops = a.engine == "dls"
+                              ? dls::compute_loops_dls(surface, a.mesh,
+                                                       dls_collapse_order(a.dls_collapse))
                                            : compute_loops_hantun(surface, a.mesh, options);
   if (a.engine == "dls") info.engine = "dls";
   info.seconds["loops"] = since(t);
@@ -224,6 +235,13 @@ Command add_loops_command(CLI::App& app) {
                     "hantun (default, any surface) or dls (linking with core graphs; "
                     "graph-retractable surfaces)")
       ->check(CLI::IsMember({"hantun", "dls"}));
+  loops->add_option("--dls-collapse", la.dls_collapse,
+                    "dls: collapse order of the Voronoi facets: geodesic (default, the medial "
+                    "geodesic function, A* with landmark bounds), geodesic-euclidean-astar, "
+                    "geodesic-dijkstra (the same values by slower searches, for comparison) or "
+                    "euclidean (the dual Delaunay edge's length)")
+      ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
+                             "euclidean"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
                     "seconds per TetGen run before it is abandoned (0 = none)");
   loops->add_flag("--no-perturb", la.no_perturb,

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <queue>
 #include <sstream>
+#include <tuple>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -148,14 +149,19 @@ struct Voronoi {
   std::vector<int> side;      // per Voronoi vertex (infinity: outside)
   std::vector<VEdge> edges;
   // Facets (duals of finite Delaunay edges) on a side: their edges (CSR) and collapse key.
+  // key: the medial geodesic function (or the Euclidean length) of the dual Delaunay
+  // edge; tie: its Euclidean length (breaks ties of the geodesic key, e.g. two samples
+  // standing for one surface vertex at levels >= 1).
   struct Facets {
     std::vector<Index> begin{0}, edges;
-    std::vector<double> key;
+    std::vector<double> key, tie;
+    std::vector<std::array<Index, 2>> ends;  // the dual Delaunay edge's samples
   } facets[2];
 };
 
 // Collapses one side's complex and builds its core graph and knots.
-void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::vector<Index>& rep,
+void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const SurfaceGraph& sg,
+                 const LandmarkTable& landmarks, const std::vector<Index>& rep,
                  const Routing& routing, CoreGraph& g) {
   const auto& F = vor.facets[s];
   const Index nf = static_cast<Index>(F.key.size());
@@ -187,7 +193,7 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
 
   // Collapse facets through free edges, smallest key first.
   std::vector<char> facet_alive(nf, 1), edge_removed(ne, 0);
-  using Item = std::pair<double, Index>;
+  using Item = std::tuple<double, double, Index>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   auto has_free = [&](Index f) {
     for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k)
@@ -195,7 +201,7 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
     return false;
   };
   for (Index f = 0; f < nf; ++f)
-    if (has_free(f)) heap.push({F.key[f], f});
+    if (has_free(f)) heap.push({F.key[f], F.tie[f], f});
   Index left = nf;
   auto remove_facet = [&](Index f) {
     facet_alive[f] = 0;
@@ -204,12 +210,12 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
       const Index e = F.edges[k];
       if (--count[e] == 1)
         for (Index j = eb[e]; j < eb[e + 1]; ++j)
-          if (facet_alive[ef[j]]) heap.push({F.key[ef[j]], ef[j]});
+          if (facet_alive[ef[j]]) heap.push({F.key[ef[j]], F.tie[ef[j]], ef[j]});
     }
   };
   for (;;) {
     while (!heap.empty()) {
-      const Index f = heap.top().second;
+      const Index f = std::get<2>(heap.top());
       heap.pop();
       if (!facet_alive[f]) continue;
       Index free_edge = -1;
@@ -305,14 +311,15 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
 
   // Geodesic size of each skeleton edge: the geodesic circle through the three vertices of
   // its dual Delaunay triangle, on the surface's edge graph.
-  // A* with the Euclidean distance as heuristic (admissible: an edge path is never shorter
-  // than the straight segment), so each pair settles far fewer vertices than Dijkstra.
-  const SurfaceGraph sg(cm);
+  // A* with the larger of the Euclidean distance (an edge path is never shorter than the
+  // straight segment) and the landmark bound as heuristic, both admissible and consistent.
   AStarSearch astar(sg);
   auto distance = [&](Index a, Index b) {
     const Point& pb = cm.points[b];
-    const auto euclidean = [&](Index v) { return norm(sub(cm.points[v], pb)); };
-    return astar.run(a, b, euclidean);
+    const auto bound = [&](Index v) {
+      return std::max(norm(sub(cm.points[v], pb)), landmarks.bound(v, b));
+    };
+    return astar.run(a, b, bound);
   };
   g.edge_size.resize(se);
   for (Index k = 0; k < se; ++k) {
@@ -434,10 +441,102 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const std::
                    [](const Knot& a, const Knot& b) { return a.size < b.size; });
 }
 
+struct MgfStats {
+  std::int64_t pairs = 0, settled = 0;
+};
+
+// The medial geodesic function of every facet of both complexes: the geodesic distance on
+// the surface's edge graph between the surface vertices standing for its dual Delaunay
+// edge's two samples. Pairs are deduplicated (a Delaunay edge has one facet, but at
+// levels >= 1 many sample pairs share their surface vertices). Geodesic: one Dijkstra per
+// source vertex, stopped when all its partners are settled; each pair is given to its
+// endpoint with more partners, so that few sources cover all pairs. GeodesicAStar: one A*
+// per pair with the Euclidean distance to the target as the lower bound.
+MgfStats medial_geodesic_keys(const ComponentMesh& cm, const SurfaceGraph& sg,
+                              const LandmarkTable& landmarks, const std::vector<Index>& rep,
+                              CollapseOrder order, Voronoi::Facets (&facets)[2]) {
+  MgfStats st;
+  auto pair_key = [](Index u, Index v) {
+    if (u > v) std::swap(u, v);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) |
+           static_cast<std::uint32_t>(v);
+  };
+  std::vector<std::uint64_t> pairs;
+  for (const auto& F : facets)
+    for (const auto& e : F.ends)
+      if (rep[e[0]] != rep[e[1]]) pairs.push_back(pair_key(rep[e[0]], rep[e[1]]));
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  st.pairs = static_cast<std::int64_t>(pairs.size());
+  std::vector<double> dist(pairs.size(), kInfinity);
+  auto lo = [](std::uint64_t k) { return static_cast<Index>(k >> 32); };
+  auto hi = [](std::uint64_t k) { return static_cast<Index>(k & 0xffffffffu); };
+  if (order == CollapseOrder::Geodesic) {
+    AStarSearch astar(sg);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const Index a = lo(pairs[i]), b = hi(pairs[i]);
+      const Point& pb = cm.points[b];
+      dist[i] = astar.run(
+          a, b,
+          [&](Index v) { return std::max(norm(sub(cm.points[v], pb)), landmarks.bound(v, b)); },
+          kInfinity, &st.settled);
+    }
+  } else if (order == CollapseOrder::GeodesicEuclideanAStar) {
+    AStarSearch astar(sg);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const Index a = lo(pairs[i]), b = hi(pairs[i]);
+      const Point& pb = cm.points[b];
+      dist[i] = astar.run(a, b, [&](Index v) { return norm(sub(cm.points[v], pb)); }, kInfinity,
+                          &st.settled);
+    }
+  } else {
+    const Index nv = cm.num_vertices();
+    std::vector<Index> partners(nv, 0);
+    for (std::uint64_t k : pairs) {
+      ++partners[lo(k)];
+      ++partners[hi(k)];
+    }
+    // source of each pair, then the pairs grouped by source (CSR)
+    std::vector<Index> source(pairs.size()), begin(nv + 1, 0);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const Index a = lo(pairs[i]), b = hi(pairs[i]);
+      source[i] = partners[a] >= partners[b] ? a : b;
+      ++begin[source[i] + 1];
+    }
+    for (Index v = 0; v < nv; ++v) begin[v + 1] += begin[v];
+    std::vector<Index> slot(pairs.size()), fill(begin.begin(), begin.end() - 1);
+    for (size_t i = 0; i < pairs.size(); ++i) slot[fill[source[i]]++] = static_cast<Index>(i);
+    BoundedDijkstra dijkstra(sg);
+    std::vector<Index> targets;
+    std::vector<double> d;
+    for (Index v = 0; v < nv; ++v) {
+      if (begin[v] == begin[v + 1]) continue;
+      targets.clear();
+      for (Index k = begin[v]; k < begin[v + 1]; ++k) {
+        const std::uint64_t p = pairs[slot[k]];
+        targets.push_back(lo(p) == v ? hi(p) : lo(p));
+      }
+      d.resize(targets.size());
+      st.settled += dijkstra.run(v, targets.data(), targets.size(), kInfinity, d.data());
+      for (size_t k = 0; k < targets.size(); ++k) dist[slot[begin[v] + k]] = d[k];
+    }
+  }
+  for (auto& F : facets)
+    for (size_t f = 0; f < F.ends.size(); ++f) {
+      const Index a = rep[F.ends[f][0]], b = rep[F.ends[f][1]];
+      if (a == b) continue;
+      const std::uint64_t k = pair_key(a, b);
+      F.key[f] = dist[std::lower_bound(pairs.begin(), pairs.end(), k) - pairs.begin()];
+    }
+  return st;
+}
+
 // One attempt with the given sample points (the surface vertices first); rep[i] is the
 // surface vertex standing in for sample i in geodesic sizes.
-CoreGraphs attempt(const ComponentMesh& cm, const Tree& tree, const SideOf& side_of,
-                   const std::vector<Point>& samples, const std::vector<Index>& rep, bool strict) {
+CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
+                   const LandmarkTable& landmarks, const Tree& tree, const SideOf& side_of,
+                   const std::vector<Point>& samples, const std::vector<Index>& rep, bool strict,
+                   CollapseOrder order) {
   CoreGraphs out;
   out.genus = cm.genus;
   const Index n = static_cast<Index>(samples.size());
@@ -572,17 +671,29 @@ CoreGraphs attempt(const ComponentMesh& cm, const Tree& tree, const SideOf& side
     auto& F = vor.facets[s];
     F.edges.insert(F.edges.end(), ring.begin(), ring.end());
     F.begin.push_back(static_cast<Index>(F.edges.size()));
-    // Collapse order: the length of the dual Delaunay edge, a lower bound of the medial
-    // geodesic function (which is the geodesic distance between its ends).
-    const KPoint& p = de->first->vertex(de->second)->point();
-    const KPoint& q = de->first->vertex(de->third)->point();
-    F.key.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))));
+    const auto vp = de->first->vertex(de->second), vq = de->first->vertex(de->third);
+    F.tie.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(vp->point(), vq->point()))));
+    F.ends.push_back({vp->info(), vq->info()});
   }
   out.seconds["voronoi_complex"] = since(t0);
   t0 = Clock::now();
 
-  build_graph(vor, kInside, cm, rep, routing, out.inside);
-  build_graph(vor, kOutside, cm, rep, routing, out.outside);
+  // Collapse keys: the medial geodesic function of each facet, or the Euclidean length.
+  for (int s : {kInside, kOutside}) {
+    auto& F = vor.facets[s];
+    if (order == CollapseOrder::Euclidean) F.key = F.tie;
+    else F.key.assign(F.tie.size(), 0.0);
+  }
+  if (order != CollapseOrder::Euclidean) {
+    const MgfStats st = medial_geodesic_keys(cm, sg, landmarks, rep, order, vor.facets);
+    out.mgf_pairs = st.pairs;
+    out.mgf_settled = st.settled;
+  }
+  out.seconds["medial_geodesic"] = since(t0);
+  t0 = Clock::now();
+
+  build_graph(vor, kInside, cm, sg, landmarks, rep, routing, out.inside);
+  build_graph(vor, kOutside, cm, sg, landmarks, rep, routing, out.outside);
   out.seconds["collapse_and_knots"] = since(t0);
   t0 = Clock::now();
 
@@ -607,10 +718,10 @@ CoreGraphs attempt(const ComponentMesh& cm, const Tree& tree, const SideOf& side
     // prime); the kept g x g minor must then have determinant +-1 exactly.
     const int g = out.genus;
     const size_t ri = out.inside.knots.size(), ro = out.outside.knots.size();
-    std::vector<std::vector<std::int64_t>> L(ri, std::vector<std::int64_t>(ro, 0));
-    for (size_t i = 0; i < ri; ++i)
-      for (size_t j = 0; j < ro; ++j)
-        L[i][j] = linking_number(out.inside.knots[i].polyline, out.outside.knots[j].polyline);
+    std::vector<std::vector<Point>> pi, po;
+    for (const Knot& k : out.inside.knots) pi.push_back(k.polyline);
+    for (const Knot& k : out.outside.knots) po.push_back(k.polyline);
+    const std::vector<std::vector<std::int64_t>> L = linking_matrix(pi, po);
     auto pick = [&](size_t count, auto&& vec) {
       constexpr std::int64_t p = 2147483647;
       std::vector<std::vector<std::int64_t>> basis;  // echelon rows mod p
@@ -707,7 +818,7 @@ void refine_samples(const ComponentMesh& cm, int level, std::vector<Point>& samp
 }  // namespace
 
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level,
-                               bool strict) {
+                               bool strict, CollapseOrder order) {
   const ComponentMesh cm = extract_component(surface, component);
   // The surface for point location and segment tests.
   Mesh mesh;
@@ -720,16 +831,22 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
   Tree tree(faces(mesh).first, faces(mesh).second, mesh);
   tree.build();
   const SideOf side_of(tree);
+  const SurfaceGraph sg(cm);
+  const auto tl = Clock::now();
+  const LandmarkTable landmarks = farthest_point_landmarks(sg, 16);
+  const double landmark_seconds = since(tl);
   CoreGraphs out;
   std::vector<std::string> tried;
+  std::map<std::string, double> seconds;  // summed over the levels tried
   for (int level = 0; level <= max_level; ++level) {
     std::vector<Point> samples;
     std::vector<Index> rep;
     refine_samples(cm, level, samples, rep);
-    out = attempt(cm, tree, side_of, samples, rep, strict);
+    out = attempt(cm, sg, landmarks, tree, side_of, samples, rep, strict, order);
     out.component = component;
     out.sample_level = level;
     out.samples = static_cast<Index>(samples.size());
+    for (const auto& [k, v] : out.seconds) seconds[k] += v;
     if (out.problem.empty()) break;
     tried.push_back("with " + std::to_string(samples.size()) + " samples: " + out.problem);
     // A complex that does not collapse to a graph even with its closed pockets punctured is
@@ -737,6 +854,8 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
     // rooms"): denser samples are not tried, the surface is refused.
     if (out.inside.facets_left > 0 || out.outside.facets_left > 0) break;
   }
+  out.seconds = seconds;
+  out.seconds["landmarks"] = landmark_seconds;
   if (!out.problem.empty()) {
     std::string all;
     for (size_t i = 0; i < tried.size(); ++i) all += (i ? "; " : "") + tried[i];

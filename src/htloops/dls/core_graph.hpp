@@ -15,6 +15,15 @@
 
 namespace htloops::dls {
 
+// The order in which free facets are collapsed. Geodesic (the paper's medial geodesic
+// function, Dey and Sun 2006): the geodesic distance on the surface's edge graph between
+// the surface vertices of the facet's dual Delaunay edge, by one A* per distinct pair
+// guided by the larger of the Euclidean and the landmark lower bound. The same values by
+// A* guided by the Euclidean distance only (GeodesicEuclideanAStar) or by one Dijkstra per
+// source vertex settling all its partners (GeodesicDijkstra) are kept for comparison.
+// Euclidean: the length of the dual Delaunay edge (a lower bound of the geodesic one).
+enum class CollapseOrder { Geodesic, GeodesicEuclideanAStar, GeodesicDijkstra, Euclidean };
+
 struct Knot {
   std::vector<Point> polyline;   // closed: the last point joins the first
   double size = 0;               // geodesic size of the edge that closes it (its smallest)
@@ -53,6 +62,8 @@ struct CoreGraphs {
   std::int64_t knot_linking_determinant = 0;
   // Empty if the knots are certified; otherwise why the DLS engine cannot answer here.
   std::string problem;
+  // Medial geodesic function: distinct surface vertex pairs searched, vertices settled.
+  std::int64_t mgf_pairs = 0, mgf_settled = 0;
   std::map<std::string, double> seconds;
 };
 
@@ -63,6 +74,7 @@ struct CoreGraphs {
 // strict: the paper's condition, cycle rank == g on both sides. Otherwise a larger cycle
 // rank is allowed, and g knots per side are chosen whose g x g linking matrix is unimodular.
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 2,
-                               bool strict = false);
+                               bool strict = false,
+                               CollapseOrder order = CollapseOrder::Geodesic);
 
 }  // namespace htloops::dls

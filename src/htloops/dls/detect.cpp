@@ -69,8 +69,12 @@ std::vector<DlsLoopClass> classify_loops_dls(const Surface& surface,
                         static_cast<int>(g.outside.knots.size()) != g.genus))
       throw Error(ErrorKind::Internal, "DLS: no core graphs for component " +
                                            std::to_string(c.component));
-    for (const Knot& k : g.inside.knots) c.inside_linking.push_back(linking_number(poly, k.polyline));
-    for (const Knot& k : g.outside.knots) c.outside_linking.push_back(linking_number(poly, k.polyline));
+    std::vector<std::vector<Point>> knots;
+    for (const Knot& k : g.inside.knots) knots.push_back(k.polyline);
+    for (const Knot& k : g.outside.knots) knots.push_back(k.polyline);
+    const std::vector<std::int64_t> row = linking_matrix({poly}, knots)[0];
+    c.inside_linking.assign(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(g.inside.knots.size()));
+    c.outside_linking.assign(row.begin() + static_cast<std::ptrdiff_t>(g.inside.knots.size()), row.end());
     auto rule = [&](std::int64_t modulus) {
       auto nonzero = [&](std::int64_t x) { return modulus ? x % modulus != 0 : x != 0; };
       const bool in = std::any_of(c.inside_linking.begin(), c.inside_linking.end(), nonzero);

@@ -146,7 +146,7 @@ std::vector<std::vector<std::int64_t>> integer_inverse(const std::vector<std::ve
 
 }  // namespace
 
-LoopSet compute_loops_dls(const Surface& surface, const std::string& name) {
+LoopSet compute_loops_dls(const Surface& surface, const std::string& name, CollapseOrder order) {
   LoopSet out;
   for (const SurfaceComponent& sc : surface.components) {
     ComponentLoops cl;
@@ -160,7 +160,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name) {
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const CoreGraphs g = compute_core_graphs(surface, sc.id);
+    const CoreGraphs g = compute_core_graphs(surface, sc.id, 2, false, order);
     if (!g.problem.empty())
       throw Error(ErrorKind::NotGraphRetractable,
                   name + ": component " + std::to_string(sc.id) + " (genus " +
@@ -183,21 +183,29 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name) {
       for (Index v : w) p.push_back(cm.points[v]);
       return p;
     };
-    auto row = [&](const Walk& w) {
-      std::vector<std::int64_t> r(n);
-      const std::vector<Point> p = poly(w);
-      for (size_t k = 0; k < n; ++k) r[k] = linking_number(p, knots[k]->polyline);
-      return r;
-    };
+    std::vector<std::vector<Point>> knot_polys;
+    for (const Knot* k : knots) knot_polys.push_back(k->polyline);
     int shortcuts = 0;
     for (size_t i = 0; i < n; ++i) {
       const Index base = local[knots[i]->base_triangle[0]];
       const std::vector<Walk> system = greedy_system(cm, sg, base);
+      // The linking numbers of the system's loops with all knots, in batches of 1, 2, 4, ...
+      // loops (one linking_matrix each): the shortcut usually stops at the first loop, and
+      // the whole system costs at most twice one batch of all loops (the paper's bound).
       std::vector<std::vector<std::int64_t>> A;
+      auto rows_up_to = [&](size_t li) {
+        while (A.size() <= li) {
+          std::vector<std::vector<Point>> batch;
+          for (size_t k = A.size(); k < std::min(system.size(), 2 * A.size() + 1); ++k)
+            batch.push_back(poly(system[k]));
+          for (auto& r : linking_matrix(batch, knot_polys)) A.push_back(std::move(r));
+        }
+      };
       Walk J;
-      for (const Walk& l : system) {  // shortest first: the shortcut of section 8.2
-        A.push_back(row(l));
-        const auto& r = A.back();
+      for (size_t li = 0; li < system.size(); ++li) {  // shortest first: section 8.2's shortcut
+        const Walk& l = system[li];
+        rows_up_to(li);
+        const auto& r = A[li];
         bool unit = std::llabs(r[i]) == 1;
         for (size_t k = 0; k < n && unit; ++k)
           if (k != i && r[k] != 0) unit = false;
@@ -208,6 +216,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name) {
         }
       }
       if (J.empty()) {
+        rows_up_to(system.size() - 1);
         const auto inv = integer_inverse(A);
         for (size_t j = 0; j < n; ++j) {
           const std::int64_t c = inv[i][j];
@@ -222,7 +231,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name) {
       }
       J = without_spurs(J);
       // The loop must link K_i once and no other knot.
-      const std::vector<std::int64_t> check = row(J);
+      const std::vector<std::int64_t> check = linking_matrix({poly(J)}, knot_polys)[0];
       for (size_t k = 0; k < n; ++k)
         if (std::llabs(check[k]) != (k == i ? 1 : 0))
           throw Error(ErrorKind::Internal, "DLS: generated loop " + std::to_string(i) +

@@ -9,12 +9,14 @@
 
 #include <string>
 
+#include "htloops/dls/core_graph.hpp"
 #include "htloops/loops/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops::dls {
 
 // Throws Error(NotGraphRetractable) when a component's core graphs cannot be certified.
-LoopSet compute_loops_dls(const Surface& surface, const std::string& name);
+LoopSet compute_loops_dls(const Surface& surface, const std::string& name,
+                          CollapseOrder order = CollapseOrder::Geodesic);
 
 }  // namespace htloops::dls

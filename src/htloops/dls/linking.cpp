@@ -1,7 +1,13 @@
 #include "htloops/dls/linking.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+
+#include <CGAL/Arr_consolidated_curve_data_traits_2.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
@@ -73,7 +79,7 @@ Hit crossing(const KPoint& a, const KPoint& b, const KPoint& c, const KPoint& p,
 
 }  // namespace
 
-std::int64_t linking_number(const std::vector<Point>& a_in, const std::vector<Point>& b_in) {
+std::int64_t linking_number_cone(const std::vector<Point>& a_in, const std::vector<Point>& b_in) {
   const std::vector<KPoint> a = clean(a_in), b = clean(b_in);
   if (a.size() < 3 || b.size() < 3) return 0;  // a polyline on a segment bounds nothing
   Box box;
@@ -110,6 +116,148 @@ std::int64_t linking_number(const std::vector<Point>& a_in, const std::vector<Po
     if (!degenerate) return lk;
   }
   throw Error(ErrorKind::Internal, "linking number: no generic apex found in 64 attempts");
+}
+
+namespace {
+
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using SegTraits = CGAL::Arr_segment_traits_2<EK>;
+using ArrTraits = CGAL::Arr_consolidated_curve_data_traits_2<SegTraits, Index>;
+using Arrangement = CGAL::Arrangement_2<ArrTraits>;
+
+// One projection along (-alpha, -beta, 1): (x, y, z) -> (x + alpha z, y + beta z), exact
+// (lazy exact numbers). Fills m with the signed crossing sums (2 lk) and returns true, or
+// returns false if the projection is not generic for a red-blue pair: a segment projects
+// to a point, a vertex of one colour projects onto a segment of the other, or two
+// segments of different colours overlap. Red-red and blue-blue contacts are harmless.
+bool sweep(const std::vector<std::vector<KPoint>>& A, const std::vector<std::vector<KPoint>>& B,
+           double alpha, double beta, std::vector<std::vector<std::int64_t>>& m) {
+  struct Seg {
+    const KPoint *p, *q;
+    size_t poly;
+    bool red;
+  };
+  std::vector<Seg> segs;
+  std::vector<ArrTraits::Curve_2> curves;
+  const EK::FT fa(alpha), fb(beta);
+  auto project = [&](const KPoint& p) {
+    return EK::Point_2(EK::FT(p.x()) + fa * EK::FT(p.z()), EK::FT(p.y()) + fb * EK::FT(p.z()));
+  };
+  for (int colour = 0; colour < 2; ++colour) {
+    const auto& polys = colour == 0 ? A : B;
+    for (size_t i = 0; i < polys.size(); ++i) {
+      const auto& poly = polys[i];
+      if (poly.size() < 3) continue;  // bounds nothing
+      std::vector<EK::Point_2> pr;
+      pr.reserve(poly.size());
+      for (const KPoint& p : poly) pr.push_back(project(p));
+      for (size_t k = 0; k < poly.size(); ++k) {
+        const size_t k1 = (k + 1) % poly.size();
+        if (pr[k] == pr[k1]) return false;  // parallel to the projection direction
+        curves.emplace_back(SegTraits::Curve_2(pr[k], pr[k1]), static_cast<Index>(segs.size()));
+        segs.push_back({&poly[k], &poly[k1], i, colour == 0});
+      }
+    }
+  }
+  Arrangement arr;
+  CGAL::insert(arr, curves.begin(), curves.end());
+  std::vector<std::pair<Index, int>> here;  // segment id, incident halfedges carrying it
+  std::vector<std::vector<std::int64_t>> sum(A.size(), std::vector<std::int64_t>(B.size(), 0));
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
+    if (v->is_isolated()) continue;
+    here.clear();
+    bool red = false, blue = false;
+    auto he = v->incident_halfedges();
+    const auto first = he;
+    do {
+      bool edge_red = false, edge_blue = false;
+      for (const Index id : he->curve().data()) {
+        (segs[id].red ? edge_red : edge_blue) = true;
+        auto it = std::find_if(here.begin(), here.end(), [&](const auto& x) { return x.first == id; });
+        if (it == here.end()) here.push_back({id, 1});
+        else ++it->second;
+      }
+      if (edge_red && edge_blue) return false;  // overlap
+      red = red || edge_red;
+      blue = blue || edge_blue;
+    } while (++he != first);
+    if (!red || !blue) continue;
+    for (const auto& [id, n] : here)
+      if (n != 2) return false;  // a vertex of one colour on the other colour
+    for (const auto& [r, nr] : here) {
+      if (!segs[r].red) continue;
+      for (const auto& [b, nb] : here) {
+        if (segs[b].red) continue;
+        // Proper crossing in the projection: the sign of the crossing is the sign of the
+        // tetrahedron (p_r, q_r, p_b, q_b), whatever the direction (the vertical offset times
+        // the projected orientation).
+        const CGAL::Orientation o = CGAL::orientation(*segs[r].p, *segs[r].q, *segs[b].p, *segs[b].q);
+        if (o == CGAL::COPLANAR)
+          throw Error(ErrorKind::Internal, "linking number of two polylines that intersect");
+        sum[segs[r].poly][segs[b].poly] += o == CGAL::POSITIVE ? 1 : -1;
+      }
+    }
+  }
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t j = 0; j < B.size(); ++j) {
+      if (sum[i][j] % 2 != 0)
+        throw Error(ErrorKind::Internal, "linking number: odd crossing sum in a projection");
+      m[i][j] = sum[i][j] / 2;
+    }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::int64_t>> linking_matrix(const std::vector<std::vector<Point>>& A,
+                                                      const std::vector<std::vector<Point>>& B,
+                                                      LinkingMethod method) {
+  std::vector<std::vector<std::int64_t>> m(A.size(), std::vector<std::int64_t>(B.size(), 0));
+  std::vector<std::vector<KPoint>> a, b;
+  double sa = 0, sb = 0;
+  for (const auto& p : A) {
+    a.push_back(clean(p));
+    sa += static_cast<double>(a.back().size());
+  }
+  for (const auto& p : B) {
+    b.push_back(clean(p));
+    sb += static_cast<double>(b.back().size());
+  }
+  if (method == LinkingMethod::Automatic) {
+    // All pairs cost sa * sb bounding-box tests (about 3 ns each, most pairs rejected);
+    // the sweep (s + t + x) log2(s + t + x) steps of CGAL's exact arrangement (measured
+    // 4-8 us per segment and log factor, lazy-exact points). x is unknown beforehand; it is
+    // taken as s + t. The break-even is near 10^5 segments a side.
+    const double n = sa + sb;
+    method = sa * sb <= 2000.0 * 2 * n * std::log2(n + 2) ? LinkingMethod::AllPairs
+                                                         : LinkingMethod::Sweep;
+  }
+  if (method == LinkingMethod::Sweep) {
+    std::mt19937_64 rng(0x11c0);
+    std::uniform_int_distribution<int> slope(-1024, 1024);
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      const double alpha = slope(rng) / 1024.0, beta = slope(rng) / 1024.0;
+      if (sweep(a, b, alpha, beta, m)) return m;
+    }
+    // 16 degenerate directions in a row (cannot happen for generic input): all pairs.
+  }
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t j = 0; j < B.size(); ++j) m[i][j] = linking_number_cone(A[i], B[j]);
+  return m;
+}
+
+bool linking_matrix_along(const std::vector<std::vector<Point>>& A,
+                          const std::vector<std::vector<Point>>& B, double alpha, double beta,
+                          std::vector<std::vector<std::int64_t>>& m) {
+  std::vector<std::vector<KPoint>> a, b;
+  for (const auto& p : A) a.push_back(clean(p));
+  for (const auto& p : B) b.push_back(clean(p));
+  m.assign(A.size(), std::vector<std::int64_t>(B.size(), 0));
+  return sweep(a, b, alpha, beta, m);
+}
+
+std::int64_t linking_number(const std::vector<Point>& a, const std::vector<Point>& b) {
+  return linking_matrix({a}, {b})[0][0];
 }
 
 }  // namespace htloops::dls

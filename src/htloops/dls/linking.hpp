@@ -18,4 +18,33 @@ namespace htloops::dls {
 // (apex, a_i, a_i+1) from its negative to its positive side.
 std::int64_t linking_number(const std::vector<Point>& a, const std::vector<Point>& b);
 
+// The cone method above for one pair, O(|a| |b|) exact orientation tests (with a
+// bounding-box filter): the reference the sweep is tested against.
+std::int64_t linking_number_cone(const std::vector<Point>& a, const std::vector<Point>& b);
+
+enum class LinkingMethod {
+  Automatic,  // AllPairs when |A| |B| is small next to (|A| + |B|) log, else Sweep
+  AllPairs,   // linking_number_cone for every pair: O(|A| |B|) in total segments
+  Sweep,      // section 7: one sweep of all segments projected to a plane
+};
+
+// lk(A_i, B_j) for all i, j. Sweep: every segment of A and B projected along a generic
+// rational direction (exact lazy-exact coordinates), CGAL's sweep-line arrangement of
+// the projected segments (O((s + t + x) log(s + t + x)) for s + t segments and x
+// crossings, the bound of the paper's section 7, for all pairs at once), and at each
+// proper crossing of an A segment pq with a B segment rs the sign of orient3d(p, q, r, s)
+// (the crossing's sign, exactly; lk = half the signed sum over all crossings). A direction
+// under which a vertex of one side projects onto a segment of the other, or segments of
+// the two sides overlap, is replaced (16 tries, then AllPairs). Throws Error(Internal) if
+// some A_i meets some B_j.
+std::vector<std::vector<std::int64_t>> linking_matrix(
+    const std::vector<std::vector<Point>>& A, const std::vector<std::vector<Point>>& B,
+    LinkingMethod method = LinkingMethod::Automatic);
+
+// One sweep along (-alpha, -beta, 1), as linking_matrix's Sweep does for each direction it
+// tries: false (and m unspecified) if the direction is not generic for A against B.
+bool linking_matrix_along(const std::vector<std::vector<Point>>& A,
+                          const std::vector<std::vector<Point>>& B, double alpha, double beta,
+                          std::vector<std::vector<std::int64_t>>& m);
+
 }  // namespace htloops::dls
