@@ -818,7 +818,7 @@ void refine_samples(const ComponentMesh& cm, int level, std::vector<Point>& samp
 }  // namespace
 
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level,
-                               bool strict, CollapseOrder order) {
+                               bool strict, CollapseOrder order, int min_level) {
   const ComponentMesh cm = extract_component(surface, component);
   // The surface for point location and segment tests.
   Mesh mesh;
@@ -838,7 +838,7 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
   CoreGraphs out;
   std::vector<std::string> tried;
   std::map<std::string, double> seconds;  // summed over the levels tried
-  for (int level = 0; level <= max_level; ++level) {
+  for (int level = min_level; level <= max_level; ++level) {
     std::vector<Point> samples;
     std::vector<Index> rep;
     refine_samples(cm, level, samples, rep);

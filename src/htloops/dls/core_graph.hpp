@@ -67,7 +67,8 @@ struct CoreGraphs {
   std::map<std::string, double> seconds;
 };
 
-// Tries the surface vertices, then denser samples of the surface (levels 1..max_level:
+// Tries the surface vertices, then denser samples of the surface (levels 1..max_level,
+// from min_level:
 // the points of barycentric coordinates (i,j,k)/2^L of every triangle) until the knots are
 // certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
 // a non-empty `problem` instead, saying what each level found.
@@ -75,6 +76,7 @@ struct CoreGraphs {
 // rank is allowed, and g knots per side are chosen whose g x g linking matrix is unimodular.
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 2,
                                bool strict = false,
-                               CollapseOrder order = CollapseOrder::Geodesic);
+                               CollapseOrder order = CollapseOrder::Geodesic,
+                               int min_level = 0);
 
 }  // namespace htloops::dls

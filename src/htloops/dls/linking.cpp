@@ -224,12 +224,14 @@ std::vector<std::vector<std::int64_t>> linking_matrix(const std::vector<std::vec
     sb += static_cast<double>(b.back().size());
   }
   if (method == LinkingMethod::Automatic) {
-    // All pairs cost sa * sb bounding-box tests (about 3 ns each, most pairs rejected);
-    // the sweep (s + t + x) log2(s + t + x) steps of CGAL's exact arrangement (measured
-    // 4-8 us per segment and log factor, lazy-exact points). x is unknown beforehand; it is
-    // taken as s + t. The break-even is near 10^5 segments a side.
+    // All pairs cost sa * sb (triangle, segment) bounding-box tests: 2-3 ns each when the
+    // polylines are small next to their distance (random rings), 18 ns on cheese's knots,
+    // which span the model (the cone's triangles then overlap most segments). The sweep
+    // costs (s + t + x) log2(s + t + x) steps of CGAL's exact arrangement, 4-8 us each
+    // (lazy-exact points). x is unknown beforehand; it is taken as s + t. The factor 400
+    // is between the two break-evens (about 300 and 2000).
     const double n = sa + sb;
-    method = sa * sb <= 2000.0 * 2 * n * std::log2(n + 2) ? LinkingMethod::AllPairs
+    method = sa * sb <= 400.0 * 2 * n * std::log2(n + 2) ? LinkingMethod::AllPairs
                                                          : LinkingMethod::Sweep;
   }
   if (method == LinkingMethod::Sweep) {
