@@ -10,16 +10,16 @@
 namespace htloops::dls {
 
 // lk(a, b) for closed polylines a and b (the last point joins the first; a repeated first
-// point at the end and consecutive repeated points are ignored). Computed as the signed
-// number of crossings of b's segments with the cone from a generic apex over a: every
-// test is an exact orient3d sign (CGAL's filtered predicates) on the given doubles, and an
-// apex for which b touches an edge of the cone or the apex is replaced by another one.
-// Throws Error(Internal) if b meets a. Sign: +1 when b crosses the cone triangle
-// (apex, a_i, a_i+1) from its negative to its positive side.
+// point at the end and consecutive repeated points are ignored): linking_matrix({a}, {b})
+// below. Throws Error(Internal) if b meets a.
 std::int64_t linking_number(const std::vector<Point>& a, const std::vector<Point>& b);
 
-// The cone method above for one pair, O(|a| |b|) exact orientation tests (with a
-// bounding-box filter): the reference the sweep is tested against.
+// The cone method for one pair: the signed number of crossings of b's segments with the
+// cone from a generic apex over a; every test an exact orient3d sign (CGAL's filtered
+// predicates) on the given doubles, an apex for which b touches an edge of the cone or the
+// apex replaced by another one. O(|a| |b|) tests with a bounding-box filter. Sign: +1 when
+// b crosses the cone triangle (apex, a_i, a_i+1) from its negative to its positive side
+// (the sweep has the same convention).
 std::int64_t linking_number_cone(const std::vector<Point>& a, const std::vector<Point>& b);
 
 enum class LinkingMethod {
