@@ -9,6 +9,7 @@
 #include <random>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/dls/core_graph.hpp"
 #include "htloops/dls/detect.hpp"
 #include "htloops/dls/generate.hpp"
@@ -16,6 +17,8 @@
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
 #include "htloops/loops/hantun.hpp"
+#include "htloops/loops/surface_graph.hpp"
+#include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"
 
 namespace htloops {
@@ -266,6 +269,57 @@ void expect_agreement(const Surface& surface, const std::string& name) {
   EXPECT_GT(kinds[0], 0);
   EXPECT_GT(kinds[1], 0);
   EXPECT_GT(kinds[2], 0);  // the mixtures
+}
+
+// The searches behind the medial geodesic function: A* with the larger of the Euclidean
+// and the landmark bound finds the same distances as Dijkstra, settling fewer vertices
+// than A* with the Euclidean bound alone. (The skeletons themselves may differ between
+// the searches: on a CAD mesh many keys tie, and last-bit differences of equal-length
+// paths summed in another order reorder them.)
+TEST(DlsCoreGraphs, MedialGeodesicSearchesAgree) {
+  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const Surface s = validate_surface(read_mesh(path), path);
+  const ComponentMesh cm = extract_component(s, 0);
+  const SurfaceGraph sg(cm);
+  const LandmarkTable landmarks = farthest_point_landmarks(sg, 16);
+  AStarSearch astar(sg);
+  BoundedDijkstra dijkstra(sg);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<Index> vertex(0, cm.num_vertices() - 1);
+  std::int64_t settled_alt = 0, settled_euclid = 0;
+  int far = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Index u = vertex(rng), v = vertex(rng);
+    const Point& pv = cm.points[v];
+    const double alt = astar.run(
+        u, v, [&](Index x) { return std::max(norm(sub(cm.points[x], pv)), landmarks.bound(x, v)); },
+        kInfinity, &settled_alt);
+    const double euclid =
+        astar.run(u, v, [&](Index x) { return norm(sub(cm.points[x], pv)); }, kInfinity, &settled_euclid);
+    double d = 0;
+    dijkstra.run(u, &v, 1, kInfinity, &d);
+    EXPECT_NEAR(alt, d, 1e-12 * (1 + d)) << u << " " << v;
+    EXPECT_NEAR(euclid, d, 1e-12 * (1 + d)) << u << " " << v;
+    far += d > 1.5 * norm(sub(cm.points[u], pv));  // the surface path is not nearly straight
+  }
+  EXPECT_GE(far, 30);
+  EXPECT_LT(settled_alt, settled_euclid);
+}
+
+// The collapse order shapes the skeleton but not its homotopy type: the MGF and the
+// Euclidean order give the same cycle ranks and both certify their knots.
+TEST(DlsCoreGraphs, CollapseOrdersKeepTheHomotopyType) {
+  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const Surface s = validate_surface(read_mesh(path), path);
+  const dls::CoreGraphs a = dls::compute_core_graphs(s, 0, 0, false, dls::CollapseOrder::Geodesic);
+  const dls::CoreGraphs e = dls::compute_core_graphs(s, 0, 0, false, dls::CollapseOrder::Euclidean);
+  ASSERT_TRUE(a.problem.empty()) << a.problem;
+  ASSERT_TRUE(e.problem.empty()) << e.problem;
+  EXPECT_GT(a.mgf_pairs, 0);
+  EXPECT_EQ(e.mgf_pairs, 0);
+  EXPECT_EQ(e.inside.cycle_rank, a.inside.cycle_rank);
+  EXPECT_EQ(e.outside.cycle_rank, a.outside.cycle_rank);
+  EXPECT_TRUE(e.inside.edges != a.inside.edges || e.outside.edges != a.outside.edges);
 }
 
 TEST(DlsCoreGraphs, TorusKnotsAreCertifiedAndKnownLoopsClassified) {
