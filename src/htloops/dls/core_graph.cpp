@@ -442,8 +442,12 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
 }
 
 struct MgfStats {
-  std::int64_t pairs = 0, settled = 0;
+  std::int64_t pairs = 0, settled = 0, capped = 0;
 };
+
+// How far past its lower bound (Euclidean or landmark) a facet's medial geodesic value is
+// searched exactly.
+constexpr double kMgfReach = 3.0;
 
 // The medial geodesic function of every facet of both complexes: the geodesic distance on
 // the surface's edge graph between the surface vertices standing for its dual Delaunay
@@ -476,10 +480,18 @@ MgfStats medial_geodesic_keys(const ComponentMesh& cm, const SurfaceGraph& sg,
     for (size_t i = 0; i < pairs.size(); ++i) {
       const Index a = lo(pairs[i]), b = hi(pairs[i]);
       const Point& pb = cm.points[b];
-      dist[i] = astar.run(
-          a, b,
-          [&](Index v) { return std::max(norm(sub(cm.points[v], pb)), landmarks.bound(v, b)); },
-          kInfinity, &st.settled);
+      const auto bound = [&](Index v) {
+        return std::max(norm(sub(cm.points[v], pb)), landmarks.bound(v, b));
+      };
+      // Exact up to kMgfReach x the pair's lower bound; beyond, that cap is the key. Such
+      // pairs (across a pot's interior, say) lie deep in the medial axis and collapse
+      // last either way; searching them out made the 1M-face Teapot take > 780 s.
+      const double cap = kMgfReach * bound(a);
+      dist[i] = astar.run(a, b, bound, cap, &st.settled);
+      if (!std::isfinite(dist[i])) {
+        dist[i] = cap;
+        ++st.capped;
+      }
     }
   } else if (order == CollapseOrder::GeodesicEuclideanAStar) {
     AStarSearch astar(sg);
@@ -688,6 +700,7 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
     const MgfStats st = medial_geodesic_keys(cm, sg, landmarks, rep, order, vor.facets);
     out.mgf_pairs = st.pairs;
     out.mgf_settled = st.settled;
+    out.mgf_capped = st.capped;
   }
   out.seconds["medial_geodesic"] = since(t0);
   t0 = Clock::now();

@@ -64,6 +64,7 @@ struct CoreGraphs {
   std::string problem;
   // Medial geodesic function: distinct surface vertex pairs searched, vertices settled.
   std::int64_t mgf_pairs = 0, mgf_settled = 0;
+  std::int64_t mgf_capped = 0;  // pairs farther than kMgfReach x their lower bound: keyed by that cap
   std::map<std::string, double> seconds;
 };
 
