@@ -22,6 +22,8 @@ import sys
 import tempfile
 import time
 
+import bench_common  # noqa: E402 (beside this script)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 STAGES = ["surface", "volume", "volume-delaunay-test", "skeleton", "geodesic", "pair-inside", "pair-outside", "walks"]
@@ -29,17 +31,12 @@ STAGES = ["surface", "volume", "volume-delaunay-test", "skeleton", "geodesic", "
 
 def run_path(a, mesh, path):
     report = "%s.%s.json" % (mesh, path)
-    t0 = time.time()
-    r = subprocess.run([a.htloops, "loops", mesh, "--json", report, "--volume-complex", path, "-q"]
-                       + a.extra, capture_output=True, text=True)
-    wall = time.time() - t0
-    if r.returncode != 0:
-        return {"error": "htloops failed (exit %d): %s" % (r.returncode, r.stderr.strip())}
-    j = json.load(open(report))
-    stages = {}
-    for c in j["components"]:
-        for k, v in c.get("timings", {}).items():
-            stages[k] = stages.get(k, 0.0) + v
+    try:
+        j, stages, wall = bench_common.run_report(
+            [a.htloops, "loops", mesh, "--json", report, "--volume-complex", path, "-q"] + a.extra,
+            report)
+    except RuntimeError as e:
+        return {"error": str(e)}
     t = j["timings"]
     rows = {"read": t.get("read", 0), "validate": t.get("validate", 0)}
     for k in STAGES:
@@ -47,18 +44,13 @@ def run_path(a, mesh, path):
     rows["total (htloops)"] = t["total"]
     rows["wall clock (process)"] = wall
     vols = [c["volume"] for c in j["components"] if "volume" in c]
-    res = {"rows": rows, "json": j, "stderr": r.stderr.strip(),
+    res = {"rows": rows, "json": j,
            "method": ", ".join(sorted({v["method"] for v in vols})),
            "tets": sum(v["tets"] for v in vols), "peak": j.get("peak_rss_mb", 0),
            "loops": "%d handles, %d tunnels" % (sum(c["handles"] for c in j["components"]),
                                                 sum(c["tunnels"] for c in j["components"]))}
     if a.referee:
-        t0 = time.time()
-        v = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "..", "shared", "tools",
-                            "verify_loops.py"), mesh, report, "--quiet"], capture_output=True, text=True)
-        last = (v.stdout.strip().splitlines() or ["?"])[-1]
-        res["referee"] = "%s %s (%.0f s)" % ({0: "PASS", 1: "FAIL"}.get(v.returncode, "CANNOT VERIFY"),
-                                           last.replace("verify: ", ""), time.time() - t0)
+        res["referee"], res["referee_ok"] = bench_common.referee(mesh, report)
     return res
 
 

@@ -23,6 +23,8 @@ import sys
 import tempfile
 import time
 
+import bench_common  # noqa: E402 (beside this script)
+
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -80,17 +82,12 @@ STAGES = ["surface", "volume", "skeleton", "geodesic", "pair-inside", "pair-outs
 
 def run_path(a, vol, path):
     report, surf = "%s.%s.json" % (vol, path), "%s.%s.surf.ply" % (vol, path)
-    t0 = time.time()
-    r = subprocess.run([a.htloops, "loops", vol, "--iso", "0", "--json", report, "--write-surface",
-                        surf, "--volume-complex", path, "-q"] + a.extra, capture_output=True, text=True)
-    wall = time.time() - t0
-    if r.returncode != 0:
-        return {"error": "htloops failed (exit %d): %s" % (r.returncode, r.stderr.strip())}
-    j = json.load(open(report))
-    stages = {}
-    for c in j["components"]:
-        for k, v in c.get("timings", {}).items():
-            stages[k] = stages.get(k, 0.0) + v
+    try:
+        j, stages, wall = bench_common.run_report(
+            [a.htloops, "loops", vol, "--iso", "0", "--json", report, "--write-surface", surf,
+             "--volume-complex", path, "-q"] + a.extra, report)
+    except RuntimeError as e:
+        return {"error": str(e)}
     t = j["timings"]
     rows = {"read volume": t.get("read_volume", 0), "iso-surface": t.get("iso_surface", 0),
             "validate": t.get("validate", 0)}
@@ -104,13 +101,7 @@ def run_path(a, vol, path):
            "genera": sorted((c["genus"] for c in j["components"]), reverse=True),
            "tets": big.get("volume", {}).get("tets", 0), "peak": j.get("peak_rss_mb", 0)}
     if a.referee:
-        t0 = time.time()
-        v = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "..", "shared", "tools",
-                            "verify_loops.py"), surf, report, "--quiet"], capture_output=True, text=True)
-        last = (v.stdout.strip().splitlines() or ["?"])[-1]
-        res["referee"] = "%s %s (%.0f s)" % ({0: "PASS", 1: "FAIL"}.get(v.returncode, "CANNOT VERIFY"),
-                                           last.replace("verify: ", ""), time.time() - t0)
-        res["referee_ok"] = v.returncode == 0
+        res["referee"], res["referee_ok"] = bench_common.referee(surf, report)
     return res
 
 
