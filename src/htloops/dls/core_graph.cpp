@@ -448,6 +448,8 @@ struct MgfStats {
 // How far past its lower bound (Euclidean or landmark) a facet's medial geodesic value is
 // searched exactly.
 constexpr double kMgfReach = 3.0;
+// ... and within this many settled vertices per pair (a bounded cost per facet).
+constexpr std::int64_t kMgfSettle = 4096;
 
 // The medial geodesic function of every facet of both complexes: the geodesic distance on
 // the surface's edge graph between the surface vertices standing for its dual Delaunay
@@ -483,13 +485,15 @@ MgfStats medial_geodesic_keys(const ComponentMesh& cm, const SurfaceGraph& sg,
       const auto bound = [&](Index v) {
         return std::max(norm(sub(cm.points[v], pb)), landmarks.bound(v, b));
       };
-      // Exact up to kMgfReach x the pair's lower bound; beyond, that cap is the key. Such
-      // pairs (across a pot's interior, say) lie deep in the medial axis and collapse
-      // last either way; searching them out made the 1M-face Teapot take > 780 s.
+      // Exact within kMgfReach x the pair's lower bound and kMgfSettle settled vertices;
+      // beyond, the search's lower bound is the key. Such pairs (across a pot's interior,
+      // say) lie deep in the medial axis and collapse last either way; searching them out
+      // made the 1M-face Teapot take > 780 s.
       const double cap = kMgfReach * bound(a);
-      dist[i] = astar.run(a, b, bound, cap, &st.settled);
+      double reached = cap;
+      dist[i] = astar.run(a, b, bound, cap, &st.settled, kMgfSettle, &reached);
       if (!std::isfinite(dist[i])) {
-        dist[i] = cap;
+        dist[i] = std::min(cap, reached);
         ++st.capped;
       }
     }

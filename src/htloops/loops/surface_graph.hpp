@@ -129,10 +129,15 @@ class AStarSearch {
   explicit AStarSearch(const SurfaceGraph& g) : g_(g), state_(g.begin.size() - 1) {}
 
   // The distance from s to t, or +inf if it exceeds the radius; adds the vertices it
-  // settles to *settled, if given.
+  // settles to *settled, if given. With `max_settled`, a search that settles that many
+  // vertices without reaching t stops and returns +inf with *bound set to a lower bound of
+  // the distance (the smallest key left: every path not yet explored is at least as long).
   template <class LowerBound>
   double run(Index s, Index t, const LowerBound& h, double radius = kInfinity,
-             std::int64_t* settled = nullptr) {
+             std::int64_t* settled = nullptr,
+             std::int64_t max_settled = std::numeric_limits<std::int64_t>::max(),
+             double* bound = nullptr) {
+    std::int64_t count = 0;
     ++generation_;
     heap_.clear();
     set(s, 0.0);
@@ -143,8 +148,15 @@ class AStarSearch {
       heap_.pop_back();
       if (e.f > radius) break;
       if (e.g > get(e.v)) continue;  // stale entry (the heuristic is not evaluated again)
+      if (e.v == t) {
+        if (settled) ++*settled;
+        return e.g <= radius ? e.g : kInfinity;
+      }
+      if (count++ >= max_settled) {
+        if (bound) *bound = e.f;
+        return kInfinity;
+      }
       if (settled) ++*settled;
-      if (e.v == t) return e.g <= radius ? e.g : kInfinity;
       for (Index k = g_.begin[e.v]; k < g_.begin[e.v + 1]; ++k) {
         const Index w = g_.to[k];
         const double nd = e.g + g_.length[k];
