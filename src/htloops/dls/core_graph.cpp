@@ -449,7 +449,7 @@ struct MgfStats {
 // searched exactly.
 constexpr double kMgfReach = 3.0;
 // ... and within this many settled vertices per pair (a bounded cost per facet).
-constexpr std::int64_t kMgfSettle = 4096;
+constexpr std::int64_t kMgfSettle = 256;
 
 // The medial geodesic function of every facet of both complexes: the geodesic distance on
 // the surface's edge graph between the surface vertices standing for its dual Delaunay
