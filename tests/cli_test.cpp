@@ -153,6 +153,23 @@ TEST(Cli, ReportHasTheRefereeFormatAndPolylines) {
   EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
 }
 
+// The CLI executes itself once more with glibc's huge-page tunable (main.cpp): the report
+// says so, HTLOOPS_NO_HUGE_PAGES=1 turns it off, and the loops are the same either way.
+TEST(Cli, HugePagesChangeNoResult) {
+  const fs::path d = scratch();
+  const std::string mesh = data("good/vhacd__casting.off");
+  const CliRun on = run("loops -q " + mesh + " --json " + (d / "on.json").string());
+  ASSERT_EQ(on.code, 0) << on.err;
+  const std::string cmd = "HTLOOPS_NO_HUGE_PAGES=1 " + std::string(HTLOOPS_BINARY) + " loops -q " +
+                          mesh + " --json " + (d / "off.json").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto a = nlohmann::json::parse(slurp(d / "on.json"));
+  const auto b = nlohmann::json::parse(slurp(d / "off.json"));
+  EXPECT_TRUE(a["huge_pages"].get<bool>());
+  EXPECT_FALSE(b["huge_pages"].get<bool>());
+  EXPECT_EQ(a["loops"], b["loops"]);
+}
+
 TEST(Cli, FailedRunKeepsAnExistingOutput) {
   const fs::path json = scratch() / "keep.json";
   { std::ofstream(json) << "old"; }

@@ -2,9 +2,11 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -33,6 +35,14 @@ htloops::dls::CollapseOrder dls_collapse_order(const std::string& name) {
   if (name == "geodesic-euclidean-astar") return dls::CollapseOrder::GeodesicEuclideanAStar;
   if (name == "geodesic-dijkstra") return dls::CollapseOrder::GeodesicDijkstra;
   return dls::CollapseOrder::Geodesic;
+}
+
+// Whether the heap is backed by huge pages (main.cpp sets the glibc tunable).
+bool huge_pages_in_use() {
+  const char* t = std::getenv("GLIBC_TUNABLES");
+  const std::string tunables = t ? t : "";
+  const size_t at = tunables.find("glibc.malloc.hugetlb=");
+  return at != std::string::npos && tunables.compare(at, 22, "glibc.malloc.hugetlb=0") != 0;
 }
 
 double peak_rss_mb() {
@@ -211,6 +221,7 @@ int run_loops(const LoopsArgs& a) {
 
   info.seconds["total"] = since(start);
   info.peak_rss_mb = peak_rss_mb();
+  info.huge_pages = huge_pages_in_use();
   if (!a.write_surface.empty())
     write_file_atomically(a.write_surface, encode_mesh(surface.mesh, extension_of(a.write_surface)));
   if (!a.json.empty()) {

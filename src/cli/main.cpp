@@ -1,13 +1,40 @@
 // htloops: handle and tunnel loops of closed surfaces. The CLI parses options, calls the
 // library, prints; errors are one line `htloops: ...` with the error class's exit code.
 // Each subcommand lives in its own file (cli/*_command.cpp) and registers itself here.
+#include <unistd.h>
+
+#include <cstdlib>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "cli/command.hpp"
 #include "htloops/core/errors.hpp"
 
+namespace {
+
+// A large surface faults in gigabytes, 4 KB at a time: at a million faces about a million
+// page faults, several seconds of system time on a virtual machine (TetGen's child and the
+// complex, skeleton and matrices that follow). glibc backs its heap with transparent huge
+// pages when its tunable glibc.malloc.hugetlb=1 says so (THP mode "madvise", Debian's
+// default); tunables are read at start-up only, so the CLI executes itself once more with
+// it set. The results are the same; HTLOOPS_NO_HUGE_PAGES=1 turns this off. A tunable the
+// user set already is left as it is; if the exec fails, the run goes on without.
+void use_huge_pages(char** argv) {
+  const char* off = std::getenv("HTLOOPS_NO_HUGE_PAGES");
+  if (off && *off && std::string(off) != "0") return;
+  const char* given = std::getenv("GLIBC_TUNABLES");
+  std::string tunables = given ? given : "";
+  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  use_huge_pages(argv);
   CLI::App app{"htloops: handle and tunnel loops of closed triangle meshes"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {

@@ -160,13 +160,17 @@ class AStarSearch {
       for (Index k = g_.begin[e.v]; k < g_.begin[e.v + 1]; ++k) {
         const Index w = g_.to[k];
         const double nd = e.g + g_.length[k];
-        if (nd < get(w)) {
-          const double fw = nd + h(w);
-          if (fw > radius) continue;
-          set(w, nd);
-          heap_.push_back({fw, nd, w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        State& sw = state_[w];
+        if (sw.stamp != generation_) {  // first reached: its bound, once per search
+          sw = {kInfinity, h(w), generation_};
+        } else if (nd >= sw.dist) {
+          continue;
         }
+        const double fw = nd + sw.h;
+        if (fw > radius) continue;
+        sw.dist = nd;
+        heap_.push_back({fw, nd, w});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
       }
     }
     return kInfinity;
@@ -175,6 +179,7 @@ class AStarSearch {
  private:
   struct State {
     double dist = kInfinity;
+    double h = 0;  // the lower bound to the target, evaluated when first reached
     std::uint32_t stamp = 0;
   };
   // Heap entries carry g, so that a popped entry is recognised as stale without the
@@ -185,7 +190,7 @@ class AStarSearch {
     bool operator>(const Entry& o) const { return f > o.f || (f == o.f && v > o.v); }
   };
   double get(Index v) const { return state_[v].stamp == generation_ ? state_[v].dist : kInfinity; }
-  void set(Index v, double d) { state_[v] = {d, generation_}; }
+  void set(Index v, double d) { state_[v] = {d, 0.0, generation_}; }
   const SurfaceGraph& g_;
   std::vector<State> state_;
   std::uint32_t generation_ = 0;

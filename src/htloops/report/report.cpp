@@ -89,6 +89,7 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
   report["loops"] = loops;
   report["timings"] = info.seconds;
   report["peak_rss_mb"] = info.peak_rss_mb;
+  report["huge_pages"] = info.huge_pages;
   return report;
 }
 

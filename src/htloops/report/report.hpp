@@ -17,6 +17,7 @@ struct RunInfo {
   std::string engine = "hantun";
   std::map<std::string, double> seconds;  // read, validate, loops, total
   double peak_rss_mb = 0;
+  bool huge_pages = false;  // glibc backed the heap with transparent huge pages
 };
 
 double bounding_box_diagonal(const Surface& surface);
