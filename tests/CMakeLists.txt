@@ -70,3 +70,9 @@ endforeach()
 add_test(NAME delaunay.generated
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/delaunay_referee.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_delaunay_surface> ${CMAKE_BINARY_DIR}/delaunay-out)
+
+# Figure 4 of the DLS paper (tools/gen_knotty_solid.cpp): a box with a knotted tunnel and
+# the knotty cup. DLS must refuse (exit 17, one line), HanTun's loops must pass the referee.
+add_test(NAME dls.knotty
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_knotty.sh $<TARGET_FILE:htloops>
+                 $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-knotty-out)
