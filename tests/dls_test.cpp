@@ -20,6 +20,7 @@
 #include "htloops/loops/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"
+#include "../tools/knotty_solid.hpp"
 
 namespace htloops {
 namespace {
@@ -482,6 +483,32 @@ TEST(DlsGenerate, RefusesTheKnottedTube) {
     FAIL() << "a trefoil tube was answered";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::NotGraphRetractable) << e.what();
+  }
+}
+
+TEST(DlsCoreGraphs, RefusesTheKnottedTunnelAndTheKnottyCup) {
+  // Figure 4 of the paper (tools/knotty_solid.hpp, as tests/dls_knotty.sh makes them): a box
+  // with a knotted tunnel (genus 1) and the knotty cup (genus 2). The inside is a knot
+  // complement (with a handle attached, for the cup), whose Voronoi complex must not
+  // collapse to a graph; the engine refuses at the surface vertices, without denser samples.
+  for (const bool cup : {false, true}) {
+    const std::string name = cup ? "knotty cup" : "knotted tunnel";
+    const Surface s = validate_surface(knotty::make_knotty_solid(cup, cup ? 0.22 : 0.2), name);
+    ASSERT_EQ(s.components.size(), 1u) << name;
+    ASSERT_EQ(s.components[0].genus, cup ? 2 : 1) << name;
+    const dls::CoreGraphs g = dls::compute_core_graphs(s, 0);
+    EXPECT_EQ(g.sample_level, 0) << name;
+    EXPECT_GT(g.inside.facets_left, 0) << name;
+    EXPECT_EQ(g.inside.pockets_punctured, 0) << name;
+    EXPECT_NE(g.problem.find("the inside Voronoi 2-complex does not collapse to a graph"),
+              std::string::npos)
+        << name << ": " << g.problem;
+    EXPECT_TRUE(g.knot_linking.empty()) << name;
+    // Not asserted (a sampling artefact, docs/design.md): at these spacings the cup's outside
+    // complex, which should not collapse either, does (cycle rank 23 at h = 0.22).
+    std::printf("%s: inside %d of %d facets left; outside %d left, cycle rank %d\n", name.c_str(),
+                g.inside.facets_left, g.inside.complex_facets, g.outside.facets_left,
+                g.outside.cycle_rank);
   }
 }
 
