@@ -2,8 +2,11 @@
 """Scaling benchmark: one model (a genus-2 chain of tori by marching tetrahedra, from
 ../shared/tools/gen_meshes.py) at about 10k, 100k and 1M faces; htloops on each.
 
-usage: bench/scaling.py [--htloops build/htloops] [--sizes 10000 100000 1000000]
+usage: bench/scaling.py [--htloops build/htloops] [--sizes 10000 100000 1000000] [--repeat 3]
 
+Each size runs --repeat times; the row is the run of median total (TetGen's time at a
+million faces varies by +-20% between identical runs on the 2-core machine), and the last
+column lists every run's total.
 Prints one row per size: faces, seconds per stage, total, microseconds per face,
 that divided by log2(faces) (flat or falling = time per face grows no faster than log n),
 peak memory, and the loop lengths. Not a test: nothing here asserts.
@@ -28,11 +31,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
     ap.add_argument("--sizes", type=int, nargs="*", default=[10000, 100000, 1000000])
+    ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
     stages = ["read", "validate", "surface", "volume", "skeleton", "geodesic", "pair-inside",
               "pair-outside", "walks"]
     header = ["faces", "g"] + stages + ["total s", "us/face", "us/face/log2 n", "peak MB",
-                                         "handles", "tunnels"]
+                                         "handles", "tunnels", "totals of all runs"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     with tempfile.TemporaryDirectory() as d:
@@ -42,12 +46,18 @@ def main():
             mesh = os.path.join(d, "chain_%d.ply" % len(F))
             gen_meshes.write_ply(mesh, V, F)
             report = mesh + ".json"
-            r = subprocess.run([a.htloops, "loops", mesh, "--json", report, "-q"],
-                               capture_output=True, text=True)
+            runs = []
+            for i in range(a.repeat):
+                r = subprocess.run([a.htloops, "loops", mesh, "--json", report, "-q"],
+                                   capture_output=True, text=True)
+                if r.returncode != 0:
+                    break
+                runs.append(json.load(open(report)))
             if r.returncode != 0:
                 print("| %d | htloops exit %d: %s |" % (len(F), r.returncode, r.stderr.strip()))
                 continue
-            j = json.load(open(report))
+            runs.sort(key=lambda j: j["timings"]["total"])
+            j = runs[len(runs) // 2]
             s = {}
             for c in j["components"]:
                 for k, v in c.get("timings", {}).items():
@@ -60,7 +70,8 @@ def main():
                 "%.2f" % total, "%.2f" % us, "%.3f" % (us / math.log2(n)),
                 "%.0f" % j["peak_rss_mb"],
                 "%.4g" % sum(c["handle_length"] for c in j["components"]),
-                "%.4g" % sum(c["tunnel_length"] for c in j["components"])]
+                "%.4g" % sum(c["tunnel_length"] for c in j["components"]),
+                " ".join("%.2f" % r["timings"]["total"] for r in runs)]
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 
