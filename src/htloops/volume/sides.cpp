@@ -15,17 +15,24 @@ void label_sides(VolumeComplex& k, const std::vector<Triangle>& triangles,
     throw Error(ErrorKind::Internal, name + ": volume complex without tet neighbours");
   const SurfaceTriangleLookup lookup(triangles, n);
 
-  // Every surface triangle must be exactly one interior face of K.
+  // Every surface triangle must be exactly one interior face of K. Each face is looked up
+  // once, from its smaller tet, and marked in both tets.
   std::vector<Index> found(triangles.size(), 0);
+  k.surface_faces.assign(nt, 0);
   for (Index t = 0; t < nt; ++t)
     for (int i = 0; i < 4; ++i) {
       const Index u = k.neighbors[t][i];
-      if (u != -1 && u < t) continue;  // count each face once, from its smaller tet
+      if (u != -1 && u < t) continue;
       const Index s = lookup.find(face_of_tet(k.tets[t], i));
       if (s < 0) continue;
       if (u == -1)
         throw Error(ErrorKind::Internal, name + ": a surface triangle lies on the box hull");
       ++found[s];
+      k.surface_faces[t] |= static_cast<std::uint8_t>(1u << i);
+      int j = 0;
+      while (j < 4 && k.neighbors[u][j] != t) ++j;
+      if (j == 4) throw Error(ErrorKind::Internal, name + ": tet neighbours are not symmetric");
+      k.surface_faces[u] |= static_cast<std::uint8_t>(1u << j);
     }
   Index missing = 0, first = -1;
   for (size_t s = 0; s < found.size(); ++s)
@@ -57,7 +64,7 @@ void label_sides(VolumeComplex& k, const std::vector<Triangle>& triangles,
           throw Error(ErrorKind::Internal, name + ": a tet on the box hull is labelled inside");
         continue;
       }
-      const bool crossing = lookup.find(face_of_tet(k.tets[t], i)) >= 0;
+      const bool crossing = (k.surface_faces[t] >> i) & 1;
       const std::int8_t side = static_cast<std::int8_t>(k.inside[t] ^ (crossing ? 1 : 0));
       if (k.inside[u] == -1) {
         k.inside[u] = side;

@@ -54,14 +54,15 @@ Skeleton build_skeleton(const VolumeComplex& k, const ComponentMesh& mesh) {
     s.edge_side[ke] = kSurface;
   }
 
-  const SurfaceTriangleLookup lookup(mesh.triangles, mesh.num_vertices());
   const Index nt = static_cast<Index>(k.tets.size());
+  if (k.surface_faces.size() != k.tets.size())
+    throw Error(ErrorKind::Internal, "a volume complex without its surface faces (label_sides)");
   for (Index t = 0; t < nt; ++t)
     for (int i = 0; i < 4; ++i) {
       const Index u = k.neighbors[t][i];
       if (u != -1 && u < t) continue;
+      if ((k.surface_faces[t] >> i) & 1) continue;
       const Triangle f = face_of_tet(k.tets[t], i);
-      if (lookup.find(f) >= 0) continue;
       const std::int8_t side = k.inside[t];
       SkeletonTriangle tri{{s.find_edge(f[0], f[1]), s.find_edge(f[1], f[2]),
                             s.find_edge(f[0], f[2])},

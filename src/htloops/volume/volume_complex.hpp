@@ -22,6 +22,9 @@ struct VolumeComplex {
   // 1 for tets inside the surface, 0 outside. From adjacency alone: crossing a surface
   // triangle flips the side, and the tets on the box hull are outside.
   std::vector<std::int8_t> inside;
+  // Bit i of surface_faces[t]: the face opposite tets[t][i] is a surface triangle. Set with
+  // `inside` by label_sides, so that later passes need no triangle lookups.
+  std::vector<std::uint8_t> surface_faces;
   std::string method;       // how K was built, e.g. "tetgen -pYMQFO0zJn"
   int attempts = 0;         // tetgen runs it took
   std::vector<std::string> notes;  // what failed before (for the report and stderr)
