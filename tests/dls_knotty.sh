@@ -10,6 +10,19 @@ htloops=$1 gen=$2 out=$3
 referee=$(cd "$(dirname "$0")/../../shared/tools" && pwd)/verify_loops.py
 rm -rf "$out" && mkdir -p "$out"
 fail=0
+reason="the inside Voronoi 2-complex does not collapse to a graph"
+# expect_refusal SHAPE WHAT TAIL COMMAND...: COMMAND exits 17 with one stderr line that
+# names $reason and matches TAIL.
+expect_refusal() {
+  local shape=$1 what=$2 tail=$3; shift 3
+  local err="$out/$shape.${what// /_}.err"
+  "$@" > /dev/null 2> "$err"; local got=$?
+  if [[ $got == 17 && $(wc -l < "$err") == 1 ]] && grep -q "$reason" "$err" && grep -q "$tail" "$err"; then
+    echo "ok   $shape: $what refused: $(cat "$err")"
+  else
+    echo "FAIL $shape: $what exit $got (want 17): $(cat "$err")"; fail=1
+  fi
+}
 # shape, grid spacing, genus. At these spacings the outside complex of the cup still
 # collapses to a graph (a sampling artefact, see docs/design.md), so the refusal names the
 # inside only; it is the inside's non-collapse that is checked on both.
@@ -20,16 +33,9 @@ for case in tunnel:0.2:1 cup:0.22:2; do
     echo "FAIL $shape: gen_knotty_solid: $(cat "$out/$shape.gen")"; fail=1; continue
   fi
   echo "ok   $(cat "$out/$shape.gen")"
-  reason="the inside Voronoi 2-complex does not collapse to a graph"
   # DLS loops: refused.
-  "$htloops" loops "$mesh" --engine dls -q > /dev/null 2> "$out/$shape.dls-loops.err"; got=$?
-  if [[ $got == 17 && $(wc -l < "$out/$shape.dls-loops.err") == 1 ]] &&
-     grep -q "$reason" "$out/$shape.dls-loops.err" &&
-     grep -q "not graph-retractable; use the hantun engine$" "$out/$shape.dls-loops.err"; then
-    echo "ok   $shape: loops --engine dls refused: $(cat "$out/$shape.dls-loops.err")"
-  else
-    echo "FAIL $shape: loops --engine dls exit $got (want 17): $(cat "$out/$shape.dls-loops.err")"; fail=1
-  fi
+  expect_refusal "$shape" "loops --engine dls" "not graph-retractable; use the hantun engine$" \
+    "$htloops" loops "$mesh" --engine dls -q
   # HanTun loops: g handles and g tunnels, passed by the referee.
   if "$htloops" loops "$mesh" -q --json "$out/$shape.loops.json" > /dev/null 2> "$out/$shape.loops.err" &&
      /usr/bin/python3 - "$out/$shape.loops.json" "$g" <<'PY'
@@ -48,13 +54,7 @@ PY
     echo "FAIL $shape: hantun loops: $(cat "$out/$shape.loops.err") (want $g handles, $g tunnels)"; fail=1
   fi
   # DLS classify of those loops: refused the same way.
-  "$htloops" classify "$mesh" "$out/$shape.loops.json" --engine dls -q > /dev/null 2> "$out/$shape.dls-classify.err"; got=$?
-  if [[ $got == 17 && $(wc -l < "$out/$shape.dls-classify.err") == 1 ]] &&
-     grep -q "$reason" "$out/$shape.dls-classify.err" &&
-     grep -q "not graph-retractable" "$out/$shape.dls-classify.err"; then
-    echo "ok   $shape: classify --engine dls refused: $(cat "$out/$shape.dls-classify.err")"
-  else
-    echo "FAIL $shape: classify --engine dls exit $got (want 17): $(cat "$out/$shape.dls-classify.err")"; fail=1
-  fi
+  expect_refusal "$shape" "classify --engine dls" "not graph-retractable" \
+    "$htloops" classify "$mesh" "$out/$shape.loops.json" --engine dls -q
 done
 exit $fail
