@@ -13,6 +13,7 @@ namespace {
 nlohmann::json core_graph_json(const htloops::dls::CoreGraph& g) {
   return {{"complex_vertices", g.complex_vertices}, {"complex_edges", g.complex_edges},
           {"complex_facets", g.complex_facets},     {"facets_left", g.facets_left}, {"pockets_punctured", g.pockets_punctured},
+          {"facets_pierced", g.facets_pierced},
           {"skeleton_vertices", g.skeleton_vertices}, {"skeleton_edges", g.skeleton_edges},
           {"nodes", g.nodes},                       {"graph_edges", g.graph_edges},
           {"cycle_rank", g.cycle_rank},             {"knots", g.knots.size()}};

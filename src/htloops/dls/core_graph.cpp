@@ -552,7 +552,7 @@ MgfStats medial_geodesic_keys(const ComponentMesh& cm, const SurfaceGraph& sg,
 CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
                    const LandmarkTable& landmarks, const Tree& tree, const SideOf& side_of,
                    const std::vector<Point>& samples, const std::vector<Index>& rep, bool strict,
-                   CollapseOrder order) {
+                   CollapseOrder order, bool check_facets) {
   CoreGraphs out;
   out.genus = cm.genus;
   const Index n = static_cast<Index>(samples.size());
@@ -663,9 +663,62 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
     }
   }
 
-  // Voronoi facets: duals of finite Delaunay edges, on a side if all their edges are.
+  // Voronoi facets: duals of finite Delaunay edges, on a side if all their edges are and
+  // the facet itself misses the surface (a thin tube or wall can pierce a facet without
+  // touching its edges; such a facet spans a hole of its side and would kill the cycle
+  // around it). The facet is tested as a fan of triangles over its Voronoi vertices; a
+  // facet through infinity is cut far out (beyond the routing sphere, where it misses the
+  // surface): its rays go out to distance T, with one more point on their bisector.
+  double far_radius = routing.rho;
+  for (Index v = 0; v < inf; ++v)
+    if (vor.side[v] != kNone) far_radius = std::max(far_radius, norm(sub(vor.centre[v], routing.centre)));
+  const double far_t = 4 * (routing.rho + far_radius);
+  std::vector<Index> ring_vertex;
+  std::vector<Point> polygon;
+  auto facet_misses_surface = [&](const std::vector<Index>& ring) {
+    // ring_vertex[k]: the Voronoi vertex before ring edge k; ring edges run around the facet.
+    polygon.clear();
+    const size_t m = ring.size();
+    for (size_t k = 0; k < m; ++k) {
+      const Index v = ring_vertex[k];
+      if (v != inf) {
+        polygon.push_back(vor.centre[v]);
+        continue;
+      }
+      // v is infinity: ring edge k-1 is the ray from a, ring edge k the ray to b.
+      const VEdge& ra = vor.edges[ring[(k + m - 1) % m]];
+      const VEdge& rb = vor.edges[ring[k]];
+      if (ra.b != inf || rb.b != inf) return true;  // not a facet through infinity: keep as before
+      const Point& a = vor.centre[ra.a];
+      const Point& b = vor.centre[rb.a];
+      Point da = sub(ra.exit, a), db = sub(rb.exit, b);
+      const double la = norm(da), lb = norm(db);
+      if (!(la > 0) || !(lb > 0)) return true;
+      for (int i = 0; i < 3; ++i) {
+        da[i] /= la;
+        db[i] /= lb;
+      }
+      polygon.push_back({a[0] + far_t * da[0], a[1] + far_t * da[1], a[2] + far_t * da[2]});
+      Point u = {da[0] + db[0], da[1] + db[1], da[2] + db[2]};
+      const double lu = norm(u);
+      if (lu > 1e-6) {
+        polygon.push_back({(a[0] + b[0]) / 2 + far_t * u[0] / lu, (a[1] + b[1]) / 2 + far_t * u[1] / lu,
+                           (a[2] + b[2]) / 2 + far_t * u[2] / lu});
+      }
+      polygon.push_back({b[0] + far_t * db[0], b[1] + far_t * db[1], b[2] + far_t * db[2]});
+    }
+    auto kp = [](const Point& p) { return KPoint(p[0], p[1], p[2]); };
+    const KPoint p0 = kp(polygon[0]);
+    for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+      const KPoint p1 = kp(polygon[i]), p2 = kp(polygon[i + 1]);
+      if (CGAL::collinear(p0, p1, p2)) continue;  // its points are on the other triangles' sides
+      if (tree.do_intersect(KTriangle(p0, p1, p2))) return false;
+    }
+    return true;
+  };
   for (auto de = dt.finite_edges_begin(); de != dt.finite_edges_end(); ++de) {
     std::vector<Index> ring;
+    ring_vertex.clear();
     int s = -1;
     bool ok = true;
     auto circ = dt.incident_cells(*de), done = circ;
@@ -682,8 +735,13 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
       }
       s = ve.side;
       ring.push_back(e);
+      ring_vertex.push_back(cell_vertex[static_cast<size_t>(c->info())]);
     } while (circ != done);
     if (!ok || s < 0 || ring.size() < 2) continue;
+    if (check_facets && !facet_misses_surface(ring)) {
+      ++(s == kInside ? out.inside : out.outside).facets_pierced;
+      continue;
+    }
     auto& F = vor.facets[s];
     F.edges.insert(F.edges.end(), ring.begin(), ring.end());
     F.begin.push_back(static_cast<Index>(F.edges.size()));
@@ -832,10 +890,146 @@ void refine_samples(const ComponentMesh& cm, int level, std::vector<Point>& samp
       }
 }
 
+// Local thickness of the solid and of the space around it at each triangle: the distance
+// along the normal, both ways, to the first other triangle hit, from the centroid and from
+// the points halfway between it and each corner (the smallest of these; infinity if every
+// ray escapes). The sampling theorems the paper relies on need samples dense relative to
+// the local feature size, which is at most half this thickness.
+std::vector<double> triangle_thickness(const ComponentMesh& cm, const Tree& tree) {
+  std::vector<double> out(cm.triangles.size(), kInfinity);
+  using Ray = Kernel::Ray_3;
+  using Face = Mesh::Face_index;
+  for (size_t t = 0; t < cm.triangles.size(); ++t) {
+    const Point& a = cm.points[cm.triangles[t][0]];
+    const Point& b = cm.points[cm.triangles[t][1]];
+    const Point& c = cm.points[cm.triangles[t][2]];
+    const Point u = sub(b, a), w = sub(c, a);
+    const Point n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    if (!(norm(n) > 0)) continue;
+    const Point g = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+    const Face self(static_cast<Mesh::size_type>(t));
+    const auto skip = [&](Face f) { return f == self; };
+    for (const Point* corner : {&g, &a, &b, &c}) {
+      const Point o = {(g[0] + (*corner)[0]) / 2, (g[1] + (*corner)[1]) / 2, (g[2] + (*corner)[2]) / 2};
+      const KPoint ko(o[0], o[1], o[2]);
+      for (double sgn : {1.0, -1.0}) {
+        const Ray ray(ko, Kernel::Vector_3(sgn * n[0], sgn * n[1], sgn * n[2]));
+        const auto hit = tree.first_intersection(ray, skip);
+        if (!hit) continue;
+        if (const KPoint* p = boost::get<KPoint>(&hit->first))
+          out[t] = std::min(out[t], norm(sub(to_point(*p), o)));
+        else if (const KSegment* sgm = boost::get<KSegment>(&hit->first))
+          out[t] = std::min(out[t], norm(sub(to_point(sgm->source()), o)));
+      }
+    }
+  }
+  return out;
+}
+
+// Sample level kAdaptiveLevel: the uniform level kAdaptiveBase plus, on every triangle
+// whose longest edge exceeds kThinSpacing x its thickness, its bisection down to that
+// spacing and the mirror points of those samples across the thin wall or gap.
+constexpr int kAdaptiveLevel = 3;
+constexpr int kAdaptiveBase = 2;
+constexpr double kThinSpacing = 4.0;
+
+// Adaptive samples: the uniform level `base` everywhere, and where the surface is thin
+// next to a triangle (spacing > kThinSpacing x its thickness) the vertices of its longest-
+// edge bisection down to edges of at most that length (about 2 area / spacing^2 points,
+// also on slivers). Midpoints are computed from the edge's ends in a fixed order, so a
+// shared edge bisected from both sides gives the same points; duplicates are dropped.
+void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vector<double>& thickness, int base,
+                      std::vector<Point>& samples, std::vector<Index>& rep,
+                      Index& refined) {
+  std::vector<Point> verts;  // the bisection's vertices of one triangle
+  refine_samples(cm, base, samples, rep);
+  refined = 0;
+  std::map<Point, Index> seen;
+  for (size_t i = 0; i < samples.size(); ++i) seen.emplace(samples[i], static_cast<Index>(i));
+  auto d2 = [](const Point& p, const Point& q) {
+    const Point d = sub(p, q);
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  };
+  struct Tri {
+    Point p[3];
+  };
+  std::vector<Tri> stack;
+  for (size_t t = 0; t < cm.triangles.size(); ++t) {
+    if (!std::isfinite(thickness[t])) continue;
+    const double s = kThinSpacing * thickness[t];
+    const Triangle& tr = cm.triangles[t];
+    const Point& a = cm.points[tr[0]];
+    const Point& b = cm.points[tr[1]];
+    const Point& c = cm.points[tr[2]];
+    if (std::max({d2(a, b), d2(b, c), d2(c, a)}) <= s * s) continue;
+    ++refined;
+    verts.assign({a, b, c});
+    stack.assign(1, Tri{{a, b, c}});
+    while (!stack.empty()) {
+      const Tri x = stack.back();
+      stack.pop_back();
+      int k = 0;  // the longest edge: p[k] p[k+1]
+      double best = -1;
+      for (int i = 0; i < 3; ++i)
+        if (const double l = d2(x.p[i], x.p[(i + 1) % 3]); l > best) {
+          best = l;
+          k = i;
+        }
+      if (best <= s * s) continue;
+      const Point& p = x.p[k];
+      const Point& q = x.p[(k + 1) % 3];
+      const Point& r = x.p[(k + 2) % 3];
+      const Point& lo = p < q ? p : q;
+      const Point& hi = p < q ? q : p;
+      const Point m = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+      verts.push_back(m);
+      if (seen.emplace(m, static_cast<Index>(samples.size())).second) {
+        samples.push_back(m);
+        // the nearest corner of the input triangle stands for it in geodesic sizes
+        Index nearest = tr[0];
+        for (Index v : tr)
+          if (d2(cm.points[v], m) < d2(cm.points[nearest], m)) nearest = v;
+        rep.push_back(nearest);
+      }
+      stack.push_back(Tri{{p, m, r}});
+      stack.push_back(Tri{{m, q, r}});
+    }
+    // Mirror points: each vertex, moved 1% towards the centroid (strictly inside the
+    // triangle), projected along the normal both ways onto the first other triangle within
+    // the spacing: samples facing each other across a thin wall or gap, so that the
+    // Delaunay tets spanning it have their circumcentres in it.
+    const Point u = sub(b, a), w = sub(c, a);
+    const Point n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const Point g = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+    const Mesh::Face_index self(static_cast<Mesh::size_type>(t));
+    const auto skip = [&](Mesh::Face_index f) { return f == self; };
+    for (const Point& v : verts) {
+      const Point o = {0.99 * v[0] + 0.01 * g[0], 0.99 * v[1] + 0.01 * g[1], 0.99 * v[2] + 0.01 * g[2]};
+      for (double sgn : {1.0, -1.0}) {
+        const Kernel::Ray_3 ray(KPoint(o[0], o[1], o[2]), Kernel::Vector_3(sgn * n[0], sgn * n[1], sgn * n[2]));
+        const auto hit = tree.first_intersection(ray, skip);
+        if (!hit) continue;
+        const KPoint* hp = boost::get<KPoint>(&hit->first);
+        if (!hp) continue;
+        const Point h = to_point(*hp);
+        if (d2(h, o) > s * s) continue;
+        if (!seen.emplace(h, static_cast<Index>(samples.size())).second) continue;
+        samples.push_back(h);
+        const Triangle& ht = cm.triangles[static_cast<size_t>(hit->second)];
+        Index nearest = ht[0];
+        for (Index x : ht)
+          if (d2(cm.points[x], h) < d2(cm.points[nearest], h)) nearest = x;
+        rep.push_back(nearest);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level,
-                               bool strict, CollapseOrder order, int min_level) {
+                               bool strict, CollapseOrder order, int min_level,
+                               bool pierce_test) {
   const ComponentMesh cm = extract_component(surface, component);
   // The surface for point location and segment tests.
   Mesh mesh;
@@ -855,14 +1049,25 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
   CoreGraphs out;
   std::vector<std::string> tried;
   std::map<std::string, double> seconds;  // summed over the levels tried
-  for (int level = min_level; level <= max_level; ++level) {
+  for (int level = min_level; level <= std::min(max_level, kAdaptiveLevel); ++level) {
+    Index thin_triangles = 0;
+    double thin_seconds = 0;
     std::vector<Point> samples;
     std::vector<Index> rep;
-    refine_samples(cm, level, samples, rep);
-    out = attempt(cm, sg, landmarks, tree, side_of, samples, rep, strict, order);
+    if (level < kAdaptiveLevel) {
+      refine_samples(cm, level, samples, rep);
+    } else {
+      const auto tt = Clock::now();
+      const std::vector<double> thickness = triangle_thickness(cm, tree);
+      adaptive_samples(cm, tree, thickness, kAdaptiveBase, samples, rep, thin_triangles);
+      thin_seconds = since(tt);
+    }
+    out = attempt(cm, sg, landmarks, tree, side_of, samples, rep, strict, order, pierce_test);
     out.component = component;
     out.sample_level = level;
     out.samples = static_cast<Index>(samples.size());
+    out.thin_triangles = thin_triangles;
+    if (level == kAdaptiveLevel) out.seconds["thin_samples"] = thin_seconds;
     for (const auto& [k, v] : out.seconds) seconds[k] += v;
     if (out.problem.empty()) break;
     tried.push_back("with " + std::to_string(samples.size()) + " samples: " + out.problem);

@@ -36,6 +36,7 @@ struct CoreGraph {
   Index complex_vertices = 0, complex_edges = 0, complex_facets = 0;
   Index facets_left = 0;          // facets no collapse removed (0 on success)
   Index pockets_punctured = 0;    // closed 2-cycles met when stuck, one facet removed each
+  Index facets_pierced = 0;       // facets whose edges are on this side but the surface crosses them
   Index skeleton_vertices = 0, skeleton_edges = 0;  // after collapsing free edges
   Index nodes = 0, graph_edges = 0;  // the graph: nodes of degree > 2 and chains between them
   Index graph_components = 0;
@@ -50,7 +51,11 @@ struct CoreGraph {
 struct CoreGraphs {
   Index component = 0;
   int genus = 0;
-  int sample_level = 0;          // 0: the surface vertices; L: each triangle split 4^L ways
+  // 0: the surface vertices; 1, 2: each triangle split 4^L ways; 3: level 2 plus, on
+  // triangles next to a thin wall or gap (longest edge > 4x the thickness along the
+  // normal), a finer bisection and the mirror points of its samples across the gap.
+  int sample_level = 0;
+  Index thin_triangles = 0;      // level 3: the triangles refined and mirrored
   Index samples = 0;             // points of the Delaunay triangulation
   Index delaunay_tets = 0;
   Index voronoi_inside = 0, voronoi_outside = 0, voronoi_on_surface = 0;  // Voronoi vertices
@@ -70,14 +75,17 @@ struct CoreGraphs {
 
 // Tries the surface vertices, then denser samples of the surface (levels 1..max_level,
 // from min_level:
-// the points of barycentric coordinates (i,j,k)/2^L of every triangle) until the knots are
-// certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
+// the points of barycentric coordinates (i,j,k)/2^L of every triangle; level 3: level 2
+// plus samples across thin walls, see sample_level) until the knots are certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
 // a non-empty `problem` instead, saying what each level found.
 // strict: the paper's condition, cycle rank == g on both sides. Otherwise a larger cycle
 // rank is allowed, and g knots per side are chosen whose g x g linking matrix is unimodular.
-CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 2,
+// pierce_test: a facet all of whose edges are on a side is kept only if the surface misses
+// it too (a fan of exact triangle tests; off by default: on cheese no inside facet is
+// pierced and the pierced outside facets are exactly the punctured pockets).
+CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 3,
                                bool strict = false,
                                CollapseOrder order = CollapseOrder::Geodesic,
-                               int min_level = 0);
+                               int min_level = 0, bool pierce_test = false);
 
 }  // namespace htloops::dls

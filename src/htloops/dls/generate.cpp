@@ -160,7 +160,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const CoreGraphs g = compute_core_graphs(surface, sc.id, 2, false, order);
+    const CoreGraphs g = compute_core_graphs(surface, sc.id, 3, false, order);
     if (!g.problem.empty())
       throw Error(ErrorKind::NotGraphRetractable,
                   name + ": component " + std::to_string(sc.id) + " (genus " +
