@@ -6,6 +6,7 @@
 #include <functional>
 #include <iterator>
 #include <queue>
+#include <random>
 #include <sstream>
 #include <tuple>
 
@@ -954,6 +955,8 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
     Point p[3];
   };
   std::vector<Tri> stack;
+  std::mt19937_64 jitter(0x7417);
+  std::uniform_real_distribution<double> unit01(0.0, 1.0);
   for (size_t t = 0; t < cm.triangles.size(); ++t) {
     if (!std::isfinite(thickness[t])) continue;
     const double s = kThinSpacing * thickness[t];
@@ -1003,10 +1006,21 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
     const Point g = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
     const Mesh::Face_index self(static_cast<Mesh::size_type>(t));
     const auto skip = [&](Mesh::Face_index f) { return f == self; };
+    // The rays lean by a pseudo-random tangent of 0.25 (deterministic): with rays exactly
+    // along the normal, two mirror pairs of one triangle are four coplanar (cocircular)
+    // points, and the flat Delaunay tets on them have circumcentres far away.
+    const double nl = norm(n), ul = norm(u);
+    const Point e1 = {u[0] / ul, u[1] / ul, u[2] / ul};
+    const Point e2 = {(n[1] * e1[2] - n[2] * e1[1]) / nl, (n[2] * e1[0] - n[0] * e1[2]) / nl,
+                      (n[0] * e1[1] - n[1] * e1[0]) / nl};
     for (const Point& v : verts) {
       const Point o = {0.99 * v[0] + 0.01 * g[0], 0.99 * v[1] + 0.01 * g[1], 0.99 * v[2] + 0.01 * g[2]};
       for (double sgn : {1.0, -1.0}) {
-        const Kernel::Ray_3 ray(KPoint(o[0], o[1], o[2]), Kernel::Vector_3(sgn * n[0], sgn * n[1], sgn * n[2]));
+        const double th = 2 * std::acos(-1.0) * unit01(jitter);
+        double dir[3];
+        for (int k = 0; k < 3; ++k)
+          dir[k] = sgn * n[k] / nl + 0.25 * (std::cos(th) * e1[k] + std::sin(th) * e2[k]);
+        const Kernel::Ray_3 ray(KPoint(o[0], o[1], o[2]), Kernel::Vector_3(dir[0], dir[1], dir[2]));
         const auto hit = tree.first_intersection(ray, skip);
         if (!hit) continue;
         const KPoint* hp = boost::get<KPoint>(&hit->first);
