@@ -52,7 +52,8 @@ set_tests_properties(iso.real_mri PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME dls.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/dls-synthetic-out)
-# The DLS engine's loops on the shared meshes it answers (cheese: refused, see design.md;
+# The DLS engine's loops on the shared meshes it answers (cheese: answered at sample level 3
+# in 735 s, too slow for a test, see design.md;
 # the two derived 1M-face meshes: too slow for a test).
 set(REFEREE_DLS_MESHES
   good/igltests__TinyTorus.obj good/cfwen__eight.off good/avax__Kitten.off
