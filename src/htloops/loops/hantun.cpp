@@ -161,63 +161,113 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     const auto tz = Clock::now();
     GeodesicSizer sizer(mesh, k, skeleton, options.threads, distances.get());
     geodesic_seconds += since(tz);
+    // Each side has its own target radius: the handles' classes often die far earlier
+    // than the tunnels' (the chain of tori at 1M faces: 0.85 and 2.6), and the inside's
+    // long pairs past its death need no search.
+    double target[2] = {radius, radius}, reached[2] = {0, 0};
     for (int round = 0;; ++round) {
       const auto tg = Clock::now();
+      double round_radius = 0;
+      for (Side side : {kInside, kOutside})
+        if (need[side]) round_radius = std::max(round_radius, target[side]);
+      // Up to each side's target by doubling from the radius searched so far: each step
+      // settles the pairs it can with balls no larger than needed (one jump would search
+      // every pair beyond the last radius with balls of the new one). A step's pairs cost
+      // at most about 4x the last step's per pair (balls grow with the radius squared): if
+      // that would pass the budget, stop there.
+      GeodesicSizeStats gs;
+      Index beyond = 0;
+      bool searched_this_round = false;
+      for (double r = searched > 0 ? std::min(round_radius, 2 * searched) : round_radius;;
+           r = std::min(round_radius, 2 * r)) {
+        // One search call per distinct radius: a side stops at its target.
+        std::vector<std::pair<double, int>> calls;  // (radius, side mask)
+        for (Side side : {kInside, kOutside}) {
+          if (!need[side] || reached[side] >= target[side]) continue;
+          const double rs = std::min(r, target[side]);
+          if (!calls.empty() && calls.back().first == rs)
+            calls.back().second |= 1 << side;
+          else
+            calls.push_back({rs, 1 << side});
+        }
+        if (calls.empty()) break;
+        std::vector<std::vector<char>> wants;
+        Index to_search = 0;
+        for (const auto& [rs, mask] : calls) {
+          std::vector<char> want(skeleton.edges.size(), 0);
+          for (size_t e = 0; e < skeleton.edges.size(); ++e) {
+            const auto side = skeleton.edge_side[e];
+            want[e] = side != kSurface && ((mask >> side) & 1);
+          }
+          if (searched > 0) to_search += sizer.pairs_to_search(want, rs);
+          wants.push_back(std::move(want));
+        }
+        if (searched > 0 &&
+            static_cast<double>(spent - first_step) + 4.0 * per_pair * to_search > budget) {
+          over_budget = true;
+          break;
+        }
+        std::int64_t step_settled = 0;
+        Index step_searched = 0;
+        beyond = 0;
+        for (size_t ci = 0; ci < calls.size(); ++ci) {
+          const auto [rs, mask] = calls[ci];
+          sizer.sizes(wants[ci], rs, &gs);
+          step_settled += gs.settled;
+          step_searched += gs.searched;
+          beyond += gs.beyond_radius;
+          for (Side side : {kInside, kOutside})
+            if ((mask >> side) & 1) reached[side] = gs.beyond_radius == 0 ? kInfinity : rs;
+          say("geodesic sizes up to " + std::to_string(rs) + " (" +
+              (mask == 3 ? "both sides" : mask == 1 << kInside ? "inside" : "outside") +
+              "): " + std::to_string(gs.searched) + " of " + std::to_string(gs.queries) +
+              " vertex pairs searched from " + std::to_string(gs.sources) + " sources, " +
+              std::to_string(gs.beyond_radius) + " beyond, " + std::to_string(gs.settled) +
+              " vertices settled");
+        }
+        spent += step_settled;
+        per_pair = static_cast<double>(step_settled) / std::max<Index>(1, step_searched);
+        if (searched == 0) first_step = step_settled;
+        searched = r;
+        searched_this_round = true;
+        if (r >= round_radius || beyond == 0) break;
+      }
+      if (over_budget && !searched_this_round) break;  // the last round's pairing stands
+      if (over_budget) say("geodesic work budget reached at radius " + std::to_string(searched));
+      // The sizes of both sides as searched (no new search: every pair was searched to at
+      // least the smaller radius), the rest by their lower bounds past their side's radius.
       std::vector<char> want(skeleton.edges.size(), 0);
+      double known = kInfinity;
       for (size_t e = 0; e < skeleton.edges.size(); ++e) {
         const auto side = skeleton.edge_side[e];
         want[e] = side != kSurface && need[side];
       }
-      // Up to `radius` by doubling from the radius searched so far: each step settles the
-      // pairs it can with balls no larger than needed (one jump would search every pair
-      // beyond the last radius with balls of the new one). A step's pairs cost at most
-      // about 4x the last step's per pair (balls grow with the radius squared): if that
-      // would pass the budget, stop there.
-      GeodesicSizeStats gs;
-      Index beyond = 0;
-      std::vector<double> sizes;
-      for (double r = searched > 0 ? std::min(radius, 2 * searched) : radius;;
-           r = std::min(radius, 2 * r)) {
-        if (searched > 0 && static_cast<double>(spent - first_step) +
-                                    4.0 * per_pair * sizer.pairs_to_search(want, r) >
-                                budget) {
-          over_budget = true;
-          break;
-        }
-        sizes = sizer.sizes(want, r, &gs);
-        spent += gs.settled;
-        per_pair = static_cast<double>(gs.settled) / std::max<Index>(1, gs.searched);
-        if (searched == 0) first_step = gs.settled;
-        searched = r;
-        beyond = gs.beyond_radius;
-        say("geodesic sizes up to " + std::to_string(r) + ": " + std::to_string(gs.searched) +
-            " of " + std::to_string(gs.queries) + " vertex pairs searched from " +
-            std::to_string(gs.sources) + " sources, " + std::to_string(gs.beyond_radius) +
-            " beyond, " + std::to_string(gs.settled) + " vertices settled");
-        if (r >= radius || beyond == 0) break;
-      }
-      if (over_budget && sizes.empty()) break;  // this round's sizes are the last round's
-      radius = searched;
-      if (over_budget) say("geodesic work budget reached at radius " + std::to_string(radius));
+      for (Side side : {kInside, kOutside})
+        if (need[side]) known = std::min(known, reached[side]);
+      std::vector<double> sizes = sizer.sizes(want, std::isfinite(known) ? known : 0.0, nullptr);
       for (size_t e = 0; e < sizes.size(); ++e)
-        if (!std::isfinite(sizes[e])) sizes[e] = radius + sizer.lower_bound(static_cast<Index>(e));
+        if (!std::isfinite(sizes[e]))
+          sizes[e] = reached[skeleton.edge_side[e]] + sizer.lower_bound(static_cast<Index>(e));
       geodesic_seconds += since(tg);
       run_both(need[kInside], need[kOutside], &sizes);
       out.geodesic_rounds = round + 1;
-      out.geodesic_radius = radius;
-      double wanted_radius = 0;
+      for (Side side : {kInside, kOutside})
+        if (std::isfinite(reached[side])) out.geodesic_radius = std::max(out.geodesic_radius, reached[side]);
+      bool more = false;
       for (Side side : {kInside, kOutside}) {
         if (!need[side]) continue;
         const double death = sides[side].loops.back().death;
-        if (death <= radius)
+        if (death <= reached[side]) {
           need[side] = false;
-        else
-          wanted_radius = std::max(wanted_radius, death - radius);
+        } else if (reached[side] < max_radius) {
+          // Past the radius, edges enter by lower bound, so the death read there is about
+          // (not at most) the true one: aim a quarter beyond it.
+          target[side] = std::min(max_radius, std::max(2 * reached[side], 1.25 * death));
+          more = true;
+        }
       }
-      // Past the last radius, edges enter by lower bound: that order is final.
       if (!need[kInside] && !need[kOutside]) break;
-      if (over_budget || radius >= max_radius || beyond == 0) break;
-      radius = std::min(max_radius, std::max(2 * radius, 1.25 * wanted_radius));
+      if (over_budget || !more) break;
     }
     out.seconds["geodesic"] = geodesic_seconds;
   }
