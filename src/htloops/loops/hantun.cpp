@@ -191,28 +191,28 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
             calls.push_back({rs, 1 << side});
         }
         if (calls.empty()) break;
-        std::vector<std::vector<char>> wants;
-        Index to_search = 0;
+        // Smaller radius first, each call within the budget on its own: a side that is
+        // nearly done (the inside, with few long pairs left) goes on when the other side's
+        // next step would pass the budget.
+        std::sort(calls.begin(), calls.end());
+        std::int64_t step_settled = 0;
+        Index step_searched = 0;
+        bool ran = false;
+        beyond = 0;
         for (const auto& [rs, mask] : calls) {
           std::vector<char> want(skeleton.edges.size(), 0);
           for (size_t e = 0; e < skeleton.edges.size(); ++e) {
             const auto side = skeleton.edge_side[e];
             want[e] = side != kSurface && ((mask >> side) & 1);
           }
-          if (searched > 0) to_search += sizer.pairs_to_search(want, rs);
-          wants.push_back(std::move(want));
-        }
-        if (searched > 0 &&
-            static_cast<double>(spent - first_step) + 4.0 * per_pair * to_search > budget) {
-          over_budget = true;
-          break;
-        }
-        std::int64_t step_settled = 0;
-        Index step_searched = 0;
-        beyond = 0;
-        for (size_t ci = 0; ci < calls.size(); ++ci) {
-          const auto [rs, mask] = calls[ci];
-          sizer.sizes(wants[ci], rs, &gs);
+          if (searched > 0 && static_cast<double>(spent + step_settled - first_step) +
+                                      4.0 * per_pair * sizer.pairs_to_search(want, rs) >
+                                  budget) {
+            over_budget = true;
+            break;
+          }
+          sizer.sizes(want, rs, &gs);
+          ran = true;
           step_settled += gs.settled;
           step_searched += gs.searched;
           beyond += gs.beyond_radius;
@@ -225,12 +225,13 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
               std::to_string(gs.beyond_radius) + " beyond, " + std::to_string(gs.settled) +
               " vertices settled");
         }
+        if (!ran) break;
         spent += step_settled;
         per_pair = static_cast<double>(step_settled) / std::max<Index>(1, step_searched);
         if (searched == 0) first_step = step_settled;
         searched = r;
         searched_this_round = true;
-        if (r >= round_radius || beyond == 0) break;
+        if (over_budget || r >= round_radius || beyond == 0) break;
       }
       if (over_budget && !searched_this_round) break;  // the last round's pairing stands
       if (over_budget) say("geodesic work budget reached at radius " + std::to_string(searched));
