@@ -10,6 +10,9 @@ struct Command {
   std::function<int()> run;    // returns the exit code; throws htloops::Error
 };
 
+// Whether glibc backs the heap with transparent huge pages (main.cpp sets its tunable).
+bool huge_pages_in_use();
+
 Command add_loops_command(CLI::App& app);
 Command add_classify_command(CLI::App& app);
 Command add_features_command(CLI::App& app);

@@ -2,7 +2,6 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -35,14 +34,6 @@ htloops::dls::CollapseOrder dls_collapse_order(const std::string& name) {
   if (name == "geodesic-euclidean-astar") return dls::CollapseOrder::GeodesicEuclideanAStar;
   if (name == "geodesic-dijkstra") return dls::CollapseOrder::GeodesicDijkstra;
   return dls::CollapseOrder::Geodesic;
-}
-
-// Whether the heap is backed by huge pages (main.cpp sets the glibc tunable).
-bool huge_pages_in_use() {
-  const char* t = std::getenv("GLIBC_TUNABLES");
-  const std::string tunables = t ? t : "";
-  const size_t at = tunables.find("glibc.malloc.hugetlb=");
-  return at != std::string::npos && tunables.compare(at, 22, "glibc.malloc.hugetlb=0") != 0;
 }
 
 double peak_rss_mb() {

@@ -20,18 +20,32 @@ namespace {
 // default); tunables are read at start-up only, so the CLI executes itself once more with
 // it set. The results are the same; HTLOOPS_NO_HUGE_PAGES=1 turns this off. A tunable the
 // user set already is left as it is; if the exec fails, the run goes on without.
+constexpr const char* kHugeTunable = "glibc.malloc.hugetlb=";
+
+std::string glibc_tunables() {
+  const char* given = std::getenv("GLIBC_TUNABLES");
+  return given ? given : "";
+}
+
 void use_huge_pages(char** argv) {
   const char* off = std::getenv("HTLOOPS_NO_HUGE_PAGES");
   if (off && *off && std::string(off) != "0") return;
-  const char* given = std::getenv("GLIBC_TUNABLES");
-  std::string tunables = given ? given : "";
-  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
-  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  std::string tunables = glibc_tunables();
+  if (tunables.find(kHugeTunable) != std::string::npos) return;
+  tunables += (tunables.empty() ? "" : ":") + std::string(kHugeTunable) + "1";
   if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
 }
 
 }  // namespace
+
+bool huge_pages_in_use() {
+  const std::string tunables = glibc_tunables();
+  const size_t at = tunables.find(kHugeTunable);
+  return at != std::string::npos &&
+         tunables.compare(at, std::string(kHugeTunable).size() + 1,
+                          std::string(kHugeTunable) + "0") != 0;
+}
 
 int main(int argc, char** argv) {
   use_huge_pages(argv);

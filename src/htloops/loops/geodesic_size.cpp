@@ -308,11 +308,8 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
     im.searched_to[todo[i]] = radius;
   }
 
-  std::vector<double> size(ne, 0.0);
   Index beyond = 0;
   for (size_t i = 0; i < im.pairs.size(); ++i) beyond += wanted[i] && !std::isfinite(im.answer[i]);
-  for (Index e = 0; e < ne; ++e)
-    if (want[e] && im.pair_of_edge[e] >= 0) size[e] = im.answer[im.pair_of_edge[e]];
   if (stats) {
     stats->queries = static_cast<Index>(std::count(wanted.begin(), wanted.end(), 1));
     stats->searched = static_cast<Index>(todo.size());
@@ -320,6 +317,15 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
     stats->settled = settled.load();
     stats->beyond_radius = beyond;
   }
+  return known_sizes(want);
+}
+
+std::vector<double> GeodesicSizer::known_sizes(const std::vector<char>& want) const {
+  const Impl& im = *impl_;
+  const Index ne = static_cast<Index>(im.skeleton.edges.size());
+  std::vector<double> size(ne, 0.0);
+  for (Index e = 0; e < ne; ++e)
+    if (want[e] && im.pair_of_edge[e] >= 0) size[e] = im.answer[im.pair_of_edge[e]];
   return size;
 }
 

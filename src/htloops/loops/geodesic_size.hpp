@@ -53,6 +53,8 @@ class GeodesicSizer {
   // +infinity beyond. Deterministic for any number of threads.
   std::vector<double> sizes(const std::vector<char>& want, double radius,
                             GeodesicSizeStats* stats = nullptr);
+  // The sizes known so far of `want`'s edges, +infinity where not known (no search).
+  std::vector<double> known_sizes(const std::vector<char>& want) const;
   // How many vertex pairs a call sizes(want, radius) would search (no search is done).
   Index pairs_to_search(const std::vector<char>& want, double radius) const;
   // The best known lower bound of the edge's size: exact if known, else the largest of the

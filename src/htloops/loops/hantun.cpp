@@ -165,6 +165,15 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     // than the tunnels' (the chain of tori at 1M faces: 0.85 and 2.6), and the inside's
     // long pairs past its death need no search.
     double target[2] = {radius, radius}, reached[2] = {0, 0};
+    // The edges of the sides in `mask` (bit kInside, bit kOutside).
+    auto edges_of_sides = [&](int mask) {
+      std::vector<char> want(skeleton.edges.size(), 0);
+      for (size_t e = 0; e < skeleton.edges.size(); ++e) {
+        const auto side = skeleton.edge_side[e];
+        want[e] = side != kSurface && ((mask >> side) & 1);
+      }
+      return want;
+    };
     for (int round = 0;; ++round) {
       const auto tg = Clock::now();
       double round_radius = 0;
@@ -200,11 +209,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         bool ran = false;
         beyond = 0;
         for (const auto& [rs, mask] : calls) {
-          std::vector<char> want(skeleton.edges.size(), 0);
-          for (size_t e = 0; e < skeleton.edges.size(); ++e) {
-            const auto side = skeleton.edge_side[e];
-            want[e] = side != kSurface && ((mask >> side) & 1);
-          }
+          const std::vector<char> want = edges_of_sides(mask);
           if (searched > 0 && static_cast<double>(spent + step_settled - first_step) +
                                       4.0 * per_pair * sizer.pairs_to_search(want, rs) >
                                   budget) {
@@ -235,17 +240,10 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       }
       if (over_budget && !searched_this_round) break;  // the last round's pairing stands
       if (over_budget) say("geodesic work budget reached at radius " + std::to_string(searched));
-      // The sizes of both sides as searched (no new search: every pair was searched to at
-      // least the smaller radius), the rest by their lower bounds past their side's radius.
-      std::vector<char> want(skeleton.edges.size(), 0);
-      double known = kInfinity;
-      for (size_t e = 0; e < skeleton.edges.size(); ++e) {
-        const auto side = skeleton.edge_side[e];
-        want[e] = side != kSurface && need[side];
-      }
-      for (Side side : {kInside, kOutside})
-        if (need[side]) known = std::min(known, reached[side]);
-      std::vector<double> sizes = sizer.sizes(want, std::isfinite(known) ? known : 0.0, nullptr);
+      // The sizes of both sides as searched, the rest by their lower bounds past their
+      // side's radius.
+      std::vector<double> sizes = sizer.known_sizes(
+          edges_of_sides((need[kInside] ? 1 << kInside : 0) | (need[kOutside] ? 1 << kOutside : 0)));
       for (size_t e = 0; e < sizes.size(); ++e)
         if (!std::isfinite(sizes[e]))
           sizes[e] = reached[skeleton.edge_side[e]] + sizer.lower_bound(static_cast<Index>(e));
@@ -253,7 +251,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       run_both(need[kInside], need[kOutside], &sizes);
       out.geodesic_rounds = round + 1;
       for (Side side : {kInside, kOutside})
-        if (std::isfinite(reached[side])) out.geodesic_radius = std::max(out.geodesic_radius, reached[side]);
+        if (std::isfinite(reached[side]))
+          out.geodesic_radius = std::max(out.geodesic_radius, reached[side]);
       bool more = false;
       for (Side side : {kInside, kOutside}) {
         if (!need[side]) continue;
