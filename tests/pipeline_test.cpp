@@ -338,3 +338,27 @@ TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
 
 }  // namespace
 }  // namespace htloops
+
+namespace htloops {
+namespace {
+
+// A lone TetGen run pre-faults its heap on a second thread (tetgen_volume.cpp): only where
+// page faults are taken may change. 36864 triangles: above the 64 MB it starts at.
+TEST(Volume, PrefaultThreadGivesTheSameComplex) {
+  const Surface s = validate_surface(testing::make_torus(256, 72), "torus");
+  const ComponentMesh m = extract_component(s, 0);
+  VolumeOptions plain, prefault;
+  prefault.prefault_thread = true;
+  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", plain);
+  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", prefault);
+  EXPECT_EQ(a.prefaulted_bytes, 0);
+  EXPECT_GE(b.prefaulted_bytes, std::int64_t{64} << 20);
+  EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_EQ(a.neighbors, b.neighbors);
+  EXPECT_EQ(a.inside, b.inside);
+}
+
+}  // namespace
+}  // namespace htloops

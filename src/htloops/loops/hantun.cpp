@@ -67,6 +67,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   say("tetrahedralizing (" + std::to_string(mesh.triangles.size()) + " triangles)");
   VolumeOptions volume_options = options.volume;
   volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(options.threads, 2));
+  volume_options.prefault_thread = volume_options.prefault_thread || options.threads >= 2;
   VolumeComplex k =
       options.volume_builder
           ? options.volume_builder(mesh, cname)
@@ -75,6 +76,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   if (k.delaunay_seconds > 0) out.seconds["volume-delaunay-test"] = k.delaunay_seconds;
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
+  out.volume_prefaulted_mb = static_cast<double>(k.prefaulted_bytes) / (1 << 20);
   out.notes = k.notes;
   out.delaunay_fallback = k.delaunay_fallback;
   out.volume_points = static_cast<Index>(k.points.size());

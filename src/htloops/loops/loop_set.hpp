@@ -28,6 +28,7 @@ struct ComponentLoops {
   // Volume complex (empty for genus 0, which needs none).
   std::string volume_method;
   int volume_attempts = 0;
+  double volume_prefaulted_mb = 0;  // VolumeComplex::prefaulted_bytes
   Index volume_points = 0, volume_tets = 0, steiner_points = 0;
   Index inside_tets = 0, outside_tets = 0;
   Index inside_triangles = 0, outside_triangles = 0;

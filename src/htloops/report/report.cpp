@@ -62,6 +62,7 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
     if (c.genus > 0) {
       jc["volume"] = {{"method", c.volume_method},
                       {"tetgen_runs", c.volume_attempts},
+                      {"tetgen_prefaulted_mb", c.volume_prefaulted_mb},
                       {"points", c.volume_points},
                       {"steiner_points", c.steiner_points},
                       {"steiner_points_on_surface", 0},

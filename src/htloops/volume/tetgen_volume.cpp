@@ -1,7 +1,9 @@
 // Volume complex by constrained tetrahedralization (TetGen 1.5), isolated in a child process.
 #include <fcntl.h>
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <thread>
 
 #include <tetgen.h>
 
@@ -32,6 +35,7 @@ struct TetgenResult {
   std::vector<Tet> tets;
   std::vector<Tet> neighbors;
   std::vector<Triangle> faces;  // -d: the intersecting input faces
+  std::int64_t prefaulted = 0;  // bytes of heap a second thread pre-faulted
 };
 
 bool write_all(int fd, const void* data, size_t size) {
@@ -58,9 +62,45 @@ void write_vec(int fd, const T* data, std::int64_t count) {
 // A facet of the PLC: a triangle (last id -1) or one of the box's quadrilaterals.
 using Facet = std::array<Index, 4>;
 
+// First touch of fresh memory is a large part of a big TetGen run (on the 2-core VM,
+// a fifth of its samples at 1M faces are the kernel zeroing pages: TetGen's pools
+// reach about 2 KB per input triangle). The child therefore reserves its heap up front
+// (malloc from brk only, never trimmed) and a second thread pre-faults it with
+// MADV_POPULATE_WRITE, which maps pages without touching their contents, so it may race
+// TetGen's own writes there: only where the faults are taken changes, never the result.
+// Returns the thread (not joinable if nothing was reserved) and sets *reserved.
+std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
+  constexpr size_t kMax = size_t{1} << 30;  // malloc's trim threshold is an int
+  bytes = std::min(bytes, 15 * (kMax / 8));
+  if (bytes < (size_t{64} << 20)) return {};
+  ::mallopt(M_MMAP_MAX, 0);  // every block from the brk heap
+  ::mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kMax - 1));
+  void* block = std::malloc(bytes);
+  if (block == nullptr) return {};
+  const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const uintptr_t first = (reinterpret_cast<uintptr_t>(block) + page - 1) & ~(page - 1);
+  std::free(block);  // back to the top chunk: TetGen's pools are cut from it, in order
+  const uintptr_t last = reinterpret_cast<uintptr_t>(::sbrk(0));
+  if (last == static_cast<uintptr_t>(-1) || last <= first) return {};
+  char* const begin = reinterpret_cast<char*>(first);
+  char* const end = reinterpret_cast<char*>(last);
+  *reserved = static_cast<std::int64_t>(last - first);
+  return std::thread([begin, end] {
+#ifdef MADV_POPULATE_WRITE
+    constexpr size_t kStep = size_t{8} << 20;
+    for (char* p = begin; p < end; p += kStep)
+      if (::madvise(p, std::min<size_t>(kStep, static_cast<size_t>(end - p)), MADV_POPULATE_WRITE) != 0)
+        break;
+#endif
+  });
+}
+
 // Runs in the child: tetrahedralize and stream the result to fd. Never returns.
+// With `prefault`, a second thread pre-faults the heap (only when this is the one TetGen
+// run: racing runs already keep both cores busy).
 [[noreturn]] void child_run(int fd, const std::vector<Point>& points,
-                            const std::vector<Facet>& triangles, const std::string& flags) {
+                            const std::vector<Facet>& triangles, const std::string& flags,
+                            bool prefault_alone) {
   // The library prints nothing on stdout: TetGen's chatter goes to /dev/null.
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
@@ -68,6 +108,10 @@ using Facet = std::array<Index, 4>;
     ::dup2(devnull, STDERR_FILENO);
   }
   int status = 0;
+  std::int64_t prefaulted = 0;
+  std::thread prefault = prefault_alone
+                             ? prefault_heap(size_t{2048} * triangles.size(), &prefaulted)
+                             : std::thread();
   tetgenio in, out;
   try {
     in.firstnumber = 0;
@@ -96,7 +140,9 @@ using Facet = std::array<Index, 4>;
   } catch (...) {
     status = 100;
   }
+  if (prefault.joinable()) prefault.join();
   write_all(fd, &status, sizeof status);
+  write_all(fd, &prefaulted, sizeof prefaulted);
   if (status == 0) {
     write_vec(fd, out.pointlist, out.numberofpoints * std::int64_t{3});
     write_vec(fd, out.tetrahedronlist, out.numberoftetrahedra * std::int64_t{4});
@@ -141,7 +187,7 @@ class Reader {
 class TetgenJob {
  public:
   TetgenJob(const std::vector<Point>& points, const std::vector<Facet>& facets,
-            const std::string& flags, double timeout_seconds)
+            const std::string& flags, double timeout_seconds, bool alone)
       : timeout_(timeout_seconds), start_(std::chrono::steady_clock::now()) {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -157,7 +203,7 @@ class TetgenJob {
     }
     if (pid_ == 0) {
       ::close(fds[0]);
-      child_run(fds[1], points, facets, flags);
+      child_run(fds[1], points, facets, flags, alone);
     }
     ::close(fds[1]);
     fd_ = fds[0];
@@ -235,7 +281,7 @@ class TetgenJob {
     done_ = true;
     ::close(fd_);
     fd_ = -1;
-    if (!r.read(result.status)) {
+    if (!r.read(result.status) || !r.read(result.prefaulted)) {
       result.status = 100;
       result.failure = "tetgen exited without a result";
       return;
@@ -293,7 +339,7 @@ void wait_for_any(const std::vector<TetgenJob*>& jobs) {
 TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
                                  const std::vector<Facet>& facets, const std::string& flags,
                                  double timeout_seconds) {
-  TetgenJob job(points, facets, flags, timeout_seconds);
+  TetgenJob job(points, facets, flags, timeout_seconds, false);
   while (!job.done()) wait_for_any({&job});
   return job.take();
 }
@@ -415,6 +461,7 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
       return false;
     }
     complex.method = label;
+    complex.prefaulted_bytes = r.prefaulted;
     return true;
   };
 
@@ -428,7 +475,8 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     for (size_t i = first; i < last; ++i)
       jobs.push_back(std::make_unique<TetgenJob>(input_of(attempts[i]), plc_triangles,
                                                  attempts[i].flags,
-                                                 options.tetgen_timeout_seconds));
+                                                 options.tetgen_timeout_seconds,
+                                                 options.prefault_thread && last - first == 1));
     std::vector<TetgenJob*> pending;
     for (auto& j : jobs) pending.push_back(j.get());
     for (size_t i = first; i < last; ++i) {

@@ -2,6 +2,7 @@
 // which every surface triangle is a face, with each tet labelled inside or outside.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct VolumeComplex {
   std::vector<std::uint8_t> surface_faces;
   std::string method;       // how K was built, e.g. "tetgen -pYMQFO0zJn"
   int attempts = 0;         // tetgen runs it took
+  std::int64_t prefaulted_bytes = 0;  // heap the accepted TetGen run pre-faulted (VolumeOptions)
   std::vector<std::string> notes;  // what failed before (for the report and stderr)
   // Why the Delaunay path (volume/delaunay_volume.hpp) was tried and not taken, else empty.
   std::string delaunay_fallback;
@@ -41,6 +43,9 @@ struct VolumeOptions {
   int parallel_runs = 1;
   // ... but one at a time above this many triangles (each run may need gigabytes).
   size_t parallel_max_triangles = 600000;
+  // A TetGen run that has both cores to itself pre-faults its heap on a second thread
+  // (tetgen_volume.cpp, prefault_heap): same result, less of its time in page faults.
+  bool prefault_thread = false;
 };
 
 // The 8 corners of the box around `points` grown by `padding` x its largest side (and a
