@@ -248,6 +248,16 @@ Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radiu
   return static_cast<Index>(impl_->todo(want, radius, false).size());
 }
 
+namespace {
+// The landmark bound to one target, with its prefetch hint for AStarSearch.
+struct ToTarget {
+  const LandmarkTable& landmarks;
+  Index target;
+  double operator()(Index x) const { return landmarks.bound(x, target); }
+  void prefetch(Index x) const { landmarks.prefetch(x); }
+};
+}  // namespace
+
 std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double radius,
                                          GeodesicSizeStats* stats) {
   Impl& im = *impl_;
@@ -286,9 +296,8 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
         const Index source = im.pairs[todo[b]].first;
         if (goal_directed && e - b <= 16) {  // far targets: one A* search each
           for (Index i = b; i < e; ++i) {
-            const Index t = targets[i];
-            const auto bound = [&](Index x) { return im.landmarks.bound(x, t); };
-            found[i] = astar.run(source, t, bound, radius, &local);
+            found[i] = astar.run(source, targets[i], ToTarget{im.landmarks, targets[i]}, radius,
+                                 &local);
           }
         } else {
           local += dijkstra.run(source, targets.data() + b, static_cast<size_t>(e - b), radius,

@@ -85,6 +85,7 @@ class BoundedDijkstra {
         target_[v] = 0;
         --remaining;
       }
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) __builtin_prefetch(&state_[g_.to[k]]);
       for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
         const Index w = g_.to[k];
         const double nd = d + g_.length[k];
@@ -157,7 +158,14 @@ class AStarSearch {
         return kInfinity;
       }
       if (settled) ++*settled;
-      for (Index k = g_.begin[e.v]; k < g_.begin[e.v + 1]; ++k) {
+      const Index k0 = g_.begin[e.v], k1 = g_.begin[e.v + 1];
+      // The neighbours' states and bounds are cache misses on a large surface: ask for all
+      // of them before the first is needed, so that they overlap.
+      for (Index k = k0; k < k1; ++k) {
+        __builtin_prefetch(&state_[g_.to[k]]);
+        if constexpr (requires { h.prefetch(Index{}); }) h.prefetch(g_.to[k]);
+      }
+      for (Index k = k0; k < k1; ++k) {
         const Index w = g_.to[k];
         const double nd = e.g + g_.length[k];
         State& sw = state_[w];
@@ -215,6 +223,11 @@ class LandmarkTable {
         if (std::isfinite(fields[k][v])) largest = std::max(largest, fields[k][v]);
       }
     slack_ = 4e-7 * largest;  // two float roundings of values up to `largest`
+  }
+  // Brings v's distances towards the cache (a hint; see AStarSearch::run).
+  void prefetch(Index v) const {
+    const float* a = d_.data() + static_cast<size_t>(v) * k_;
+    for (int k = 0; k < k_; k += 16) __builtin_prefetch(a + k);
   }
   double bound(Index u, Index v) const {
     const float* a = d_.data() + static_cast<size_t>(u) * k_;
