@@ -1,10 +1,11 @@
-// gen_knotty_solid: writes the surfaces of tools/knotty_solid.hpp (Figure 4 of the DLS
-// paper: a box with a knotted tunnel, genus 1, and the knotty cup, genus 2), on which the
-// DLS engine must refuse (issue 5, item 6).
+// gen_knotty_solid: writes the surfaces of tools/knotty_solid.hpp, on which the DLS engine
+// must refuse (issue 5, item 6): Figure 4 of the DLS paper (a box with a knotted tunnel,
+// genus 1, and the knotty cup, genus 2) and Bing's house with two rooms, thickened (house,
+// a 3-ball: genus 0; house-handle, the same with a solid handle outside: genus 1).
 //
-// usage: gen_knotty_solid tunnel|cup H OUT.{off,ply}
+// usage: gen_knotty_solid tunnel|cup|house|house-handle H OUT.{off,ply}
 //   H: grid spacing (tube radius 0.35; the tunnel has 42.6k faces at H = 0.2, the cup
-//   49.8k at H = 0.22; faces grow as 1/H^2).
+//   49.8k at H = 0.22; the house's walls are 0.4 thick; faces grow as 1/H^2).
 // Prints one line: faces, vertices, components, genus from the Euler characteristic.
 // Exits 1 when that is not one component of the expected genus, 2 on usage.
 #include <cstdlib>
@@ -20,17 +21,19 @@ using htloops::Index;
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: gen_knotty_solid tunnel|cup H OUT.{off,ply}\n";
+    std::cerr << "usage: gen_knotty_solid tunnel|cup|house|house-handle H OUT.{off,ply}\n";
     return 2;
   }
   const std::string shape = argv[1], out = argv[3];
   const double h = std::atof(argv[2]);
-  if ((shape != "tunnel" && shape != "cup") || !(h > 0.02 && h < 1)) {
-    std::cerr << "gen_knotty_solid: SHAPE is tunnel or cup, H in (0.02, 1)\n";
+  const bool house = shape == "house" || shape == "house-handle";
+  if ((shape != "tunnel" && shape != "cup" && !house) || !(h > 0.02 && h < 1)) {
+    std::cerr << "gen_knotty_solid: SHAPE is tunnel, cup, house or house-handle, H in (0.02, 1)\n";
     return 2;
   }
-  const bool cup = shape == "cup";
-  const htloops::TriangleMesh mesh = htloops::knotty::make_knotty_solid(cup, h);
+  const bool cup = shape == "cup", handle = shape == "house-handle";
+  const htloops::TriangleMesh mesh = house ? htloops::knotty::make_house(handle, h)
+                                           : htloops::knotty::make_knotty_solid(cup, h);
   const Index nv = static_cast<Index>(mesh.vertices.size());
   htloops::UnionFind uf(nv);
   for (const auto& t : mesh.triangles) {
@@ -43,7 +46,7 @@ int main(int argc, char** argv) {
   const std::int64_t f = static_cast<std::int64_t>(mesh.triangles.size());
   const std::int64_t chi = nv - 3 * f / 2 + f;
   const std::int64_t genus = (2 - chi) / 2;
-  const std::int64_t want = cup ? 2 : 1;
+  const std::int64_t want = house ? (handle ? 1 : 0) : (cup ? 2 : 1);
   std::ofstream(out, std::ios::binary) << htloops::encode_mesh(mesh, htloops::extension_of(out));
   std::cout << out << ": " << f << " faces, " << nv << " vertices, " << components
             << " component(s), genus " << genus << " (chi " << chi << ")"
