@@ -77,3 +77,8 @@ add_test(NAME delaunay.generated
 add_test(NAME dls.knotty
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_knotty.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-knotty-out)
+# Bing's house with two rooms, thickened (tools/gen_knotty_solid.cpp): with a handle DLS must
+# refuse (exit 17, one line); the slit house (the control) DLS answers; the referee passes.
+add_test(NAME dls.house
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_house.sh $<TARGET_FILE:htloops>
+                 $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-house-out)

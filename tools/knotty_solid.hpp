@@ -193,8 +193,8 @@ inline double cylinder_distance(const Point& p, double cx, double cy, double r, 
   return std::hypot(radial, axial);
 }
 
-// Distance to Bing's house K (above).
-inline double house_distance(const Point& p) {
+// Distance to Bing's house K (above), or to K' (slit).
+inline double house_distance(const Point& p, bool slit) {
   const double X = 3, Y = 2, Z = 4, F = 2, ax = -1.5, bx = 1.5, r = kHouseTube;
   using Holes = std::vector<std::array<double, 3>>;
   static const Holes none, at_a{{ax, 0, r}}, at_b{{bx, 0, r}}, both{{ax, 0, r}, {bx, 0, r}};
@@ -204,9 +204,15 @@ inline double house_distance(const Point& p) {
                        plate_distance(p, 1, Y, 0, Z, -X, X, none),
                        plate_distance(p, 2, 0, -X, X, -Y, Y, at_a),   // bottom, tube a's door
                        plate_distance(p, 2, Z, -X, X, -Y, Y, at_b),   // top, tube b's door
-                       plate_distance(p, 2, F, -X, X, -Y, Y, both),   // middle floor
                        cylinder_distance(p, ax, 0, r, 0, F),          // tube a, lower room
                        cylinder_distance(p, bx, 0, r, F, Z)});        // tube b, upper room
+  if (!slit) {
+    d = std::min(d, plate_distance(p, 2, F, -X, X, -Y, Y, both));  // middle floor
+  } else {  // the floor but x in [ax - 0.5, ax + 0.5], y < 0 (hole a is cut from all three)
+    d = std::min({d, plate_distance(p, 2, F, -X, ax - 0.5, -Y, Y, at_a),
+                  plate_distance(p, 2, F, ax + 0.5, X, -Y, Y, both),
+                  plate_distance(p, 2, F, ax - 0.5, ax + 0.5, 0, Y, at_a)});
+  }
   // The supporting walls in y = 0: lower room from x = -3 to tube a, upper from tube b to +3.
   d = std::min(d, plate_distance(p, 1, 0, 0, F, -X, ax - r, none));
   d = std::min(d, plate_distance(p, 1, 0, F, Z, bx + r, X, none));
@@ -223,9 +229,11 @@ inline double house_handle_sdf(const Point& p) {
   return std::max(tube - kHouseHandle, -u);
 }
 
-// The surface of the thickened house (genus 0) or the house with the handle (genus 1) at
-// grid spacing h, outward oriented.
-inline TriangleMesh make_house(bool handle, double h) {
+// The surface of the thickened house (genus 0), the house with the handle (genus 1) or the
+// slit house (genus 1) at grid spacing h, outward oriented.
+enum class House { Plain, Handle, Slit };
+inline TriangleMesh make_house(House shape, double h) {
+  const bool handle = shape == House::Handle;
   const double pad = kHouseWall + 3 * h;
   const Point dlo{-3 - pad, -2 - pad, -pad};
   const Point dhi{(handle ? 3 + 1.2 + kHouseHandle : 3.0) + pad, 2 + pad, 4 + pad};
@@ -241,7 +249,7 @@ inline TriangleMesh make_house(bool handle, double h) {
       for (std::int64_t i = 0; i < vol.dims[0]; ++i) {
         const Point p{dlo[0] + static_cast<double>(i) * h, dlo[1] + static_cast<double>(j) * h,
                       dlo[2] + static_cast<double>(k) * h};
-        double s = house_distance(p) - kHouseWall;  // negative inside the solid
+        double s = house_distance(p, shape == House::Slit) - kHouseWall;  // negative inside the solid
         if (handle) s = std::min(s, house_handle_sdf(p));
         vol.values[vol.index(i, j, k)] = s == 0 ? -1e-12 : -s;
       }
