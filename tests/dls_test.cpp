@@ -512,6 +512,55 @@ TEST(DlsCoreGraphs, RefusesTheKnottedTunnelAndTheKnottyCup) {
   }
 }
 
+TEST(DlsCoreGraphs, RefusesBingsHouseWithAHandleAndAnswersTheSlitHouse) {
+  // Bing's house with two rooms, thickened (tools/knotty_solid.hpp, as tests/dls_house.sh
+  // makes them, h = 0.25). With a solid handle outside (genus 1) the inside's medial axis is
+  // the house plus an arc: no free edge, so the inside Voronoi complex must not collapse and
+  // the engine refuses at the surface vertices. The same house with a slit in its middle
+  // floor (genus 1) collapses to a circle on both sides and is certified: the refusal is the
+  // house's doing, not the thin walls' sampling.
+  using knotty::House;
+  const char* reason = "the inside Voronoi 2-complex does not collapse to a graph";
+  for (const House shape : {House::Handle, House::Slit}) {
+    const bool slit = shape == House::Slit;
+    const std::string name = slit ? "slit house" : "house with a handle";
+    const Surface s = validate_surface(knotty::make_house(shape, 0.25), name);
+    ASSERT_EQ(s.components.size(), 1u) << name;
+    ASSERT_EQ(s.components[0].genus, 1) << name;
+    const dls::CoreGraphs g = dls::compute_core_graphs(s, 0);
+    EXPECT_EQ(g.sample_level, 0) << name;
+    std::printf("%s: inside %d of %d facets left, cycle rank %d; outside %d of %d left, "
+                "cycle rank %d\n",
+                name.c_str(), g.inside.facets_left, g.inside.complex_facets, g.inside.cycle_rank,
+                g.outside.facets_left, g.outside.complex_facets, g.outside.cycle_rank);
+    if (slit) {
+      EXPECT_TRUE(g.problem.empty()) << name << ": " << g.problem;
+      EXPECT_EQ(g.inside.facets_left, 0) << name;
+      EXPECT_EQ(g.outside.facets_left, 0) << name;
+      EXPECT_EQ(std::llabs(g.knot_linking_determinant), 1) << name;
+    } else {
+      EXPECT_GT(g.inside.facets_left, 0) << name;
+      EXPECT_EQ(g.inside.pockets_punctured, 0) << name;
+      EXPECT_NE(g.problem.find(reason), std::string::npos) << name << ": " << g.problem;
+      EXPECT_TRUE(g.knot_linking.empty()) << name;
+      // Collapsing a 2-complex by free edges is confluent (removing a facet takes no free
+      // edge from another), so the facets left do not depend on the order.
+      const dls::CoreGraphs e =
+          dls::compute_core_graphs(s, 0, 0, false, dls::CollapseOrder::Euclidean);
+      EXPECT_EQ(e.inside.facets_left, g.inside.facets_left) << name;
+    }
+  }
+  // The plain house is a 3-ball (genus 0): the CLI answers "no loops" without core graphs,
+  // but its inside complex is the house all the same.
+  const Surface p = validate_surface(knotty::make_house(House::Plain, 0.25), "house");
+  ASSERT_EQ(p.components[0].genus, 0);
+  const dls::CoreGraphs g = dls::compute_core_graphs(p, 0, 0);
+  EXPECT_GT(g.inside.facets_left, 0);
+  EXPECT_NE(g.problem.find(reason), std::string::npos) << g.problem;
+  EXPECT_EQ(g.outside.facets_left, 0);
+  EXPECT_EQ(g.outside.cycle_rank, 0);
+}
+
 TEST(DlsCoreGraphs, StrictModeRefusesExtraCyclesTheCertificateAccepts) {
   const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
   const Surface s = validate_surface(read_mesh(path), path);
