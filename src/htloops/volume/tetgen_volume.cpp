@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -95,12 +96,19 @@ std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
   });
 }
 
+// How a TetGen child shares the machine. A run that has both cores to itself pre-faults
+// its heap on a second thread; a run racing a preferred one (a later strategy) runs at
+// the lowest priority, on what the preferred run and the parent's landmark thread leave.
+struct ChildRole {
+  bool prefault = false;
+  bool background = false;
+};
+
 // Runs in the child: tetrahedralize and stream the result to fd. Never returns.
-// With `prefault`, a second thread pre-faults the heap (only when this is the one TetGen
-// run: racing runs already keep both cores busy).
 [[noreturn]] void child_run(int fd, const std::vector<Point>& points,
                             const std::vector<Facet>& triangles, const std::string& flags,
-                            bool prefault_alone) {
+                            ChildRole role) {
+  if (role.background) ::setpriority(PRIO_PROCESS, 0, 19);
   // The library prints nothing on stdout: TetGen's chatter goes to /dev/null.
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) {
@@ -109,7 +117,7 @@ std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
   }
   int status = 0;
   std::int64_t prefaulted = 0;
-  std::thread prefault = prefault_alone
+  std::thread prefault = role.prefault
                              ? prefault_heap(size_t{2048} * triangles.size(), &prefaulted)
                              : std::thread();
   tetgenio in, out;
@@ -187,7 +195,7 @@ class Reader {
 class TetgenJob {
  public:
   TetgenJob(const std::vector<Point>& points, const std::vector<Facet>& facets,
-            const std::string& flags, double timeout_seconds, bool alone)
+            const std::string& flags, double timeout_seconds, ChildRole role)
       : timeout_(timeout_seconds), start_(std::chrono::steady_clock::now()) {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -203,7 +211,7 @@ class TetgenJob {
     }
     if (pid_ == 0) {
       ::close(fds[0]);
-      child_run(fds[1], points, facets, flags, alone);
+      child_run(fds[1], points, facets, flags, role);
     }
     ::close(fds[1]);
     fd_ = fds[0];
@@ -339,7 +347,7 @@ void wait_for_any(const std::vector<TetgenJob*>& jobs) {
 TetgenResult run_tetgen_isolated(const std::vector<Point>& points,
                                  const std::vector<Facet>& facets, const std::string& flags,
                                  double timeout_seconds) {
-  TetgenJob job(points, facets, flags, timeout_seconds, false);
+  TetgenJob job(points, facets, flags, timeout_seconds, ChildRole{});
   while (!job.done()) wait_for_any({&job});
   return job.take();
 }
@@ -476,7 +484,8 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
       jobs.push_back(std::make_unique<TetgenJob>(input_of(attempts[i]), plc_triangles,
                                                  attempts[i].flags,
                                                  options.tetgen_timeout_seconds,
-                                                 options.prefault_thread && last - first == 1));
+                                                 ChildRole{options.prefault_thread && last - first == 1,
+                                                           i > first}));
     std::vector<TetgenJob*> pending;
     for (auto& j : jobs) pending.push_back(j.get());
     for (size_t i = first; i < last; ++i) {
