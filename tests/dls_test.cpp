@@ -114,6 +114,15 @@ TEST(DlsLinking, SweepMatchesConeOnRandomRings) {
   std::reverse(rA[3].begin(), rA[3].end());
   const auto flipped = dls::linking_matrix(rA, B, dls::LinkingMethod::Sweep);
   for (size_t j = 0; j < B.size(); ++j) EXPECT_EQ(flipped[3][j], -sweep[3][j]);
+  // KnotLinker (the cone from an apex near the loop, against a tree of the knots'
+  // segments): the same rows, both ways round (A as loops against the knots B, and B as
+  // loops against A, where a twice-round loop is twice as large as its ring).
+  const dls::KnotLinker knots_b(B), knots_a(A);
+  EXPECT_EQ(knots_b.knots(), B.size());
+  for (size_t i = 0; i < A.size(); ++i) EXPECT_EQ(knots_b.row(A[i]), sweep[i]) << i;
+  EXPECT_EQ(knots_b.row(rA[3]), flipped[3]);
+  const auto swept_ba = dls::linking_matrix(B, A, dls::LinkingMethod::Sweep);
+  for (size_t j = 0; j < B.size(); ++j) EXPECT_EQ(knots_a.row(B[j]), swept_ba[j]) << j;
 }
 
 // Lattice rectangles (subdivided at every integer point: collinear vertices) in
@@ -162,12 +171,15 @@ TEST(DlsLinking, SweepMatchesConeOnDegenerateLatticePolylines) {
     } catch (const Error&) {
       cone_threw = true;
     }
+    const dls::KnotLinker knot_b({b});
     if (cone_threw) {
       EXPECT_THROW(dls::linking_matrix({a}, {b}, dls::LinkingMethod::Sweep), Error);
+      EXPECT_THROW(knot_b.row(a), Error) << trial;
       ++met;
       continue;
     }
     ASSERT_EQ(dls::linking_matrix({a}, {b}, dls::LinkingMethod::Sweep)[0][0], cone) << trial;
+    ASSERT_EQ(knot_b.row(a)[0], cone) << trial;  // the cone from an apex near a
     std::vector<std::vector<std::int64_t>> m;  // along (-1, 0, 1): often not generic
     if (dls::linking_matrix_along({a}, {b}, 1, 0, m)) {
       EXPECT_EQ(m[0][0], cone) << trial;

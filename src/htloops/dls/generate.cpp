@@ -146,6 +146,91 @@ std::vector<std::vector<std::int64_t>> integer_inverse(const std::vector<std::ve
 
 }  // namespace
 
+void generate_loops_dls(const Surface& surface, const SurfaceComponent& sc, const CoreGraphs& g,
+                        ComponentLoops& cl) {
+  const auto t1 = std::chrono::steady_clock::now();
+  const ComponentMesh cm = extract_component(surface, sc.id);
+  const SurfaceGraph sg(cm);
+  std::vector<Index> local(surface.mesh.vertices.size(), -1);
+  for (Index v = 0; v < cm.num_vertices(); ++v) local[cm.global_vertex[v]] = v;
+  std::vector<const Knot*> knots;
+  for (const Knot& k : g.inside.knots) knots.push_back(&k);
+  for (const Knot& k : g.outside.knots) knots.push_back(&k);
+  const size_t n = knots.size();
+  auto poly = [&](const Walk& w) {
+    std::vector<Point> p;
+    for (Index v : w) p.push_back(cm.points[v]);
+    return p;
+  };
+  std::vector<std::vector<Point>> knot_polys;
+  for (const Knot* k : knots) knot_polys.push_back(k->polyline);
+  // The loops are small next to the knots: the cone from an apex near each loop, against
+  // a tree of the knots' segments built once.
+  const KnotLinker linker(knot_polys);
+  int shortcuts = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Index base = local[knots[i]->base_triangle[0]];
+    const std::vector<Walk> system = greedy_system(cm, sg, base);
+    // The linking numbers of the system's loops with all knots, one loop at a time: the
+    // shortcut usually stops at the first loop.
+    std::vector<std::vector<std::int64_t>> A;
+    auto rows_up_to = [&](size_t li) {
+      while (A.size() <= li) A.push_back(linker.row(poly(system[A.size()])));
+    };
+    Walk J;
+    for (size_t li = 0; li < system.size(); ++li) {  // shortest first: section 8.2's shortcut
+      const Walk& l = system[li];
+      rows_up_to(li);
+      const auto& r = A[li];
+      bool unit = std::llabs(r[i]) == 1;
+      for (size_t k = 0; k < n && unit; ++k)
+        if (k != i && r[k] != 0) unit = false;
+      if (unit) {
+        J = r[i] > 0 ? l : Walk(l.rbegin(), l.rend());
+        ++shortcuts;
+        break;
+      }
+    }
+    if (J.empty()) {
+      rows_up_to(system.size() - 1);
+      const auto inv = integer_inverse(A);
+      for (size_t j = 0; j < n; ++j) {
+        const std::int64_t c = inv[i][j];
+        for (std::int64_t t = 0; t < std::llabs(c); ++t) {
+          if (c > 0) J.insert(J.end(), system[j].begin(), system[j].end());
+          else {
+            J.push_back(system[j][0]);
+            J.insert(J.end(), system[j].rbegin(), system[j].rend() - 1);
+          }
+        }
+      }
+    }
+    J = without_spurs(J);
+    // The loop must link K_i once and no other knot.
+    const std::vector<std::int64_t> check = linker.row(poly(J));
+    for (size_t k = 0; k < n; ++k)
+      if (std::llabs(check[k]) != (k == i ? 1 : 0))
+        throw Error(ErrorKind::Internal, "DLS: generated loop " + std::to_string(i) +
+                                             " does not link its knot once and no other");
+    Loop loop;
+    loop.kind = i < n / 2 ? LoopKind::Handle : LoopKind::Tunnel;
+    loop.component = sc.id;
+    for (size_t k = 0; k < J.size(); ++k) {
+      loop.vertices.push_back(cm.global_vertex[J[k]]);
+      const Index e = cm.find_edge(J[k], J[(k + 1) % J.size()]);
+      if (e < 0) throw Error(ErrorKind::Internal, "DLS: generated walk leaves the edges");
+      loop.length += cm.edge_length(e);
+    }
+    loop.unshortened_length = loop.length;
+    loop.death = knots[i]->size;
+    cl.loops.push_back(std::move(loop));
+  }
+  cl.volume_method += "; " + std::to_string(shortcuts) + " of " + std::to_string(n) +
+                      " loops directly from a greedy system (section 8.2 shortcut)";
+  cl.seconds["dls_generation"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+}
+
 LoopSet compute_loops_dls(const Surface& surface, const std::string& name, CollapseOrder order) {
   LoopSet out;
   for (const SurfaceComponent& sc : surface.components) {
@@ -169,90 +254,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
     for (const auto& [k, v] : g.seconds) cl.seconds["dls_" + k] = v;
     cl.volume_method = "dls: Voronoi of " + std::to_string(g.samples) + " samples (level " +
                        std::to_string(g.sample_level) + ")";
-    const auto t1 = std::chrono::steady_clock::now();
-    const ComponentMesh cm = extract_component(surface, sc.id);
-    const SurfaceGraph sg(cm);
-    std::vector<Index> local(surface.mesh.vertices.size(), -1);
-    for (Index v = 0; v < cm.num_vertices(); ++v) local[cm.global_vertex[v]] = v;
-    std::vector<const Knot*> knots;
-    for (const Knot& k : g.inside.knots) knots.push_back(&k);
-    for (const Knot& k : g.outside.knots) knots.push_back(&k);
-    const size_t n = knots.size();
-    auto poly = [&](const Walk& w) {
-      std::vector<Point> p;
-      for (Index v : w) p.push_back(cm.points[v]);
-      return p;
-    };
-    std::vector<std::vector<Point>> knot_polys;
-    for (const Knot* k : knots) knot_polys.push_back(k->polyline);
-    int shortcuts = 0;
-    for (size_t i = 0; i < n; ++i) {
-      const Index base = local[knots[i]->base_triangle[0]];
-      const std::vector<Walk> system = greedy_system(cm, sg, base);
-      // The linking numbers of the system's loops with all knots, in batches of 1, 2, 4, ...
-      // loops (one linking_matrix each): the shortcut usually stops at the first loop, and
-      // the whole system costs at most twice one batch of all loops (the paper's bound).
-      std::vector<std::vector<std::int64_t>> A;
-      auto rows_up_to = [&](size_t li) {
-        while (A.size() <= li) {
-          std::vector<std::vector<Point>> batch;
-          for (size_t k = A.size(); k < std::min(system.size(), 2 * A.size() + 1); ++k)
-            batch.push_back(poly(system[k]));
-          for (auto& r : linking_matrix(batch, knot_polys)) A.push_back(std::move(r));
-        }
-      };
-      Walk J;
-      for (size_t li = 0; li < system.size(); ++li) {  // shortest first: section 8.2's shortcut
-        const Walk& l = system[li];
-        rows_up_to(li);
-        const auto& r = A[li];
-        bool unit = std::llabs(r[i]) == 1;
-        for (size_t k = 0; k < n && unit; ++k)
-          if (k != i && r[k] != 0) unit = false;
-        if (unit) {
-          J = r[i] > 0 ? l : Walk(l.rbegin(), l.rend());
-          ++shortcuts;
-          break;
-        }
-      }
-      if (J.empty()) {
-        rows_up_to(system.size() - 1);
-        const auto inv = integer_inverse(A);
-        for (size_t j = 0; j < n; ++j) {
-          const std::int64_t c = inv[i][j];
-          for (std::int64_t t = 0; t < std::llabs(c); ++t) {
-            if (c > 0) J.insert(J.end(), system[j].begin(), system[j].end());
-            else {
-              J.push_back(system[j][0]);
-              J.insert(J.end(), system[j].rbegin(), system[j].rend() - 1);
-            }
-          }
-        }
-      }
-      J = without_spurs(J);
-      // The loop must link K_i once and no other knot.
-      const std::vector<std::int64_t> check = linking_matrix({poly(J)}, knot_polys)[0];
-      for (size_t k = 0; k < n; ++k)
-        if (std::llabs(check[k]) != (k == i ? 1 : 0))
-          throw Error(ErrorKind::Internal, "DLS: generated loop " + std::to_string(i) +
-                                               " does not link its knot once and no other");
-      Loop loop;
-      loop.kind = i < n / 2 ? LoopKind::Handle : LoopKind::Tunnel;
-      loop.component = sc.id;
-      for (size_t k = 0; k < J.size(); ++k) {
-        loop.vertices.push_back(cm.global_vertex[J[k]]);
-        const Index e = cm.find_edge(J[k], J[(k + 1) % J.size()]);
-        if (e < 0) throw Error(ErrorKind::Internal, "DLS: generated walk leaves the edges");
-        loop.length += cm.edge_length(e);
-      }
-      loop.unshortened_length = loop.length;
-      loop.death = knots[i]->size;
-      cl.loops.push_back(std::move(loop));
-    }
-    cl.volume_method += "; " + std::to_string(shortcuts) + " of " + std::to_string(n) +
-                        " loops directly from a greedy system (section 8.2 shortcut)";
-    cl.seconds["dls_generation"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    generate_loops_dls(surface, sc, g, cl);
     cl.seconds["dls_total"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.components.push_back(std::move(cl));

@@ -15,6 +15,11 @@
 
 namespace htloops::dls {
 
+// The loops of component sc from its certified core graphs g (cl.loops, appends to
+// cl.volume_method, cl.seconds["dls_generation"]).
+void generate_loops_dls(const Surface& surface, const SurfaceComponent& sc, const CoreGraphs& g,
+                        ComponentLoops& cl);
+
 // Throws Error(NotGraphRetractable) when a component's core graphs cannot be certified.
 LoopSet compute_loops_dls(const Surface& surface, const std::string& name,
                           CollapseOrder order = CollapseOrder::Geodesic);

@@ -118,6 +118,149 @@ std::int64_t linking_number_cone(const std::vector<Point>& a_in, const std::vect
   throw Error(ErrorKind::Internal, "linking number: no generic apex found in 64 attempts");
 }
 
+struct KnotLinker::Impl {
+  struct Seg {
+    Bbox box;
+    std::uint32_t knot, index;  // segment index..index+1 (cyclically) of knots[knot]
+  };
+  struct Node {
+    Bbox box;
+    std::uint32_t first, count;  // leaf: segs[first, first + count); inner: count = 0,
+                                 // children first and first + 1
+  };
+  std::vector<std::vector<KPoint>> knots;
+  std::vector<Seg> segs;
+  std::vector<Node> nodes;
+
+  static Bbox merge(const Bbox& a, const Bbox& b) {
+    Bbox m;
+    for (int k = 0; k < 3; ++k) {
+      m.lo[k] = std::min(a.lo[k], b.lo[k]);
+      m.hi[k] = std::max(a.hi[k], b.hi[k]);
+    }
+    return m;
+  }
+
+  // Median split on the longest axis of the boxes' centres; leaves of at most 4 segments.
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count) {
+    Bbox box = segs[first].box, centres;
+    for (int k = 0; k < 3; ++k) centres.lo[k] = centres.hi[k] = segs[first].box.lo[k] + segs[first].box.hi[k];
+    for (std::uint32_t i = first; i < first + count; ++i) {
+      box = merge(box, segs[i].box);
+      for (int k = 0; k < 3; ++k) {
+        const double c = segs[i].box.lo[k] + segs[i].box.hi[k];
+        centres.lo[k] = std::min(centres.lo[k], c);
+        centres.hi[k] = std::max(centres.hi[k], c);
+      }
+    }
+    nodes[node].box = box;
+    if (count <= 4) {
+      nodes[node].first = first;
+      nodes[node].count = count;
+      return;
+    }
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (centres.hi[k] - centres.lo[k] > centres.hi[axis] - centres.lo[axis]) axis = k;
+    const std::uint32_t half = count / 2;
+    const auto begin = segs.begin() + first;
+    std::nth_element(begin, begin + half, begin + count, [axis](const Seg& a, const Seg& b) {
+      return a.box.lo[axis] + a.box.hi[axis] < b.box.lo[axis] + b.box.hi[axis];
+    });
+    const auto child = static_cast<std::uint32_t>(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[node].first = child;
+    nodes[node].count = 0;
+    build(child, first, half);
+    build(child + 1, first + half, count - half);
+  }
+
+  void query(const Bbox& q, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    if (nodes.empty()) return;
+    std::uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes[stack[--top]];
+      if (!overlap(n.box, q)) continue;
+      if (n.count > 0) {
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+          if (overlap(segs[i].box, q)) out.push_back(i);
+      } else {
+        stack[top++] = n.first;
+        stack[top++] = n.first + 1;
+      }
+    }
+  }
+};
+
+KnotLinker::KnotLinker(const std::vector<std::vector<Point>>& in) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  for (const auto& p : in) {
+    m.knots.push_back(clean(p));
+    const auto& k = m.knots.back();
+    if (k.size() < 3) continue;  // bounds nothing: links nothing
+    for (size_t j = 0; j < k.size(); ++j)
+      m.segs.push_back({bbox_of(k[j], k[(j + 1) % k.size()], k[j]),
+                        static_cast<std::uint32_t>(m.knots.size() - 1), static_cast<std::uint32_t>(j)});
+  }
+  if (m.segs.empty()) return;
+  m.nodes.reserve(2 * m.segs.size() / 4 + 2);
+  m.nodes.emplace_back();
+  m.build(0, 0, static_cast<std::uint32_t>(m.segs.size()));  // depth about log2(n / 4) < 64
+}
+
+KnotLinker::~KnotLinker() = default;
+
+std::size_t KnotLinker::knots() const { return impl_->knots.size(); }
+
+std::vector<std::int64_t> KnotLinker::row(const std::vector<Point>& loop) const {
+  const Impl& m = *impl_;
+  std::vector<std::int64_t> lk(m.knots.size(), 0);
+  const std::vector<KPoint> a = clean(loop);
+  if (a.size() < 3) return lk;  // a polyline on a segment bounds nothing
+  Box box;
+  double c[3] = {0, 0, 0};
+  for (const KPoint& p : a) {
+    box.add({p.x(), p.y(), p.z()});
+    for (int k = 0; k < 3; ++k) c[k] += p[k];
+  }
+  for (double& x : c) x /= static_cast<double>(a.size());
+  const double size = std::max(box.diagonal(), 1e-300);
+  std::mt19937_64 rng(0x5eed);
+  std::uniform_real_distribution<double> unit(-0.5, 0.5);
+  std::vector<std::uint32_t> near;
+  const size_t na = a.size();
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    // Near the loop, so that the cone is about as small as the loop; a larger offset after
+    // each 16 degenerate apexes.
+    const double r = size * 0.1 * static_cast<double>(1 << (attempt / 16));
+    const KPoint apex(c[0] + r * unit(rng), c[1] + r * unit(rng), c[2] + r * unit(rng));
+    std::fill(lk.begin(), lk.end(), 0);
+    bool degenerate = false;
+    for (size_t i = 0; i < na && !degenerate; ++i) {
+      const KPoint& u = a[i];
+      const KPoint& v = a[(i + 1) % na];
+      m.query(bbox_of(apex, u, v), near);
+      for (const std::uint32_t s : near) {
+        const Impl::Seg& sg = m.segs[s];
+        const auto& k = m.knots[sg.knot];
+        const Hit h = crossing(apex, u, v, k[sg.index], k[(sg.index + 1) % k.size()]);
+        if (h == Hit::Plus) ++lk[sg.knot];
+        else if (h == Hit::Minus) --lk[sg.knot];
+        else if (h == Hit::Degenerate) {
+          degenerate = true;
+          break;
+        }
+      }
+    }
+    if (!degenerate) return lk;
+  }
+  throw Error(ErrorKind::Internal, "linking number: no generic apex found in 64 attempts");
+}
+
 namespace {
 
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "htloops/core/types.hpp"
@@ -46,5 +47,30 @@ std::vector<std::vector<std::int64_t>> linking_matrix(
 bool linking_matrix_along(const std::vector<std::vector<Point>>& A,
                           const std::vector<std::vector<Point>>& B, double alpha, double beta,
                           std::vector<std::vector<std::int64_t>>& m);
+
+// Many loops against one fixed set of closed polylines (the knots): lk(loop, K_j) for all
+// j, with linking_number_cone's convention (the cone over the loop), by the cone from an
+// apex near the loop: its centroid moved by a pseudo-random offset of a tenth of the
+// loop's size (another one when a knot touches a cone edge). Every knot segment is in a
+// bounding-volume hierarchy of their boxes, built once, and each cone triangle is tested
+// exactly (filtered orient3d on the input doubles) only against the segments whose boxes
+// meet its box. For a small loop the cone is small, so the cost is a few tree queries
+// instead of |loop| x |knots| box tests, and the orientation tests see no far apex (with
+// the apex drawn in the box of loop and knots, cheese's knots through far circumcentres
+// made the filters fail and fall back to exact arithmetic). Throws Error(Internal) if the
+// loop meets a knot.
+class KnotLinker {
+ public:
+  explicit KnotLinker(const std::vector<std::vector<Point>>& knots);
+  ~KnotLinker();
+  KnotLinker(const KnotLinker&) = delete;
+  KnotLinker& operator=(const KnotLinker&) = delete;
+  std::vector<std::int64_t> row(const std::vector<Point>& loop) const;
+  std::size_t knots() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace htloops::dls
