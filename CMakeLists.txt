@@ -82,6 +82,10 @@ endif()
 add_executable(gen_delaunay_surface tools/gen_delaunay_surface.cpp)
 target_compile_options(gen_delaunay_surface PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(gen_delaunay_surface PRIVATE htloops_lib CGAL::CGAL)
+# The DLS generation stage alone on cached knots (docs/design.md, Linking numbers).
+add_executable(dls_generation_bench tools/dls_generation_bench.cpp)
+target_compile_options(dls_generation_bench PRIVATE ${HTLOOPS_WARNINGS})
+target_link_libraries(dls_generation_bench PRIVATE htloops_lib)
 # Figure 4 of the DLS paper: a box with a knotted tunnel, and the knotty cup (issue 5).
 add_executable(gen_knotty_solid tools/gen_knotty_solid.cpp)
 target_compile_options(gen_knotty_solid PRIVATE ${HTLOOPS_WARNINGS})
