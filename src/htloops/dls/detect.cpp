@@ -1,6 +1,7 @@
 #include "htloops/dls/detect.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/dls/linking.hpp"
@@ -59,6 +60,7 @@ std::vector<DlsLoopClass> classify_loops_dls(const Surface& surface,
                                              const std::vector<CoreGraphs>& graphs,
                                              const std::vector<std::vector<Index>>& loops) {
   std::vector<DlsLoopClass> out;
+  std::vector<std::unique_ptr<KnotLinker>> linkers(graphs.size());  // per component, on demand
   for (size_t i = 0; i < loops.size(); ++i) {
     DlsLoopClass c;
     c.component = walk_component(surface, loops[i], i);
@@ -69,10 +71,14 @@ std::vector<DlsLoopClass> classify_loops_dls(const Surface& surface,
                         static_cast<int>(g.outside.knots.size()) != g.genus))
       throw Error(ErrorKind::Internal, "DLS: no core graphs for component " +
                                            std::to_string(c.component));
-    std::vector<std::vector<Point>> knots;
-    for (const Knot& k : g.inside.knots) knots.push_back(k.polyline);
-    for (const Knot& k : g.outside.knots) knots.push_back(k.polyline);
-    const std::vector<std::int64_t> row = linking_matrix({poly}, knots)[0];
+    auto& linker = linkers.at(static_cast<size_t>(c.component));
+    if (!linker) {
+      std::vector<std::vector<Point>> knots;
+      for (const Knot& k : g.inside.knots) knots.push_back(k.polyline);
+      for (const Knot& k : g.outside.knots) knots.push_back(k.polyline);
+      linker = std::make_unique<KnotLinker>(knots);
+    }
+    const std::vector<std::int64_t> row = linker->row(poly);
     c.inside_linking.assign(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(g.inside.knots.size()));
     c.outside_linking.assign(row.begin() + static_cast<std::ptrdiff_t>(g.inside.knots.size()), row.end());
     auto rule = [&](std::int64_t modulus) {
