@@ -100,6 +100,32 @@ struct Knot {
   }
 };
 
+// The boundary of the solid {sdf < 0} (sdf negative inside), sampled on the grid of
+// spacing h over the box [lo, hi] and extracted by marching tetrahedra, outward oriented.
+template <class Sdf>
+TriangleMesh solid_surface(const Point& lo, const Point& hi, double h, const Sdf& sdf) {
+  ScalarVolume vol;
+  for (int k = 0; k < 3; ++k) {
+    vol.dims[k] = static_cast<std::int64_t>(std::ceil((hi[k] - lo[k]) / h)) + 1;
+    vol.spacing[k] = h;
+  }
+  vol.origin = lo;
+  vol.values.resize(static_cast<size_t>(vol.dims[0] * vol.dims[1] * vol.dims[2]));
+  for (std::int64_t k = 0; k < vol.dims[2]; ++k)
+    for (std::int64_t j = 0; j < vol.dims[1]; ++j)
+      for (std::int64_t i = 0; i < vol.dims[0]; ++i) {
+        const Point p{lo[0] + static_cast<double>(i) * h, lo[1] + static_cast<double>(j) * h,
+                      lo[2] + static_cast<double>(k) * h};
+        const double s = sdf(p);
+        // A value exactly 0 would count as inside; nudge it so no grid point is on the surface.
+        vol.values[vol.index(i, j, k)] = s == 0 ? -1e-12 : -s;
+      }
+  IsoOptions options;
+  options.iso = 0;
+  options.inside_above = true;
+  return extract_iso_surface(vol, options);
+}
+
 // The surface of the tunnel (cup = false, genus 1) or the knotty cup (cup = true, genus 2)
 // at grid spacing h, outward oriented.
 inline TriangleMesh make_knotty_solid(bool cup, double h) {
@@ -120,29 +146,12 @@ inline TriangleMesh make_knotty_solid(bool cup, double h) {
       dhi[k] = std::max(dhi[k], handle.hi[k] + kTube + 3 * h);
     }
   }
-  ScalarVolume vol;
-  for (int k = 0; k < 3; ++k) {
-    vol.dims[k] = static_cast<std::int64_t>(std::ceil((dhi[k] - dlo[k]) / h)) + 1;
-    vol.spacing[k] = h;
-  }
-  vol.origin = dlo;
-  vol.values.resize(static_cast<size_t>(vol.dims[0] * vol.dims[1] * vol.dims[2]));
   const double far = kTube + 2 * kSmooth + 2 * h;
-  for (std::int64_t k = 0; k < vol.dims[2]; ++k)
-    for (std::int64_t j = 0; j < vol.dims[1]; ++j)
-      for (std::int64_t i = 0; i < vol.dims[0]; ++i) {
-        const Point p{dlo[0] + static_cast<double>(i) * h, dlo[1] + static_cast<double>(j) * h,
-                      dlo[2] + static_cast<double>(k) * h};
-        double s = box_sdf(p, lo, hi);  // negative inside the solid
-        if (cup) s = smin(s, handle.distance(p, far) - kTube);
-        s = smax(s, kTube - tunnel.distance(p, far));
-        // A value exactly 0 would count as inside; nudge it so no grid point is on the surface.
-        vol.values[vol.index(i, j, k)] = s == 0 ? -1e-12 : -s;
-      }
-  IsoOptions options;
-  options.iso = 0;
-  options.inside_above = true;
-  return extract_iso_surface(vol, options);
+  return solid_surface(dlo, dhi, h, [&](const Point& p) {
+    double s = box_sdf(p, lo, hi);
+    if (cup) s = smin(s, handle.distance(p, far) - kTube);
+    return smax(s, kTube - tunnel.distance(p, far));
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -237,26 +246,10 @@ inline TriangleMesh make_house(House shape, double h) {
   const double pad = kHouseWall + 3 * h;
   const Point dlo{-3 - pad, -2 - pad, -pad};
   const Point dhi{(handle ? 3 + 1.2 + kHouseHandle : 3.0) + pad, 2 + pad, 4 + pad};
-  ScalarVolume vol;
-  for (int k = 0; k < 3; ++k) {
-    vol.dims[k] = static_cast<std::int64_t>(std::ceil((dhi[k] - dlo[k]) / h)) + 1;
-    vol.spacing[k] = h;
-  }
-  vol.origin = dlo;
-  vol.values.resize(static_cast<size_t>(vol.dims[0] * vol.dims[1] * vol.dims[2]));
-  for (std::int64_t k = 0; k < vol.dims[2]; ++k)
-    for (std::int64_t j = 0; j < vol.dims[1]; ++j)
-      for (std::int64_t i = 0; i < vol.dims[0]; ++i) {
-        const Point p{dlo[0] + static_cast<double>(i) * h, dlo[1] + static_cast<double>(j) * h,
-                      dlo[2] + static_cast<double>(k) * h};
-        double s = house_distance(p, shape == House::Slit) - kHouseWall;  // negative inside the solid
-        if (handle) s = std::min(s, house_handle_sdf(p));
-        vol.values[vol.index(i, j, k)] = s == 0 ? -1e-12 : -s;
-      }
-  IsoOptions options;
-  options.iso = 0;
-  options.inside_above = true;
-  return extract_iso_surface(vol, options);
+  return solid_surface(dlo, dhi, h, [&](const Point& p) {
+    const double s = house_distance(p, shape == House::Slit) - kHouseWall;
+    return handle ? std::min(s, house_handle_sdf(p)) : s;
+  });
 }
 
 }  // namespace htloops::knotty
