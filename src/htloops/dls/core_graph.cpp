@@ -933,6 +933,19 @@ std::vector<double> triangle_thickness(const ComponentMesh& cm, const Tree& tree
 constexpr int kAdaptiveLevel = 3;
 constexpr int kAdaptiveBase = 2;
 constexpr double kThinSpacing = 4.0;
+// A uniform level past this many samples is not tried: the thin-wall level goes next,
+// on the last uniform level tried (cheese: 8893 vertices, level 2 has 142k samples and
+// the thin-wall level on it certifies; cheese_subdiv2, the same shape with 142k
+// vertices, would reach 2.3M samples at level 2, and its level 0 has cheese's density).
+constexpr Index kUniformMaxSamples = 200000;
+
+// The number of samples of uniform level L: the vertices, 2^L - 1 points per edge and the
+// interior points of each triangle's grid (refine_samples).
+std::int64_t uniform_sample_count(const ComponentMesh& cm, int level) {
+  const std::int64_t m = std::int64_t{1} << level;
+  return cm.num_vertices() + cm.num_edges() * (m - 1) +
+         static_cast<std::int64_t>(cm.triangles.size()) * ((m - 1) * (m - 2) / 2);
+}
 
 // Adaptive samples: the uniform level `base` everywhere, and where the surface is thin
 // next to a triangle (spacing > kThinSpacing x its thickness) the vertices of its longest-
@@ -1063,17 +1076,24 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
   CoreGraphs out;
   std::vector<std::string> tried;
   std::map<std::string, double> seconds;  // summed over the levels tried
+  int adaptive_base = kAdaptiveBase;
   for (int level = min_level; level <= std::min(max_level, kAdaptiveLevel); ++level) {
     Index thin_triangles = 0;
     double thin_seconds = 0;
     std::vector<Point> samples;
     std::vector<Index> rep;
+    if (level > min_level && level < kAdaptiveLevel && max_level >= kAdaptiveLevel &&
+        uniform_sample_count(cm, level) > kUniformMaxSamples) {
+      adaptive_base = level - 1;
+      level = kAdaptiveLevel;
+    }
     if (level < kAdaptiveLevel) {
       refine_samples(cm, level, samples, rep);
     } else {
       const auto tt = Clock::now();
       const std::vector<double> thickness = triangle_thickness(cm, tree);
-      adaptive_samples(cm, tree, thickness, kAdaptiveBase, samples, rep, thin_triangles);
+      adaptive_samples(cm, tree, thickness, std::min(adaptive_base, level - 1), samples, rep,
+                       thin_triangles);
       thin_seconds = since(tt);
     }
     out = attempt(cm, sg, landmarks, tree, side_of, samples, rep, strict, order, pierce_test);

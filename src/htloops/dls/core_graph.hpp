@@ -76,7 +76,8 @@ struct CoreGraphs {
 // Tries the surface vertices, then denser samples of the surface (levels 1..max_level,
 // from min_level:
 // the points of barycentric coordinates (i,j,k)/2^L of every triangle; level 3: level 2
-// plus samples across thin walls, see sample_level) until the knots are certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
+// plus samples across thin walls, see sample_level; a uniform level of more than 200k
+// samples is skipped, level 3 then builds on the last uniform level tried) until the knots are certified. Throws Error(Internal) only on a bug; a surface the method cannot handle gives
 // a non-empty `problem` instead, saying what each level found.
 // strict: the paper's condition, cycle rank == g on both sides. Otherwise a larger cycle
 // rank is allowed, and g knots per side are chosen whose g x g linking matrix is unimodular.
