@@ -717,12 +717,37 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
     }
     return true;
   };
-  for (auto de = dt.finite_edges_begin(); de != dt.finite_edges_end(); ++de) {
+  // The finite Delaunay edges, each as (its incident cell of smallest index, i < j), in
+  // cell order. Not CGAL's finite_edges iterator: it reports an edge at its incident cell of
+  // smallest *address* (the cells have no time stamps, so handles compare by pointer), and
+  // the cells' addresses follow the heap layout (ASLR, malloc tunables, earlier
+  // allocations). The facets' numbering and their rings' start and direction then did too,
+  // and the collapse breaks ties of (key, tie) by facet number and takes a facet's first
+  // free edge: the same input gave different core graphs and loops from run to run.
+  std::vector<Delaunay::Edge> finite_edges;
+  for (size_t ci = 0; ci < cells.size(); ++ci) {
+    const Delaunay::Cell_handle c = cells[ci];
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        if (dt.is_infinite(c->vertex(i)) || dt.is_infinite(c->vertex(j))) continue;
+        auto circ = dt.incident_cells(c, i, j);
+        const auto done = circ;
+        bool smallest = true;
+        do {
+          if (static_cast<size_t>(circ->info()) < ci) {
+            smallest = false;
+            break;
+          }
+        } while (++circ != done);
+        if (smallest) finite_edges.emplace_back(c, i, j);
+      }
+  }
+  for (const Delaunay::Edge& de : finite_edges) {
     std::vector<Index> ring;
     ring_vertex.clear();
     int s = -1;
     bool ok = true;
-    auto circ = dt.incident_cells(*de), done = circ;
+    auto circ = dt.incident_cells(de), done = circ;
     do {
       const Delaunay::Cell_handle c = circ;
       ++circ;
@@ -746,7 +771,7 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
     auto& F = vor.facets[s];
     F.edges.insert(F.edges.end(), ring.begin(), ring.end());
     F.begin.push_back(static_cast<Index>(F.edges.size()));
-    const auto vp = de->first->vertex(de->second), vq = de->first->vertex(de->third);
+    const auto vp = de.first->vertex(de.second), vq = de.first->vertex(de.third);
     F.tie.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(vp->point(), vq->point()))));
     F.ends.push_back({vp->info(), vq->info()});
   }
