@@ -67,6 +67,13 @@ foreach(mesh ${REFEREE_DLS_MESHES})
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-dls-out)
 endforeach()
 
+# The DLS engine's loops do not depend on the heap layout (tests/dls_determinism.sh): tray
+# bottom under five malloc layouts, about 2 s.
+add_test(NAME dls.determinism
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_determinism.sh $<TARGET_FILE:htloops>
+                 ${HTLOOPS_SHARED}/data/good/trimesh__1002_tray_bottom.STL
+                 ${CMAKE_BINARY_DIR}/dls-determinism-out)
+
 # The Delaunay path on generated Delaunay surfaces, against the TetGen path and the referee.
 add_test(NAME delaunay.generated
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/delaunay_referee.sh $<TARGET_FILE:htloops>
