@@ -324,40 +324,39 @@ TEST(GeodesicOrder, SameLoopsForAnyThreadCount) {
 namespace htloops {
 namespace {
 
-TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
-  const Surface s = validate_surface(testing::make_torus(24, 8), "torus");
+// The complexes TetGen builds for a torus of nu x nv quads with options a and b.
+std::pair<VolumeComplex, VolumeComplex> torus_complexes(int nu, int nv, const VolumeOptions& a,
+                                                        const VolumeOptions& b) {
+  const Surface s = validate_surface(testing::make_torus(nu, nv), "torus");
   const ComponentMesh m = extract_component(s, 0);
-  VolumeOptions one, two;
-  two.parallel_runs = 2;
-  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", one);
-  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", two);
-  EXPECT_EQ(a.method, b.method);
-  EXPECT_EQ(a.tets, b.tets);
-  EXPECT_EQ(a.inside, b.inside);
+  return {build_volume_tetgen(m.points, m.triangles, "torus", a),
+          build_volume_tetgen(m.points, m.triangles, "torus", b)};
 }
 
-}  // namespace
-}  // namespace htloops
-
-namespace htloops {
-namespace {
-
-// A lone TetGen run pre-faults its heap on a second thread (tetgen_volume.cpp): only where
-// page faults are taken may change. 36864 triangles: above the 64 MB it starts at.
-TEST(Volume, PrefaultThreadGivesTheSameComplex) {
-  const Surface s = validate_surface(testing::make_torus(256, 72), "torus");
-  const ComponentMesh m = extract_component(s, 0);
-  VolumeOptions plain, prefault;
-  prefault.prefault_thread = true;
-  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", plain);
-  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", prefault);
-  EXPECT_EQ(a.prefaulted_bytes, 0);
-  EXPECT_GE(b.prefaulted_bytes, std::int64_t{64} << 20);
+void expect_same_complex(const VolumeComplex& a, const VolumeComplex& b) {
   EXPECT_EQ(a.method, b.method);
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.tets, b.tets);
   EXPECT_EQ(a.neighbors, b.neighbors);
   EXPECT_EQ(a.inside, b.inside);
+}
+
+TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
+  VolumeOptions one, two;
+  two.parallel_runs = 2;
+  const auto [a, b] = torus_complexes(24, 8, one, two);
+  expect_same_complex(a, b);
+}
+
+// A lone TetGen run pre-faults its heap on a second thread (tetgen_volume.cpp): only where
+// page faults are taken may change. 36864 triangles: above the 64 MB it starts at.
+TEST(Volume, PrefaultThreadGivesTheSameComplex) {
+  VolumeOptions plain, prefault;
+  prefault.prefault_thread = true;
+  const auto [a, b] = torus_complexes(256, 72, plain, prefault);
+  EXPECT_EQ(a.prefaulted_bytes, 0);
+  EXPECT_GE(b.prefaulted_bytes, std::int64_t{64} << 20);
+  expect_same_complex(a, b);
 }
 
 }  // namespace
