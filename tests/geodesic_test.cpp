@@ -46,7 +46,8 @@ TEST_F(SmallTorus, SizesMatchAllPairsWithinTheRadius) {
   for (int threads : {1, 2}) {
     GeodesicSizer sizer(mesh, k, sk, threads);
     for (double radius : {0.5, 1.0, 3.0, 100.0}) {  // growing, as the engine calls it
-      const std::vector<double> size = sizer.sizes(want, radius);
+      sizer.search(want, radius);
+      const std::vector<double> size = sizer.known_sizes(want);
       for (size_t e = 0; e < sk.edges.size(); ++e) {
         if (!want[e]) continue;
         const double exact = d[rep[sk.edges[e][0]]][rep[sk.edges[e][1]]];

@@ -171,9 +171,8 @@ int run_loops(const LoopsArgs& a) {
   if (how == "grid" && !volume_input)
     throw Error(ErrorKind::Usage, a.mesh + ": --volume-complex grid needs a volume input");
   if (volume_input) iso_report["volume_complex"] = how;
-  VolumeOptions volume_options = options.volume;  // as compute_loops_hantun does without a builder
-  volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(a.threads, 2));
-  volume_options.prefault_thread = volume_options.prefault_thread || a.threads >= 2;
+  // as compute_loops_hantun does without a builder
+  const VolumeOptions volume_options = with_threads(options.volume, a.threads);
   // The Delaunay path (volume/delaunay_volume.hpp): forced, or for meshes by default, since
   // its test costs a few percent of TetGen's time (docs/design.md, "Delaunay surfaces").
   const bool try_delaunay = how == "delaunay" || (how == "auto" && !volume_input);

@@ -929,8 +929,7 @@ std::vector<double> triangle_thickness(const ComponentMesh& cm, const Tree& tree
     const Point& a = cm.points[cm.triangles[t][0]];
     const Point& b = cm.points[cm.triangles[t][1]];
     const Point& c = cm.points[cm.triangles[t][2]];
-    const Point u = sub(b, a), w = sub(c, a);
-    const Point n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const Point n = triangle_normal(a, b, c);
     if (!(norm(n) > 0)) continue;
     const Point g = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
     const Face self(static_cast<Mesh::size_type>(t));
@@ -989,6 +988,13 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
     const Point d = sub(p, q);
     return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   };
+  // The corner of an input triangle nearest to a new sample stands for it in geodesic sizes.
+  auto nearest_corner = [&](const Triangle& t, const Point& x) {
+    Index nearest = t[0];
+    for (Index v : t)
+      if (d2(cm.points[v], x) < d2(cm.points[nearest], x)) nearest = v;
+    return nearest;
+  };
   struct Tri {
     Point p[3];
   };
@@ -1026,11 +1032,7 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
       verts.push_back(m);
       if (seen.emplace(m, static_cast<Index>(samples.size())).second) {
         samples.push_back(m);
-        // the nearest corner of the input triangle stands for it in geodesic sizes
-        Index nearest = tr[0];
-        for (Index v : tr)
-          if (d2(cm.points[v], m) < d2(cm.points[nearest], m)) nearest = v;
-        rep.push_back(nearest);
+        rep.push_back(nearest_corner(tr, m));
       }
       stack.push_back(Tri{{p, m, r}});
       stack.push_back(Tri{{m, q, r}});
@@ -1039,8 +1041,8 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
     // triangle), projected along the normal both ways onto the first other triangle within
     // the spacing: samples facing each other across a thin wall or gap, so that the
     // Delaunay tets spanning it have their circumcentres in it.
-    const Point u = sub(b, a), w = sub(c, a);
-    const Point n = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const Point u = sub(b, a);
+    const Point n = triangle_normal(a, b, c);
     const Point g = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
     const Mesh::Face_index self(static_cast<Mesh::size_type>(t));
     const auto skip = [&](Mesh::Face_index f) { return f == self; };
@@ -1049,8 +1051,8 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
     // points, and the flat Delaunay tets on them have circumcentres far away.
     const double nl = norm(n), ul = norm(u);
     const Point e1 = {u[0] / ul, u[1] / ul, u[2] / ul};
-    const Point e2 = {(n[1] * e1[2] - n[2] * e1[1]) / nl, (n[2] * e1[0] - n[0] * e1[2]) / nl,
-                      (n[0] * e1[1] - n[1] * e1[0]) / nl};
+    const Point ne1 = cross(n, e1);
+    const Point e2 = {ne1[0] / nl, ne1[1] / nl, ne1[2] / nl};
     for (const Point& v : verts) {
       const Point o = {0.99 * v[0] + 0.01 * g[0], 0.99 * v[1] + 0.01 * g[1], 0.99 * v[2] + 0.01 * g[2]};
       for (double sgn : {1.0, -1.0}) {
@@ -1067,11 +1069,7 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
         if (d2(h, o) > s * s) continue;
         if (!seen.emplace(h, static_cast<Index>(samples.size())).second) continue;
         samples.push_back(h);
-        const Triangle& ht = cm.triangles[static_cast<size_t>(hit->second)];
-        Index nearest = ht[0];
-        for (Index x : ht)
-          if (d2(cm.points[x], h) < d2(cm.points[nearest], h)) nearest = x;
-        rep.push_back(nearest);
+        rep.push_back(nearest_corner(cm.triangles[static_cast<size_t>(hit->second)], h));
       }
     }
   }
@@ -1117,8 +1115,7 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
     } else {
       const auto tt = Clock::now();
       const std::vector<double> thickness = triangle_thickness(cm, tree);
-      adaptive_samples(cm, tree, thickness, std::min(adaptive_base, level - 1), samples, rep,
-                       thin_triangles);
+      adaptive_samples(cm, tree, thickness, adaptive_base, samples, rep, thin_triangles);
       thin_seconds = since(tt);
     }
     out = attempt(cm, sg, landmarks, tree, side_of, samples, rep, strict, order, pierce_test);

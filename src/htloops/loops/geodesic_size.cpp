@@ -167,7 +167,9 @@ struct GeodesicSizer::Impl {
   int calls = 0;
 
   double landmark_bound(Index u, Index v) const { return landmarks.bound(u, v); }
-  std::vector<Index> todo(const std::vector<char>& want, double radius, bool mark);
+  // wanted[i]: pair i is of one of `want`'s edges.
+  std::vector<char> wanted_pairs(const std::vector<char>& want) const;
+  std::vector<Index> todo(const std::vector<char>& wanted, double radius, bool mark);
 
   Impl(const ComponentMesh& m, const VolumeComplex& k, const Skeleton& sk, int t,
        const SurfaceDistances* given)
@@ -224,12 +226,16 @@ double GeodesicSizer::lower_bound(Index e) const {
 // The pairs of `want`'s edges that a search up to `radius` must look at: not known
 // exactly, searched to a smaller radius so far, and with no lower bound beyond the radius.
 // Pairs whose lower bound passes the radius are marked as searched to it, if `mark`.
-std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& want, double radius,
-                                            bool mark) {
+std::vector<char> GeodesicSizer::Impl::wanted_pairs(const std::vector<char>& want) const {
   const Index ne = static_cast<Index>(skeleton.edges.size());
   std::vector<char> wanted(pairs.size(), 0);
   for (Index e = 0; e < ne; ++e)
     if (want[e] && pair_of_edge[e] >= 0) wanted[pair_of_edge[e]] = 1;
+  return wanted;
+}
+
+std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& wanted, double radius,
+                                            bool mark) {
   std::vector<Index> out;
   for (size_t i = 0; i < pairs.size(); ++i) {
     if (!wanted[i] || std::isfinite(answer[i]) || searched_to[i] >= radius) continue;
@@ -245,7 +251,7 @@ std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& want, doub
 }
 
 Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius) const {
-  return static_cast<Index>(impl_->todo(want, radius, false).size());
+  return static_cast<Index>(impl_->todo(impl_->wanted_pairs(want), radius, false).size());
 }
 
 namespace {
@@ -258,15 +264,10 @@ struct ToTarget {
 };
 }  // namespace
 
-std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double radius,
-                                         GeodesicSizeStats* stats) {
+void GeodesicSizer::search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats) {
   Impl& im = *impl_;
-  const Index ne = static_cast<Index>(im.skeleton.edges.size());
-  std::vector<char> wanted(im.pairs.size(), 0);
-  for (Index e = 0; e < ne; ++e)
-    if (want[e] && im.pair_of_edge[e] >= 0) wanted[im.pair_of_edge[e]] = 1;
-
-  const std::vector<Index> todo = im.todo(want, radius, true);
+  const std::vector<char> wanted = im.wanted_pairs(want);
+  const std::vector<Index> todo = im.todo(wanted, radius, true);
   // Group by source (pairs are sorted by u, so todo is too).
   std::vector<Index> source_begin;
   for (size_t i = 0; i < todo.size(); ++i)
@@ -326,7 +327,6 @@ std::vector<double> GeodesicSizer::sizes(const std::vector<char>& want, double r
     stats->settled = settled.load();
     stats->beyond_radius = beyond;
   }
-  return known_sizes(want);
 }
 
 std::vector<double> GeodesicSizer::known_sizes(const std::vector<char>& want) const {

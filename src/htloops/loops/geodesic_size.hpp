@@ -49,13 +49,12 @@ class GeodesicSizer {
                 const Skeleton& skeleton, int threads,
                 const SurfaceDistances* distances = nullptr);
   ~GeodesicSizer();
-  // Sizes for the skeleton edges with want[e] != 0 (others 0): exact up to `radius`,
-  // +infinity beyond. Deterministic for any number of threads.
-  std::vector<double> sizes(const std::vector<char>& want, double radius,
-                            GeodesicSizeStats* stats = nullptr);
-  // The sizes known so far of `want`'s edges, +infinity where not known (no search).
+  // Searches the sizes of the skeleton edges with want[e] != 0 up to `radius`: afterwards
+  // known_sizes has them exact up to it. Deterministic for any number of threads.
+  void search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats = nullptr);
+  // The sizes known so far of `want`'s edges (others 0), +infinity where not known.
   std::vector<double> known_sizes(const std::vector<char>& want) const;
-  // How many vertex pairs a call sizes(want, radius) would search (no search is done).
+  // How many vertex pairs a call search(want, radius) would search (no search is done).
   Index pairs_to_search(const std::vector<char>& want, double radius) const;
   // The best known lower bound of the edge's size: exact if known, else the largest of the
   // Euclidean distance, the landmark bound and the radius searched so far.

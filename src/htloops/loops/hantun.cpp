@@ -65,9 +65,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   t0 = Clock::now();
   say("tetrahedralizing (" + std::to_string(mesh.triangles.size()) + " triangles)");
-  VolumeOptions volume_options = options.volume;
-  volume_options.parallel_runs = std::max(volume_options.parallel_runs, std::min(options.threads, 2));
-  volume_options.prefault_thread = volume_options.prefault_thread || options.threads >= 2;
+  const VolumeOptions volume_options = with_threads(options.volume, options.threads);
   VolumeComplex k =
       options.volume_builder
           ? options.volume_builder(mesh, cname)
@@ -218,7 +216,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
             over_budget = true;
             break;
           }
-          sizer.sizes(want, rs, &gs);
+          sizer.search(want, rs, &gs);
           ran = true;
           step_settled += gs.settled;
           step_searched += gs.searched;

@@ -2,6 +2,7 @@
 // which every surface triangle is a face, with each tet labelled inside or outside.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,6 +48,14 @@ struct VolumeOptions {
   // (tetgen_volume.cpp, prefault_heap): same result, less of its time in page faults.
   bool prefault_thread = false;
 };
+
+// `options` for a run with `threads` threads: with two or more, TetGen strategies race two
+// at a time and a lone TetGen run pre-faults its heap on a second thread.
+inline VolumeOptions with_threads(VolumeOptions options, int threads) {
+  options.parallel_runs = std::max(options.parallel_runs, std::min(threads, 2));
+  options.prefault_thread = options.prefault_thread || threads >= 2;
+  return options;
+}
 
 // The 8 corners of the box around `points` grown by `padding` x its largest side (and a
 // little more, relative to the coordinates' magnitude), corner i at (x, y, z) = (hi or lo
