@@ -250,8 +250,15 @@ std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& wanted, do
   return out;
 }
 
-Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius) const {
-  return static_cast<Index>(impl_->todo(impl_->wanted_pairs(want), radius, false).size());
+Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius,
+                                     Index* sources) const {
+  const std::vector<Index> todo = impl_->todo(impl_->wanted_pairs(want), radius, false);
+  if (sources) {
+    *sources = 0;
+    for (size_t i = 0; i < todo.size(); ++i)
+      *sources += i == 0 || impl_->pairs[todo[i]].first != impl_->pairs[todo[i - 1]].first;
+  }
+  return static_cast<Index>(todo.size());
 }
 
 namespace {
@@ -264,10 +271,23 @@ struct ToTarget {
 };
 }  // namespace
 
-void GeodesicSizer::search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats) {
+void GeodesicSizer::search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats,
+                           Index source_stride) {
   Impl& im = *impl_;
   const std::vector<char> wanted = im.wanted_pairs(want);
-  const std::vector<Index> todo = im.todo(wanted, radius, true);
+  std::vector<Index> todo = im.todo(wanted, radius, true);
+  if (source_stride > 1) {  // the pairs of every k-th source (pairs are sorted by source)
+    size_t kept = 0;
+    Index source = -1;
+    for (size_t i = 0, nth = 0; i < todo.size(); ++i) {
+      if (im.pairs[todo[i]].first != source) {
+        source = im.pairs[todo[i]].first;
+        ++nth;
+      }
+      if ((nth - 1) % static_cast<size_t>(source_stride) == 0) todo[kept++] = todo[i];
+    }
+    todo.resize(kept);
+  }
   // Group by source (pairs are sorted by u, so todo is too).
   std::vector<Index> source_begin;
   for (size_t i = 0; i < todo.size(); ++i)

@@ -51,11 +51,16 @@ class GeodesicSizer {
   ~GeodesicSizer();
   // Searches the sizes of the skeleton edges with want[e] != 0 up to `radius`: afterwards
   // known_sizes has them exact up to it. Deterministic for any number of threads.
-  void search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats = nullptr);
+  // With `source_stride` k > 1, only a sample is searched: the pairs of every k-th source
+  // vertex among those with pairs to search (a later call searches the others).
+  void search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats = nullptr,
+              Index source_stride = 1);
   // The sizes known so far of `want`'s edges (others 0), +infinity where not known.
   std::vector<double> known_sizes(const std::vector<char>& want) const;
-  // How many vertex pairs a call search(want, radius) would search (no search is done).
-  Index pairs_to_search(const std::vector<char>& want, double radius) const;
+  // How many vertex pairs a call search(want, radius) would search (no search is done),
+  // and, if `sources` is given, from how many source vertices.
+  Index pairs_to_search(const std::vector<char>& want, double radius,
+                        Index* sources = nullptr) const;
   // The best known lower bound of the edge's size: exact if known, else the largest of the
   // Euclidean distance, the landmark bound and the radius searched so far.
   double lower_bound(Index edge) const;

@@ -146,7 +146,6 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     // Work budget in settled vertices: deterministic (counts, not seconds).
     const double budget = options.geodesic_budget * mesh.num_vertices();
     std::int64_t spent = 0, first_step = 0;
-    double per_pair = 0;  // settled vertices per searched pair in the last step
     double searched = 0;  // sizes are exact up to here
     bool need[2] = {true, true}, over_budget = false;
     double geodesic_seconds = 0;
@@ -181,9 +180,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         if (need[side]) round_radius = std::max(round_radius, target[side]);
       // Up to each side's target by doubling from the radius searched so far: each step
       // settles the pairs it can with balls no larger than needed (one jump would search
-      // every pair beyond the last radius with balls of the new one). A step's pairs cost
-      // at most about 4x the last step's per pair (balls grow with the radius squared): if
-      // that would pass the budget, stop there.
+      // every pair beyond the last radius with balls of the new one). If a step's work,
+      // predicted from a sample of it, would pass the budget, stop there.
       GeodesicSizeStats gs;
       Index beyond = 0;
       bool searched_this_round = false;
@@ -205,21 +203,36 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         // next step would pass the budget.
         std::sort(calls.begin(), calls.end());
         std::int64_t step_settled = 0;
-        Index step_searched = 0;
         bool ran = false;
         beyond = 0;
         for (const auto& [rs, mask] : calls) {
           const std::vector<char> want = edges_of_sides(mask);
-          if (searched > 0 && static_cast<double>(spent + step_settled - first_step) +
-                                      4.0 * per_pair * sizer.pairs_to_search(want, rs) >
-                                  budget) {
-            over_budget = true;
-            break;
+          GeodesicSizeStats sample;
+          if (searched > 0) {
+            // A later step runs only if it fits the budget, as predicted by a sample: the
+            // pairs of every k-th source vertex (a sixteenth of them when there are 4096 or
+            // more), whose settled vertices per source stand for the others'. The sample's
+            // sizes are kept either way (exact, or known to be beyond this radius).
+            Index sources = 0;
+            sizer.pairs_to_search(want, rs, &sources);
+            const Index stride = std::clamp<Index>(sources / 256, 1, 16);
+            sizer.search(want, rs, &sample, stride);
+            step_settled += sample.settled;
+            const double rest = static_cast<double>(sample.settled) *
+                                static_cast<double>(sources - sample.sources) /
+                                static_cast<double>(std::max<Index>(1, sample.sources));
+            if (stride > 1 &&
+                static_cast<double>(spent + step_settled - first_step) + rest > budget) {
+              over_budget = true;
+              break;
+            }
           }
           sizer.search(want, rs, &gs);
+          gs.searched += sample.searched;
+          gs.sources += sample.sources;
+          gs.settled += sample.settled;
           ran = true;
-          step_settled += gs.settled;
-          step_searched += gs.searched;
+          step_settled += gs.settled - sample.settled;
           beyond += gs.beyond_radius;
           for (Side side : {kInside, kOutside})
             if ((mask >> side) & 1) reached[side] = gs.beyond_radius == 0 ? kInfinity : rs;
@@ -232,20 +245,26 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         }
         if (!ran) break;
         spent += step_settled;
-        per_pair = static_cast<double>(step_settled) / std::max<Index>(1, step_searched);
         if (searched == 0) first_step = step_settled;
         searched = r;
         searched_this_round = true;
         if (over_budget || r >= round_radius || beyond == 0) break;
       }
       if (over_budget && !searched_this_round) break;  // the last round's pairing stands
-      if (over_budget) say("geodesic work budget reached at radius " + std::to_string(searched));
-      // The sizes of both sides as searched, the rest by their lower bounds past their
-      // side's radius.
+      if (over_budget) {
+        auto upto = [&](Side side) {
+          return std::isfinite(reached[side]) ? "up to " + std::to_string(reached[side]) : "all";
+        };
+        say("geodesic work budget reached: sizes exact " + upto(kInside) + " inside, " +
+            upto(kOutside) + " outside");
+      }
+      // The sizes of both sides as searched up to their side's radius; past it, edges
+      // enter after all of those, in the order of their best lower bound (exact for the
+      // pairs a sample searched further).
       std::vector<double> sizes = sizer.known_sizes(
           edges_of_sides((need[kInside] ? 1 << kInside : 0) | (need[kOutside] ? 1 << kOutside : 0)));
       for (size_t e = 0; e < sizes.size(); ++e)
-        if (!std::isfinite(sizes[e]))
+        if (skeleton.edge_side[e] != kSurface && !(sizes[e] <= reached[skeleton.edge_side[e]]))
           sizes[e] = reached[skeleton.edge_side[e]] + sizer.lower_bound(static_cast<Index>(e));
       geodesic_seconds += since(tg);
       run_both(need[kInside], need[kOutside], &sizes);

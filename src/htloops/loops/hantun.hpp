@@ -34,8 +34,9 @@ struct HantunOptions {
   double max_radius = 1.0 / 4;
   // ... and while the work of the steps after the first (which answers the many short
   // pairs in time linear in the surface) stays under this many settled vertices per
-  // surface vertex (steps whose predicted cost passes it are not run).
-  double geodesic_budget = 150;
+  // surface vertex (a step runs only if its cost, predicted from a sample of its source
+  // vertices, fits).
+  double geodesic_budget = 100;
   // If set, builds each component's volume complex instead of TetGen (iso-surfaces:
   // grid/grid_volume.hpp). Arguments: the component and its name for messages.
   std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder;
