@@ -1,6 +1,7 @@
 #include "htloops/persistence/side_pairing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <numeric>
@@ -139,18 +140,39 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
   // complement, i.e. iff, in reverse order, its dual edge joins two regions. The regions
   // are this side's tets, the other side (one region: its triangles are not in the
   // filtration) and, for the outside, the space beyond the box.
-  const Index ntet = static_cast<Index>(k.tets.size());
-  const Index other = ntet, beyond = ntet + 1;
-  auto region = [&](Index tet) {
-    if (tet < 0) return side == kOutside ? beyond : other;
-    return k.inside[tet] == (side == kInside ? 1 : 0) ? tet : other;
-  };
+  // Regions get dense ids (this side's tets in order, then the other side, then beyond),
+  // and every triangle's two regions are listed in one sequential pass: the union-find,
+  // which visits the triangles in filtration order (random in memory), then reads 8
+  // bytes per triangle and a union-find half the size, both prefetched ahead.
+  std::vector<std::array<Index, 2>> regions(nt);
+  Index nregions = 0;
+  {
+    const Index ntet = static_cast<Index>(k.tets.size());
+    std::vector<Index> dense(ntet, -1);
+    const std::int8_t mine = side == kInside ? 1 : 0;
+    for (Index tet = 0; tet < ntet; ++tet)
+      if (k.inside[tet] == mine) dense[tet] = nregions++;
+    const Index other = nregions, beyond = nregions + 1;
+    nregions += 2;
+    auto region = [&](Index tet) {
+      if (tet < 0) return side == kOutside ? beyond : other;
+      return dense[tet] >= 0 ? dense[tet] : other;
+    };
+    for (Index t = 0; t < nt; ++t) regions[t] = {region(tris[t].tet0), region(tris[t].tet1)};
+  }
   std::vector<char> positive(nt, 0);
   {
-    UnionFind dual(ntet + 2);
+    constexpr Index kAhead = 16;
+    UnionFind dual(nregions);
     for (Index i = nt; i-- > 0;) {
-      const SkeletonTriangle& t = tris[order[i]];
-      if (dual.unite(region(t.tet0), region(t.tet1))) {
+      if (i >= kAhead) __builtin_prefetch(regions.data() + order[i - kAhead]);
+      if (i >= kAhead / 2) {
+        const auto& ahead = regions[order[i - kAhead / 2]];
+        dual.prefetch(ahead[0]);
+        dual.prefetch(ahead[1]);
+      }
+      const auto& r = regions[order[i]];
+      if (dual.unite(r[0], r[1])) {
         positive[i] = 1;
         ++result.positive_triangles;
       }
@@ -167,6 +189,14 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
   std::vector<Index> column, scratch;
   Z2Basis basis(homology.words());
   for (Index i = 0; i < nt && static_cast<int>(result.loops.size()) < genus; ++i) {
+    // The triangles come in filtration order, random in memory: ask for the next ones'
+    // edges and rows ahead of time.
+    constexpr Index kAhead = 16;
+    if (i + kAhead < nt && !positive[i + kAhead]) __builtin_prefetch(tris.data() + order[i + kAhead]);
+    if (i + kAhead / 2 < nt && !positive[i + kAhead / 2]) {
+      const SkeletonTriangle& ahead = tris[order[i + kAhead / 2]];
+      for (Index e : ahead.edges) __builtin_prefetch(row.data() + e);
+    }
     if (positive[i]) continue;
     const SkeletonTriangle& t = tris[order[i]];
     column = {row[t.edges[0]], row[t.edges[1]], row[t.edges[2]]};
