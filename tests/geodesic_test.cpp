@@ -60,6 +60,35 @@ TEST_F(SmallTorus, SizesMatchAllPairsWithinTheRadius) {
   }
 }
 
+// The engine's budget check searches a sample first (every k-th source vertex), then the
+// rest: the sample is a strict subset of the step, and the two calls together give
+// exactly the sizes of one call.
+TEST_F(SmallTorus, SampledSearchThenTheRestGivesTheSameSizes) {
+  std::vector<char> want(sk.edges.size());
+  for (size_t e = 0; e < sk.edges.size(); ++e) want[e] = sk.edge_side[e] != kSurface;
+  GeodesicSizer whole(mesh, k, sk, 2), sampled(mesh, k, sk, 2);
+  for (GeodesicSizer* s : {&whole, &sampled}) s->search(want, 0.3);  // the first step
+  for (double radius : {0.6, 1.2, 100.0}) {
+    GeodesicSizeStats all, sample, rest;
+    Index sources = 0;
+    const Index pairs = sampled.pairs_to_search(want, radius, &sources);
+    EXPECT_GT(sources, 8);  // each step has pairs to search on this torus
+    whole.search(want, radius, &all);
+    EXPECT_EQ(all.searched, pairs);
+    EXPECT_EQ(all.sources, sources);
+    sampled.search(want, radius, &sample, 4);
+    EXPECT_EQ(sample.sources, (sources + 3) / 4);  // sources 0, 4, 8, ...
+    if (sources > 1) {
+      EXPECT_LT(sample.searched, pairs);
+    }
+    EXPECT_EQ(sampled.pairs_to_search(want, radius), pairs - sample.searched);
+    sampled.search(want, radius, &rest);
+    EXPECT_EQ(sample.searched + rest.searched, pairs);
+    EXPECT_EQ(rest.beyond_radius, all.beyond_radius);
+    EXPECT_EQ(sampled.known_sizes(want), whole.known_sizes(want));
+  }
+}
+
 TEST_F(SmallTorus, ClosestSurfaceVertexMatchesBruteForce) {
   const std::vector<Index> rep = closest_surface_vertex(mesh, k);
   ASSERT_GT(k.points.size(), mesh.points.size());  // at least the box corners
