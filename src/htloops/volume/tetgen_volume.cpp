@@ -71,11 +71,13 @@ using Facet = std::array<Index, 4>;
 // TetGen's own writes there: only where the faults are taken changes, never the result.
 // Returns the thread (not joinable if nothing was reserved) and sets *reserved.
 std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
-  constexpr size_t kMax = size_t{1} << 30;  // malloc's trim threshold is an int
-  bytes = std::min(bytes, 15 * (kMax / 8));
+  // At most a quarter of the machine's memory (the reserve is resident once faulted).
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGESIZE);
+  if (pages > 0 && page_size > 0)
+    bytes = std::min(bytes, static_cast<size_t>(pages) / 4 * static_cast<size_t>(page_size));
   if (bytes < (size_t{64} << 20)) return {};
-  ::mallopt(M_MMAP_MAX, 0);  // every block from the brk heap
-  ::mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kMax - 1));
+  ::mallopt(M_MMAP_MAX, 0);         // every block from the brk heap
+  ::mallopt(M_TRIM_THRESHOLD, -1);  // and none of it given back
   void* block = std::malloc(bytes);
   if (block == nullptr) return {};
   const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
