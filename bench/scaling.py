@@ -2,11 +2,12 @@
 """Scaling benchmark: one model (a genus-2 chain of tori by marching tetrahedra, from
 ../shared/tools/gen_meshes.py) at about 10k, 100k and 1M faces; htloops on each.
 
-usage: bench/scaling.py [--htloops build/htloops] [--sizes 10000 100000 1000000] [--repeat 3]
+usage: bench/scaling.py [--htloops build/htloops] [--sizes 10000 100000 1000000] [--repeat 5]
 
 Each size runs --repeat times; the row is the run of median total (TetGen's time at a
-million faces varies by +-20% between identical runs on the 2-core machine), and the last
-column lists every run's total.
+million faces varies by +-20% between identical runs on the 2-core machine, 17 to 24 s on
+the same input within minutes, so a median of 3 still moved by 10%), and the last column
+lists every run's total.
 Prints one row per size: faces, seconds per stage, total, microseconds per face,
 that divided by log2(faces) (flat or falling = time per face grows no faster than log n),
 peak memory, and the loop lengths. Not a test: nothing here asserts.
@@ -31,7 +32,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
     ap.add_argument("--sizes", type=int, nargs="*", default=[10000, 100000, 1000000])
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     a = ap.parse_args()
     stages = ["read", "validate", "surface", "volume", "skeleton", "geodesic", "pair-inside",
               "pair-outside", "walks"]
