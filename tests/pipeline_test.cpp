@@ -5,6 +5,7 @@
 #include <random>
 #include <set>
 
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/loops/surface_homology.hpp"
@@ -302,6 +303,21 @@ TEST(GeodesicOrder, TorusLoopsAreMeridianAndInnerEquator) {
     }
   }
   EXPECT_GE(set.components[0].geodesic_rounds, 1);
+}
+
+// The work budget binds: with none, no step after the first runs (its sample may, but
+// the sizes stay exact only up to the first radius), and the loops are still g + g.
+TEST(GeodesicOrder, BudgetZeroStopsAfterTheFirstStep) {
+  const Surface s = validate_surface(testing::make_torus(96, 32, 2.0, 0.7), "torus");
+  HantunOptions free_run, none;
+  free_run.geodesic_budget = 1e9;
+  none.geodesic_budget = 0;
+  const ComponentLoops a = compute_loops_hantun(s, "torus", free_run).components[0];
+  const ComponentLoops b = compute_loops_hantun(s, "torus", none).components[0];
+  ASSERT_EQ(b.loops.size(), 2u);
+  // The first radius here is 1/16 of the diagonal (8 mean edge lengths are more).
+  EXPECT_DOUBLE_EQ(b.geodesic_radius, bounding_box(s.mesh.vertices).diagonal() / 16);
+  EXPECT_GT(a.geodesic_radius, 2 * b.geodesic_radius);
 }
 
 TEST(GeodesicOrder, SameLoopsForAnyThreadCount) {

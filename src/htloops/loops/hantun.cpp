@@ -210,12 +210,12 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
           GeodesicSizeStats sample;
           if (searched > 0) {
             // A later step runs only if it fits the budget, as predicted by a sample: the
-            // pairs of every k-th source vertex (a sixteenth of them when there are 4096 or
-            // more), whose settled vertices per source stand for the others'. The sample's
-            // sizes are kept either way (exact, or known to be beyond this radius).
+            // pairs of every k-th source vertex (k = sources / 256, from 2 to 16), whose
+            // settled vertices per source stand for the others'. The sample's sizes are
+            // kept either way (exact, or known to be beyond this radius).
             Index sources = 0;
             sizer.pairs_to_search(want, rs, &sources);
-            const Index stride = std::clamp<Index>(sources / 256, 1, 16);
+            const Index stride = sources < 2 ? 1 : std::clamp<Index>(sources / 256, 2, 16);
             sizer.search(want, rs, &sample, stride);
             step_settled += sample.settled;
             const double rest = static_cast<double>(sample.settled) *
@@ -242,6 +242,12 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
               " vertex pairs searched from " + std::to_string(gs.sources) + " sources, " +
               std::to_string(gs.beyond_radius) + " beyond, " + std::to_string(gs.settled) +
               " vertices settled");
+          // A step that went past the budget (too small to sample, or its sample was
+          // low) is the last one.
+          if (searched > 0 && static_cast<double>(spent + step_settled - first_step) > budget) {
+            over_budget = true;
+            break;
+          }
         }
         if (!ran) break;
         spent += step_settled;
