@@ -205,6 +205,27 @@ TEST_F(TorusTest, VolumeSidesAreConsistent) {
   EXPECT_GT(sk.triangles[kOutside].size(), 0u);
 }
 
+// Two threads (each half of the tets) give the skeleton of one, triangle for triangle.
+TEST(Skeleton, TwoThreadsGiveTheSameSkeleton) {
+  const Surface s = validate_surface(testing::make_torus(48, 16), "torus");
+  const ComponentMesh m = extract_component(s, 0);
+  const VolumeComplex k = build_volume_tetgen(m.points, m.triangles, "torus");
+  ASSERT_GE(k.tets.size(), 4096u);  // else build_skeleton uses one thread anyway
+  const Skeleton a = build_skeleton(k, m, 1), b = build_skeleton(k, m, 2);
+  EXPECT_EQ(a.edges, b.edges);
+  EXPECT_EQ(a.edge_side, b.edge_side);
+  EXPECT_EQ(a.surface_edge, b.surface_edge);
+  EXPECT_EQ(std::count(a.edge_side.begin(), a.edge_side.end(), -1), 0);
+  for (int side : {0, 1}) {
+    ASSERT_EQ(a.triangles[side].size(), b.triangles[side].size());
+    for (size_t i = 0; i < a.triangles[side].size(); ++i) {
+      EXPECT_EQ(a.triangles[side][i].edges, b.triangles[side][i].edges);
+      EXPECT_EQ(a.triangles[side][i].tet0, b.triangles[side][i].tet0);
+      EXPECT_EQ(a.triangles[side][i].tet1, b.triangles[side][i].tet1);
+    }
+  }
+}
+
 TEST_F(TorusTest, HandleIsMeridianAndTunnelIsLongitude) {
   const LoopSet set = compute_loops_hantun(surface, "torus");
   ASSERT_EQ(set.components.size(), 1u);

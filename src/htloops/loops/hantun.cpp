@@ -83,7 +83,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   for (auto s : k.inside) (s ? out.inside_tets : out.outside_tets)++;
 
   t0 = Clock::now();
-  const Skeleton skeleton = build_skeleton(k, mesh);
+  const Skeleton skeleton = build_skeleton(k, mesh, options.threads);
   out.inside_triangles = static_cast<Index>(skeleton.triangles[kInside].size());
   out.outside_triangles = static_cast<Index>(skeleton.triangles[kOutside].size());
   out.seconds["skeleton"] = since(t0);

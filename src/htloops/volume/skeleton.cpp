@@ -1,6 +1,9 @@
 #include "htloops/volume/skeleton.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/volume/surface_lookup.hpp"
@@ -15,7 +18,7 @@ Index Skeleton::find_edge(Index a, Index b) const {
   return it != last && (*it)[1] == b ? static_cast<Index>(it - edges.begin()) : -1;
 }
 
-Skeleton build_skeleton(const VolumeComplex& k, const ComponentMesh& mesh) {
+Skeleton build_skeleton(const VolumeComplex& k, const ComponentMesh& mesh, int threads) {
   Skeleton s;
   const Index np = static_cast<Index>(k.points.size());
   // Edges: the six of every tet, bucketed by lower endpoint, then sorted and made unique.
@@ -57,20 +60,52 @@ Skeleton build_skeleton(const VolumeComplex& k, const ComponentMesh& mesh) {
   const Index nt = static_cast<Index>(k.tets.size());
   if (k.surface_faces.size() != k.tets.size())
     throw Error(ErrorKind::Internal, "a volume complex without its surface faces (label_sides)");
-  for (Index t = 0; t < nt; ++t)
-    for (int i = 0; i < 4; ++i) {
-      const Index u = k.neighbors[t][i];
-      if (u != -1 && u < t) continue;
-      if ((k.surface_faces[t] >> i) & 1) continue;
-      const Triangle f = face_of_tet(k.tets[t], i);
-      const std::int8_t side = k.inside[t];
-      SkeletonTriangle tri{{s.find_edge(f[0], f[1]), s.find_edge(f[1], f[2]),
-                            s.find_edge(f[0], f[2])},
-                           t, u};
-      for (Index e : tri.edges)
-        if (s.edge_side[e] != kSurface) s.edge_side[e] = side;
-      s.triangles[side].push_back(tri);
+  // Triangles: each non-surface face once (at its tet of smaller id), per side, in tet
+  // order. With two threads each takes half of the tets; the halves are joined in order,
+  // so the result is the same. A non-surface edge lies inside I or inside O, so all its
+  // triangles give it the same side: the threads may label an edge both, with one value.
+  auto faces = [&](Index first, Index last, std::vector<SkeletonTriangle>* out) {
+    for (Index t = first; t < last; ++t)
+      for (int i = 0; i < 4; ++i) {
+        const Index u = k.neighbors[t][i];
+        if (u != -1 && u < t) continue;
+        if ((k.surface_faces[t] >> i) & 1) continue;
+        const Triangle f = face_of_tet(k.tets[t], i);
+        const std::int8_t side = k.inside[t];
+        SkeletonTriangle tri{{s.find_edge(f[0], f[1]), s.find_edge(f[1], f[2]),
+                              s.find_edge(f[0], f[2])},
+                             t, u};
+        for (Index e : tri.edges) {
+          std::atomic_ref<std::int8_t> label(s.edge_side[e]);
+          if (label.load(std::memory_order_relaxed) != kSurface)
+            label.store(side, std::memory_order_relaxed);
+        }
+        out[side].push_back(tri);
+      }
+  };
+  if (threads > 1 && nt >= 4096) {
+    std::vector<SkeletonTriangle> second[2];
+    std::exception_ptr error;
+    std::thread worker([&] {
+      try {
+        faces(nt / 2, nt, second);
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    try {
+      faces(0, nt / 2, s.triangles);
+    } catch (...) {
+      worker.join();
+      throw;
     }
+    worker.join();
+    if (error) std::rethrow_exception(error);
+    for (int side : {0, 1})
+      s.triangles[side].insert(s.triangles[side].end(), second[side].begin(), second[side].end());
+  } else {
+    faces(0, nt, s.triangles);
+  }
   return s;
 }
 

@@ -26,6 +26,7 @@ struct Skeleton {
   Index find_edge(Index a, Index b) const;
 };
 
-Skeleton build_skeleton(const VolumeComplex& complex, const ComponentMesh& mesh);
+// The same result for any number of threads (1 or 2 are used).
+Skeleton build_skeleton(const VolumeComplex& complex, const ComponentMesh& mesh, int threads = 1);
 
 }  // namespace htloops
