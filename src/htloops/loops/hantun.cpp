@@ -1,5 +1,8 @@
 #include "htloops/loops/hantun.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <mutex>
@@ -55,7 +58,15 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     distances = std::make_unique<SurfaceDistances>(mesh);
     distances_seconds = since(td);
   };
-  if (options.geodesic_order && options.threads > 1) distances_worker = std::thread(build_distances);
+  // At nice 5: TetGen's thread is the critical path, and at a million faces its child
+  // also pre-faults its heap on a second thread (tetgen_volume.cpp); with three threads
+  // on two cores at equal priority TetGen shared its core. The fields have time to
+  // spare (7-9 s against TetGen's 16-18 s at 1M faces), and the results are the same.
+  if (options.geodesic_order && options.threads > 1)
+    distances_worker = std::thread([&] {
+      ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 5);
+      build_distances();
+    });
   struct Joiner {
     std::thread& t;
     ~Joiner() {
