@@ -80,7 +80,7 @@ std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
   ::mallopt(M_TRIM_THRESHOLD, -1);  // and none of it given back
   void* block = std::malloc(bytes);
   if (block == nullptr) return {};
-  const uintptr_t page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const uintptr_t page = static_cast<uintptr_t>(page_size > 0 ? page_size : 4096);
   const uintptr_t first = (reinterpret_cast<uintptr_t>(block) + page - 1) & ~(page - 1);
   std::free(block);  // back to the top chunk: TetGen's pools are cut from it, in order
   const uintptr_t last = reinterpret_cast<uintptr_t>(::sbrk(0));
