@@ -60,32 +60,47 @@ TEST_F(SmallTorus, SizesMatchAllPairsWithinTheRadius) {
   }
 }
 
-// The engine's budget check searches a sample first (every k-th source vertex), then the
-// rest: the sample is a strict subset of the step, and the two calls together give
-// exactly the sizes of one call.
+// The engine's budget check searches a sample first (every k-th source vertex), then,
+// if the check says go on, the rest: the sample is a strict subset of the step, and
+// sample and rest give exactly the sizes of one search, whether the rest comes in the
+// same call or in a later one.
 TEST_F(SmallTorus, SampledSearchThenTheRestGivesTheSameSizes) {
   std::vector<char> want(sk.edges.size());
   for (size_t e = 0; e < sk.edges.size(); ++e) want[e] = sk.edge_side[e] != kSurface;
-  GeodesicSizer whole(mesh, k, sk, 2), sampled(mesh, k, sk, 2);
-  for (GeodesicSizer* s : {&whole, &sampled}) s->search(want, 0.3);  // the first step
+  GeodesicSizer whole(mesh, k, sk, 2), same_call(mesh, k, sk, 2), later_call(mesh, k, sk, 2);
+  for (GeodesicSizer* s : {&whole, &same_call, &later_call}) s->search(want, 0.3);
   for (double radius : {0.6, 1.2, 100.0}) {
-    GeodesicSizeStats all, sample, rest;
-    Index sources = 0;
-    const Index pairs = sampled.pairs_to_search(want, radius, &sources);
-    EXPECT_GT(sources, 8);  // each step has pairs to search on this torus
+    GeodesicSizeStats all, both, sample, rest;
+    const Index pairs = whole.pairs_to_search(want, radius);
     whole.search(want, radius, &all);
     EXPECT_EQ(all.searched, pairs);
-    EXPECT_EQ(all.sources, sources);
-    sampled.search(want, radius, &sample, 4);
-    EXPECT_EQ(sample.sources, (sources + 3) / 4);  // sources 0, 4, 8, ...
-    if (sources > 1) {
-      EXPECT_LT(sample.searched, pairs);
-    }
-    EXPECT_EQ(sampled.pairs_to_search(want, radius), pairs - sample.searched);
-    sampled.search(want, radius, &rest);
+    EXPECT_GT(all.sources, 8);  // each step has pairs to search on this torus
+    Index seen_sources = -1;
+    GeodesicSizeStats seen;
+    auto check = [&](bool answer) {
+      return [&, answer](const GeodesicSizeStats& st, Index sources) {
+        seen = st;
+        seen_sources = sources;
+        return answer;
+      };
+    };
+    EXPECT_TRUE(same_call.search(want, radius, &both, check(true)));
+    EXPECT_EQ(seen_sources, all.sources);
+    const Index stride = GeodesicSizer::sample_stride(all.sources);
+    EXPECT_GE(stride, 2);
+    EXPECT_EQ(seen.sources, (all.sources + stride - 1) / stride);  // sources 0, k, 2k, ...
+    EXPECT_LT(seen.searched, pairs);
+    EXPECT_EQ(both.searched, pairs);
+    EXPECT_EQ(both.settled, all.settled);
+    EXPECT_EQ(same_call.known_sizes(want), whole.known_sizes(want));
+
+    EXPECT_FALSE(later_call.search(want, radius, &sample, check(false)));
+    EXPECT_EQ(sample.searched, seen.searched);
+    EXPECT_EQ(later_call.pairs_to_search(want, radius), pairs - sample.searched);
+    EXPECT_TRUE(later_call.search(want, radius, &rest));
     EXPECT_EQ(sample.searched + rest.searched, pairs);
     EXPECT_EQ(rest.beyond_radius, all.beyond_radius);
-    EXPECT_EQ(sampled.known_sizes(want), whole.known_sizes(want));
+    EXPECT_EQ(later_call.known_sizes(want), whole.known_sizes(want));
   }
 }
 

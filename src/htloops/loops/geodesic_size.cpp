@@ -250,15 +250,12 @@ std::vector<Index> GeodesicSizer::Impl::todo(const std::vector<char>& wanted, do
   return out;
 }
 
-Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius,
-                                     Index* sources) const {
-  const std::vector<Index> todo = impl_->todo(impl_->wanted_pairs(want), radius, false);
-  if (sources) {
-    *sources = 0;
-    for (size_t i = 0; i < todo.size(); ++i)
-      *sources += i == 0 || impl_->pairs[todo[i]].first != impl_->pairs[todo[i - 1]].first;
-  }
-  return static_cast<Index>(todo.size());
+Index GeodesicSizer::pairs_to_search(const std::vector<char>& want, double radius) const {
+  return static_cast<Index>(impl_->todo(impl_->wanted_pairs(want), radius, false).size());
+}
+
+Index GeodesicSizer::sample_stride(Index sources) {
+  return sources < 2 ? 1 : std::clamp<Index>(sources / 256, 2, 16);
 }
 
 namespace {
@@ -271,82 +268,95 @@ struct ToTarget {
 };
 }  // namespace
 
-void GeodesicSizer::search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats,
-                           Index source_stride) {
+bool GeodesicSizer::search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats,
+                           const SampleCheck& go_on) {
   Impl& im = *impl_;
   const std::vector<char> wanted = im.wanted_pairs(want);
-  std::vector<Index> todo = im.todo(wanted, radius, true);
-  if (source_stride > 1) {  // the pairs of every k-th source (pairs are sorted by source)
-    size_t kept = 0;
-    Index source = -1;
-    for (size_t i = 0, nth = 0; i < todo.size(); ++i) {
-      if (im.pairs[todo[i]].first != source) {
-        source = im.pairs[todo[i]].first;
-        ++nth;
-      }
-      if ((nth - 1) % static_cast<size_t>(source_stride) == 0) todo[kept++] = todo[i];
-    }
-    todo.resize(kept);
-  }
+  const std::vector<Index> todo = im.todo(wanted, radius, true);
   // Group by source (pairs are sorted by u, so todo is too).
   std::vector<Index> source_begin;
   for (size_t i = 0; i < todo.size(); ++i)
     if (i == 0 || im.pairs[todo[i]].first != im.pairs[todo[i - 1]].first)
       source_begin.push_back(static_cast<Index>(i));
-  const size_t nsources = source_begin.size();
+  const Index nsources = static_cast<Index>(source_begin.size());
   source_begin.push_back(static_cast<Index>(todo.size()));
   std::vector<Index> targets(todo.size());
   for (size_t i = 0; i < todo.size(); ++i) targets[i] = im.pairs[todo[i]].second;
   std::vector<double> found(todo.size(), kInfinity);
 
-  std::atomic<size_t> next{0};
-  std::atomic<std::int64_t> settled{0};
   // The first call answers the many short pairs, where plain Dijkstra is cheapest; later
   // calls are left with pairs that were farther than the last radius.
   const bool goal_directed = im.calls++ > 0;
-  auto worker = [&] {
-    BoundedDijkstra dijkstra(im.graph);
-    AStarSearch astar(im.graph);
-    std::int64_t local = 0;
-    for (;;) {
-      const size_t first = next.fetch_add(16);
-      if (first >= nsources) break;
-      const size_t last = std::min(nsources, first + 16);
-      for (size_t s = first; s < last; ++s) {
-        const Index b = source_begin[s], e = source_begin[s + 1];
-        const Index source = im.pairs[todo[b]].first;
-        if (goal_directed && e - b <= 16) {  // far targets: one A* search each
-          for (Index i = b; i < e; ++i) {
-            found[i] = astar.run(source, targets[i], ToTarget{im.landmarks, targets[i]}, radius,
-                                 &local);
+  // Searches the pairs of the sources in `list` (ids into source_begin) and keeps their
+  // sizes; returns the vertices settled.
+  auto run = [&](const std::vector<Index>& list) {
+    std::atomic<size_t> next{0};
+    std::atomic<std::int64_t> settled{0};
+    auto worker = [&] {
+      BoundedDijkstra dijkstra(im.graph);
+      AStarSearch astar(im.graph);
+      std::int64_t local = 0;
+      for (;;) {
+        const size_t first = next.fetch_add(16);
+        if (first >= list.size()) break;
+        const size_t last = std::min(list.size(), first + 16);
+        for (size_t j = first; j < last; ++j) {
+          const Index b = source_begin[list[j]], e = source_begin[list[j] + 1];
+          const Index source = im.pairs[todo[b]].first;
+          if (goal_directed && e - b <= 16) {  // far targets: one A* search each
+            for (Index i = b; i < e; ++i) {
+              found[i] = astar.run(source, targets[i], ToTarget{im.landmarks, targets[i]}, radius,
+                                   &local);
+            }
+          } else {
+            local += dijkstra.run(source, targets.data() + b, static_cast<size_t>(e - b), radius,
+                                  found.data() + b);
           }
-        } else {
-          local += dijkstra.run(source, targets.data() + b, static_cast<size_t>(e - b), radius,
-                                found.data() + b);
         }
       }
-    }
-    settled += local;
+      settled += local;
+    };
+    const int nthreads =
+        std::max(1, std::min<int>(im.threads, static_cast<int>(list.size() / 16 + 1)));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (Index s : list)
+      for (Index i = source_begin[s]; i < source_begin[s + 1]; ++i) {
+        im.answer[todo[i]] = found[i];
+        im.searched_to[todo[i]] = radius;
+      }
+    return settled.load();
   };
-  const int nthreads = std::max(1, std::min<int>(im.threads, static_cast<int>(nsources / 16 + 1)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (size_t i = 0; i < todo.size(); ++i) {
-    im.answer[todo[i]] = found[i];
-    im.searched_to[todo[i]] = radius;
+  auto pairs_of = [&](const std::vector<Index>& list) {
+    Index n = 0;
+    for (Index s : list) n += source_begin[s + 1] - source_begin[s];
+    return n;
+  };
+
+  std::vector<Index> first, rest;  // the sample (or all) and the others
+  const Index stride = go_on ? sample_stride(nsources) : 1;
+  for (Index s = 0; s < nsources; ++s) (s % stride == 0 ? first : rest).push_back(s);
+  GeodesicSizeStats done;
+  done.settled = run(first);
+  done.searched = pairs_of(first);
+  done.sources = static_cast<Index>(first.size());
+  const bool complete = !go_on || go_on(done, nsources);
+  if (complete && !rest.empty()) {
+    done.settled += run(rest);
+    done.searched += pairs_of(rest);
+    done.sources += static_cast<Index>(rest.size());
   }
 
-  Index beyond = 0;
-  for (size_t i = 0; i < im.pairs.size(); ++i) beyond += wanted[i] && !std::isfinite(im.answer[i]);
   if (stats) {
+    *stats = done;
     stats->queries = static_cast<Index>(std::count(wanted.begin(), wanted.end(), 1));
-    stats->searched = static_cast<Index>(todo.size());
-    stats->sources = static_cast<Index>(nsources);
-    stats->settled = settled.load();
-    stats->beyond_radius = beyond;
+    stats->beyond_radius = 0;
+    for (size_t i = 0; i < im.pairs.size(); ++i)
+      stats->beyond_radius += wanted[i] && !std::isfinite(im.answer[i]);
   }
+  return complete;
 }
 
 std::vector<double> GeodesicSizer::known_sizes(const std::vector<char>& want) const {

@@ -8,6 +8,7 @@
 // triangle has a finite size is exactly the run with all sizes known (see docs/design.md).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "htloops/mesh/component_mesh.hpp"
@@ -51,16 +52,19 @@ class GeodesicSizer {
   ~GeodesicSizer();
   // Searches the sizes of the skeleton edges with want[e] != 0 up to `radius`: afterwards
   // known_sizes has them exact up to it. Deterministic for any number of threads.
-  // With `source_stride` k > 1, only a sample is searched: the pairs of every k-th source
-  // vertex among those with pairs to search (a later call searches the others).
-  void search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats = nullptr,
-              Index source_stride = 1);
+  // With `go_on`, a sample is searched first: the pairs of every k-th source vertex among
+  // those with pairs to search (k = sample_stride(sources)). go_on(what the sample did,
+  // sources in all) says whether the others are searched too. Returns false if it said
+  // no; the sample's sizes are kept either way, and `stats` says what was searched.
+  using SampleCheck = std::function<bool(const GeodesicSizeStats& sample, Index sources)>;
+  bool search(const std::vector<char>& want, double radius, GeodesicSizeStats* stats = nullptr,
+              const SampleCheck& go_on = {});
+  // k for a step with `sources` source vertices: sources / 256, from 2 to 16 (1 for one).
+  static Index sample_stride(Index sources);
   // The sizes known so far of `want`'s edges (others 0), +infinity where not known.
   std::vector<double> known_sizes(const std::vector<char>& want) const;
-  // How many vertex pairs a call search(want, radius) would search (no search is done),
-  // and, if `sources` is given, from how many source vertices.
-  Index pairs_to_search(const std::vector<char>& want, double radius,
-                        Index* sources = nullptr) const;
+  // How many vertex pairs a call search(want, radius) would search (no search is done).
+  Index pairs_to_search(const std::vector<char>& want, double radius) const;
   // The best known lower bound of the edge's size: exact if known, else the largest of the
   // Euclidean distance, the landmark bound and the radius searched so far.
   double lower_bound(Index edge) const;

@@ -218,32 +218,28 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
         beyond = 0;
         for (const auto& [rs, mask] : calls) {
           const std::vector<char> want = edges_of_sides(mask);
-          GeodesicSizeStats sample;
-          if (searched > 0) {
-            // A later step runs only if it fits the budget, as predicted by a sample: the
-            // pairs of every k-th source vertex (k = sources / 256, from 2 to 16), whose
-            // settled vertices per source stand for the others'. The sample's sizes are
-            // kept either way (exact, or known to be beyond this radius).
-            Index sources = 0;
-            sizer.pairs_to_search(want, rs, &sources);
-            const Index stride = sources < 2 ? 1 : std::clamp<Index>(sources / 256, 2, 16);
-            sizer.search(want, rs, &sample, stride);
-            step_settled += sample.settled;
+          // A later step runs only if it fits the budget, as predicted by a sample: the
+          // pairs of every k-th source vertex (GeodesicSizer::sample_stride), whose settled
+          // vertices per source stand for the others'. The sample's sizes are kept either
+          // way (exact, or known to be beyond this radius).
+          auto fits = [&](const GeodesicSizeStats& sample, Index sources) {
+            if (sample.sources == sources) return true;  // the sample was the whole step
             const double rest = static_cast<double>(sample.settled) *
                                 static_cast<double>(sources - sample.sources) /
                                 static_cast<double>(std::max<Index>(1, sample.sources));
-            if (stride > 1 &&
-                static_cast<double>(spent + step_settled - first_step) + rest > budget) {
-              over_budget = true;
-              break;
-            }
+            return static_cast<double>(spent + step_settled + sample.settled - first_step) +
+                       rest <=
+                   budget;
+          };
+          const bool complete =
+              sizer.search(want, rs, &gs, searched > 0 ? GeodesicSizer::SampleCheck(fits)
+                                                       : GeodesicSizer::SampleCheck());
+          step_settled += gs.settled;
+          if (!complete) {
+            over_budget = true;
+            break;
           }
-          sizer.search(want, rs, &gs);
-          gs.searched += sample.searched;
-          gs.sources += sample.sources;
-          gs.settled += sample.settled;
           ran = true;
-          step_settled += gs.settled - sample.settled;
           beyond += gs.beyond_radius;
           for (Side side : {kInside, kOutside})
             if ((mask >> side) & 1) reached[side] = gs.beyond_radius == 0 ? kInfinity : rs;
