@@ -4,13 +4,14 @@
 
 usage: bench/scaling.py [--htloops build/htloops] [--sizes 10000 100000 1000000] [--repeat 5]
 
-Each size runs --repeat times; the row is the run of median total (TetGen's time at a
-million faces varies by +-20% between identical runs on the 2-core machine, 17 to 24 s on
-the same input within minutes, so a median of 3 still moved by 10%), and the last column
-lists every run's total.
+Each size runs --repeat times, the sizes taking turns (10k, 100k, 1M, 10k, ...), so that
+every size sees the same drift of the machine: on the 2-core VM the same 1M run took 23 to
+34 s within an hour, and with the sizes in blocks a slow spell fell on one row. The row is
+the run of median total, and the last column lists every run's total.
 Prints one row per size: faces, seconds per stage, total, microseconds per face,
 that divided by log2(faces) (flat or falling = time per face grows no faster than log n),
-peak memory, and the loop lengths. Not a test: nothing here asserts.
+peak memory, and the loop lengths; then, for each size after the first, whether that
+figure is no higher than the size before's. Not a test: nothing here asserts.
 """
 import argparse
 import json
@@ -34,48 +35,62 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="*", default=[10000, 100000, 1000000])
     ap.add_argument("--repeat", type=int, default=5)
     a = ap.parse_args()
-    stages = ["read", "validate", "surface", "volume", "skeleton", "geodesic", "pair-inside",
-              "pair-outside", "walks"]
+    stages = ["read", "validate", "surface", "volume", "volume-tetgen", "skeleton", "geodesic",
+              "pair-inside", "pair-outside", "walks"]
     header = ["faces", "g"] + stages + ["total s", "us/face", "us/face/log2 n", "peak MB",
                                          "handles", "tunnels", "totals of all runs"]
-    print("| " + " | ".join(header) + " |")
-    print("|" + "---|" * len(header))
     with tempfile.TemporaryDirectory() as d:
+        meshes = []
         for target in a.sizes:
             h = 0.066 * math.sqrt(48700.0 / target)   # 48.7k faces at h = 0.066
             V, F, _, _, _ = gen_meshes.chain_of_tori(2, h)
             mesh = os.path.join(d, "chain_%d.ply" % len(F))
             gen_meshes.write_ply(mesh, V, F)
-            report = mesh + ".json"
-            runs = []
-            for i in range(a.repeat):
+            meshes.append((mesh, len(F)))
+        runs = {mesh: [] for mesh, _ in meshes}
+        failed = {}
+        for i in range(a.repeat):
+            for mesh, n in meshes:
+                if mesh in failed:
+                    continue
+                report = mesh + ".json"
                 r = subprocess.run([a.htloops, "loops", mesh, "--json", report, "-q"],
                                    capture_output=True, text=True)
                 if r.returncode != 0:
-                    break
-                runs.append(json.load(open(report)))
-            if r.returncode != 0:
-                print("| %d | htloops exit %d: %s |" % (len(F), r.returncode, r.stderr.strip()))
+                    failed[mesh] = "htloops exit %d: %s" % (r.returncode, r.stderr.strip())
+                    continue
+                runs[mesh].append(json.load(open(report)))
+        print("| " + " | ".join(header) + " |")
+        print("|" + "---|" * len(header))
+        per_log = []
+        for mesh, n in meshes:
+            if mesh in failed:
+                print("| %d | %s |" % (n, failed[mesh]))
+                per_log.append(None)
                 continue
-            runs.sort(key=lambda j: j["timings"]["total"])
-            j = runs[len(runs) // 2]
+            rs = sorted(runs[mesh], key=lambda j: j["timings"]["total"])
+            j = rs[len(rs) // 2]
             s = {}
             for c in j["components"]:
                 for k, v in c.get("timings", {}).items():
                     s[k] = s.get(k, 0.0) + v
             s["read"], s["validate"] = j["timings"]["read"], j["timings"]["validate"]
             total = j["timings"]["total"]
-            n = len(F)
             us = 1e6 * total / n
+            per_log.append((n, us / math.log2(n)))
             cells = [str(n), str(j["genus"])] + ["%.2f" % s.get(k, 0.0) for k in stages] + [
                 "%.2f" % total, "%.2f" % us, "%.3f" % (us / math.log2(n)),
                 "%.0f" % j["peak_rss_mb"],
                 "%.4g" % sum(c["handle_length"] for c in j["components"]),
                 "%.4g" % sum(c["tunnel_length"] for c in j["components"]),
-                " ".join("%.2f" % r["timings"]["total"] for r in runs)]
+                " ".join("%.2f" % r["timings"]["total"] for r in runs[mesh])]
             print("| " + " | ".join(cells) + " |")
-            sys.stdout.flush()
-
+        print()
+        for before, after in zip(per_log, per_log[1:]):
+            if before and after:
+                print("us/face/log2 n, %d -> %d faces: %.3f -> %.3f (%s)" % (
+                    before[0], after[0], before[1], after[1],
+                    "no higher" if after[1] <= before[1] else "higher"))
 
 if __name__ == "__main__":
     main()

@@ -7,6 +7,7 @@
 
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/loops/surface_homology.hpp"
 #include "htloops/loops/walk.hpp"
@@ -304,26 +305,34 @@ namespace {
 
 // Refinement 2 on a torus of radii R > r: the handle loop is close to a meridian (2 pi r)
 // and the tunnel loop to the inner equator (2 pi (R - r)). A wandering loop is far longer.
+// Also on the complex without TetGen's Delaunay recovery (tetgen_volume.cpp), which only
+// surfaces above 600000 triangles take by default.
 TEST(GeodesicOrder, TorusLoopsAreMeridianAndInnerEquator) {
   const double R = 2.0, r = 0.7, pi = std::acos(-1.0);
   const Surface s = validate_surface(testing::make_torus(96, 32, R, r), "torus");
-  HantunOptions options;
-  options.threads = 2;
-  const LoopSet set = compute_loops_hantun(s, "torus", options);
-  ASSERT_EQ(set.components[0].loops.size(), 2u);
-  for (const Loop& l : set.components[0].loops) {
-    if (l.kind == LoopKind::Handle) {
-      EXPECT_NEAR(l.length, 2 * pi * r, 0.03 * 2 * pi * r);
-    } else {
-      EXPECT_NEAR(l.length, 2 * pi * (R - r), 0.03 * 2 * pi * (R - r));
-      // On the inner equator: every vertex at distance R - r from the axis.
-      for (Index v : l.vertices) {
-        const Point& p = s.mesh.vertices[v];
-        EXPECT_NEAR(std::hypot(p[0], p[1]), R - r, 0.05);
+  for (const size_t recovery_max : {size_t{600000}, size_t{0}}) {
+    SCOPED_TRACE("delaunay_recovery_max_triangles " + std::to_string(recovery_max));
+    HantunOptions options;
+    options.threads = 2;
+    options.volume.delaunay_recovery_max_triangles = recovery_max;
+    const LoopSet set = compute_loops_hantun(s, "torus", options);
+    EXPECT_EQ(set.components[0].volume_method.find("without Delaunay recovery") != std::string::npos,
+              recovery_max == 0);
+    ASSERT_EQ(set.components[0].loops.size(), 2u);
+    for (const Loop& l : set.components[0].loops) {
+      if (l.kind == LoopKind::Handle) {
+        EXPECT_NEAR(l.length, 2 * pi * r, 0.03 * 2 * pi * r);
+      } else {
+        EXPECT_NEAR(l.length, 2 * pi * (R - r), 0.03 * 2 * pi * (R - r));
+        // On the inner equator: every vertex at distance R - r from the axis.
+        for (Index v : l.vertices) {
+          const Point& p = s.mesh.vertices[v];
+          EXPECT_NEAR(std::hypot(p[0], p[1]), R - r, 0.05);
+        }
       }
     }
+    EXPECT_GE(set.components[0].geodesic_rounds, 1);
   }
-  EXPECT_GE(set.components[0].geodesic_rounds, 1);
 }
 
 // The work budget binds: with none, no step after the first runs (its sample may, but
@@ -394,6 +403,42 @@ TEST(Volume, PrefaultThreadGivesTheSameComplex) {
   EXPECT_EQ(a.prefaulted_bytes, 0);
   EXPECT_GE(b.prefaulted_bytes, std::int64_t{64} << 20);
   expect_same_complex(a, b);
+}
+
+// Without TetGen's Delaunay recovery the complex still tiles the box, with the solid torus
+// exactly its inside tets: the tets' volumes add up to the box's, the inside ones' to the
+// volume the surface encloses (label_sides has checked the surface triangles already).
+TEST(Volume, WithoutDelaunayRecoveryTheInsideIsStillTheSolid) {
+  VolumeOptions with, without;
+  without.delaunay_recovery_max_triangles = 0;
+  const Surface s = validate_surface(testing::make_torus(96, 32), "torus");
+  const ComponentMesh m = extract_component(s, 0);
+  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", with);
+  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", without);
+  EXPECT_EQ(a.method.find("without Delaunay recovery"), std::string::npos) << a.method;
+  EXPECT_NE(b.method.find("without Delaunay recovery"), std::string::npos) << b.method;
+  auto tet_volume = [&](const VolumeComplex& k, const Tet& t) {
+    const Point &p = k.points[t[0]], &q = k.points[t[1]], &r = k.points[t[2]], &w = k.points[t[3]];
+    const Point u = sub(q, p), v = sub(r, p), x = sub(w, p);
+    return std::abs(dot(u, cross(v, x))) / 6;
+  };
+  double enclosed = 0;  // divergence theorem over the outward-oriented triangles
+  for (const Triangle& t : m.triangles)
+    enclosed += dot(m.points[t[0]], cross(m.points[t[1]], m.points[t[2]])) / 6;
+  enclosed = std::abs(enclosed);
+  const std::array<Point, 8> corners = padded_box_corners(m.points, with.box_padding);
+  const Point diagonal = sub(corners[7], corners[0]);
+  const double box = diagonal[0] * diagonal[1] * diagonal[2];
+  for (const VolumeComplex* k : {&a, &b}) {
+    double all = 0, inside = 0;
+    for (size_t t = 0; t < k->tets.size(); ++t) {
+      const double vol = tet_volume(*k, k->tets[t]);
+      all += vol;
+      if (k->inside[t]) inside += vol;
+    }
+    EXPECT_NEAR(all, box, 1e-9 * box);
+    EXPECT_NEAR(inside, enclosed, 1e-9 * box);
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,7 @@ struct LoopsArgs {
   int threads = 2;
   double tetgen_timeout = 1800;
   bool no_perturb = false;
+  std::string delaunay_recovery = "auto";
   bool no_geodesic = false;
   bool no_first_surface_loop = false;
   bool no_shorten = false;
@@ -156,6 +158,10 @@ int run_loops(const LoopsArgs& a) {
   options.threads = a.threads;
   options.volume.tetgen_timeout_seconds = a.tetgen_timeout;
   options.volume.allow_perturbation = !a.no_perturb;
+  if (a.delaunay_recovery == "always")
+    options.volume.delaunay_recovery_max_triangles = std::numeric_limits<size_t>::max();
+  else if (a.delaunay_recovery == "never")
+    options.volume.delaunay_recovery_max_triangles = 0;
   options.progress = progress;
   options.geodesic_order = !a.no_geodesic;
   options.first_surface_loop = !a.no_first_surface_loop;
@@ -284,6 +290,11 @@ Command add_loops_command(CLI::App& app) {
                     "seconds per TetGen run before it is abandoned (0 = none)");
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
+  loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,
+                    "TetGen's last step, flips back to a constrained Delaunay "
+                    "tetrahedralization: auto (up to 600000 triangles; above, a quarter of "
+                    "TetGen's time), always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   loops->add_flag("--no-geodesic", la.no_geodesic,
                   "Refinement 2 off: inside/outside simplices in tetrahedralization order, "
                   "not by geodesic size (topologically correct, geometrically wandering loops)");

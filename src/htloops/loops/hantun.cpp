@@ -83,6 +83,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
           : build_volume_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
   out.seconds["volume"] = since(t0);
   if (k.delaunay_seconds > 0) out.seconds["volume-delaunay-test"] = k.delaunay_seconds;
+  if (k.tetgen_seconds > 0) out.seconds["volume-tetgen"] = k.tetgen_seconds;
   out.volume_method = k.method;
   out.volume_attempts = k.attempts;
   out.volume_prefaulted_mb = static_cast<double>(k.prefaulted_bytes) / (1 << 20);

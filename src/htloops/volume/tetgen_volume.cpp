@@ -37,6 +37,7 @@ struct TetgenResult {
   std::vector<Tet> neighbors;
   std::vector<Triangle> faces;  // -d: the intersecting input faces
   std::int64_t prefaulted = 0;  // bytes of heap a second thread pre-faulted
+  double seconds = 0;           // the child's time in TetGen
 };
 
 bool write_all(int fd, const void* data, size_t size) {
@@ -98,13 +99,55 @@ std::thread prefault_heap(size_t bytes, std::int64_t* reserved) {
   });
 }
 
-// How a TetGen child shares the machine. A run that has both cores to itself pre-faults
-// its heap on a second thread; a run racing a preferred one (a later strategy) runs at
-// the lowest priority, on what the preferred run and the parent's landmark thread leave.
+// How a TetGen child runs. A run that has both cores to itself pre-faults its heap on a
+// second thread; a run racing a preferred one (a later strategy) runs at the lowest
+// priority, on what the preferred run and the parent's landmark thread leave; without
+// `delaunay_recovery` TetGen's last step is left out (tetrahedralize_plc).
 struct ChildRole {
   bool prefault = false;
   bool background = false;
+  bool delaunay_recovery = true;
 };
+
+// TetGen 1.5's tetrahedralize() for a PLC with -Y and no refinement, quality, coarsening,
+// added points or optimisation (the switches build_volume_tetgen uses): the same steps
+// in the same order, except that without `delaunay_recovery` the last one,
+// recoverdelaunay(), which flips the recovered tetrahedralization back to a constrained
+// Delaunay one, is left out. K need only be a tetrahedralization in which the surface is a
+// subcomplex (the paper's section 3), and at a million faces those flips are a quarter of
+// TetGen's time (docs/design.md, "Where the time goes"). Other switches go to
+// tetrahedralize() itself.
+void tetrahedralize_plc(char* switches, tetgenio* in, tetgenio* out, bool delaunay_recovery) {
+  tetgenbehavior b;
+  if (!b.parse_commandline(switches)) throw 10;
+  const bool steps_known = b.plc && b.nobisect && !b.refine && !b.quality && !b.coarsen &&
+                           !b.metric && !b.insertaddpoints && !b.diagnose && b.optlevel == 0 &&
+                           b.nojettison && b.nofacewritten && b.order == 1 && !b.convex &&
+                           !b.nonodewritten && !b.noelewritten;
+  if (delaunay_recovery || !steps_known) {
+    tetrahedralize(&b, in, out);
+    return;
+  }
+  tetgenmesh m;
+  m.b = &b;
+  m.in = in;
+  m.addin = nullptr;
+  m.initializepools();
+  m.transfernodes();
+  exactinit(b.verbose, b.noexact, b.nostaticfilter, m.xmax - m.xmin, m.ymax - m.ymin,
+            m.zmax - m.zmin);
+  clock_t clock_mark;
+  m.incrementaldelaunay(clock_mark);
+  m.meshsurface();
+  m.recoverboundary(clock_mark);
+  m.carveholes();
+  if (m.subvertstack->objects > 0l) m.suppresssteinerpoints();
+  out->firstnumber = in->firstnumber;
+  out->mesh_dim = in->mesh_dim;
+  m.outnodes(out);
+  if (m.tetrahedrons->items > 0l) m.outelements(out);
+  if (b.neighout) m.outneighbors(out);
+}
 
 // Runs in the child: tetrahedralize and stream the result to fd. Never returns.
 [[noreturn]] void child_run(int fd, const std::vector<Point>& points,
@@ -119,6 +162,7 @@ struct ChildRole {
   }
   int status = 0;
   std::int64_t prefaulted = 0;
+  double seconds = 0;
   std::thread prefault = role.prefault
                              ? prefault_heap(size_t{2048} * triangles.size(), &prefaulted)
                              : std::thread();
@@ -144,7 +188,9 @@ struct ChildRole {
       for (int k = 0; k < corners; ++k) f.polygonlist[0].vertexlist[k] = triangles[i][k];
     }
     std::string sw = flags;
-    tetrahedralize(sw.data(), &in, &out);
+    const auto t0 = std::chrono::steady_clock::now();
+    tetrahedralize_plc(sw.data(), &in, &out, role.delaunay_recovery);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (int code) {
     status = code == 0 ? 100 : code;
   } catch (...) {
@@ -153,6 +199,7 @@ struct ChildRole {
   if (prefault.joinable()) prefault.join();
   write_all(fd, &status, sizeof status);
   write_all(fd, &prefaulted, sizeof prefaulted);
+  write_all(fd, &seconds, sizeof seconds);
   if (status == 0) {
     write_vec(fd, out.pointlist, out.numberofpoints * std::int64_t{3});
     write_vec(fd, out.tetrahedronlist, out.numberoftetrahedra * std::int64_t{4});
@@ -291,7 +338,8 @@ class TetgenJob {
     done_ = true;
     ::close(fd_);
     fd_ = -1;
-    if (!r.read(result.status) || !r.read(result.prefaulted)) {
+    if (!r.read(result.status) || !r.read(result.prefaulted) ||
+        !r.read(result.seconds)) {
       result.status = 100;
       result.failure = "tetgen exited without a result";
       return;
@@ -435,8 +483,10 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     }
     return input;
   };
-  auto label_of = [](const Attempt& attempt) {
-    return std::string("tetgen -") + attempt.flags + (attempt.perturb ? " on a perturbed copy" : "");
+  const bool delaunay_recovery = triangles.size() <= options.delaunay_recovery_max_triangles;
+  auto label_of = [&](const Attempt& attempt) {
+    return std::string("tetgen -") + attempt.flags + (attempt.perturb ? " on a perturbed copy" : "") +
+           (delaunay_recovery ? "" : ", without Delaunay recovery");
   };
 
   VolumeComplex complex;
@@ -472,6 +522,7 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     }
     complex.method = label;
     complex.prefaulted_bytes = r.prefaulted;
+    complex.tetgen_seconds = r.seconds;
     return true;
   };
 
@@ -487,7 +538,7 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
                                                  attempts[i].flags,
                                                  options.tetgen_timeout_seconds,
                                                  ChildRole{options.prefault_thread && last - first == 1,
-                                                           i > first}));
+                                                           i > first, delaunay_recovery}));
     std::vector<TetgenJob*> pending;
     for (auto& j : jobs) pending.push_back(j.get());
     for (size_t i = first; i < last; ++i) {

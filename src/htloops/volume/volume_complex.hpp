@@ -30,6 +30,7 @@ struct VolumeComplex {
   std::string method;       // how K was built, e.g. "tetgen -pYMQFO0zJn"
   int attempts = 0;         // tetgen runs it took
   std::int64_t prefaulted_bytes = 0;  // heap the accepted TetGen run pre-faulted (VolumeOptions)
+  double tetgen_seconds = 0;  // the accepted run's time in TetGen, in its child
   std::vector<std::string> notes;  // what failed before (for the report and stderr)
   // Why the Delaunay path (volume/delaunay_volume.hpp) was tried and not taken, else empty.
   std::string delaunay_fallback;
@@ -47,6 +48,11 @@ struct VolumeOptions {
   // A TetGen run that has both cores to itself pre-faults its heap on a second thread
   // (tetgen_volume.cpp, prefault_heap): same result, less of its time in page faults.
   bool prefault_thread = false;
+  // TetGen's last step, Delaunay recovery (flips that make the recovered tetrahedralization
+  // constrained Delaunay again), runs up to this many triangles and is left out above: K
+  // need only contain the surface (the paper's section 3), and at a million faces the flips
+  // are a quarter of TetGen's time while changing few tets (docs/design.md).
+  size_t delaunay_recovery_max_triangles = 600000;
 };
 
 // `options` for a run with `threads` threads: with two or more, TetGen strategies race two
