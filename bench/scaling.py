@@ -29,24 +29,40 @@ import gen_meshes  # noqa: E402
 sys.argv = _argv
 
 
+def write_chain(target, path):
+    h = 0.066 * math.sqrt(48700.0 / target)   # 48.7k faces at h = 0.066
+    V, F, _, _, _ = gen_meshes.chain_of_tori(2, h)
+    gen_meshes.write_ply(path, V, F)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
     ap.add_argument("--sizes", type=int, nargs="*", default=[10000, 100000, 1000000])
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--write-chain", nargs=2, metavar=("FACES", "PATH"), help=argparse.SUPPRESS)
     a = ap.parse_args()
+    if a.write_chain:
+        write_chain(int(a.write_chain[0]), a.write_chain[1])
+        return
     stages = ["read", "validate", "surface", "volume", "volume-tetgen", "skeleton", "geodesic",
               "pair-inside", "pair-outside", "walks"]
     header = ["faces", "g"] + stages + ["total s", "us/face", "us/face/log2 n", "peak MB",
                                          "handles", "tunnels", "totals of all runs"]
     with tempfile.TemporaryDirectory() as d:
+        # Each mesh is made by a child process: a process's peak memory (the report's
+        # peak_rss_mb) counts the process it was forked from, and the generator's grid at
+        # 1M faces takes gigabytes.
         meshes = []
         for target in a.sizes:
-            h = 0.066 * math.sqrt(48700.0 / target)   # 48.7k faces at h = 0.066
-            V, F, _, _, _ = gen_meshes.chain_of_tori(2, h)
-            mesh = os.path.join(d, "chain_%d.ply" % len(F))
-            gen_meshes.write_ply(mesh, V, F)
-            meshes.append((mesh, len(F)))
+            mesh = os.path.join(d, "chain_%d.ply" % target)
+            subprocess.run([sys.executable, os.path.abspath(__file__), "--write-chain",
+                            str(target), mesh], check=True)
+            with open(mesh, "rb") as f:
+                ply_header = f.read(4096).split(b"end_header")[0].decode("ascii", "replace")
+            n = int(next(l.split()[2] for l in ply_header.splitlines()
+                         if l.startswith("element face")))
+            meshes.append((mesh, n))
         runs = {mesh: [] for mesh, _ in meshes}
         failed = {}
         for i in range(a.repeat):
