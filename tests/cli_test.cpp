@@ -170,6 +170,28 @@ TEST(Cli, HugePagesChangeNoResult) {
   EXPECT_EQ(a["loops"], b["loops"]);
 }
 
+// --tetgen-delaunay-recovery reaches the TetGen child: never leaves the step out even on
+// a small mesh (auto only above 600000 triangles), the report says so, and the loops are
+// still g + g. A value outside auto|always|never is a usage error.
+TEST(Cli, DelaunayRecoveryOptionReachesTetGen) {
+  const fs::path d = scratch();
+  const std::string mesh = data("good/vhacd__casting.off");
+  const CliRun def = run("loops -q " + mesh + " --json " + (d / "auto.json").string());
+  const CliRun never = run("loops -q " + mesh + " --tetgen-delaunay-recovery never --json " +
+                           (d / "never.json").string());
+  ASSERT_EQ(def.code, 0) << def.err;
+  ASSERT_EQ(never.code, 0) << never.err;
+  const auto a = nlohmann::json::parse(slurp(d / "auto.json"));
+  const auto b = nlohmann::json::parse(slurp(d / "never.json"));
+  const std::string ma = a["components"][0]["volume"]["method"], mb = b["components"][0]["volume"]["method"];
+  EXPECT_EQ(ma.rfind("tetgen", 0), 0u) << ma;
+  EXPECT_EQ(ma.find("without Delaunay recovery"), std::string::npos) << ma;
+  EXPECT_NE(mb.find("without Delaunay recovery"), std::string::npos) << mb;
+  EXPECT_GT(b["components"][0]["timings"]["volume-tetgen"].get<double>(), 0);
+  EXPECT_EQ(b["loops"].size(), 2u * b["components"][0]["genus"].get<size_t>());
+  EXPECT_EQ(run("loops -q " + mesh + " --tetgen-delaunay-recovery sometimes").code, 2);
+}
+
 TEST(Cli, FailedRunKeepsAnExistingOutput) {
   const fs::path json = scratch() / "keep.json";
   { std::ofstream(json) << "old"; }
