@@ -151,9 +151,6 @@ def main():
                           "%.3f" % (row["tunnel"] / row["diag"]),
                           row.get("referee", "not run")])
                 for vname, flags in variants:
-                    if "--no-first-surface-loop" in flags and row["faces"] > 300000:
-                        cells += ["skipped (slow)"] * 2   # the literal surface reduction
-                        continue
                     v = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra + flags,
                                 None, a.timeout)
                     cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0

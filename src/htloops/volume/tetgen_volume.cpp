@@ -54,12 +54,19 @@ bool write_all(int fd, const void* data, size_t size) {
   return true;
 }
 
-template <class T>
-void write_vec(int fd, const T* data, std::int64_t count) {
-  if (data == nullptr) count = 0;
-  write_all(fd, &count, sizeof count);
-  if (count > 0) write_all(fd, data, static_cast<size_t>(count) * sizeof(T));
-}
+// What a child sends first; when status is 0, the arrays it counts follow in this order,
+// as TetGen lays them out: points (3 doubles), tets (4 ints), their neighbours (4 ints),
+// faces (3 ints). With the counts up front the parent reads each array straight into its
+// own vector (TetgenJob::advance): no growing buffer to copy and no second copy.
+struct WireHeader {
+  std::int32_t status = 100;
+  std::int64_t prefaulted = 0;
+  double seconds = 0;
+  std::int64_t points = 0, tets = 0, neighbors = 0, faces = 0;
+};
+static_assert(sizeof(Point) == 3 * sizeof(REAL) && sizeof(Tet) == 4 * sizeof(int) &&
+                  sizeof(Triangle) == 3 * sizeof(int),
+              "the result vectors take TetGen's arrays as they are");
 
 // A facet of the PLC: a triangle (last id -1) or one of the box's quadrilaterals.
 using Facet = std::array<Index, 4>;
@@ -197,48 +204,25 @@ void tetrahedralize_plc(char* switches, tetgenio* in, tetgenio* out, bool delaun
     status = 100;
   }
   if (prefault.joinable()) prefault.join();
-  write_all(fd, &status, sizeof status);
-  write_all(fd, &prefaulted, sizeof prefaulted);
-  write_all(fd, &seconds, sizeof seconds);
+  WireHeader h;
+  h.status = status;
+  h.prefaulted = prefaulted;
+  h.seconds = seconds;
   if (status == 0) {
-    write_vec(fd, out.pointlist, out.numberofpoints * std::int64_t{3});
-    write_vec(fd, out.tetrahedronlist, out.numberoftetrahedra * std::int64_t{4});
-    write_vec(fd, out.neighborlist, out.numberoftetrahedra * std::int64_t{4});
-    write_vec(fd, out.trifacelist, out.numberoftrifaces * std::int64_t{3});
+    h.points = out.pointlist ? out.numberofpoints : 0;
+    h.tets = out.tetrahedronlist ? out.numberoftetrahedra : 0;
+    h.neighbors = out.neighborlist ? out.numberoftetrahedra : 0;
+    h.faces = out.trifacelist ? out.numberoftrifaces : 0;
+  }
+  if (write_all(fd, &h, sizeof h) && status == 0 &&
+      write_all(fd, out.pointlist, static_cast<size_t>(h.points) * sizeof(Point)) &&
+      write_all(fd, out.tetrahedronlist, static_cast<size_t>(h.tets) * sizeof(Tet)) &&
+      write_all(fd, out.neighborlist, static_cast<size_t>(h.neighbors) * sizeof(Tet))) {
+    write_all(fd, out.trifacelist, static_cast<size_t>(h.faces) * sizeof(Triangle));
   }
   ::close(fd);
   ::_exit(0);
 }
-
-class Reader {
- public:
-  explicit Reader(const std::vector<char>& buf) : buf_(buf) {}
-  template <class T>
-  bool read(T& v) {
-    if (pos_ + sizeof(T) > buf_.size()) return false;
-    std::memcpy(&v, buf_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return true;
-  }
-  // Reads a count-prefixed array of scalars of type S into groups of W.
-  template <class S, size_t W, class Out>
-  bool read_groups(std::vector<Out>& out) {
-    std::int64_t count = 0;
-    if (!read(count) || count < 0 || count % static_cast<std::int64_t>(W) != 0) return false;
-    const size_t bytes = static_cast<size_t>(count) * sizeof(S);
-    if (pos_ + bytes > buf_.size()) return false;
-    out.resize(static_cast<size_t>(count) / W);
-    const S* src = reinterpret_cast<const S*>(buf_.data() + pos_);
-    for (size_t i = 0; i < out.size(); ++i)
-      for (size_t k = 0; k < W; ++k) out[i][k] = src[W * i + k];
-    pos_ += bytes;
-    return true;
-  }
-
- private:
-  const std::vector<char>& buf_;
-  size_t pos_ = 0;
-};
 
 // A TetGen run in a forked child, whose result streams back through a pipe.
 class TetgenJob {
@@ -290,16 +274,36 @@ class TetgenJob {
       fail("timed out after " + std::to_string(static_cast<int>(timeout_)) + " s");
       return;
     }
-    // Straight into the buffer (no bounce copy); it grows geometrically.
-    constexpr size_t kChunk = size_t{1} << 20;
-    const size_t used = buf_.size();
-    if (buf_.capacity() < used + kChunk) buf_.reserve(std::max(2 * buf_.capacity(), used + kChunk));
-    buf_.resize(used + kChunk);
-    const ssize_t n = ::read(fd_, buf_.data() + used, kChunk);
-    buf_.resize(used + static_cast<size_t>(std::max<ssize_t>(n, 0)));
+    // The header, then each array straight into its vector; past them only the end of
+    // the stream (or garbage, which makes the result truncated) can come.
+    char* dst = scratch_;
+    size_t want = sizeof scratch_;
+    if (header_got_ < sizeof header_) {
+      dst = reinterpret_cast<char*>(&header_) + header_got_;
+      want = sizeof header_ - header_got_;
+    } else if (target_ < targets_.size()) {
+      dst = targets_[target_].first + target_got_;
+      want = std::min(targets_[target_].second - target_got_, size_t{8} << 20);
+    }
+    const ssize_t n = ::read(fd_, dst, want);
     if (n < 0 && errno == EINTR) return;
-    if (n > 0) return;
-    finish();
+    if (n <= 0) {
+      finish();
+      return;
+    }
+    const size_t got = static_cast<size_t>(n);
+    if (header_got_ < sizeof header_) {
+      header_got_ += got;
+      if (header_got_ == sizeof header_) take_header();
+    } else if (target_ < targets_.size()) {
+      target_got_ += got;
+      while (target_ < targets_.size() && target_got_ == targets_[target_].second) {
+        ++target_;
+        target_got_ = 0;
+      }
+    } else {
+      extra_ = true;
+    }
   }
   // Stops a job whose result is no longer wanted.
   void cancel() {
@@ -333,17 +337,18 @@ class TetgenJob {
            (sig == SIGABRT ? "internal assertion" : strsignal(sig)) + ")");
       return;
     }
-    Reader r(buf_);
     TetgenResult& result = result_;
     done_ = true;
     ::close(fd_);
     fd_ = -1;
-    if (!r.read(result.status) || !r.read(result.prefaulted) ||
-        !r.read(result.seconds)) {
+    if (header_got_ < sizeof header_) {
       result.status = 100;
       result.failure = "tetgen exited without a result";
       return;
     }
+    result.status = header_.status;
+    result.prefaulted = header_.prefaulted;
+    result.seconds = header_.seconds;
     if (result.status != 0) {
       static const char* const reasons[] = {"",
                                             "out of memory",
@@ -357,13 +362,31 @@ class TetgenJob {
                             : std::string());
       return;
     }
-    if (!r.read_groups<double, 3>(result.points) || !r.read_groups<int, 4>(result.tets) ||
-        !r.read_groups<int, 4>(result.neighbors) || !r.read_groups<int, 3>(result.faces)) {
+    if (!counts_ok_ || target_ < targets_.size() || extra_) {
+      result = TetgenResult{};
       result.status = 100;
       result.failure = "truncated tetgen result";
     }
-    buf_.clear();
-    buf_.shrink_to_fit();
+  }
+  // The header is in: size the result's vectors and aim the reads at them.
+  void take_header() {
+    constexpr std::int64_t kMax = std::numeric_limits<Index>::max();
+    counts_ok_ = header_.status != 0 ||
+                 (header_.points >= 0 && header_.points <= kMax && header_.tets >= 0 &&
+                  header_.tets <= kMax && (header_.neighbors == 0 || header_.neighbors == header_.tets) &&
+                  header_.faces >= 0 && header_.faces <= kMax);
+    if (header_.status != 0 || !counts_ok_) return;
+    result_.points.resize(static_cast<size_t>(header_.points));
+    result_.tets.resize(static_cast<size_t>(header_.tets));
+    result_.neighbors.resize(static_cast<size_t>(header_.neighbors));
+    result_.faces.resize(static_cast<size_t>(header_.faces));
+    auto aim = [&](auto& v) {
+      if (!v.empty()) targets_.push_back({reinterpret_cast<char*>(v.data()), v.size() * sizeof(v[0])});
+    };
+    aim(result_.points);
+    aim(result_.tets);
+    aim(result_.neighbors);
+    aim(result_.faces);
   }
 
   double timeout_;
@@ -371,7 +394,13 @@ class TetgenJob {
   pid_t pid_ = -1;
   int fd_ = -1;
   bool done_ = false;
-  std::vector<char> buf_;
+  WireHeader header_;
+  size_t header_got_ = 0;
+  bool counts_ok_ = false;
+  std::vector<std::pair<char*, size_t>> targets_;  // the result's arrays, in wire order
+  size_t target_ = 0, target_got_ = 0;
+  bool extra_ = false;  // bytes after the last array
+  char scratch_[64];
   TetgenResult result_;
 };
 
