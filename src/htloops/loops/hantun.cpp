@@ -20,6 +20,7 @@
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/persistence/side_pairing.hpp"
+#include "htloops/util/side_by_side.hpp"
 #include "htloops/volume/skeleton.hpp"
 
 namespace htloops {
@@ -119,22 +120,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   };
   auto run_both = [&](bool inside, bool outside, const std::vector<double>* sizes) {
     if (options.threads > 1 && inside && outside) {
-      std::exception_ptr error;
-      std::thread worker([&] {
-        try {
-          run_side(kOutside, sizes);
-        } catch (...) {
-          error = std::current_exception();
-        }
-      });
-      try {
-        run_side(kInside, sizes);
-      } catch (...) {
-        worker.join();
-        throw;
-      }
-      worker.join();
-      if (error) std::rethrow_exception(error);
+      run_side_by_side([&] { run_side(kInside, sizes); }, [&] { run_side(kOutside, sizes); });
     } else {
       if (inside) run_side(kInside, sizes);
       if (outside) run_side(kOutside, sizes);

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <thread>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/util/side_by_side.hpp"
 #include "htloops/volume/surface_lookup.hpp"
 
 namespace htloops {
@@ -85,22 +84,7 @@ Skeleton build_skeleton(const VolumeComplex& k, const ComponentMesh& mesh, int t
   };
   if (threads > 1 && nt >= 4096) {
     std::vector<SkeletonTriangle> second[2];
-    std::exception_ptr error;
-    std::thread worker([&] {
-      try {
-        faces(nt / 2, nt, second);
-      } catch (...) {
-        error = std::current_exception();
-      }
-    });
-    try {
-      faces(0, nt / 2, s.triangles);
-    } catch (...) {
-      worker.join();
-      throw;
-    }
-    worker.join();
-    if (error) std::rethrow_exception(error);
+    run_side_by_side([&] { faces(0, nt / 2, s.triangles); }, [&] { faces(nt / 2, nt, second); });
     for (int side : {0, 1})
       s.triangles[side].insert(s.triangles[side].end(), second[side].begin(), second[side].end());
   } else {
