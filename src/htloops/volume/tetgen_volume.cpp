@@ -362,20 +362,23 @@ class TetgenJob {
                             : std::string());
       return;
     }
-    if (!counts_ok_ || target_ < targets_.size() || extra_) {
+    if (!counts_ok() || target_ < targets_.size() || extra_) {
       result = TetgenResult{};
       result.status = 100;
       result.failure = "truncated tetgen result";
     }
   }
+  // Whether the header's counts can be a result (ids fit an Index; neighbours, if any,
+  // one row per tet).
+  bool counts_ok() const {
+    constexpr std::int64_t kMax = std::numeric_limits<Index>::max();
+    auto fits = [&](std::int64_t n) { return n >= 0 && n <= kMax; };
+    return fits(header_.points) && fits(header_.tets) && fits(header_.faces) &&
+           (header_.neighbors == 0 || header_.neighbors == header_.tets);
+  }
   // The header is in: size the result's vectors and aim the reads at them.
   void take_header() {
-    constexpr std::int64_t kMax = std::numeric_limits<Index>::max();
-    counts_ok_ = header_.status != 0 ||
-                 (header_.points >= 0 && header_.points <= kMax && header_.tets >= 0 &&
-                  header_.tets <= kMax && (header_.neighbors == 0 || header_.neighbors == header_.tets) &&
-                  header_.faces >= 0 && header_.faces <= kMax);
-    if (header_.status != 0 || !counts_ok_) return;
+    if (header_.status != 0 || !counts_ok()) return;
     result_.points.resize(static_cast<size_t>(header_.points));
     result_.tets.resize(static_cast<size_t>(header_.tets));
     result_.neighbors.resize(static_cast<size_t>(header_.neighbors));
@@ -396,7 +399,6 @@ class TetgenJob {
   bool done_ = false;
   WireHeader header_;
   size_t header_got_ = 0;
-  bool counts_ok_ = false;
   std::vector<std::pair<char*, size_t>> targets_;  // the result's arrays, in wire order
   size_t target_ = 0, target_got_ = 0;
   bool extra_ = false;  // bytes after the last array
