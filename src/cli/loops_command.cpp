@@ -17,6 +17,7 @@
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/volume.hpp"
 #include "htloops/io/write_mesh.hpp"
+#include "htloops/linking/engine.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/render/image.hpp"
@@ -204,11 +205,20 @@ int run_loops(const LoopsArgs& a) {
       return build_volume_tetgen(m.points, m.triangles, name, volume_options, &m.global_vertex);
     };
   t = Clock::now();
-  const LoopSet loops = a.engine == "dls"
-                              ? dls::compute_loops_dls(surface, a.mesh,
-                                                       dls_collapse_order(a.dls_collapse))
-                                           : compute_loops_hantun(surface, a.mesh, options);
-  if (a.engine == "dls") info.engine = "dls";
+  LoopSet loops;
+  if (a.engine == "dls") {
+    loops = dls::compute_loops_dls(surface, a.mesh, dls_collapse_order(a.dls_collapse));
+  } else if (a.engine == "linking") {
+    LinkingOptions lo;
+    lo.threads = a.threads;
+    lo.shorten = !a.no_shorten;
+    lo.hantun = options;
+    lo.progress = progress;
+    loops = compute_loops_linking(surface, a.mesh, lo);
+  } else {
+    loops = compute_loops_hantun(surface, a.mesh, options);
+  }
+  info.engine = a.engine;
   info.seconds["loops"] = since(t);
   for (const ComponentLoops& c : loops.components)
     if (!c.notes.empty())
@@ -276,9 +286,11 @@ Command add_loops_command(CLI::App& app) {
                     "write a picture of the loops (as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads (1 or more)")->check(CLI::PositiveNumber);
   loops->add_option("--engine", la.engine,
-                    "hantun (default, any surface) or dls (linking with core graphs; "
-                    "graph-retractable surfaces)")
-      ->check(CLI::IsMember({"hantun", "dls"}));
+                    "hantun (default, any surface: persistence on a volume complex), linking "
+                    "(any surface, no volume complex: the exact linking form of surface "
+                    "cycles; a component whose certificate fails goes to hantun) or dls "
+                    "(linking with core graphs; graph-retractable surfaces)")
+      ->check(CLI::IsMember({"hantun", "linking", "dls"}));
   loops->add_option("--dls-collapse", la.dls_collapse,
                     "dls: collapse order of the Voronoi facets: geodesic (default, the medial "
                     "geodesic function, A* with landmark bounds), geodesic-euclidean-astar, "

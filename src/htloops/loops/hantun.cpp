@@ -347,6 +347,11 @@ std::vector<Loop> LoopSet::all_loops() const {
   return all;
 }
 
+ComponentLoops compute_component_hantun(const Surface& surface, Index component,
+                                        const std::string& name, const HantunOptions& options) {
+  return run_component(surface, component, name, options);
+}
+
 LoopSet compute_loops_hantun(const Surface& surface, const std::string& name,
                              const HantunOptions& options) {
   LoopSet set;

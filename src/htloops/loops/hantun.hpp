@@ -44,6 +44,10 @@ struct HantunOptions {
   std::function<void(const std::string&)> progress;
 };
 
+// One component (of genus > 0 or not) by HanTun.
+ComponentLoops compute_component_hantun(const Surface& surface, Index component,
+                                        const std::string& name, const HantunOptions& options);
+
 LoopSet compute_loops_hantun(const Surface& surface, const std::string& name,
                              const HantunOptions& options = {});
 

@@ -1,6 +1,7 @@
 // What an engine returns: per component, g handle and g tunnel loops as closed walks.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,22 @@ struct Loop {
   double death = 0;             // filtration value of the killing triangle
 };
 
+// What the linking engine did on a component (linking/engine.hpp): its certificate and
+// the sizes of its work.
+struct LinkingSummary {
+  bool used = false;            // the component went through the linking engine
+  bool certified = false;       // every check below passed
+  bool form_matches = false;    // V + V^T equals the intersection form on the basis
+  int rank_omega = 0;           // rank of the intersection form (must be 2g)
+  int rank_v = 0;               // rank of V (must be g)
+  int roots = 0;                // candidate roots
+  Index candidate_classes = 0;  // distinct nonzero classes among the candidates
+  int completed = 0;            // loops that no candidate gave, made from basis cycles
+  int directions_tried = 0;     // projection directions (the others were degenerate)
+  std::int64_t union_edges = 0, far_tests = 0, far_crossings = 0, near_tests = 0;
+  std::string fallback;         // why the component was computed by HanTun instead, or empty
+};
+
 struct ComponentLoops {
   Index component = 0;
   int genus = 0;
@@ -38,6 +55,7 @@ struct ComponentLoops {
   std::vector<std::string> notes;
   std::string delaunay_fallback;  // why the Delaunay path was tried and not taken, or empty
   std::map<std::string, double> seconds;  // per stage
+  LinkingSummary linking;
   std::vector<Loop> loops;
 };
 

@@ -24,6 +24,8 @@ class SurfaceHomology {
 
   int rank() const { return rank_; }      // 2g
   int words() const { return words_; }    // 64-bit words per coordinate vector
+  // The coordinates of one edge (words() words): the d_l that cross it.
+  const std::uint64_t* edge_mask(Index e) const { return &mask_[static_cast<size_t>(e) * words_]; }
   // Coordinates of the mod-2 sum of these edges (local edge ids).
   Bits coordinates(const std::vector<Index>& edges) const;
   // A 64-bit linear fingerprint of each edge's coordinates (XOR of fixed random words per
@@ -43,6 +45,8 @@ class Z2Basis {
   explicit Z2Basis(int words) : words_(words) {}
   // Adds v if it is independent of the vectors so far; returns whether it was.
   bool add(Bits v);
+  // Whether v is in the span of the vectors so far (v is not changed).
+  bool contains(Bits v) const;
   int size() const { return static_cast<int>(rows_.size()); }
 
  private:

@@ -59,7 +59,23 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
                {"handle_length_over_diagonal", diag > 0 ? handle_total / diag : 0.0},
                {"tunnel_length_over_diagonal", diag > 0 ? tunnel_total / diag : 0.0},
                {"timings", c.seconds}};
-    if (c.genus > 0) {
+    if (c.linking.used) {
+      const LinkingSummary& k = c.linking;
+      jc["linking"] = {{"certified", k.certified},
+                       {"form_matches_intersection_form", k.form_matches},
+                       {"rank_intersection_form", k.rank_omega},
+                       {"rank_v", k.rank_v},
+                       {"roots", k.roots},
+                       {"candidate_classes", k.candidate_classes},
+                       {"completed_from_basis", k.completed},
+                       {"directions_tried", k.directions_tried},
+                       {"union_edges", k.union_edges},
+                       {"far_tests", k.far_tests},
+                       {"far_crossings", k.far_crossings},
+                       {"near_tests", k.near_tests},
+                       {"fallback", k.fallback.empty() ? json() : json(k.fallback)}};
+    }
+    if (c.genus > 0 && (!c.linking.used || !c.linking.fallback.empty())) {
       jc["volume"] = {{"method", c.volume_method},
                       {"tetgen_runs", c.volume_attempts},
                       {"tetgen_prefaulted_mb", c.volume_prefaulted_mb},

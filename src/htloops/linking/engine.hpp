@@ -1,0 +1,34 @@
+// The linking engine: handle and tunnel loops without a volume complex.
+//
+// Per component of genus g: Erickson-Whittlesey candidate loops (shortest-path tree path +
+// one edge + path back) from a few spread-out roots, each with its Z/2 class from the
+// tree-cotree coordinates; the exact linking form V on 2g short independent candidates
+// (linking/linking_form.hpp), whose left kernel is the handle space and right kernel the
+// tunnel space (Alexander duality); then the shortest candidates greedily, independent
+// within each space, and the existing shortening within the class. The certificate
+// (V + V^T equals the intersection form, which is non-degenerate; rank V = g) is checked on
+// every component; a component that fails it is computed by the HanTun engine.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "htloops/loops/hantun.hpp"
+#include "htloops/loops/loop_set.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops {
+
+struct LinkingOptions {
+  int threads = 2;       // roots and shortening in parallel; the result is the same for any
+  bool shorten = true;   // shorten every loop within its class (loops/shorten.hpp)
+  int roots = 0;         // candidate roots per component; 0: 8 + 2g, at most 64
+  // For a component whose certificate fails (and --engine linking's fallback).
+  HantunOptions hantun;
+  std::function<void(const std::string&)> progress;
+};
+
+LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
+                              const LinkingOptions& options = {});
+
+}  // namespace htloops
