@@ -12,6 +12,14 @@ foreach(mesh ${REFEREE_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-out)
 endforeach()
+# The linking engine (no volume complex) on the same meshes and the skull: certified,
+# judged by the referee, and each loop classified by the volume method (tests/linking_referee.sh).
+foreach(mesh ${REFEREE_MESHES})
+  get_filename_component(stem ${mesh} NAME)
+  add_test(NAME linking.${stem}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_referee.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/linking-out)
+endforeach()
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)

@@ -65,6 +65,7 @@ struct LoopsArgs {
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
   std::string engine = "hantun";
+  int linking_roots = 0;
   std::string dls_collapse = "geodesic";
 };
 
@@ -212,6 +213,7 @@ int run_loops(const LoopsArgs& a) {
     LinkingOptions lo;
     lo.threads = a.threads;
     lo.shorten = !a.no_shorten;
+    lo.roots = a.linking_roots;
     lo.hantun = options;
     lo.progress = progress;
     loops = compute_loops_linking(surface, a.mesh, lo);
@@ -291,6 +293,9 @@ Command add_loops_command(CLI::App& app) {
                     "cycles; a component whose certificate fails goes to hantun) or dls "
                     "(linking with core graphs; graph-retractable surfaces)")
       ->check(CLI::IsMember({"hantun", "linking", "dls"}));
+  loops->add_option("--linking-roots", la.linking_roots,
+                    "linking: roots of candidate loops per component (0: automatic)")
+      ->check(CLI::NonNegativeNumber);
   loops->add_option("--dls-collapse", la.dls_collapse,
                     "dls: collapse order of the Voronoi facets: geodesic (default, the medial "
                     "geodesic function, A* with landmark bounds), geodesic-euclidean-astar, "

@@ -21,84 +21,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Runs f(i) for i in [0, n) on `threads` threads; rethrows the first error.
-template <class F>
-void parallel_for(int threads, size_t n, F&& f) {
-  std::atomic<size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    try {
-      for (size_t i; (i = next.fetch_add(1)) < n;) f(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads && static_cast<size_t>(t) < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
-// A full shortest-path tree of the surface's edge graph (ties by vertex id: deterministic).
-struct PathTree {
-  std::vector<double> dist;
-  std::vector<Index> parent_edge;  // -1 at the root
-  std::vector<Index> order;        // vertices in the order they were settled
-};
-
-PathTree shortest_path_tree(const ComponentMesh& m, const SurfaceGraph& g, Index root) {
-  PathTree t;
-  const Index nv = m.num_vertices();
-  t.dist.assign(nv, kInfinity);
-  t.parent_edge.assign(nv, -1);
-  t.order.reserve(nv);
-  std::vector<std::pair<double, Index>> heap{{0.0, root}};
-  t.dist[root] = 0;
-  std::vector<char> done(nv, 0);
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    const auto [d, v] = heap.back();
-    heap.pop_back();
-    if (done[v]) continue;
-    done[v] = 1;
-    t.order.push_back(v);
-    for (Index k = g.begin[v]; k < g.begin[v + 1]; ++k) {
-      const Index w = g.to[k];
-      const double nd = d + g.length[k];
-      if (nd < t.dist[w]) {
-        t.dist[w] = nd;
-        t.parent_edge[w] = g.edge[k];
-        heap.push_back({nd, w});
-        std::push_heap(heap.begin(), heap.end(), std::greater<>());
-      }
-    }
-  }
-  return t;
-}
-
 Index other_end(const ComponentMesh& m, Index e, Index v) {
   return m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
-}
-
-// The loop of candidate edge e = (a, b) in a tree: a up to the lowest common ancestor, down
-// to b (the walk closes with b -> a, which is e). Its class is the through-root loop's.
-std::vector<Index> candidate_walk(const ComponentMesh& m, const PathTree& t, Index e) {
-  const Index a = m.edges[e][0], b = m.edges[e][1];
-  std::vector<Index> up_a{a}, up_b{b};
-  for (Index v = a; t.parent_edge[v] >= 0;) up_a.push_back(v = other_end(m, t.parent_edge[v], v));
-  for (Index v = b; t.parent_edge[v] >= 0;) up_b.push_back(v = other_end(m, t.parent_edge[v], v));
-  // Both end at the root: drop the common tail but the lowest common ancestor.
-  while (up_a.size() > 1 && up_b.size() > 1 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
-    up_a.pop_back();
-    up_b.pop_back();
-  }
-  up_b.pop_back();  // the common ancestor is the last of up_a
-  std::vector<Index> walk = std::move(up_a);
-  walk.insert(walk.end(), up_b.rbegin(), up_b.rend());
-  return walk;
 }
 
 struct Candidate {
@@ -111,6 +35,130 @@ struct Candidate {
     if (root != o.root) return root < o.root;
     return edge < o.edge;
   }
+};
+
+// A root of candidate loops: its tree reaches this far.
+struct Root {
+  Index vertex = 0;
+  double radius = kInfinity;
+};
+
+// Shortest-path trees of the surface's edge graph from one root, up to a radius (ties by
+// vertex id: deterministic), with per-vertex state reused across roots (stamps instead of
+// clearing), and the candidate loops of a tree.
+class TreeSearch {
+ public:
+  TreeSearch(const ComponentMesh& m, const SurfaceGraph& g)
+      : m_(m), g_(g), dist_(m.num_vertices()), parent_(m.num_vertices()),
+        reached_(m.num_vertices(), 0), done_(m.num_vertices(), 0) {}
+
+  void run(const Root& root) {
+    ++gen_;
+    order_.clear();
+    heap_.clear();
+    reach(root.vertex, 0, -1);
+    heap_.push_back({0.0, root.vertex});
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [d, v] = heap_.back();
+      heap_.pop_back();
+      if (done_[v] == gen_ || d > dist_[v]) continue;
+      if (d > root.radius) break;
+      done_[v] = gen_;
+      order_.push_back(v);
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        if (reached_[w] != gen_ || nd < dist_[w]) {
+          reach(w, nd, g_.edge[k]);
+          heap_.push_back({nd, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+    }
+  }
+
+  bool settled(Index v) const { return done_[v] == gen_; }
+
+  // The loop of candidate edge e = (a, b): a up to the lowest common ancestor, down to b
+  // (the walk closes with b -> a, which is e). Its class is the through-root loop's.
+  std::vector<Index> walk(Index e) const {
+    const Index a = m_.edges[e][0], b = m_.edges[e][1];
+    std::vector<Index> up_a{a}, up_b{b};
+    for (Index v = a; parent_[v] >= 0;) up_a.push_back(v = other_end(m_, parent_[v], v));
+    for (Index v = b; parent_[v] >= 0;) up_b.push_back(v = other_end(m_, parent_[v], v));
+    // Both end at the root: drop the common tail but the lowest common ancestor.
+    while (up_a.size() > 1 && up_b.size() > 1 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
+      up_a.pop_back();
+      up_b.pop_back();
+    }
+    up_b.pop_back();  // the common ancestor is the last of up_a
+    std::vector<Index> walk = std::move(up_a);
+    walk.insert(walk.end(), up_b.rbegin(), up_b.rend());
+    return walk;
+  }
+
+  // The shortest candidate of every nonzero class among the edges of the tree's ball that
+  // are not tree edges (both ends settled), into `best`.
+  void candidates(const SurfaceHomology& h, int root_index, std::map<Bits, Candidate>& best) {
+    const int words = h.words();
+    if (a_.size() < static_cast<size_t>(m_.num_vertices()) * words)
+      a_.resize(static_cast<size_t>(m_.num_vertices()) * words);
+    for (Index v : order_) {  // parents are settled first
+      std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
+      const Index e = parent_[v];
+      if (e < 0) {
+        std::fill(av, av + words, 0);
+        continue;
+      }
+      const std::uint64_t* ap = &a_[static_cast<size_t>(other_end(m_, e, v)) * words];
+      const std::uint64_t* mask = h.edge_mask(e);
+      for (int w = 0; w < words; ++w) av[w] = ap[w] ^ mask[w];
+    }
+    Bits x(words);
+    for (Index u : order_)
+      for (Index k = g_.begin[u]; k < g_.begin[u + 1]; ++k) {
+        const Index v = g_.to[k], e = g_.edge[k];
+        if (v > u || !settled(v) || parent_[u] == e || parent_[v] == e) continue;
+        const std::uint64_t* mask = h.edge_mask(e);
+        const std::uint64_t* au = &a_[static_cast<size_t>(u) * words];
+        const std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
+        bool nonzero = false;
+        for (int w = 0; w < words; ++w) {
+          x[w] = au[w] ^ av[w] ^ mask[w];
+          nonzero |= x[w] != 0;
+        }
+        if (!nonzero) continue;
+        Candidate c;
+        c.length = dist_[u] + dist_[v] + g_.length[k];
+        c.root = root_index;
+        c.edge = e;
+        auto it = best.find(x);
+        if (it == best.end()) {
+          c.x = x;
+          best.emplace(x, std::move(c));
+        } else if (c < it->second) {
+          c.x = x;
+          it->second = std::move(c);
+        }
+      }
+  }
+
+ private:
+  void reach(Index v, double d, Index e) {
+    reached_[v] = gen_;
+    dist_[v] = d;
+    parent_[v] = e;
+  }
+  const ComponentMesh& m_;
+  const SurfaceGraph& g_;
+  std::vector<double> dist_;
+  std::vector<Index> parent_;
+  std::vector<std::uint32_t> reached_, done_;
+  std::uint32_t gen_ = 0;
+  std::vector<Index> order_;
+  std::vector<std::pair<double, Index>> heap_;
+  std::vector<std::uint64_t> a_;  // per settled vertex: the class of its tree path
 };
 
 // Roots spread over the component: farthest-point sampling in Euclidean distance from
@@ -133,46 +181,6 @@ std::vector<Index> spread_roots(const ComponentMesh& m, int k) {
     roots.push_back(best);
   }
   return roots;
-}
-
-// The shortest candidate of every nonzero class seen from this root.
-void root_candidates(const ComponentMesh& m, const SurfaceGraph& g, const SurfaceHomology& h,
-                     Index root, int root_index, std::map<Bits, Candidate>& best) {
-  const PathTree t = shortest_path_tree(m, g, root);
-  const int words = h.words();
-  std::vector<std::uint64_t> a(static_cast<size_t>(m.num_vertices()) * words, 0);
-  for (Index v : t.order) {
-    const Index e = t.parent_edge[v];
-    if (e < 0) continue;
-    const Index p = other_end(m, e, v);
-    const std::uint64_t* mask = h.edge_mask(e);
-    for (int w = 0; w < words; ++w)
-      a[static_cast<size_t>(v) * words + w] = a[static_cast<size_t>(p) * words + w] ^ mask[w];
-  }
-  Bits x(words);
-  for (Index e = 0; e < m.num_edges(); ++e) {
-    const Index u = m.edges[e][0], v = m.edges[e][1];
-    if (t.parent_edge[u] == e || t.parent_edge[v] == e) continue;
-    const std::uint64_t* mask = h.edge_mask(e);
-    bool nonzero = false;
-    for (int w = 0; w < words; ++w) {
-      x[w] = a[static_cast<size_t>(u) * words + w] ^ a[static_cast<size_t>(v) * words + w] ^ mask[w];
-      nonzero |= x[w] != 0;
-    }
-    if (!nonzero) continue;
-    Candidate c;
-    c.length = t.dist[u] + t.dist[v] + m.edge_length(e);
-    c.root = root_index;
-    c.edge = e;
-    auto it = best.find(x);
-    if (it == best.end()) {
-      c.x = x;
-      best.emplace(x, std::move(c));
-    } else if (c < it->second) {
-      c.x = x;
-      it->second = std::move(c);
-    }
-  }
 }
 
 // Z/2 matrices as rows of bits.
@@ -244,6 +252,242 @@ struct Chosen {
   Bits x;
 };
 
+// One component's candidate pool, linking form and selection.
+class ComponentSolver {
+ public:
+  ComponentSolver(const ComponentMesh& mesh, const LinkingOptions& options, std::string cname)
+      : m_(mesh), o_(options), cname_(std::move(cname)), homology_(mesh), graph_(mesh),
+        g_(mesh.genus), n_(2 * mesh.genus), words_(homology_.words()),
+        threads_(std::max(1, options.threads)) {
+    for (int t = 0; t < threads_; ++t) search_.push_back(std::make_unique<TreeSearch>(m_, graph_));
+  }
+
+  const SurfaceHomology& homology() const { return homology_; }
+  const SurfaceGraph& graph() const { return graph_; }
+  int roots() const { return static_cast<int>(roots_.size()); }
+  Index classes() const { return static_cast<Index>(best_.size()); }
+
+  // Adds the candidates of these roots to the pool (the shortest per class).
+  void add_roots(const std::vector<Root>& fresh) {
+    const int base = static_cast<int>(roots_.size());
+    roots_.insert(roots_.end(), fresh.begin(), fresh.end());
+    std::vector<std::map<Bits, Candidate>> per(fresh.size());
+    parallel_for(threads_, fresh.size(), [&](size_t i, int t) {
+      search_[t]->run(fresh[i]);
+      search_[t]->candidates(homology_, base + static_cast<int>(i), per[i]);
+    });
+    for (auto& m : per)
+      for (auto& [x, cand] : m) {
+        auto it = best_.find(x);
+        if (it == best_.end())
+          best_.emplace(x, std::move(cand));
+        else if (cand < it->second)
+          it->second = std::move(cand);
+      }
+    pool_.clear();
+    for (auto& [x, cand] : best_) pool_.push_back(cand);
+    std::sort(pool_.begin(), pool_.end());
+  }
+
+  // The closed walks of these candidates (trees computed again, once per root).
+  std::vector<std::vector<Index>> walks(const std::vector<const Candidate*>& cs) {
+    std::vector<size_t> by_root(cs.size());
+    for (size_t i = 0; i < cs.size(); ++i) by_root[i] = i;
+    std::stable_sort(by_root.begin(), by_root.end(),
+                     [&](size_t a, size_t b) { return cs[a]->root < cs[b]->root; });
+    std::vector<std::pair<size_t, size_t>> groups;  // ranges of by_root with one root
+    for (size_t i = 0; i < by_root.size();) {
+      size_t j = i;
+      while (j < by_root.size() && cs[by_root[j]]->root == cs[by_root[i]]->root) ++j;
+      groups.push_back({i, j});
+      i = j;
+    }
+    std::vector<std::vector<Index>> out(cs.size());
+    parallel_for(threads_, groups.size(), [&](size_t gi, int t) {
+      const auto [i, j] = groups[gi];
+      search_[t]->run(roots_[cs[by_root[i]]->root]);
+      for (size_t k = i; k < j; ++k) out[by_root[k]] = search_[t]->walk(cs[by_root[k]]->edge);
+    });
+    return out;
+  }
+
+  // The basis of H1 (the 2g shortest independent candidates) and its linking form; false
+  // if the certificate fails.
+  bool certify(LinkingSummary& summary) {
+    Z2Basis span(words_);
+    for (const Candidate& cand : pool_) {
+      if (span.add(cand.x)) basis_.push_back(cand);
+      if (static_cast<int>(basis_.size()) == n_) break;
+    }
+    if (static_cast<int>(basis_.size()) != n_)
+      throw Error(ErrorKind::Internal, cname_ + ": linking: the candidates span " +
+                                           std::to_string(basis_.size()) + " of 2g = " +
+                                           std::to_string(n_) + " classes");
+    std::vector<const Candidate*> bp;
+    for (const Candidate& b : basis_) bp.push_back(&b);
+    for (const auto& w : walks(bp)) basis_cycles_.push_back(walk_edges(m_, w));
+    const linking::LinkingForm form = linking::compute_linking_form(m_, basis_cycles_, threads_);
+    summary.directions_tried = form.directions_tried;
+    summary.union_edges = form.union_edges;
+    summary.far_tests = form.far_tests;
+    summary.far_crossings = form.far_crossings;
+    summary.near_tests = form.near_tests;
+    Rows sum = form.V;
+    const Rows vt = transpose(form.V, n_, form.words);
+    for (int i = 0; i < n_; ++i)
+      for (int w = 0; w < form.words; ++w) sum[i][w] ^= vt[i][w];
+    summary.form_matches = sum == form.omega;
+    summary.rank_omega = linking::z2_rank(form.omega, form.words);
+    summary.rank_v = linking::z2_rank(form.V, form.words);
+    summary.certified = summary.form_matches && summary.rank_omega == n_ && summary.rank_v == g_;
+    if (!summary.certified) return false;
+    // x = alpha Z for the basis classes Z, V(x, y) = alpha V_B beta^T: x is a handle iff
+    // x Z^-1 V_B = 0, a tunnel iff x Z^-1 V_B^T = 0.
+    Rows z;
+    for (const Candidate& b : basis_) z.push_back(b.x);
+    z_inv_ = gauss(z, n_, words_, /*inverse=*/true);
+    k_handle_ = product(z_inv_, form.V, words_);
+    k_tunnel_ = product(z_inv_, vt, words_);
+    return true;
+  }
+
+  // Greedy by length within each space, completed from a basis of the space where no
+  // candidate gave a class.
+  std::vector<Chosen> select(int& completed) const {
+    std::vector<Chosen> chosen;
+    Z2Basis handles(words_), tunnels(words_);
+    for (const Candidate& cand : pool_) {
+      if (handles.size() == g_ && tunnels.size() == g_) break;
+      if (handles.size() < g_ && is_zero(times(cand.x, k_handle_, words_)) && handles.add(cand.x))
+        chosen.push_back({LoopKind::Handle, &cand, cand.x});
+      else if (tunnels.size() < g_ && is_zero(times(cand.x, k_tunnel_, words_)) &&
+               tunnels.add(cand.x))
+        chosen.push_back({LoopKind::Tunnel, &cand, cand.x});
+    }
+    completed = 0;
+    for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
+      Z2Basis& have = kind == LoopKind::Handle ? handles : tunnels;
+      for (const Bits& x : gauss(kind == LoopKind::Handle ? k_handle_ : k_tunnel_, n_, words_, false)) {
+        if (have.size() == g_) break;
+        if (have.add(x)) {
+          chosen.push_back({kind, nullptr, x});
+          ++completed;
+        }
+      }
+      if (have.size() != g_)
+        throw Error(ErrorKind::Internal, cname_ + ": linking: the " +
+                                             std::string(loop_kind_name(kind)) +
+                                             " space has dimension " + std::to_string(have.size()) +
+                                             ", expected " + std::to_string(g_));
+    }
+    return chosen;
+  }
+
+  // The chosen classes as walks, shortened within their class (in parallel).
+  std::vector<Loop> loops(const std::vector<Chosen>& chosen) {
+    std::vector<const Candidate*> from;
+    for (const Chosen& ch : chosen)
+      if (ch.candidate) from.push_back(ch.candidate);
+    const std::vector<std::vector<Index>> cand_walks = walks(from);
+    std::vector<std::vector<Index>> ws;
+    size_t next_cand = 0;
+    for (const Chosen& ch : chosen)
+      ws.push_back(ch.candidate ? cand_walks[next_cand++] : basis_sum_walk(ch.x));
+    if (o_.shorten && fingerprints_.empty()) fingerprints_ = homology_.edge_fingerprints();
+    std::vector<Loop> out(chosen.size());
+    std::vector<std::unique_ptr<LoopShortener>> shorteners(threads_);
+    parallel_for(threads_, chosen.size(), [&](size_t i, int t) {
+      Loop& loop = out[i];
+      loop.kind = chosen[i].kind;
+      loop.component = m_.component;
+      std::vector<Index> walk = ws[i];
+      loop.unshortened_length = walk_length(m_, walk);
+      loop.death = loop.unshortened_length;
+      if (o_.shorten) {
+        if (!shorteners[t])
+          shorteners[t] = std::make_unique<LoopShortener>(m_, graph_, homology_, fingerprints_);
+        walk = shorteners[t]->shorten(std::move(walk));
+      }
+      loop.length = walk_length(m_, walk);
+      loop.vertices = std::move(walk);  // local ids until the component is done
+    });
+    return out;
+  }
+
+ private:
+  // A closed walk in class x: the sum of the basis cycles x Z^-1 picks.
+  std::vector<Index> basis_sum_walk(const Bits& x) const {
+    const Bits alpha = times(x, z_inv_, words_);
+    std::vector<char> parity(m_.num_edges(), 0);
+    for (int i = 0; i < n_; ++i)
+      if (bit(alpha, i))
+        for (Index e : basis_cycles_[i]) parity[e] ^= 1;
+    std::vector<Index> edges;
+    for (Index e = 0; e < m_.num_edges(); ++e)
+      if (parity[e]) edges.push_back(e);
+    return cycle_to_walk(m_, homology_, edges);
+  }
+
+  template <class F>
+  void parallel_for(int threads, size_t n, F&& f) {
+    std::atomic<size_t> next{0};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    auto worker = [&](int t) {
+      try {
+        for (size_t i; (i = next.fetch_add(1)) < n;) f(i, t);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads && static_cast<size_t>(t) < n; ++t) pool.emplace_back(worker, t);
+    worker(0);
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+  }
+
+  const ComponentMesh& m_;
+  const LinkingOptions& o_;
+  std::string cname_;
+  SurfaceHomology homology_;
+  SurfaceGraph graph_;
+  int g_, n_, words_, threads_;
+  std::vector<std::unique_ptr<TreeSearch>> search_;  // one per thread
+  std::vector<Root> roots_;
+  std::map<Bits, Candidate> best_;
+  std::vector<Candidate> pool_;  // best_ by length
+  std::vector<Candidate> basis_;
+  std::vector<std::vector<Index>> basis_cycles_;
+  Rows z_inv_, k_handle_, k_tunnel_;
+  std::vector<std::uint64_t> fingerprints_;
+};
+
+double total_length(const std::vector<Loop>& loops, LoopKind kind) {
+  double s = 0;
+  for (const Loop& l : loops)
+    if (l.kind == kind) s += l.length;
+  return s;
+}
+
+// Roots on the loops found so far, with balls just large enough to see every candidate
+// through them that is no longer than the loop: the shortest loop of a class passes
+// through its own vertices, and the loops found are near the shortest ones.
+std::vector<Root> roots_on(const std::vector<Loop>& loops, int per_loop) {
+  std::vector<Root> roots;
+  for (const Loop& l : loops) {
+    const size_t n = l.vertices.size();
+    const size_t k = std::min<size_t>(n, static_cast<size_t>(per_loop));
+    for (size_t i = 0; i < k; ++i) roots.push_back({l.vertices[i * n / k], l.length / 2});
+  }
+  return roots;
+}
+
+// Settled vertices of the spread roots' trees, in all (per 64 classes: a candidate's
+// class takes a word per 64).
+constexpr double kRootBudget = 4e6;
+
 ComponentLoops run_component(const Surface& surface, Index c, const std::string& name,
                              const LinkingOptions& options) {
   const SurfaceComponent& sc = surface.components[c];
@@ -258,105 +502,42 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(cname + ": " + s);
   };
-  const int g = sc.genus, n = 2 * g;
-  const int threads = std::max(1, options.threads);
+  const int g = sc.genus;
 
   auto t0 = Clock::now();
   const ComponentMesh mesh = extract_component(surface, c);
-  const SurfaceHomology homology(mesh);
-  const SurfaceGraph graph(mesh);
-  const int words = homology.words();
+  ComponentSolver solver(mesh, options, cname);
   out.seconds["surface"] = since(t0);
 
-  // Candidates: the shortest loop of each class from each root, then over all roots.
+  // Candidates from spread roots with whole trees.
   t0 = Clock::now();
-  const int k = options.roots > 0 ? options.roots : std::min(64, 8 + 2 * g);
-  const std::vector<Index> roots = spread_roots(mesh, k);
-  say("candidate loops from " + std::to_string(roots.size()) + " roots (genus " +
+  // As many whole trees as fit in a budget of settled vertices (small meshes: hundreds of
+  // roots, the greedy over nearly all of Erickson-Whittlesey's candidates), at least 8 + 2g
+  // up to 64.
+  const Index nv = mesh.num_vertices();
+  const int k = options.roots > 0
+                    ? options.roots
+                    : static_cast<int>(std::clamp<double>(kRootBudget / std::max<Index>(1, nv) /
+                                                              ((2 * g + 63) / 64),
+                                                          std::min(64, 8 + 2 * g), 1024));
+  std::vector<Root> spread;
+  for (Index v : spread_roots(mesh, k)) spread.push_back({v, kInfinity});
+  say("candidate loops from " + std::to_string(spread.size()) + " roots (genus " +
       std::to_string(g) + ")");
-  std::vector<std::map<Bits, Candidate>> per_root(roots.size());
-  parallel_for(threads, roots.size(), [&](size_t r) {
-    root_candidates(mesh, graph, homology, roots[r], static_cast<int>(r), per_root[r]);
-  });
-  std::map<Bits, Candidate> merged;
-  for (auto& m : per_root)
-    for (auto& [x, cand] : m) {
-      auto it = merged.find(x);
-      if (it == merged.end())
-        merged.emplace(x, cand);
-      else if (cand < it->second)
-        it->second = cand;
-    }
-  per_root.clear();
-  std::vector<Candidate> candidates;
-  candidates.reserve(merged.size());
-  for (auto& [x, cand] : merged) candidates.push_back(std::move(cand));
-  merged.clear();
-  std::sort(candidates.begin(), candidates.end());
-  out.linking.used = true;
-  out.linking.roots = static_cast<int>(roots.size());
-  out.linking.candidate_classes = static_cast<Index>(candidates.size());
+  solver.add_roots(spread);
   out.seconds["candidates"] = since(t0);
 
-  // Trees of the roots whose candidates are used, computed again when needed.
-  std::map<int, PathTree> trees;
-  auto walks_of = [&](const std::vector<const Candidate*>& cs) {
-    std::vector<int> need;
-    for (const Candidate* cand : cs)
-      if (!trees.count(cand->root)) need.push_back(cand->root);
-    std::sort(need.begin(), need.end());
-    need.erase(std::unique(need.begin(), need.end()), need.end());
-    std::vector<PathTree> built(need.size());
-    parallel_for(threads, need.size(),
-                 [&](size_t i) { built[i] = shortest_path_tree(mesh, graph, roots[need[i]]); });
-    for (size_t i = 0; i < need.size(); ++i) trees.emplace(need[i], std::move(built[i]));
-    std::vector<std::vector<Index>> walks;
-    for (const Candidate* cand : cs) walks.push_back(candidate_walk(mesh, trees.at(cand->root), cand->edge));
-    return walks;
-  };
-
-  // A basis of H1: the shortest independent candidates.
   t0 = Clock::now();
-  std::vector<const Candidate*> basis;
-  {
-    Z2Basis span(words);
-    for (const Candidate& cand : candidates) {
-      if (span.add(cand.x)) basis.push_back(&cand);
-      if (static_cast<int>(basis.size()) == n) break;
-    }
-  }
-  if (static_cast<int>(basis.size()) != n)
-    throw Error(ErrorKind::Internal, cname + ": linking: the candidates span " +
-                                         std::to_string(basis.size()) + " of 2g = " +
-                                         std::to_string(n) + " classes");
-  const std::vector<std::vector<Index>> basis_walks = walks_of(basis);
-  std::vector<std::vector<Index>> basis_cycles;
-  for (const auto& w : basis_walks) basis_cycles.push_back(walk_edges(mesh, w));
-  const linking::LinkingForm form = linking::compute_linking_form(mesh, basis_cycles, threads);
+  out.linking.used = true;
+  const bool certified = solver.certify(out.linking);
   out.seconds["linking-form"] = since(t0);
-  out.linking.directions_tried = form.directions_tried;
-  out.linking.union_edges = form.union_edges;
-  out.linking.far_tests = form.far_tests;
-  out.linking.far_crossings = form.far_crossings;
-  out.linking.near_tests = form.near_tests;
-
-  // The certificate.
-  const int fw = form.words;
-  Rows sum = form.V;
-  const Rows vt = transpose(form.V, n, fw);
-  for (int i = 0; i < n; ++i)
-    for (int w = 0; w < fw; ++w) sum[i][w] ^= vt[i][w];
-  out.linking.form_matches = sum == form.omega;
-  out.linking.rank_omega = linking::z2_rank(form.omega, fw);
-  out.linking.rank_v = linking::z2_rank(form.V, fw);
-  out.linking.certified = out.linking.form_matches && out.linking.rank_omega == n &&
-                          out.linking.rank_v == g;
-  if (!out.linking.certified) {
-    std::string why = std::string(out.linking.form_matches ? "" : "V + V^T differs from the "
-                                                                  "intersection form; ") +
-                      "rank of the intersection form " + std::to_string(out.linking.rank_omega) +
-                      " (2g = " + std::to_string(n) + "), rank V " +
-                      std::to_string(out.linking.rank_v) + " (g = " + std::to_string(g) + ")";
+  if (!certified) {
+    const LinkingSummary& ls = out.linking;
+    std::string why = std::string(ls.form_matches ? "" : "V + V^T differs from the intersection "
+                                                         "form; ") +
+                      "rank of the intersection form " + std::to_string(ls.rank_omega) +
+                      " (2g = " + std::to_string(2 * g) + "), rank V " + std::to_string(ls.rank_v) +
+                      " (g = " + std::to_string(g) + ")";
     say("linking certificate failed (" + why + "); computing this component by HanTun");
     ComponentLoops h = compute_component_hantun(surface, c, name, options.hantun);
     h.linking = out.linking;
@@ -365,104 +546,42 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     return h;
   }
 
-  // Handle and tunnel spaces in the candidates' coordinates: x = alpha Z for the basis
-  // classes Z, V(x, y) = alpha V_B beta^T; x is a handle iff x Z^-1 V_B = 0, a tunnel iff
-  // x Z^-1 V_B^T = 0.
   t0 = Clock::now();
-  Rows z;
-  for (const Candidate* b : basis) z.push_back(b->x);
-  const Rows z_inv = gauss(z, n, words, /*inverse=*/true);
-  const Rows k_handle = product(z_inv, form.V, words);
-  const Rows k_tunnel = product(z_inv, vt, words);
-  std::vector<Chosen> chosen;
-  Z2Basis handles(words), tunnels(words);
-  for (const Candidate& cand : candidates) {
-    if (handles.size() == g && tunnels.size() == g) break;
-    if (handles.size() < g && is_zero(times(cand.x, k_handle, words)) && handles.add(cand.x))
-      chosen.push_back({LoopKind::Handle, &cand, cand.x});
-    else if (tunnels.size() < g && is_zero(times(cand.x, k_tunnel, words)) && tunnels.add(cand.x))
-      chosen.push_back({LoopKind::Tunnel, &cand, cand.x});
-  }
-  // Classes no candidate gave: from a basis of the space, as sums of basis cycles.
-  for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
-    Z2Basis& have = kind == LoopKind::Handle ? handles : tunnels;
-    if (have.size() == g) continue;
-    for (const Bits& x : gauss(kind == LoopKind::Handle ? k_handle : k_tunnel, n, words, false)) {
-      if (have.size() == g) break;
-      if (have.add(x)) {
-        chosen.push_back({kind, nullptr, x});
-        ++out.linking.completed;
-      }
-    }
-    if (have.size() != g)
-      throw Error(ErrorKind::Internal, cname + ": linking: the " +
-                                           std::string(loop_kind_name(kind)) + " space has dimension " +
-                                           std::to_string(have.size()) + ", expected " +
-                                           std::to_string(g));
-  }
-  out.seconds["select"] = since(t0);
+  int completed = 0;
+  std::vector<Loop> loops = solver.loops(solver.select(completed));
+  out.linking.completed = completed;
+  out.seconds["select-and-shorten"] = since(t0);
 
-  // Walks, shortened within their class.
+  // Refinement: roots on the loops found, then select and shorten again; per kind, the
+  // shorter total stands (both are bases of the same space).
   t0 = Clock::now();
-  std::vector<const Candidate*> from_candidates;
-  for (const Chosen& ch : chosen)
-    if (ch.candidate) from_candidates.push_back(ch.candidate);
-  const std::vector<std::vector<Index>> cand_walks = walks_of(from_candidates);
-  std::vector<std::vector<Index>> walks;
-  size_t next_cand = 0;
-  for (const Chosen& ch : chosen) {
-    if (ch.candidate) {
-      walks.push_back(cand_walks[next_cand++]);
-      continue;
-    }
-    const Bits alpha = times(ch.x, z_inv, words);
-    std::vector<char> parity(mesh.num_edges(), 0);
-    for (int i = 0; i < n; ++i)
-      if (bit(alpha, i))
-        for (Index e : basis_cycles[i]) parity[e] ^= 1;
-    std::vector<Index> edges;
-    for (Index e = 0; e < mesh.num_edges(); ++e)
-      if (parity[e]) edges.push_back(e);
-    walks.push_back(cycle_to_walk(mesh, homology, edges));
-  }
-  std::vector<Loop> loops(chosen.size());
-  const std::vector<std::uint64_t> fingerprints =
-      options.shorten ? homology.edge_fingerprints() : std::vector<std::uint64_t>{};
-  std::atomic<size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    try {
-      LoopShortener shortener(mesh, graph, homology, fingerprints);
-      for (size_t i; (i = next.fetch_add(1)) < chosen.size();) {
-        Loop& loop = loops[i];
-        loop.kind = chosen[i].kind;
-        loop.component = c;
-        std::vector<Index> walk = walks[i];
-        loop.unshortened_length = walk_length(mesh, walk);
-        loop.death = loop.unshortened_length;
-        if (options.shorten) walk = shortener.shorten(std::move(walk));
-        loop.length = walk_length(mesh, walk);
-        for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);
+  const int per_loop = g <= 16 ? 8 : 4;
+  for (int round = 0; round < 2; ++round) {
+    solver.add_roots(roots_on(loops, per_loop));  // vertex ids are still local
+    int completed_again = 0;
+    std::vector<Loop> again = solver.loops(solver.select(completed_again));
+    bool better = false;
+    for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel})
+      if (total_length(again, kind) < total_length(loops, kind) - 1e-12 * total_length(loops, kind)) {
+        std::erase_if(loops, [&](const Loop& l) { return l.kind == kind; });
+        for (const Loop& l : again)
+          if (l.kind == kind) loops.push_back(l);
+        better = true;
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      error = std::current_exception();
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    if (!better) break;
   }
-  if (error) std::rethrow_exception(error);
-  // Handles first, then tunnels, each by length (as the candidates were taken).
-  std::stable_sort(loops.begin(), loops.end(),
-                   [](const Loop& a, const Loop& b) { return a.kind < b.kind; });
+  out.seconds["refine"] = since(t0);
+  out.linking.roots = solver.roots();
+  out.linking.candidate_classes = solver.classes();
+
+  // Handles first, then tunnels, each by length.
+  std::stable_sort(loops.begin(), loops.end(), [](const Loop& a, const Loop& b) {
+    return a.kind != b.kind ? a.kind < b.kind : a.length < b.length;
+  });
+  for (Loop& l : loops)
+    for (Index& v : l.vertices) v = mesh.global_vertex[v];
   out.loops = std::move(loops);
   out.volume_method = "none (linking form)";
-  out.seconds["walks"] = since(t0);
   return out;
 }
 

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The linking engine on MESH: every component certified (no HanTun fallback), the loops
+# pass ../shared/tools/verify_loops.py, and the volume method (`htloops classify`, the
+# HanTun engine's classification) calls every handle a handle and every tunnel a tunnel.
+set -euo pipefail
+htloops=$1 mesh=$2 out=$3
+mkdir -p "$out"
+name=$(basename "$mesh")
+"$htloops" loops "$mesh" --engine linking --json "$out/$name.json" -q >/dev/null
+/usr/bin/python3 - "$out/$name.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["tool"]["engine"] == "linking", r["tool"]
+for c in r["components"]:
+    if c["genus"] == 0:
+        continue
+    k = c["linking"]
+    assert k["certified"] and k["fallback"] is None, (c["id"], k)
+    assert k["rank_v"] == c["genus"] and k["rank_intersection_form"] == 2 * c["genus"], k
+PY
+referee=$(dirname "$0")/../../shared/tools/verify_loops.py
+/usr/bin/python3 "$referee" "$mesh" "$out/$name.json" --quiet
+"$htloops" classify "$mesh" "$out/$name.json" --json "$out/$name.classified.json" -q >/dev/null
+/usr/bin/python3 - "$out/$name.json" "$out/$name.classified.json" <<'PY'
+import json, sys
+given = json.load(open(sys.argv[1]))["loops"]
+found = json.load(open(sys.argv[2]))["loops"]
+assert len(given) == len(found), (len(given), len(found))
+bad = [i for i, (g, f) in enumerate(zip(given, found)) if g["kind"] != f["kind"]]
+assert not bad, "loops classified otherwise by the volume method: %s" % bad
+print("classify: %d loops, all agree" % len(given))
+PY
