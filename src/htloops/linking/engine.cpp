@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <unordered_map>
 #include <mutex>
 #include <thread>
 
@@ -99,48 +100,49 @@ class TreeSearch {
   }
 
   // The shortest candidate of every nonzero class among the edges of the tree's ball that
-  // are not tree edges (both ends settled), into `best`.
-  void candidates(const SurfaceHomology& h, int root_index, std::map<Bits, Candidate>& best) {
+  // are not tree edges (both ends settled), into `best`, keyed by the class's fingerprint
+  // (loops/surface_homology.hpp): the per-edge work is one word; the exact class is
+  // computed only for a candidate that is kept. (Two classes with one fingerprint, a 2^-64
+  // chance per pair, would only lose a candidate: selection uses the exact classes.)
+  void candidates(const SurfaceHomology& h, const std::vector<std::uint64_t>& fp, int root_index,
+                  std::unordered_map<std::uint64_t, Candidate>& best) {
     const int words = h.words();
-    if (a_.size() < static_cast<size_t>(m_.num_vertices()) * words)
+    if (a_.size() < static_cast<size_t>(m_.num_vertices()) * words) {
       a_.resize(static_cast<size_t>(m_.num_vertices()) * words);
+      f_.resize(m_.num_vertices());
+    }
     for (Index v : order_) {  // parents are settled first
       std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
       const Index e = parent_[v];
       if (e < 0) {
         std::fill(av, av + words, 0);
+        f_[v] = 0;
         continue;
       }
-      const std::uint64_t* ap = &a_[static_cast<size_t>(other_end(m_, e, v)) * words];
+      const Index p = other_end(m_, e, v);
+      const std::uint64_t* ap = &a_[static_cast<size_t>(p) * words];
       const std::uint64_t* mask = h.edge_mask(e);
       for (int w = 0; w < words; ++w) av[w] = ap[w] ^ mask[w];
+      f_[v] = f_[p] ^ fp[e];
     }
-    Bits x(words);
     for (Index u : order_)
       for (Index k = g_.begin[u]; k < g_.begin[u + 1]; ++k) {
         const Index v = g_.to[k], e = g_.edge[k];
         if (v > u || !settled(v) || parent_[u] == e || parent_[v] == e) continue;
-        const std::uint64_t* mask = h.edge_mask(e);
-        const std::uint64_t* au = &a_[static_cast<size_t>(u) * words];
-        const std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
-        bool nonzero = false;
-        for (int w = 0; w < words; ++w) {
-          x[w] = au[w] ^ av[w] ^ mask[w];
-          nonzero |= x[w] != 0;
-        }
-        if (!nonzero) continue;
+        const std::uint64_t key = f_[u] ^ f_[v] ^ fp[e];
+        if (key == 0) continue;  // a boundary (or, at 2^-64, a lost candidate)
         Candidate c;
         c.length = dist_[u] + dist_[v] + g_.length[k];
         c.root = root_index;
         c.edge = e;
-        auto it = best.find(x);
-        if (it == best.end()) {
-          c.x = x;
-          best.emplace(x, std::move(c));
-        } else if (c < it->second) {
-          c.x = x;
-          it->second = std::move(c);
-        }
+        auto [it, fresh] = best.try_emplace(key);
+        if (!fresh && !(c < it->second)) continue;
+        c.x.resize(words);
+        const std::uint64_t* mask = h.edge_mask(e);
+        const std::uint64_t* au = &a_[static_cast<size_t>(u) * words];
+        const std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
+        for (int w = 0; w < words; ++w) c.x[w] = au[w] ^ av[w] ^ mask[w];
+        it->second = std::move(c);
       }
   }
 
@@ -159,6 +161,7 @@ class TreeSearch {
   std::vector<Index> order_;
   std::vector<std::pair<double, Index>> heap_;
   std::vector<std::uint64_t> a_;  // per settled vertex: the class of its tree path
+  std::vector<std::uint64_t> f_;  // ... and its fingerprint
 };
 
 // Roots spread over the component: farthest-point sampling in Euclidean distance from
@@ -258,7 +261,7 @@ class ComponentSolver {
   ComponentSolver(const ComponentMesh& mesh, const LinkingOptions& options, std::string cname)
       : m_(mesh), o_(options), cname_(std::move(cname)), homology_(mesh), graph_(mesh),
         g_(mesh.genus), n_(2 * mesh.genus), words_(homology_.words()),
-        threads_(std::max(1, options.threads)) {
+        threads_(std::max(1, options.threads)), fingerprints_(homology_.edge_fingerprints()) {
     for (int t = 0; t < threads_; ++t) search_.push_back(std::make_unique<TreeSearch>(m_, graph_));
   }
 
@@ -271,21 +274,20 @@ class ComponentSolver {
   void add_roots(const std::vector<Root>& fresh) {
     const int base = static_cast<int>(roots_.size());
     roots_.insert(roots_.end(), fresh.begin(), fresh.end());
-    std::vector<std::map<Bits, Candidate>> per(fresh.size());
+    std::vector<std::unordered_map<std::uint64_t, Candidate>> per(fresh.size());
     parallel_for(threads_, fresh.size(), [&](size_t i, int t) {
       search_[t]->run(fresh[i]);
-      search_[t]->candidates(homology_, base + static_cast<int>(i), per[i]);
+      search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), per[i]);
     });
-    for (auto& m : per)
-      for (auto& [x, cand] : m) {
-        auto it = best_.find(x);
-        if (it == best_.end())
-          best_.emplace(x, std::move(cand));
-        else if (cand < it->second)
-          it->second = std::move(cand);
+    for (auto& m : per) {
+      for (auto& [key, cand] : m) {
+        auto [it, fresh_key] = best_.try_emplace(key);
+        if (fresh_key || cand < it->second) it->second = std::move(cand);
       }
+      m.clear();
+    }
     pool_.clear();
-    for (auto& [x, cand] : best_) pool_.push_back(cand);
+    for (auto& [key, cand] : best_) pool_.push_back(cand);
     std::sort(pool_.begin(), pool_.end());
   }
 
@@ -305,7 +307,13 @@ class ComponentSolver {
     std::vector<std::vector<Index>> out(cs.size());
     parallel_for(threads_, groups.size(), [&](size_t gi, int t) {
       const auto [i, j] = groups[gi];
-      search_[t]->run(roots_[cs[by_root[i]]->root]);
+      // A tree grown only as far as the candidates' ends (at most their length away) has
+      // the same paths to them as the whole tree: Dijkstra settles in the same order.
+      Root root = roots_[cs[by_root[i]]->root];
+      double reach = 0;
+      for (size_t k = i; k < j; ++k) reach = std::max(reach, cs[by_root[k]]->length);
+      root.radius = std::min(root.radius, reach);
+      search_[t]->run(root);
       for (size_t k = i; k < j; ++k) out[by_root[k]] = search_[t]->walk(cs[by_root[k]]->edge);
     });
     return out;
@@ -383,35 +391,33 @@ class ComponentSolver {
     return chosen;
   }
 
-  // The chosen classes as walks, shortened within their class (in parallel).
+  // The chosen classes as walks (local vertex ids), not yet shortened.
   std::vector<Loop> loops(const std::vector<Chosen>& chosen) {
     std::vector<const Candidate*> from;
     for (const Chosen& ch : chosen)
       if (ch.candidate) from.push_back(ch.candidate);
     const std::vector<std::vector<Index>> cand_walks = walks(from);
-    std::vector<std::vector<Index>> ws;
-    size_t next_cand = 0;
-    for (const Chosen& ch : chosen)
-      ws.push_back(ch.candidate ? cand_walks[next_cand++] : basis_sum_walk(ch.x));
-    if (o_.shorten && fingerprints_.empty()) fingerprints_ = homology_.edge_fingerprints();
     std::vector<Loop> out(chosen.size());
-    std::vector<std::unique_ptr<LoopShortener>> shorteners(threads_);
-    parallel_for(threads_, chosen.size(), [&](size_t i, int t) {
+    size_t next_cand = 0;
+    for (size_t i = 0; i < chosen.size(); ++i) {
       Loop& loop = out[i];
       loop.kind = chosen[i].kind;
       loop.component = m_.component;
-      std::vector<Index> walk = ws[i];
-      loop.unshortened_length = walk_length(m_, walk);
-      loop.death = loop.unshortened_length;
-      if (o_.shorten) {
-        if (!shorteners[t])
-          shorteners[t] = std::make_unique<LoopShortener>(m_, graph_, homology_, fingerprints_);
-        walk = shorteners[t]->shorten(std::move(walk));
-      }
-      loop.length = walk_length(m_, walk);
-      loop.vertices = std::move(walk);  // local ids until the component is done
-    });
+      loop.vertices = chosen[i].candidate ? cand_walks[next_cand++] : basis_sum_walk(chosen[i].x);
+      loop.length = loop.unshortened_length = loop.death = walk_length(m_, loop.vertices);
+    }
     return out;
+  }
+
+  // Shortens every loop within its class (in parallel).
+  void shorten(std::vector<Loop>& loops) {
+    std::vector<std::unique_ptr<LoopShortener>> shorteners(threads_);
+    parallel_for(threads_, loops.size(), [&](size_t i, int t) {
+      if (!shorteners[t])
+        shorteners[t] = std::make_unique<LoopShortener>(m_, graph_, homology_, fingerprints_);
+      loops[i].vertices = shorteners[t]->shorten(std::move(loops[i].vertices));
+      loops[i].length = walk_length(m_, loops[i].vertices);
+    });
   }
 
  private:
@@ -454,14 +460,14 @@ class ComponentSolver {
   SurfaceHomology homology_;
   SurfaceGraph graph_;
   int g_, n_, words_, threads_;
+  std::vector<std::uint64_t> fingerprints_;  // per edge (loops/surface_homology.hpp)
   std::vector<std::unique_ptr<TreeSearch>> search_;  // one per thread
   std::vector<Root> roots_;
-  std::map<Bits, Candidate> best_;
+  std::unordered_map<std::uint64_t, Candidate> best_;  // by class fingerprint
   std::vector<Candidate> pool_;  // best_ by length
   std::vector<Candidate> basis_;
   std::vector<std::vector<Index>> basis_cycles_;
   Rows z_inv_, k_handle_, k_tunnel_;
-  std::vector<std::uint64_t> fingerprints_;
 };
 
 double total_length(const std::vector<Loop>& loops, LoopKind kind) {
@@ -550,10 +556,10 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   int completed = 0;
   std::vector<Loop> loops = solver.loops(solver.select(completed));
   out.linking.completed = completed;
-  out.seconds["select-and-shorten"] = since(t0);
+  out.seconds["select"] = since(t0);
 
-  // Refinement: roots on the loops found, then select and shorten again; per kind, the
-  // shorter total stands (both are bases of the same space).
+  // Refinement: roots on the loops found, then select again; per kind, the shorter total
+  // stands (both are bases of the same space).
   t0 = Clock::now();
   const int per_loop = g <= 16 ? 8 : 4;
   for (int round = 0; round < 2; ++round) {
@@ -571,6 +577,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     if (!better) break;
   }
   out.seconds["refine"] = since(t0);
+  t0 = Clock::now();
+  if (options.shorten) solver.shorten(loops);
+  out.seconds["shorten"] = since(t0);
   out.linking.roots = solver.roots();
   out.linking.candidate_classes = solver.classes();
 

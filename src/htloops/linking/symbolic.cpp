@@ -3,6 +3,7 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace htloops::linking {
@@ -16,11 +17,27 @@ using Vec = std::array<NT, 3>;
 
 // A vector b + eps * a + delta * c; `has` says which of the three parts are present (an
 // absent part is zero by construction, which saves most of the work).
+// Each part carries a tag naming the exact vector it is (0: no name), so that a determinant
+// with two equal or opposite parts (an edge point's tangent and the edge it lies on) is
+// known to vanish without arithmetic: in intervals it would not come out as exactly zero.
 template <class NT>
 struct PolyVec {
   std::array<Vec<NT>, 3> part;
+  std::array<std::uint64_t, 3> tag{0, 0, 0};
   std::uint8_t has = 0;  // bit s: part[s] present (0: constant, 1: eps, 2: delta)
 };
+
+std::uint64_t point_tag(Index v) { return (std::uint64_t{1} << 62) | static_cast<std::uint64_t>(v); }
+// p - q and q - p: one line.
+std::uint64_t difference_tag(Index p, Index q) {
+  const auto a = static_cast<std::uint64_t>(std::min(p, q)), b = static_cast<std::uint64_t>(std::max(p, q));
+  return (std::uint64_t{2} << 62) | (a << 31) | b;
+}
+std::uint64_t tag_of_difference(std::uint64_t a, std::uint64_t b) {
+  if (a >> 62 == 1 && b >> 62 == 1 && a != b)
+    return difference_tag(static_cast<Index>(a & 0x7fffffff), static_cast<Index>(b & 0x7fffffff));
+  return 0;
+}
 
 template <class NT>
 Vec<NT> coords(const Point& p) {
@@ -53,6 +70,7 @@ PolyVec<NT> realize(const PushedPoint& x, const std::vector<Point>& pts) {
   PolyVec<NT> v;
   const Vec<NT> w = coords<NT>(pts[x.w]);
   v.part[0] = w;
+  v.tag[0] = point_tag(x.w);
   v.has = 1;
   if (x.kind == PushedPoint::Vertex) return v;
   const Vec<NT> dp = minus(coords<NT>(pts[x.p]), w);
@@ -63,6 +81,7 @@ PolyVec<NT> realize(const PushedPoint& x, const std::vector<Point>& pts) {
   } else {
     const Vec<NT> dr = minus(coords<NT>(pts[x.r]), w);
     v.part[1] = dp;
+    v.tag[1] = difference_tag(x.p, x.w);
     if (x.bend > 0)
       v.part[2] = plus(dq, dr);
     else if (x.bend < 0)
@@ -80,12 +99,16 @@ PolyVec<NT> difference(const PolyVec<NT>& a, const PolyVec<NT>& b) {
   out.has = a.has | b.has;
   for (int s = 0; s < 3; ++s) {
     const bool ha = a.has >> s & 1, hb = b.has >> s & 1;
-    if (ha && hb)
+    if (ha && hb) {
       out.part[s] = minus(a.part[s], b.part[s]);
-    else if (ha)
+      out.tag[s] = tag_of_difference(a.tag[s], b.tag[s]);
+    } else if (ha) {
       out.part[s] = a.part[s];
-    else if (hb)
+      out.tag[s] = a.tag[s];
+    } else if (hb) {
       out.part[s] = negated(b.part[s]);
+      out.tag[s] = b.tag[s];
+    }
   }
   return out;
 }
@@ -94,6 +117,7 @@ template <class NT>
 PolyVec<NT> constant(const Point& p) {
   PolyVec<NT> v;
   v.part[0] = coords<NT>(p);
+  v.tag[0] = std::uint64_t{3} << 62;  // the projection direction
   v.has = 1;
   return v;
 }
@@ -118,6 +142,11 @@ NT coefficient(const PolyVec<NT>& X, const PolyVec<NT>& Y, const PolyVec<NT>& Z,
         if (!(Z.has >> c & 1)) continue;
         const int ni = (a == 1) + (b == 1) + (c == 1), nj = (a == 2) + (b == 2) + (c == 2);
         if (ni != i || nj != j) continue;
+        const std::uint64_t tx = X.tag[a], ty = Y.tag[b], tz = Z.tag[c];
+        if ((tx && (tx == ty || tx == tz)) || (ty && ty == tz)) {
+          any = true;  // a zero term: two parts on one line
+          continue;
+        }
         const NT t = det(X.part[a], Y.part[b], Z.part[c]);
         sum = any ? sum + t : t;
         any = true;
