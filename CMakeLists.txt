@@ -52,6 +52,9 @@ add_custom_command(OUTPUT ${HTLOOPS_VIEWER_INC}
   DEPENDS ${HTLOOPS_VIEWER_JS} ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "Embedding viewer/dist/viewer.js")
 target_sources(htloops_lib PRIVATE ${HTLOOPS_VIEWER_INC})
+# The version of project() above, for `htloops --version` and the reports' "tool" object.
+configure_file(${CMAKE_SOURCE_DIR}/src/htloops/report/version.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/htloops/report/version.hpp @ONLY)
 target_include_directories(htloops_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 file(GLOB HTLOOPS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

@@ -1,5 +1,7 @@
 #include "htloops/report/report.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -7,12 +9,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/report/version.hpp"
 
 namespace htloops {
 
@@ -22,7 +24,8 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
   using nlohmann::json;
   const double diag = bounding_box_diagonal(s);
   json report;
-  report["tool"] = {{"name", "htloops"}, {"engine", info.engine}};
+  report["tool"] = tool_json();
+  report["tool"]["engine"] = info.engine;
   report["mesh"] = {{"path", info.input_path},
                     {"format", s.mesh.format},
                     {"vertices", s.mesh.vertices.size()},
@@ -106,11 +109,79 @@ std::string make_polyline_obj(const Surface& s, const LoopSet& set) {
     for (const Loop& l : set.all_loops()) {
       if (l.kind != kind) continue;
       out << "o " << loop_kind_name(kind) << '_' << i++ << "_component_" << l.component << '\n';
-      out << 'l';
-      for (Index v : l.vertices) out << ' ' << v + 1;
-      out << ' ' << l.vertices.front() + 1 << '\n';
+      const size_t n = l.vertices.size();
+      for (size_t k = 0; k < n; ++k)
+        out << "l " << l.vertices[k] + 1 << ' ' << l.vertices[(k + 1) % n] + 1 << '\n';
     }
   }
+  return out.str();
+}
+
+std::string make_polyline_vtp(const Surface& s, const LoopSet& set) {
+  const std::vector<Loop> all = set.all_loops();
+  size_t points = 0;
+  for (const Loop& l : all) points += l.vertices.size();
+  std::ostringstream out;
+  out << std::setprecision(17);
+  // One list of values per line of the file, as VTK writes them.
+  auto array = [&](const char* type, const char* name, int components, auto&& each) {
+    out << "        <DataArray type=\"" << type << "\"";
+    if (name) out << " Name=\"" << name << "\"";
+    if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
+    out << " format=\"ascii\">\n";
+    each();
+    out << "        </DataArray>\n";
+  };
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<!-- htloops loops: " << all.size() << " closed polylines; cell data kind: 0 handle, "
+      << "1 tunnel -->\n"
+      << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n"
+      << "  <PolyData>\n"
+      << "    <Piece NumberOfPoints=\"" << points << "\" NumberOfVerts=\"0\" NumberOfLines=\""
+      << all.size() << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  out << "      <PointData Scalars=\"vertex_id\">\n";
+  array("Int64", "vertex_id", 1, [&] {
+    for (const Loop& l : all)
+      for (Index v : l.vertices) out << ' ' << v;
+    out << '\n';
+  });
+  out << "      </PointData>\n      <CellData Scalars=\"kind\">\n";
+  array("Int32", "kind", 1, [&] {
+    for (const Loop& l : all) out << ' ' << (l.kind == LoopKind::Handle ? 0 : 1);
+    out << '\n';
+  });
+  array("Int32", "component", 1, [&] {
+    for (const Loop& l : all) out << ' ' << l.component;
+    out << '\n';
+  });
+  array("Int32", "loop", 1, [&] {
+    for (size_t i = 0; i < all.size(); ++i) out << ' ' << i;
+    out << '\n';
+  });
+  out << "      </CellData>\n      <Points>\n";
+  array("Float64", "Points", 3, [&] {
+    for (const Loop& l : all)
+      for (Index v : l.vertices) {
+        const Point& p = s.mesh.vertices[v];
+        out << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+      }
+  });
+  out << "      </Points>\n      <Lines>\n";
+  array("Int64", "connectivity", 1, [&] {
+    size_t first = 0;
+    for (const Loop& l : all) {
+      for (size_t k = 0; k < l.vertices.size(); ++k) out << ' ' << first + k;
+      out << ' ' << first << '\n';
+      first += l.vertices.size();
+    }
+  });
+  array("Int64", "offsets", 1, [&] {
+    size_t end = 0;
+    for (const Loop& l : all) out << ' ' << (end += l.vertices.size() + 1);
+    out << '\n';
+  });
+  out << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   return out.str();
 }
 
@@ -139,37 +210,145 @@ std::string make_summary(const Surface& s, const LoopSet& set, const RunInfo& in
   return out.str();
 }
 
-void check_writable(const std::string& path) {
-  namespace fs = std::filesystem;
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path folder_of(const std::string& path) {
   const fs::path p(path);
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  return p.has_parent_path() ? p.parent_path() : fs::path(".");
+}
+
+// What an existing non-regular file is, for the message ("" for a regular file).
+std::string non_regular_kind(const struct stat& st) {
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISLNK(st.st_mode)) return "is a symbolic link";
+  if (S_ISDIR(st.st_mode)) return "is a folder";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is a device";
+  if (S_ISFIFO(st.st_mode)) return "is a FIFO";
+  if (S_ISSOCK(st.st_mode)) return "is a socket";
+  return "is not a regular file";
+}
+
+// Throws if `path` exists and is not a regular file (lstat: a symbolic link itself counts).
+void refuse_non_regular(const std::string& path) {
+  struct stat st{};
+  if (::lstat(path.c_str(), &st) != 0) return;
+  const std::string kind = non_regular_kind(st);
+  if (!kind.empty())
+    throw Error(ErrorKind::Output,
+                path + ": cannot write: " + kind + " (only regular files are written or replaced)");
+}
+
+// A new, empty file in `folder` for write_file_atomically, opened for writing; its name in
+// `name`. Mode 0666 less the umask, as an ordinary new file.
+int create_temporary(const fs::path& folder, std::string& name) {
+  static int counter = 0;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    name = (folder / (".htloops." + std::to_string(::getpid()) + "." + std::to_string(counter++) +
+                      ".tmp"))
+               .string();
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void check_writable(const std::string& path) {
+  if (path.empty()) throw Error(ErrorKind::Output, "an output file name is empty");
+  const fs::path dir = folder_of(path);
+  refuse_non_regular(path);
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw Error(ErrorKind::Output, path + ": cannot write: folder " + dir.string() +
                                        " does not exist");
-  if (fs::is_directory(p, ec))
-    throw Error(ErrorKind::Output, path + ": cannot write: is a folder");
   if (::access(dir.c_str(), W_OK) != 0)
     throw Error(ErrorKind::Output, path + ": cannot write: " + std::strerror(errno));
+  const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  const std::string name = fs::path(path).filename().string();
+  if (name_max > 0 && name.size() > static_cast<size_t>(name_max))
+    throw Error(ErrorKind::Output, path + ": cannot write: the file name is longer than " +
+                                       std::to_string(name_max) + " bytes");
+  // access() says yes to root on read-only or virtual file systems (/proc): try.
+  std::string tmp;
+  const int fd = create_temporary(dir, tmp);
+  if (fd < 0)
+    throw Error(ErrorKind::Output, path + ": cannot write: cannot create a file in folder " +
+                                       dir.string() + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(tmp.c_str());
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa{}, sb{};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a), ea);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b), eb);
+  return !ea && !eb && ca == cb;
+}
+
+void check_output_paths(const std::vector<NamedPath>& inputs,
+                        const std::vector<NamedPath>& outputs) {
+  for (const NamedPath& o : outputs)
+    if (!o.path.empty()) check_writable(o.path);
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const NamedPath& o = outputs[i];
+    if (o.path.empty()) continue;
+    for (const NamedPath& in : inputs)
+      if (!in.path.empty() && same_file(o.path, in.path))
+        throw Error(ErrorKind::Output, o.path + ": cannot write: " + o.option + " names the input " +
+                                           in.option + " (" + in.path + ")");
+    for (size_t j = 0; j < i; ++j)
+      if (!outputs[j].path.empty() && same_file(o.path, outputs[j].path))
+        throw Error(ErrorKind::Output, o.path + ": cannot write: " + outputs[j].option + " and " +
+                                           o.option + " name the same file");
+  }
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   check_writable(path);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << content;
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw Error(ErrorKind::Output, path + ": cannot write: " + std::strerror(errno));
+  std::string tmp;
+  const int fd = create_temporary(folder_of(path), tmp);
+  if (fd < 0) throw Error(ErrorKind::Output, path + ": cannot write: " + std::strerror(errno));
+  const char* data = content.data();
+  size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(n < 0 ? errno : EIO);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw Error(ErrorKind::Output, path + ": cannot write: " + why);
     }
+    data += n;
+    left -= static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error(ErrorKind::Output, path + ": cannot write: " + why);
+  }
+  // Something may have been put there since check_writable: never replace it.
+  try {
+    refuse_non_regular(path);
+  } catch (const Error&) {
+    ::unlink(tmp.c_str());
+    throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
     throw Error(ErrorKind::Output, path + ": cannot write: " + why);
   }
 }
+
+const char* version() { return HTLOOPS_VERSION; }
+
+nlohmann::json tool_json() { return {{"name", "htloops"}, {"version", version()}}; }
 
 }  // namespace htloops

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,17 +25,50 @@ double bounding_box_diagonal(const Surface& surface);
 
 nlohmann::json make_report(const Surface& surface, const LoopSet& loops, const RunInfo& info);
 
-// OBJ with the mesh vertices and one `l` polyline per loop (closed: first vertex repeated),
-// grouped by kind (g handles / g tunnels) so that viewers can colour them apart.
+// OBJ with the mesh vertices and one object per loop, grouped by kind (g handles / g
+// tunnels) so that viewers can colour them apart. Each segment of a loop is its own
+// `l a b` line, the last one back to the first vertex: MeshLab's reader keeps only the
+// first segment of a longer `l` line.
 std::string make_polyline_obj(const Surface& surface, const LoopSet& loops);
+
+// VTK XML PolyData (ASCII .vtp) for ParaView and 3D Slicer: the loops' vertices as Points
+// (each loop its own copies, in loop order), one closed polyline per loop as Lines (its
+// first point repeated at the end), CellData "kind" (0 handle, 1 tunnel), "component" and
+// "loop" (the loop's index in the report's "loops"), PointData "vertex_id" (input ids).
+std::string make_polyline_vtp(const Surface& surface, const LoopSet& loops);
 
 std::string make_summary(const Surface& surface, const LoopSet& loops, const RunInfo& info);
 
 // Writes `content` to `path` atomically (a temporary file in the same folder, then a
 // rename), so that a failed run never leaves a truncated file nor loses an older one.
+// Checks `path` as check_writable does first, and once more just before the rename.
 void write_file_atomically(const std::string& path, const std::string& content);
 
-// Throws Error(Output) now, before any long computation, if `path` cannot be written.
+// Throws Error(Output) now, before any long computation, if `path` cannot be written: its
+// folder is missing or not writable, its name is too long, or it exists and is not a
+// regular file (a folder, a symbolic link, a device, a FIFO, a socket: never written
+// through nor replaced). Creates and removes a temporary file in its folder to be sure.
 void check_writable(const std::string& path);
+
+// A file of a run and the option (or argument) that named it, for messages.
+struct NamedPath {
+  std::string option;  // "--json", "-o", "MESH", ...
+  std::string path;    // "" = not given (skipped)
+};
+
+// The outputs of one run, checked before any work: check_writable for each, then
+// Error(Output) if an output is one of the inputs or two outputs are the same file (same
+// device and inode when both exist, else the same absolute path after resolving links).
+void check_output_paths(const std::vector<NamedPath>& inputs,
+                        const std::vector<NamedPath>& outputs);
+
+// True when `a` and `b` name the same file (as check_output_paths compares them).
+bool same_file(const std::string& a, const std::string& b);
+
+// The version of htloops (CMake's project(VERSION)), e.g. "0.1.0".
+const char* version();
+
+// The "tool" object of every JSON report: {"name": "htloops", "version": ...}.
+nlohmann::json tool_json();
 
 }  // namespace htloops
