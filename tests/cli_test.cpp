@@ -1,13 +1,17 @@
 // CLI tests on the shared bad and tricky meshes: exit codes, one-line messages, outputs.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -145,11 +149,39 @@ TEST(Cli, ReportHasTheRefereeFormatAndPolylines) {
   EXPECT_EQ(handles, 2);
   EXPECT_EQ(j["components"][0]["genus"], 2);
   EXPECT_TRUE(j["timings"].contains("total"));
+  // One object per loop, one `l a b` per segment (MeshLab keeps only the first segment of
+  // a longer `l` line): the segments of object i walk loop i of the report and close it.
   const std::string obj = slurp(d / "e.obj");
-  int polylines = 0;
+  std::vector<std::vector<std::pair<int, int>>> objects;
+  int vertices = 0;
   std::istringstream in(obj);
-  for (std::string line; std::getline(in, line);) polylines += line.rfind("l ", 0) == 0;
-  EXPECT_EQ(polylines, 4);
+  for (std::string line; std::getline(in, line);) {
+    vertices += line.rfind("v ", 0) == 0;
+    if (line.rfind("o ", 0) == 0) objects.emplace_back();
+    if (line.rfind("l ", 0) != 0) continue;
+    std::istringstream l(line.substr(2));
+    int a = 0, b = 0;
+    std::string rest;
+    ASSERT_TRUE(l >> a >> b) << line;
+    EXPECT_FALSE(l >> rest) << "one segment per l line: " << line;
+    ASSERT_FALSE(objects.empty());
+    objects.back().push_back({a - 1, b - 1});
+  }
+  EXPECT_EQ(vertices, 766);
+  ASSERT_EQ(objects.size(), 4u);
+  // The OBJ lists handles first, then tunnels, each in report order.
+  std::vector<nlohmann::json> ordered;
+  for (const char* kind : {"handle", "tunnel"})
+    for (const auto& l : j["loops"])
+      if (l["kind"] == kind) ordered.push_back(l["vertices"]);
+  for (size_t i = 0; i < 4; ++i) {
+    const auto& walk = ordered[i];
+    ASSERT_EQ(objects[i].size(), walk.size()) << i;
+    for (size_t k = 0; k < walk.size(); ++k) {
+      EXPECT_EQ(objects[i][k].first, walk[k].get<int>()) << i << " " << k;
+      EXPECT_EQ(objects[i][k].second, walk[(k + 1) % walk.size()].get<int>()) << i << " " << k;
+    }
+  }
   EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
 }
 
@@ -325,6 +357,197 @@ TEST(Cli, SimplifyReportsWhatItRemoved) {
   const CliRun loops = run("loops -q " + out.string());
   EXPECT_EQ(loops.code, 0);
   EXPECT_NE(loops.out.find("genus 1"), std::string::npos) << loops.out;
+}
+
+}  // namespace
+
+// Output paths (issue 17): an output that exists and is not a regular file is refused
+// (exit 15, one line naming it) and left as it was; so is an output that is an input or
+// another output of the same run; all before any work.
+namespace {
+
+struct OutputCase {
+  std::string command;  // OUT: the output under test; MESH, GOOD: a mesh, a good output
+  std::string ext;      // the extension the option wants
+};
+
+const std::vector<OutputCase>& output_cases() {
+  static const std::vector<OutputCase> cases = {
+      {"loops -q MESH --json OUT", "json"},
+      {"loops -q MESH --polyline OUT", "obj"},
+      {"loops -q MESH --vtp OUT", "vtp"},
+      {"loops -q MESH --png OUT", "png"},
+      {"loops -q DIR/never-read.nrrd --iso 1 --write-surface OUT", "ply"},
+      {"simplify -q --genus0 MESH -o OUT", "ply"},
+      {"simplify -q --genus0 MESH -o GOOD.ply --json OUT", "json"},
+      {"features -q MESH -o OUT", "ply"},
+      {"features -q MESH -o GOOD.ply --json OUT", "json"},
+      {"render MESH -o OUT", "png"},
+      {"view MESH -o OUT", "html"},
+      {"classify -q MESH DIR/never-read.json --json OUT", "json"},
+  };
+  return cases;
+}
+
+std::string fill(std::string command, const fs::path& dir, const std::string& out) {
+  auto put = [&](const std::string& key, const std::string& value) {
+    for (size_t at; (at = command.find(key)) != std::string::npos;) command.replace(at, key.size(), value);
+  };
+  put("OUT", out);
+  put("GOOD", (dir / "good").string());
+  put("MESH", data("good/cfwen__eight.off"));
+  put("DIR", dir.string());
+  return command;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = scratch() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Makes `path` a file of `kind` ("symlink", "fifo", "folder", "device"); false if it cannot.
+bool make_special(const fs::path& path, const std::string& kind) {
+  if (kind == "symlink") {
+    fs::create_symlink(path.parent_path() / "target", path);
+    return true;
+  }
+  if (kind == "fifo") return ::mkfifo(path.c_str(), 0644) == 0;
+  if (kind == "folder") return fs::create_directory(path);
+  return ::mknod(path.c_str(), S_IFCHR | 0644, makedev(1, 3)) == 0;  // as /dev/null
+}
+
+void expect_refused_and_kept(const std::string& kind) {
+  const std::map<std::string, std::string> phrase = {{"symlink", "is a symbolic link"},
+                                                     {"fifo", "is a FIFO"},
+                                                     {"folder", "is a folder"},
+                                                     {"device", "is a device"}};
+  const std::map<std::string, fs::file_type> type = {{"symlink", fs::file_type::symlink},
+                                                     {"fifo", fs::file_type::fifo},
+                                                     {"folder", fs::file_type::directory},
+                                                     {"device", fs::file_type::character}};
+  int i = 0;
+  for (const OutputCase& c : output_cases()) {
+    const fs::path d = fresh_dir("special_" + kind + "_" + std::to_string(i++));
+    const fs::path out = d / ("out." + c.ext);
+    if (!make_special(out, kind)) GTEST_SKIP() << "cannot make a " << kind << " here";
+    const CliRun r = run(fill(c.command, d, out.string()));
+    EXPECT_EQ(r.code, 15) << c.command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << c.command << ": " << r.err;
+    EXPECT_NE(r.err.find(out.string() + ": cannot write: " + phrase.at(kind)), std::string::npos)
+        << c.command << ": " << r.err;
+    EXPECT_EQ(fs::symlink_status(out).type(), type.at(kind)) << c.command;
+    EXPECT_FALSE(fs::exists(d / "target")) << c.command << ": wrote through the link";
+    // Nothing else was left in the folder (no temporary file, no good output).
+    size_t entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++entries;
+    EXPECT_EQ(entries, 1u) << c.command;
+  }
+}
+
+TEST(OutputPaths, SymbolicLinkIsNeitherFollowedNorReplaced) { expect_refused_and_kept("symlink"); }
+TEST(OutputPaths, FifoIsRefused) { expect_refused_and_kept("fifo"); }
+TEST(OutputPaths, FolderIsRefused) { expect_refused_and_kept("folder"); }
+// mknod needs root (CAP_MKNOD): skipped otherwise.
+TEST(OutputPaths, DeviceNodeIsRefused) { expect_refused_and_kept("device"); }
+
+TEST(OutputPaths, SymbolicLinkToARegularFileKeepsBoth) {
+  const fs::path d = fresh_dir("link_to_file");
+  { std::ofstream(d / "real.json") << "old"; }
+  fs::create_symlink(d / "real.json", d / "link.json");
+  const CliRun r = run("loops -q " + data("good/cfwen__eight.off") + " --json " + (d / "link.json").string());
+  EXPECT_EQ(r.code, 15) << r.err;
+  EXPECT_TRUE(fs::is_symlink(d / "link.json"));
+  EXPECT_EQ(slurp(d / "real.json"), "old");
+}
+
+TEST(OutputPaths, InputIsNeverAnOutput) {
+  const fs::path d = fresh_dir("input_as_output");
+  const fs::path mesh = d / "eight.off";
+  fs::copy_file(data("good/cfwen__eight.off"), mesh);
+  fs::permissions(mesh, fs::perms::owner_write, fs::perm_options::add);
+  const std::string before = slurp(mesh);
+  fs::create_hard_link(mesh, d / "hard.off");
+  fs::create_directories(d / "sub");
+  const std::string m = mesh.string();
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"loops -q " + m + " --write-surface " + m, ""},  // not a volume: usage first
+      {"loops -q " + m + " --polyline " + (d / "eight.obj").string() + " --json " + m, m},
+      {"simplify -q --genus0 " + m + " -o " + m, m},
+      {"simplify -q --genus0 " + m + " -o " + (d / "sub" / ".." / "eight.off").string(),
+       (d / "sub" / ".." / "eight.off").string()},
+      {"simplify -q --genus0 " + m + " -o " + (d / "hard.off").string(), (d / "hard.off").string()},
+      {"features -q " + m + " -o " + m, m},
+      {"classify -q " + m + " " + (d / "loops.json").string() + " --json " + (d / "loops.json").string(),
+       (d / "loops.json").string()},
+  };
+  { std::ofstream(d / "loops.json") << R"({"loops": []})"; }
+  for (const auto& [command, path] : runs) {
+    const CliRun r = run(command);
+    if (path.empty()) {
+      EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+      continue;
+    }
+    EXPECT_EQ(r.code, 15) << command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(path + ": cannot write: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("names the input"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(slurp(mesh), before);
+  EXPECT_EQ(slurp(d / "loops.json"), R"({"loops": []})");
+  EXPECT_FALSE(fs::exists(d / "eight.obj"));
+}
+
+TEST(OutputPaths, TwoOutputsOfOneRunNeverShareAFile) {
+  const fs::path d = fresh_dir("same_output");
+  const std::string mesh = data("good/cfwen__eight.off");
+  const std::string obj = (d / "x.obj").string(), ply = (d / "x.ply").string();
+  CliRun r = run("loops -q " + mesh + " --json " + obj + " --polyline " + obj);
+  EXPECT_EQ(r.code, 15) << r.err;
+  EXPECT_NE(r.err.find(obj + ": cannot write: --json and --polyline name the same file"),
+            std::string::npos)
+      << r.err;
+  r = run("features -q " + mesh + " -o " + ply + " --json " + (d / "." / "x.ply").string());
+  EXPECT_EQ(r.code, 15) << r.err;
+  EXPECT_NE(r.err.find("-o and --json name the same file"), std::string::npos) << r.err;
+  r = run("simplify -q --genus0 " + mesh + " -o " + ply + " --json " + ply);
+  EXPECT_EQ(r.code, 15) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+// Every output is tested by creating a file beside it, before the mesh is read (without
+// -q the first progress line comes after reading): /proc refuses root too.
+TEST(OutputPaths, UnwritableFoldersAndLongNamesFailBeforeWork) {
+  const std::string mesh = data("good/oded__skull.obj");
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"loops " + mesh + " --json /proc/htloops-test.json", "/proc/htloops-test.json: cannot write"},
+      {"loops " + mesh + " --polyline " + (scratch() / (std::string(300, 'n') + ".obj")).string(),
+       "the file name is longer than"},
+      {"simplify --genus0 " + mesh + " -o /proc/htloops-test.ply", "/proc/htloops-test.ply: cannot write"},
+      {"render " + mesh + " -o /proc/self/htloops-test.png", "/proc/self/htloops-test.png: cannot write"},
+  };
+  for (const auto& [command, phrase] : runs) {
+    const CliRun r = run(command);
+    EXPECT_EQ(r.code, 15) << command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find(phrase), std::string::npos) << r.err;
+  }
+}
+
+TEST(OutputPaths, ClassifyRefusesAFolderAndHugeVertexIdsAsLoops) {
+  const fs::path d = fresh_dir("classify_inputs");
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  CliRun r = run("classify -q " + mesh + " " + d.string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+  // 2^32 + 1 would wrap to vertex 1, which exists.
+  { std::ofstream(d / "huge.json") << R"({"loops": [{"vertices": [0, 4294967297, 2]}]})"; }
+  r = run("classify -q " + mesh + " " + (d / "huge.json").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("vertex id 4294967297 does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
 }  // namespace

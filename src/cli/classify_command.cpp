@@ -1,5 +1,7 @@
 // `htloops classify MESH LOOPS.json`: is each given loop a handle, a tunnel, or neither?
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -7,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "cli/dls_classify.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -27,6 +30,9 @@ struct ClassifyArgs {
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
   using htloops::Error;
   using htloops::ErrorKind;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(ErrorKind::Unreadable, path + ": is a folder, not a JSON file");
   std::ifstream f(path);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot open");
   nlohmann::json j;
@@ -48,6 +54,14 @@ std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
       if (!v.is_number_integer())
         throw Error(ErrorKind::Malformed,
                     path + ": loop " + std::to_string(i) + ": vertex ids must be integers");
+      // Checked before narrowing: 2^32 would wrap to vertex 0.
+      const bool fits = v.is_number_unsigned()
+                            ? v.get<std::uint64_t>() <= std::numeric_limits<htloops::Index>::max()
+                            : v.get<std::int64_t>() >= 0 &&
+                                  v.get<std::int64_t>() <= std::numeric_limits<htloops::Index>::max();
+      if (!fits)
+        throw Error(ErrorKind::Malformed, path + ": loop " + std::to_string(i) + ": vertex id " +
+                                              v.dump() + " does not exist");
       walk.push_back(v.get<htloops::Index>());
     }
     loops.push_back(std::move(walk));
@@ -57,7 +71,7 @@ std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
 
 int run_classify(const ClassifyArgs& a) {
   using namespace htloops;
-  if (!a.json.empty()) check_writable(a.json);
+  check_output_paths({{"MESH", a.mesh}, {"LOOPS", a.loops}}, {{"--json", a.json}});
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
@@ -111,7 +125,7 @@ Command add_classify_command(CLI::App& app) {
                   "JSON with {\"loops\": [{\"vertices\": [...]}, ...]} (input vertex ids)")
       ->required();
   sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
-  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   sub->add_option("--engine", args->engine,
                   "exact: Z/2 classes against the HanTun subspaces (any surface); dls: "
                   "linking numbers with core-graph knots (graph-retractable surfaces)")

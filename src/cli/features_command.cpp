@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "htloops/apps/features.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -30,8 +31,8 @@ int run_features(const FeaturesArgs& a) {
   const std::string ext = extension_of(a.output);
   if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
-  check_writable(a.output);
-  if (!a.json.empty()) check_writable(a.json);
+  check_output_paths({{"MESH", a.mesh}, {"--report", a.report}},
+                     {{"-o", a.output}, {"--json", a.json}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   LoopSet loops;
@@ -115,8 +116,8 @@ Command add_features_command(CLI::App& app) {
                   "`htloops render MESH --report` shows them");
   sub->add_option("--ratio", args->ratio,
                   "stop a side's sweep when its front is longer than this times the loop")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+      ->check(cli_options::positive());
+  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_features(*args); }};
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "htloops/dls/generate.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/grid_volume.hpp"
@@ -45,7 +46,7 @@ double peak_rss_mb() {
 }
 
 struct LoopsArgs {
-  std::string mesh, json, polyline, png;
+  std::string mesh, json, polyline, png, vtp;
   bool quiet = false;
   int threads = 2;
   double tetgen_timeout = 1800;
@@ -119,10 +120,6 @@ htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& inf
 int run_loops(const LoopsArgs& a) {
   using namespace htloops;
   const auto start = Clock::now();
-  // Fail on unwritable outputs now, not after the computation.
-  if (!a.json.empty()) check_writable(a.json);
-  if (!a.polyline.empty()) check_writable(a.polyline);
-  if (!a.png.empty()) check_writable(a.png);
   const bool volume_input = is_volume_path(a.mesh);
   if (!volume_input && (a.iso || !a.write_surface.empty() || !a.raw_dims.empty()))
     throw Error(ErrorKind::Usage, a.mesh + ": --iso, --write-surface and --dims need a volume "
@@ -131,8 +128,16 @@ int run_loops(const LoopsArgs& a) {
     const std::string ext = extension_of(a.write_surface);
     if (ext != "ply" && ext != "off" && ext != "obj")
       throw Error(ErrorKind::Usage, a.write_surface + ": --write-surface needs .ply, .off or .obj");
-    check_writable(a.write_surface);
   }
+  cli_options::require_extension(a.polyline, "--polyline", {"obj"});
+  cli_options::require_extension(a.vtp, "--vtp", {"vtp"});
+  cli_options::require_extension(a.png, "--png", {"png"});
+  // Fail on unwritable, non-regular, clashing outputs now, not after the computation.
+  check_output_paths({{"MESH", a.mesh}}, {{"--json", a.json},
+                                          {"--polyline", a.polyline},
+                                          {"--vtp", a.vtp},
+                                          {"--png", a.png},
+                                          {"--write-surface", a.write_surface}});
   auto progress = [&](const std::string& s) {
     if (!a.quiet) std::cerr << "htloops: " << s << '\n';
   };
@@ -227,6 +232,7 @@ int run_loops(const LoopsArgs& a) {
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
+  if (!a.vtp.empty()) write_file_atomically(a.vtp, make_polyline_vtp(surface, loops));
   if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
   std::cout << make_summary(surface, loops, info);
   return 0;
@@ -244,7 +250,8 @@ Command add_loops_command(CLI::App& app) {
                     "closed triangle mesh: .off .obj .ply .stl, or a scalar volume: .nrrd .nhdr "
                     ".mha .mhd .nii .nii.gz .vtk .raw (with --iso)")
       ->required();
-  loops->add_option("--iso", la.iso, "volume input: the iso-value of the surface");
+  loops->add_option("--iso", la.iso, "volume input: the iso-value of the surface")
+      ->check(cli_options::finite());
   loops->add_option("--inside", la.inside,
                     "volume input: inside is where values are >= iso (above) or < iso (below)")
       ->check(CLI::IsMember({"above", "below"}));
@@ -252,9 +259,12 @@ Command add_loops_command(CLI::App& app) {
                     "volume input: write the iso-surface (.ply .off .obj); the report's vertex "
                     "ids index into it");
   loops->add_option("--dims", la.raw_dims, ".raw input: points along x y z")->expected(3);
-  loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")->expected(3);
+  loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")
+      ->expected(3)
+      ->check(cli_options::positive());
   loops->add_option("--origin", la.raw_origin, ".raw input: world position of voxel 0 0 0")
-      ->expected(3);
+      ->expected(3)
+      ->check(cli_options::finite());
   loops->add_option("--type", la.raw_type,
                     ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
   loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
@@ -271,10 +281,16 @@ Command add_loops_command(CLI::App& app) {
                   "= --volume-complex delaunay, with a warning when the surface is not a "
                   "Delaunay subcomplex and TetGen is used");
   loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
-  loops->add_option("--polyline", la.polyline, "write the loops as OBJ polylines (`l` lines)");
+  loops->add_option("--polyline", la.polyline,
+                    "write the loops as OBJ polylines (.obj: the mesh's vertices, one object "
+                    "per loop, one `l a b` line per segment)");
+  loops->add_option("--vtp", la.vtp,
+                    "write the loops as VTK XML PolyData (.vtp, for ParaView and 3D Slicer): one "
+                    "closed polyline per loop, cell data kind (0 handle, 1 tunnel), component "
+                    "and loop (its index in the report), point data vertex_id");
   loops->add_option("--png", la.png,
-                    "write a picture of the loops (as `htloops render` with its defaults)");
-  loops->add_option("--threads", la.threads, "threads (1 or more)")->check(CLI::PositiveNumber);
+                    "write a picture of the loops (.png, as `htloops render` with its defaults)");
+  loops->add_option("--threads", la.threads, "threads")->check(cli_options::thread_count());
   loops->add_option("--engine", la.engine,
                     "hantun (default, any surface) or dls (linking with core graphs; "
                     "graph-retractable surfaces)")
@@ -287,7 +303,8 @@ Command add_loops_command(CLI::App& app) {
       ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
                              "euclidean"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
-                    "seconds per TetGen run before it is abandoned (0 = none)");
+                    "seconds per TetGen run before it is abandoned (0 = none)")
+      ->check(cli_options::non_negative());
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
   loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,
@@ -309,13 +326,13 @@ Command add_loops_command(CLI::App& app) {
                     "geodesic sizes are exact up to this fraction of the bounding-box "
                     "diagonal; larger ones are ordered by a lower bound (Euclidean or "
                     "landmark)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli_options::positive());
   loops->add_option("--geodesic-budget", la.budget,
                     "work for geodesic sizes beyond the first radius, in settled vertices "
                     "per surface vertex; sizes it does not reach are ordered by a lower "
                     "bound (more: exact further out, slower)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli_options::non_negative());
   loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
   return {loops, [args] { return run_loops(*args); }};
 }

@@ -3,6 +3,7 @@
 // Each subcommand lives in its own file (cli/*_command.cpp) and registers itself here.
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "cli/command.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/report/report.hpp"
 
 namespace {
 
@@ -37,6 +39,23 @@ void use_huge_pages(char** argv) {
   execv("/proc/self/exe", argv);
 }
 
+// CLI11 says "The following arguments were not expected: x.json --jsn" for a mistyped
+// `--jsn x.json`: name the unknown option instead, and where to look.
+std::string unexpected_arguments(const CLI::App& app) {
+  std::string where = "htloops";
+  for (const CLI::App* sub : app.get_subcommands())
+    if (sub->parsed()) where += " " + sub->get_name();
+  const std::vector<std::string> extras = app.remaining(true);
+  for (const std::string& arg : extras)
+    if (arg.size() > 1 && arg[0] == '-' && !(std::isdigit(static_cast<unsigned char>(arg[1])) ||
+                                             arg[1] == '.'))
+      return "unknown option " + arg + " (see " + where + " --help)";
+  std::string list;
+  for (const std::string& arg : extras) list += (list.empty() ? "" : " ") + arg;
+  return "unexpected argument" + std::string(extras.size() == 1 ? " " : "s ") + list + " (see " +
+         where + " --help)";
+}
+
 }  // namespace
 
 bool huge_pages_in_use() {
@@ -51,6 +70,9 @@ int main(int argc, char** argv) {
   use_huge_pages(argv);
   CLI::App app{"htloops: handle and tunnel loops of closed triangle meshes"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("htloops ") + htloops::version());
+  // Every option's default in --help (subcommands copy these defaults when added).
+  app.option_defaults()->always_capture_default();
   const std::vector<Command> commands = {
       add_loops_command(app),
       add_classify_command(app),
@@ -65,6 +87,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ExtrasError&) {
+    std::cerr << "htloops: " << unexpected_arguments(app) << '\n';
+    return static_cast<int>(htloops::ErrorKind::Usage);
   } catch (const CLI::ParseError& e) {
     // One line and the usage exit code, like every other bad input.
     std::cerr << "htloops: " << e.what() << " (see htloops --help)\n";

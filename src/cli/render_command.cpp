@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -29,7 +30,8 @@ int run_render(const RenderArgs& a) {
   options.background = parse_color(a.background);
   options.tube_pixels = a.tube_pixels;
   options.show_hidden = !a.no_hidden;
-  check_writable(a.output);
+  cli_options::require_extension(a.output, "render -o", {"png"});
+  check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
@@ -53,7 +55,7 @@ Command add_render_command(CLI::App& app) {
   render->add_option("--report", ra.report,
                      "JSON report of `htloops loops --json` for this mesh: its loops, and its "
                      "\"features\" if any (docs/pictures.md)");
-  render->add_option("-o,--output", ra.output, "the PNG file to write")->required();
+  render->add_option("-o,--output", ra.output, "the PNG file to write (.png)")->required();
   render->add_option("--size", ra.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
   render->add_option("--view", ra.view,
                      "direction from the mesh to the camera: " + htloops::view_names() +
@@ -64,7 +66,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   render->add_option("--tube-pixels", ra.tube_pixels,
                      "tube diameter in pixels (default: max(3, min(W,H)/170))")
-      ->check(CLI::PositiveNumber);
+      ->check(cli_options::positive());
   render->add_option("--loops", ra.loops, "which loops to draw")
       ->check(CLI::IsMember({"all", "handles", "tunnels"}))
       ->capture_default_str();

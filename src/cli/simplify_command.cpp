@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -39,8 +40,11 @@ int run_simplify(const SimplifyArgs& a) {
                 "--max-relative-length F");
   if (a.genus0 && (a.handles || a.tunnels))
     throw Error(ErrorKind::Usage, "simplify: --genus0 removes both kinds; drop --handles/--tunnels");
-  check_writable(a.output);
-  if (!a.json.empty()) check_writable(a.json);
+  if (a.genus0 && a.count >= 0)
+    throw Error(ErrorKind::Usage,
+                "simplify: --genus0 removes every loop, --count " + std::to_string(a.count) +
+                    " only that many; give one of them");
+  check_output_paths({{"MESH", a.mesh}}, {{"-o", a.output}, {"--json", a.json}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
 
@@ -146,13 +150,13 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_flag("--genus0", args->genus0,
                 "remove every handle and tunnel, the shorter loop first (cut or fill, whichever "
                 "is cheaper), until each component is a sphere");
-  sub->add_option("--count", args->count, "remove the K shortest loops")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-length", args->max_length, "remove loops up to this length")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--count", args->count, "remove the K shortest loops (-1: no limit)")
+      ->check(cli_options::no_limit_or_non_negative());
+  sub->add_option("--max-length", args->max_length, "remove loops up to this length (-1: no limit)")
+      ->check(cli_options::no_limit_or_non_negative());
   sub->add_option("--max-relative-length", args->max_relative_length,
-                  "remove loops up to this fraction of the bounding-box diagonal")
-      ->check(CLI::NonNegativeNumber);
+                  "remove loops up to this fraction of the bounding-box diagonal (-1: no limit)")
+      ->check(cli_options::no_limit_or_non_negative());
   sub->add_flag("--handles", args->handles, "remove handles only (cut)");
   sub->add_flag("--tunnels", args->tunnels, "remove tunnels only (fill)");
   sub->add_option("--json", args->json,
@@ -170,8 +174,8 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_option("--offset", args->offset,
                   "how far the two copies of a loop vertex move apart, times the distance to "
                   "its nearest neighbour (then a quarter of it, if that fails)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", args->threads, "threads")->check(CLI::PositiveNumber);
+      ->check(cli_options::positive());
+  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_simplify(*args); }};
 }

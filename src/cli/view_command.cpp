@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -18,7 +19,8 @@ struct ViewArgs {
 
 int run_view(const ViewArgs& a) {
   using namespace htloops;
-  check_writable(a.output);
+  cli_options::require_extension(a.output, "view -o", {"html", "htm"});
+  check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
@@ -40,7 +42,7 @@ Command add_view_command(CLI::App& app) {
   view->add_option("--report", va.report,
                    "JSON report of `htloops loops --json` for this mesh: its loops, and its "
                    "\"features\" if any (docs/pictures.md)");
-  view->add_option("-o,--output", va.output, "the HTML file to write")->required();
+  view->add_option("-o,--output", va.output, "the HTML file to write (.html)")->required();
   view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
   return {view, [args] { return run_view(*args); }};
 }
