@@ -551,3 +551,139 @@ TEST(OutputPaths, ClassifyRefusesAFolderAndHugeVertexIdsAsLoops) {
 }
 
 }  // namespace
+
+// Options (issue 17): finite numbers only, ranges in plain numbers, a capped thread count,
+// conflicting options and mismatched output extensions refused, --version, defaults in
+// --help, unknown options named.
+namespace {
+
+void expect_usage_error(const std::string& args, const std::string& phrase) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+  EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(phrase), std::string::npos) << args << ": " << r.err;
+  EXPECT_LT(r.err.size(), 200u) << "no 309-digit bounds: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << args;
+}
+
+TEST(Options, FloatingPointOptionsRefuseNanAndInfinities) {
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  const std::string out = (scratch() / "opt.ply").string();
+  const std::vector<std::string> options = {
+      "loops " + mesh + " --tetgen-timeout",
+      "loops " + mesh + " --geodesic-max-radius",
+      "loops " + mesh + " --geodesic-budget",
+      "loops " + mesh + " --iso",
+      "loops " + mesh + " --spacing 1 1",
+      "loops " + mesh + " --origin 0 0",
+      "simplify --genus0 " + mesh + " -o " + out + " --offset",
+      "simplify " + mesh + " -o " + out + " --max-length",
+      "simplify " + mesh + " -o " + out + " --max-relative-length",
+      "features " + mesh + " -o " + out + " --ratio",
+      "render " + mesh + " -o " + (scratch() / "opt.png").string() + " --tube-pixels",
+  };
+  for (const std::string& o : options)
+    for (const std::string value : {"nan", "inf", "-inf", "NaN", "1e999"}) {
+      // CLI11 reads "-inf" after a vector's first values as the next option: still exit 2.
+      const bool vector = o.find("--spacing") != std::string::npos || o.find("--origin") != std::string::npos;
+      expect_usage_error(o + " " + value,
+                         vector && value == "-inf" ? "required" : "'" + value + "' is not a finite number");
+    }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Options, RangesAreCheckedAndPrintedReadably) {
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  const std::string out = (scratch() / "range.ply").string();
+  expect_usage_error("loops " + mesh + " --tetgen-timeout -1", "--tetgen-timeout: -1 is too small: must be at least 0");
+  expect_usage_error("loops " + mesh + " --geodesic-budget -0.5", "must be at least 0");
+  expect_usage_error("loops " + mesh + " --geodesic-max-radius 0", "must be more than 0");
+  expect_usage_error("simplify " + mesh + " -o " + out + " --max-length -2", "must be -1 (no limit) or at least 0");
+  expect_usage_error("simplify " + mesh + " -o " + out + " --count -3", "must be -1 (no limit) or at least 0");
+  expect_usage_error("features " + mesh + " -o " + out + " --ratio 0", "--ratio: 0 is too small: must be more than 0");
+  for (const std::string& sub : {"loops " + mesh, "simplify --genus0 " + mesh + " -o " + out,
+                                "features " + mesh + " -o " + out, "classify " + mesh + " " + out}) {
+    expect_usage_error(sub + " --threads 100000", "--threads: 100000 is too large: must be at most 256");
+    expect_usage_error(sub + " --threads 0", "--threads: 0 is too small: must be at least 1");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Options, ConflictsAndOutputExtensionsAreRefused) {
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  const fs::path d = fresh_dir("extensions");
+  expect_usage_error("simplify --genus0 --count 1 " + mesh + " -o " + (d / "x.ply").string(),
+                     "--genus0 removes every loop, --count 1 only that many");
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"render " + mesh + " -o " + (d / "x.jpg").string(), "render -o writes .png files"},
+      {"view " + mesh + " -o " + (d / "x.png").string(), "view -o writes .html or .htm files"},
+      {"loops -q " + mesh + " --png " + (d / "x.jpg").string(), "--png writes .png files"},
+      {"loops -q " + mesh + " --vtp " + (d / "x.vtk").string(), "--vtp writes .vtp files"},
+      {"loops -q " + mesh + " --polyline " + (d / "x.ply").string(), "--polyline writes .obj files"},
+  };
+  for (const auto& [command, phrase] : runs) {
+    const CliRun r = run(command);
+    EXPECT_EQ(r.code, 15) << command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(phrase), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(d));
+  // The right extensions, in any case, are written.
+  EXPECT_EQ(run("view " + mesh + " -o " + (d / "x.HTML").string()).code, 0);
+  EXPECT_TRUE(fs::exists(d / "x.HTML"));
+}
+
+// The version is project(VERSION) of CMakeLists.txt, in --version and in every report.
+TEST(Options, VersionComesFromCMakeAndIsInEveryReport) {
+  const std::string cmake = slurp(fs::path(HTLOOPS_SOURCE_DIR) / "CMakeLists.txt");
+  const size_t at = cmake.find("project(htloops VERSION ");
+  ASSERT_NE(at, std::string::npos);
+  const size_t from = at + std::string("project(htloops VERSION ").size();
+  const std::string version = cmake.substr(from, cmake.find(' ', from) - from);
+  ASSERT_FALSE(version.empty());
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "htloops " + version + "\n");
+  const fs::path d = fresh_dir("version");
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  ASSERT_EQ(run("loops -q " + mesh + " --json " + (d / "loops.json").string()).code, 0);
+  ASSERT_EQ(run("classify -q " + mesh + " " + (d / "loops.json").string() + " --json " +
+                (d / "classify.json").string()).code, 0);
+  ASSERT_EQ(run("features -q " + mesh + " --report " + (d / "loops.json").string() + " -o " +
+                (d / "f.ply").string() + " --json " + (d / "features.json").string()).code, 0);
+  ASSERT_EQ(run("simplify -q --count 1 " + mesh + " -o " + (d / "s.ply").string() + " --json " +
+                (d / "simplify.json").string()).code, 0);
+  for (const char* report : {"loops.json", "classify.json", "features.json", "simplify.json"}) {
+    const auto j = nlohmann::json::parse(slurp(d / report));
+    EXPECT_EQ(j["tool"]["name"], "htloops") << report;
+    EXPECT_EQ(j["tool"]["version"], version) << report;
+  }
+}
+
+TEST(Options, HelpShowsDefaults) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
+      {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:NONNEGATIVE=1800",
+                 "--geodesic-max-radius FLOAT:POSITIVE=0.25", "--engine TEXT:{hantun,dls}=hantun"}},
+      {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:-1 OR NONNEGATIVE=-1",
+                    "--method TEXT:{surgery,volume}=surgery"}},
+      {"features", {"--threads INT:1..256=2", "--ratio FLOAT:POSITIVE=1.2"}},
+      {"classify", {"--threads INT:1..256=2", "--engine TEXT:{exact,dls}=exact"}},
+      {"render", {"--size TEXT=1200x900", "--loops TEXT:{all,handles,tunnels}=all"}},
+  };
+  for (const auto& [sub, shown] : helps) {
+    const CliRun r = run(sub + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    for (const std::string& s : shown) EXPECT_NE(r.out.find(s), std::string::npos) << sub << ": " << s << "\n" << r.out;
+  }
+}
+
+TEST(Options, UnknownOptionIsNamed) {
+  const std::string mesh = data("good/igltests__TinyTorus.obj");
+  expect_usage_error("loops " + mesh + " --jsn x.json", "unknown option --jsn (see htloops loops --help)");
+  expect_usage_error("simplify " + mesh + " -o x.ply --genus --count 1",
+                     "unknown option --genus (see htloops simplify --help)");
+  expect_usage_error("loops " + mesh + " extra.off", "unexpected argument extra.off");
+  EXPECT_FALSE(fs::exists("x.json"));
+}
+
+}  // namespace

@@ -90,6 +90,7 @@ int run_classify(const ClassifyArgs& a) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
   nlohmann::json out;
+  out["tool"] = tool_json();
   out["mesh"] = {{"path", a.mesh}};
   out["loops"] = nlohmann::json::array();
   std::ostringstream summary;

@@ -34,6 +34,7 @@ int run_classify_dls(const htloops::Surface& surface, const std::string& mesh_pa
     throw;
   }
   nlohmann::json out;
+  out["tool"] = tool_json();
   out["mesh"] = {{"path", mesh_path}};
   out["engine"] = "dls";
   out["core_graphs"] = nlohmann::json::array();

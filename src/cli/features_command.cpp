@@ -71,6 +71,7 @@ int run_features(const FeaturesArgs& a) {
   write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
 
   nlohmann::json report;
+  report["tool"] = tool_json();
   report["mesh"] = {{"path", a.mesh}, {"triangles", surface.mesh.triangles.size()}};
   report["ratio"] = a.ratio;
   report["features"] = nlohmann::json::array();

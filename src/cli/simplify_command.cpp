@@ -86,6 +86,7 @@ int run_simplify(const SimplifyArgs& a) {
 
   if (!a.json.empty()) {
     nlohmann::json report;
+    report["tool"] = tool_json();
     report["input"] = {{"path", a.mesh},
                        {"vertices", surface.mesh.vertices.size()},
                        {"triangles", surface.mesh.triangles.size()},
