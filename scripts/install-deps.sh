@@ -3,12 +3,14 @@
 #   scripts/install-deps.sh          build dependencies
 #   scripts/install-deps.sh --tests  also GoogleTest, the referee's (tetgen, numpy, PHAT) and
 #                                    Chromium for the viewer's browser test, ITK's example data (a real MRI)
+#                                    and VTK's Python module (reads back the .vtp loops)
 set -euo pipefail
 packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev
           libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri
           libcgal-dev libgmp-dev libmpfr-dev libboost-dev libinsighttoolkit5-dev)
 if [[ "${1:-}" == "--tests" ]]; then
-  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium insighttoolkit5-examples)
+  packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium insighttoolkit5-examples
+            python3-vtk9)
 fi
 missing=()
 for p in "${packages[@]}"; do

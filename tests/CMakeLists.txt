@@ -89,3 +89,11 @@ add_test(NAME dls.knotty
 add_test(NAME dls.house
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_house.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-house-out)
+
+# The loops as VTK PolyData (.vtp) and OBJ segments, read back with VTK's own readers
+# (Debian's python3-vtk9, as ParaView and 3D Slicer read them); skipped without it.
+add_test(NAME vtk.readback
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/vtk_readback.py $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/vtk-readback-out ${HTLOOPS_SHARED}/data/good/cfwen__eight.off
+                 ${HTLOOPS_SHARED}/data/good/cgal551__knot2.off)
+set_tests_properties(vtk.readback PROPERTIES SKIP_RETURN_CODE 77)
