@@ -19,6 +19,8 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 # Pictures (src/htloops/render): OpenGL through EGL without a display (Mesa), PNG files.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
+# NIfTI headers are checked before ITK reads them (src/htloops/io/volume.cpp), .nii.gz too.
+find_package(ZLIB REQUIRED)
 # Exact self-intersection tests (src/htloops/mesh/self_intersections.cpp) and the DLS
 # engine (src/htloops/dls: 3D Delaunay, AABB trees, exact predicates). Header-only.
 find_package(CGAL REQUIRED)
@@ -41,7 +43,7 @@ target_include_directories(htloops_lib SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
 target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG CGAL::CGAL ${ITK_LIBRARIES})
+                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG ZLIB::ZLIB CGAL::CGAL ${ITK_LIBRARIES})
 # The viewer script (built by viewer/build.mjs, committed) is embedded into the binary.
 set(HTLOOPS_VIEWER_JS ${CMAKE_SOURCE_DIR}/viewer/dist/viewer.js)
 set(HTLOOPS_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/htloops/viewer_bundle.inc)

@@ -12,11 +12,16 @@
 #include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <cerrno>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <sys/stat.h>
+#include <zlib.h>
+#include <unistd.h>
 
 #include "htloops/core/errors.hpp"
 
@@ -175,6 +180,250 @@ class CaptureStreams {
   std::streambuf* out_;
 };
 
+// "2000 x 2000 x 2000"
+std::string dims_text(const std::array<std::int64_t, 3>& dims) {
+  return std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " + std::to_string(dims[2]);
+}
+
+// The number of voxels; Error(Malformed) above kMaxVolumeVoxels (checked without overflow).
+std::uint64_t checked_voxels(const std::array<std::int64_t, 3>& dims, const std::string& path) {
+  std::uint64_t n = 1;
+  for (const std::int64_t d : dims) {
+    const auto u = static_cast<std::uint64_t>(d);
+    if (u != 0 && n > kMaxVolumeVoxels / u) {
+      n = kMaxVolumeVoxels + 1;
+      break;
+    }
+    n *= u;
+  }
+  if (n > kMaxVolumeVoxels)
+    throw Error(ErrorKind::Malformed,
+                path + ": bad header: " + dims_text(dims) + " voxels, more than the " +
+                    std::to_string(kMaxVolumeVoxels) + " (2^31) htloops reads");
+  return n;
+}
+
+// Where a NRRD or MetaImage header says its data are and how they are encoded, from a scan
+// of the header's text (after ITK read it, so only the few fields below matter). Anything
+// not understood leaves `file` empty: no check, ITK's reader decides.
+struct DataLayout {
+  enum class Encoding { Raw, Text, Hex, Deflate, Bzip2, Other };
+  std::string file;           // the file holding the data ("" = unknown)
+  std::uint64_t offset = 0;   // where they begin in it
+  bool at_end = false;        // "byte skip: -1", "HeaderSize = -1": the file's last bytes
+  Encoding encoding = Encoding::Raw;
+};
+
+std::string trim(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// A detached data file named in a header: relative to the header's folder. "" for lists
+// and patterns (several files).
+std::string data_file_path(const std::string& header, const std::string& name) {
+  if (name.empty() || lower(name).rfind("list", 0) == 0 || name.find('%') != std::string::npos ||
+      name.find(' ') != std::string::npos)
+    return "";
+  if (name[0] == '/') return name;
+  const size_t slash = header.find_last_of('/');
+  return slash == std::string::npos ? name : header.substr(0, slash + 1) + name;
+}
+
+bool parse_int(const std::string& s, long long& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && end != s.c_str() && trim(end).empty();
+}
+
+constexpr int kMaxHeaderLines = 10000;
+
+DataLayout nrrd_layout(const std::string& path) {
+  DataLayout layout;
+  std::ifstream f(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(f, line) || line.rfind("NRRD", 0) != 0) return {};
+  std::string data_file;
+  long long byte_skip = 0;
+  bool attached = false;
+  for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
+    if (trim(line).empty()) {
+      attached = true;
+      break;
+    }
+    if (line[0] == '#') continue;
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const std::string key = lower(trim(line.substr(0, colon)));
+    std::string value = line.substr(colon + 1);
+    if (!value.empty() && value[0] == '=') continue;  // key/value pair, not a field
+    value = trim(value);
+    if (key == "encoding") {
+      const std::string e = lower(value);
+      if (e == "raw") layout.encoding = DataLayout::Encoding::Raw;
+      else if (e == "txt" || e == "text" || e == "ascii") layout.encoding = DataLayout::Encoding::Text;
+      else if (e == "hex") layout.encoding = DataLayout::Encoding::Hex;
+      else if (e == "gz" || e == "gzip") layout.encoding = DataLayout::Encoding::Deflate;
+      else if (e == "bz2" || e == "bzip2") layout.encoding = DataLayout::Encoding::Bzip2;
+      else layout.encoding = DataLayout::Encoding::Other;
+    } else if (key == "data file" || key == "datafile") {
+      data_file = value;
+      if (data_file_path(path, value).empty()) return {};
+    } else if (key == "byte skip" || key == "byteskip") {
+      if (!parse_int(value, byte_skip) || byte_skip < -1) return {};
+    }
+  }
+  if (!data_file.empty()) {
+    layout.file = data_file_path(path, data_file);
+  } else if (attached) {
+    layout.file = path;
+    const std::streamoff at = f.tellg();
+    if (at < 0) return {};
+    layout.offset = static_cast<std::uint64_t>(at);
+  } else {
+    return {};
+  }
+  if (byte_skip == -1) layout.at_end = true;
+  else layout.offset += static_cast<std::uint64_t>(byte_skip);
+  return layout;
+}
+
+DataLayout metaimage_layout(const std::string& path) {
+  DataLayout layout;
+  std::ifstream f(path, std::ios::binary);
+  std::string line;
+  long long header_size = 0;
+  for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = lower(trim(line.substr(0, eq)));
+    const std::string value = trim(line.substr(eq + 1));
+    if (key == "compresseddata") {
+      if (lower(value) == "true") layout.encoding = DataLayout::Encoding::Deflate;
+    } else if (key == "binarydata") {
+      if (lower(value) == "false" && layout.encoding == DataLayout::Encoding::Raw)
+        layout.encoding = DataLayout::Encoding::Text;
+    } else if (key == "headersize") {
+      if (!parse_int(value, header_size) || header_size < -1) return {};
+    } else if (key == "elementdatafile") {  // always the last field
+      if (lower(value) == "local") {
+        const std::streamoff at = f.tellg();
+        if (at < 0) return {};
+        layout.file = path;
+        layout.offset = static_cast<std::uint64_t>(at);
+      } else {
+        layout.file = data_file_path(path, value);
+        if (layout.file.empty()) return {};
+        if (header_size == -1) layout.at_end = true;
+        else layout.offset = static_cast<std::uint64_t>(header_size);
+      }
+      return layout;
+    }
+  }
+  return {};
+}
+
+// Error(Malformed) when the data file is too short for `n` voxels of `bytes` bytes in all,
+// before anything that size is allocated.
+void check_data_size(const std::string& path, const std::string& ext, std::uint64_t n,
+                     std::uint64_t bytes, const std::array<std::int64_t, 3>& dims, VoxelType type) {
+  DataLayout layout;
+  if (ext == "nrrd" || ext == "nhdr") layout = nrrd_layout(path);
+  else if (ext == "mha" || ext == "mhd") layout = metaimage_layout(path);
+  // NrrdIO says so only after touching the whole buffer.
+  if (layout.encoding == DataLayout::Encoding::Bzip2)
+    throw Error(ErrorKind::Unreadable, path + ": bzip2-compressed NRRD data are not supported "
+                                              "(raw, text, hex and gzip are)");
+  if (layout.file.empty() || layout.encoding == DataLayout::Encoding::Other) return;
+  struct stat st{};
+  if (::stat(layout.file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;  // ITK will say
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  const std::uint64_t available = layout.at_end ? size : (size > layout.offset ? size - layout.offset : 0);
+  // The fewest bytes that can hold the data: deflate's largest ratio is 1032:1, a text
+  // value takes a character at least, hex two per byte.
+  std::uint64_t needed = bytes;
+  std::string how = "";
+  switch (layout.encoding) {
+    case DataLayout::Encoding::Raw: break;
+    case DataLayout::Encoding::Hex: needed = 2 * bytes; how = " as hex"; break;
+    case DataLayout::Encoding::Text: needed = n; how = " as text"; break;
+    case DataLayout::Encoding::Deflate: needed = bytes / 1032; how = " compressed"; break;
+    case DataLayout::Encoding::Bzip2: case DataLayout::Encoding::Other: return;
+  }
+  if (available >= needed) return;
+  throw Error(ErrorKind::Malformed,
+              path + ": bad header: " + dims_text(dims) + " voxels of " + voxel_type_name(type) +
+                  " need " + std::to_string(needed) + (layout.encoding == DataLayout::Encoding::Deflate ? " or more" : "") +
+                  " bytes" + how + ", but " + (layout.file == path ? "the file" : layout.file) +
+                  " holds " + std::to_string(available) + " bytes of data");
+}
+
+// Error(NonFinite) for a NaN or infinite origin, spacing or direction.
+void check_geometry(const ScalarVolume& v, const std::string& path) {
+  auto refuse = [&](const char* what, double x) {
+    throw Error(ErrorKind::NonFinite, path + ": bad header: " + what + " is " +
+                                          (std::isnan(x) ? "NaN" : "infinite"));
+  };
+  for (const double x : v.origin)
+    if (!std::isfinite(x)) refuse("the origin", x);
+  for (const double x : v.spacing)
+    if (!std::isfinite(x)) refuse("the spacing", x);
+  for (const double x : v.direction)
+    if (!std::isfinite(x)) refuse("the direction", x);
+}
+
+// ITK's NIfTI reader aborts the process (vnl's assert_finite in an SVD) on a NaN or
+// infinite quaternion, offset or affine row: check the NIfTI-1 header's geometry first
+// (the first 348 bytes, through zlib for .nii.gz). Error(NonFinite) for one; headers that
+// are not NIfTI-1 are left to ITK.
+void check_nifti_geometry(const std::string& path) {
+  unsigned char h[348];
+  gzFile f = gzopen(path.c_str(), "rb");  // reads plain files as they are
+  if (!f) return;
+  const int got = gzread(f, h, sizeof h);
+  gzclose(f);
+  if (got != static_cast<int>(sizeof h)) return;
+  std::int32_t size = 0, swapped = 0;
+  std::memcpy(&size, h, 4);
+  unsigned char r[4] = {h[3], h[2], h[1], h[0]};
+  std::memcpy(&swapped, r, 4);
+  if (size != 348 && swapped != 348) return;
+  const bool swap = size != 348;
+  auto number = [&](int at) {
+    unsigned char b[4];
+    std::memcpy(b, h + at, 4);
+    if (swap) std::reverse(b, b + 4);
+    float x;
+    std::memcpy(&x, b, 4);
+    return static_cast<double>(x);
+  };
+  auto code = [&](int at) {
+    unsigned char b[2];
+    std::memcpy(b, h + at, 2);
+    if (swap) std::swap(b[0], b[1]);
+    std::int16_t x;
+    std::memcpy(&x, b, 2);
+    return x;
+  };
+  auto refuse = [&](const std::string& what, double x) {
+    throw Error(ErrorKind::NonFinite, path + ": bad header: " + what + " is " +
+                                          (std::isnan(x) ? "NaN" : "infinite"));
+  };
+  for (int i = 0; i <= 3; ++i)  // pixdim[0] is qfac, then the spacing
+    if (!std::isfinite(number(76 + 4 * i))) refuse(i == 0 ? "pixdim[0] (qfac)" : "the spacing", number(76 + 4 * i));
+  if (code(252) > 0) {
+    for (int at = 256; at < 268; at += 4)
+      if (!std::isfinite(number(at))) refuse("the direction (qform quaternion)", number(at));
+    for (int at = 268; at < 280; at += 4)
+      if (!std::isfinite(number(at))) refuse("the origin (qform offset)", number(at));
+  }
+  if (code(254) > 0)
+    for (int at = 280; at < 328; at += 4)
+      if (!std::isfinite(number(at))) refuse("the sform affine", number(at));
+}
+
 void check_readable(const std::string& path) {
   struct stat st{};
   if (::stat(path.c_str(), &st) != 0) throw Error(ErrorKind::Unreadable, path + ": no such file");
@@ -201,11 +450,12 @@ ScalarVolume read_raw(const std::string& path, const RawVolumeSpec* raw) {
   for (double s : raw->spacing)
     if (!(s > 0) || !std::isfinite(s))
       throw Error(ErrorKind::Usage, path + ": --spacing must be three positive numbers");
+  for (double o : raw->origin)
+    if (!std::isfinite(o)) throw Error(ErrorKind::Usage, path + ": --origin must be three finite numbers");
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot be opened for reading");
   const auto size = static_cast<std::uint64_t>(f.tellg());
-  const auto n = static_cast<std::uint64_t>(raw->dims[0]) * static_cast<std::uint64_t>(raw->dims[1]) *
-                 static_cast<std::uint64_t>(raw->dims[2]);
+  const std::uint64_t n = checked_voxels(raw->dims, path);
   const std::uint64_t want = n * type_size(raw->type);
   if (size != want)
     throw Error(ErrorKind::Malformed,
@@ -288,6 +538,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
                                                 (why.empty() ? "" : ": " + why));
         }
         io->SetFileName(path);
+        if (ext == "nii" || ext == "nii.gz" || ext == "hdr") check_nifti_geometry(path);
         io->ReadImageInformation();
       } catch (const itk::ExceptionObject& e) {
         const std::string why = capture.text();
@@ -321,14 +572,37 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
     }
     if (v.dims[0] <= 0 || v.dims[1] <= 0 || v.dims[2] <= 0)
       throw Error(ErrorKind::Empty, path + ": a dimension has size 0");
+    check_geometry(v, path);
     for (double s : v.spacing)
-      if (!(s > 0) || !std::isfinite(s))
+      if (!(s > 0))
         throw Error(ErrorKind::Malformed, path + ": bad header: spacing must be positive");
-    const std::size_t n = static_cast<std::size_t>(v.dims[0] * v.dims[1] * v.dims[2]);
+    // Before allocating: the header's size against the limit and against the file.
+    const std::size_t n = checked_voxels(v.dims, path);
     const std::size_t bytes = n * type_size(v.file_type);
+    check_data_size(path, ext, n, bytes, v.dims, v.file_type);
     if (static_cast<std::size_t>(io->GetImageSizeInBytes()) != bytes)
       throw Error(ErrorKind::Malformed, path + ": bad header: inconsistent image size");
-    std::vector<unsigned char> buffer(bytes);
+    // The file's buffer and the values as doubles must fit in memory: NrrdIO touches the
+    // whole buffer even when gzip data end early (MetaIO does not).
+    const std::uint64_t memory = bytes + n * sizeof(double);
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    if (pages > 0 && page > 0 &&
+        memory > static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page))
+      throw Error(ErrorKind::Unreadable,
+                  path + ": " + dims_text(v.dims) + " voxels need " +
+                      std::to_string(memory >> 20) + " MB of memory, more than this machine's " +
+                      std::to_string((static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)) >> 20) +
+                      " MB");
+    // Not value-initialised: pages the reader never fills (compressed data that end early)
+    // are never touched, so a header that lies costs address space, not memory.
+    std::unique_ptr<unsigned char[]> buffer;
+    try {
+      buffer.reset(new unsigned char[bytes]);
+    } catch (const std::bad_alloc&) {
+      throw Error(ErrorKind::Unreadable, path + ": " + dims_text(v.dims) + " voxels of " +
+                                             voxel_type_name(v.file_type) + " (" +
+                                             std::to_string(bytes) + " bytes): not enough memory");
+    }
     itk::ImageIORegion region(dim);
     for (unsigned d = 0; d < dim; ++d) {
       region.SetIndex(d, 0);
@@ -338,7 +612,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
     {
       CaptureStreams capture;
       try {
-        io->Read(buffer.data());
+        io->Read(buffer.get());
       } catch (const itk::ExceptionObject& e) {
         const std::string why = capture.text();
         throw Error(ErrorKind::Malformed,
@@ -348,7 +622,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
         throw Error(ErrorKind::Malformed, path + ": bad data: " + capture.text());
     }
     v.format = format_name(ext);
-    convert(buffer.data(), n, v.file_type, false, v.values);  // ITK swaps to native order
+    convert(buffer.get(), n, v.file_type, false, v.values);  // ITK swaps to native order
   }
   check_values(v, path);
   return v;

@@ -43,6 +43,10 @@ struct RawVolumeSpec {
   bool big_endian = false;
 };
 
+// The most voxels read_volume accepts (2^31: 16 GB as doubles). A header that claims more
+// is refused before anything is allocated.
+constexpr std::uint64_t kMaxVolumeVoxels = std::uint64_t{1} << 31;
+
 // True when the extension names a volume (case-insensitive): .nrrd .nhdr .mha .mhd .nii
 // .nii.gz .hdr .vtk .vti .raw.
 bool is_volume_path(const std::string& path);
@@ -51,9 +55,13 @@ bool is_volume_path(const std::string& path);
 // Throws htloops::Error with one line `<path>: <what>`:
 //   Unreadable  missing or unreadable file, unsupported format (.vti) or voxel type
 //               (vectors, complex numbers, long double)
-//   Malformed   bad header, data shorter or longer than the header says, not 3D
+//   Malformed   bad header, data shorter or longer than the header says, not 3D, more
+//               than kMaxVolumeVoxels voxels; for NRRD and MetaImage the data's size in
+//               the file is checked against the header before anything is allocated
+//               (raw, text and hex data exactly; gzip/zlib data by deflate's largest
+//               ratio, 1032:1)
 //   Empty       a dimension of size 0
-//   NonFinite   a NaN or infinite voxel (with its index)
+//   NonFinite   a NaN or infinite voxel (with its index), origin, spacing or direction
 //   Usage       a .raw file without dims/type
 ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw = nullptr);
 
