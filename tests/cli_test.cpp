@@ -620,6 +620,8 @@ TEST(Options, ConflictsAndOutputExtensionsAreRefused) {
       {"loops -q " + mesh + " --png " + (d / "x.jpg").string(), "--png writes .png files"},
       {"loops -q " + mesh + " --vtp " + (d / "x.vtk").string(), "--vtp writes .vtp files"},
       {"loops -q " + mesh + " --polyline " + (d / "x.ply").string(), "--polyline writes .obj files"},
+      {"loops -q " + (d / "never-read.nrrd").string() + " --iso 1 --write-surface " + (d / "x.stl").string(),
+       "--write-surface writes .ply, .off or .obj files"},
   };
   for (const auto& [command, phrase] : runs) {
     const CliRun r = run(command);

@@ -127,7 +127,7 @@ int run_loops(const LoopsArgs& a) {
   if (!a.write_surface.empty()) {
     const std::string ext = extension_of(a.write_surface);
     if (ext != "ply" && ext != "off" && ext != "obj")
-      throw Error(ErrorKind::Usage, a.write_surface + ": --write-surface needs .ply, .off or .obj");
+      throw Error(ErrorKind::Output, a.write_surface + ": --write-surface writes .ply, .off or .obj files; name it so");
   }
   cli_options::require_extension(a.polyline, "--polyline", {"obj"});
   cli_options::require_extension(a.vtp, "--vtp", {"vtp"});
