@@ -689,3 +689,21 @@ TEST(Options, UnknownOptionIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// A newline (or another control character) in a file name is shown escaped: the error
+// stays one line.
+TEST(Cli, AFileNameWithANewlineStaysOnOneLine) {
+  const fs::path d = fresh_dir("newline");
+  CliRun r = run("loops -q '" + (d / "a\nb.off").string() + "'");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("a\\nb.off"), std::string::npos) << r.err;
+  r = run("loops -q " + data("good/igltests__TinyTorus.obj") + " --json '" + (d / "no\tsuch" / "x\x01.json").string() + "'");
+  EXPECT_EQ(r.code, 15) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("no\\tsuch/x\\x01.json"), std::string::npos) << r.err;
+}
+
+}  // namespace
