@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -243,7 +244,7 @@ void refuse_non_regular(const std::string& path) {
 // A new, empty file in `folder` for write_file_atomically, opened for writing; its name in
 // `name`. Mode 0666 less the umask, as an ordinary new file.
 int create_temporary(const fs::path& folder, std::string& name) {
-  static int counter = 0;
+  static std::atomic<int> counter = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
     name = (folder / (".htloops." + std::to_string(::getpid()) + "." + std::to_string(counter++) +
                       ".tmp"))
