@@ -225,8 +225,16 @@ void expect_same_spaces(const Surface& s, const LoopSet& a, const LoopSet& b) {
   }
 }
 
+TriangleMesh wound_inward(TriangleMesh m) {
+  for (Triangle& t : m.triangles) std::swap(t[1], t[2]);
+  return m;
+}
+
 TEST(LinkingEngine, SameHandleAndTunnelSpacesAsHantun) {
   const std::vector<std::pair<std::string, TriangleMesh>> meshes{
+      // Wound inward: the push-off must still go to the outside, not to the normals' side.
+      {"inward torus", wound_inward(testing::make_torus(24, 10))},
+      {"inward cube ring", wound_inward(cube_ring())},
       {"torus", testing::make_torus(24, 10)},
       {"thin torus", testing::make_torus(40, 8, 2.0, 0.01)},
       {"two tori", testing::disjoint_union(testing::make_torus(20, 8),

@@ -8,7 +8,10 @@
 #include <mutex>
 #include <thread>
 
+#include <CGAL/Mpzf.h>
+
 #include "htloops/core/errors.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/linking/linking_form.hpp"
 #include "htloops/loops/shorten.hpp"
 #include "htloops/loops/surface_graph.hpp"
@@ -490,6 +493,38 @@ std::vector<Root> roots_on(const std::vector<Loop>& loops, int per_loop) {
   return roots;
 }
 
+// Whether the triangles of a closed component are wound so that their normals point out
+// of the solid (validation makes the winding consistent, not outward): the sign of the
+// enclosed volume, sum over triangles of det(a - o, b - o, c - o) / 6. In doubles with an
+// error bound; when the sum is within it (a flat component), exactly (Mpzf: exact sums of
+// exact products of doubles).
+bool wound_outward(const ComponentMesh& m) {
+  Point o{0, 0, 0};
+  for (const Point& p : m.points)
+    for (int i = 0; i < 3; ++i) o[i] += p[i] / static_cast<double>(m.points.size());
+  double sum = 0, magnitude = 0;
+  for (const Triangle& t : m.triangles) {
+    const Point a = sub(m.points[t[0]], o), b = sub(m.points[t[1]], o), c = sub(m.points[t[2]], o);
+    sum += dot(a, cross(b, c));
+    magnitude += norm(a) * norm(b) * norm(c);
+  }
+  if (std::abs(sum) > 1e-10 * magnitude) return sum > 0;
+  CGAL::Mpzf exact(0);
+  for (const Triangle& t : m.triangles) {
+    const Point& a = m.points[t[0]];
+    const Point& b = m.points[t[1]];
+    const Point& c = m.points[t[2]];
+    // det(a, b, c) about the origin: the same sum as about o for a closed surface.
+    using M = CGAL::Mpzf;
+    exact = exact + M(a[0]) * (M(b[1]) * M(c[2]) - M(b[2]) * M(c[1])) -
+            M(a[1]) * (M(b[0]) * M(c[2]) - M(b[2]) * M(c[0])) +
+            M(a[2]) * (M(b[0]) * M(c[1]) - M(b[1]) * M(c[0]));
+  }
+  if (exact.sign() == 0)
+    throw Error(ErrorKind::DegenerateFaces, "the component encloses no volume (flat)");
+  return exact.sign() > 0;
+}
+
 // Settled vertices of the spread roots' trees, in all (per 64 classes: a candidate's
 // class takes a word per 64).
 constexpr double kRootBudget = 4e6;
@@ -511,7 +546,15 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   const int g = sc.genus;
 
   auto t0 = Clock::now();
-  const ComponentMesh mesh = extract_component(surface, c);
+  ComponentMesh mesh = extract_component(surface, c);
+  // The push-off goes to the side the triangles' normals point to: make that the outside.
+  if (!wound_outward(mesh)) {
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+      auto& te = mesh.triangle_edges[t];  // (v0v2, v2v1, v1v0) after the swap
+      te = {te[2], te[1], te[0]};
+    }
+  }
   ComponentSolver solver(mesh, options, cname);
   out.seconds["surface"] = since(t0);
 

@@ -39,8 +39,9 @@ struct ValidateOptions {
 };
 
 // Checks that `mesh` is a closed, manifold, orientable triangle surface without coincident
-// vertices or degenerate / duplicate faces; orients every component consistently (outward:
-// positive signed volume) and splits it into components. Throws htloops::Error naming the
+// vertices or degenerate / duplicate faces; orients every component consistently (keeping
+// the winding of the majority of its faces: not necessarily outward) and splits it into
+// components. Throws htloops::Error naming the
 // first problem found and where. `name` prefixes the messages (the file name).
 Surface validate_surface(TriangleMesh mesh, const std::string& name,
                          const ValidateOptions& options = {});
