@@ -2,7 +2,15 @@
 """Benchmark: htloops on every mesh of ../shared/data/good, one table row per mesh.
 
 usage: bench/run_bench.py [--htloops build/htloops] [--data DIR] [--only SUBSTR ...]
+                          [--engines hantun linking] [--reference]
                           [--no-referee] [--markdown] [-- extra htloops options]
+
+--engines runs each mesh with each engine (`htloops loops --engine E`), one row per engine,
+the stages of both in their columns (HanTun: volume ... walks; linking: candidates ...
+shorten). --reference adds the total (handles + tunnels) / diagonal of
+../shared/tools/greedy_reference.py (Erickson-Whittlesey greedy over every root, not
+shortened; single-component meshes up to genus 32, needs python3-scipy) from the first
+engine's report.
 
 Columns: faces, genus, seconds per stage (read, validate, surface = components and
 tree-cotree, volume = TetGen, skeleton, geodesic sizes, pairing inside / outside, walks
@@ -36,14 +44,14 @@ DLS_STAGES = [("delaunay", "delaunay"), ("sides", "voronoi_sides"),
               ("generation", "generation")]
 
 
-def run_one(htloops, mesh, out_dir, extra, referee, timeout):
+def run_one(htloops, mesh, out_dir, extra, referee, timeout, tag=""):
     name = os.path.basename(mesh)
-    report = os.path.join(out_dir, name + ".json")
+    report = os.path.join(out_dir, name + tag + ".json")
     t0 = time.time()
     r = subprocess.run([htloops, "loops", mesh, "--json", report, "-q"] + extra,
                        capture_output=True, text=True, timeout=timeout)
     wall = time.time() - t0
-    row = {"mesh": name, "exit": r.returncode, "wall": wall}
+    row = {"mesh": name, "exit": r.returncode, "wall": wall, "report": report}
     if r.returncode != 0:
         row["error"] = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else "failed"
         return row
@@ -77,6 +85,22 @@ def run_one(htloops, mesh, out_dir, extra, referee, timeout):
     return row
 
 
+def greedy_reference(mesh, report, timeout):
+    """The greedy reference's total (handles + tunnels) / diagonal, or why there is none."""
+    tool = os.path.join(ROOT, "..", "shared", "tools", "greedy_reference.py")
+    out = report + ".greedy.json"
+    try:
+        r = subprocess.run(["/usr/bin/python3", tool, mesh, report, "--json", out],
+                           capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return "timed out"
+    if r.returncode != 0:
+        last = (r.stderr.strip() or r.stdout.strip() or "failed").splitlines()[-1]
+        return "n/a: " + last[:60]
+    line = r.stdout.strip().splitlines()[-1]
+    return line.split("greedy ")[-1].split(" ")[0] if "greedy " in line else line
+
+
 def simplify_one(htloops, mesh, out_dir, flags, timeout):
     """[seconds, "genus before -> after (refused)"] of one `htloops simplify` run."""
     out = os.path.join(out_dir, "simplified.off")
@@ -107,6 +131,10 @@ def main():
     ap.add_argument("--dls", action="store_true",
                     help="also run htloops loops --engine dls: extra columns")
     ap.add_argument("--dls-timeout", type=float, default=900)
+    ap.add_argument("--engines", nargs="+", default=["hantun"],
+                    help="engines to run, one row each (hantun, linking, dls)")
+    ap.add_argument("--reference", action="store_true",
+                    help="also the greedy reference's total / diagonal (greedy_reference.py)")
     ap.add_argument("extra", nargs="*", help="options passed to htloops loops (after --)")
     a = ap.parse_args()
     referee = None if a.no_referee else os.path.join(ROOT, "..", "shared", "tools",
@@ -116,8 +144,13 @@ def main():
         meshes = [m for m in meshes if any(s in m for s in a.only)]
     stage_names = ["read", "validate", "surface", "volume", "skeleton", "geodesic",
                    "pair-inside", "pair-outside", "walks"]
-    header = (["mesh", "faces", "g"] + stage_names +
-              ["total s", "peak MB", "handles", "tunnels", "h/diag", "t/diag", "referee"])
+    if "linking" in a.engines:
+        stage_names += ["candidates", "linking-form", "select", "refine", "shorten"]
+    header = (["mesh", "engine", "faces", "g"] + stage_names +
+              ["total s", "peak MB", "handles", "tunnels", "h/diag", "t/diag", "(h+t)/diag",
+               "referee"])
+    if a.reference:
+        header += ["reference (h+t)/diag"]
     variants = [("topological", ["--no-geodesic", "--no-first-surface-loop", "--no-shorten"]),
                 ("paper R1+R2", ["--no-shorten"])] if a.compare else []
     for name, _ in variants:
@@ -134,49 +167,57 @@ def main():
     sys.stdout.flush()
     with tempfile.TemporaryDirectory() as out_dir:
         for m in meshes:
-            row = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra, referee,
-                          a.timeout)
-            if row["exit"] != 0:
-                cells = [m, "", ""] + [""] * len(stage_names) + \
-                        ["%.1f" % row["wall"], "", "", "", "", "",
-                         "htloops exit %d: %s" % (row["exit"], row["error"])] + \
-                        [""] * (2 * len(variants) + 2 * len(simplify_runs))
-            else:
-                s = row["stages"]
-                cells = ([m, str(row["faces"]), str(row["genus"])] +
-                         ["%.2f" % s.get(k, 0.0) for k in stage_names] +
-                         ["%.2f" % row["total"], "%.0f" % row["peak_mb"],
-                          "%.4g" % row["handle"], "%.4g" % row["tunnel"],
-                          "%.3f" % (row["handle"] / row["diag"]),
-                          "%.3f" % (row["tunnel"] / row["diag"]),
-                          row.get("referee", "not run")])
-                for vname, flags in variants:
-                    v = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra + flags,
-                                None, a.timeout)
-                    cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0
-                              else ["exit %d" % v["exit"]] * 2)
-                for _, flags in simplify_runs:
-                    if row["faces"] > 150000:
-                        cells += ["skipped (large)"] * 2
-                        continue
-                    if "volume" in flags and row["genus"] > 20:
-                        cells += ["skipped (one loop per round)"] * 2
-                        continue
-                    cells += simplify_one(a.htloops, os.path.join(a.data, m), out_dir, flags,
-                                          a.timeout)
-            if a.dls:
-                try:
-                    d = run_one(a.htloops, os.path.join(a.data, m), out_dir,
-                                a.extra + ["--engine", "dls"], referee, a.dls_timeout)
-                    cells += (["%.2f" % d["stages"].get("dls_" + k, 0.0) for _, k in DLS_STAGES] +
-                              ["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
-                               d.get("referee", "not run")] if d["exit"] == 0 else
-                              [""] * len(DLS_STAGES) +
-                              ["%.1f" % d["wall"], "", "", "exit %d: %s" % (d["exit"], d["error"])])
-                except subprocess.TimeoutExpired:
-                    cells += [""] * len(DLS_STAGES) + [">%.0f" % a.dls_timeout, "", "", "timed out"]
-            print("| " + " | ".join(cells) + " |")
-            sys.stdout.flush()
+            reference = None
+            for engine in a.engines:
+                row = run_one(a.htloops, os.path.join(a.data, m), out_dir,
+                              a.extra + ["--engine", engine], referee, a.timeout, "." + engine)
+                if row["exit"] != 0:
+                    cells = [m, engine, "", ""] + [""] * len(stage_names) + \
+                            ["%.1f" % row["wall"], "", "", "", "", "", "",
+                             "htloops exit %d: %s" % (row["exit"], row["error"])] + \
+                            [""] * (2 * len(variants) + 2 * len(simplify_runs))
+                else:
+                    s = row["stages"]
+                    cells = ([m, engine, str(row["faces"]), str(row["genus"])] +
+                             ["%.2f" % s.get(k, 0.0) for k in stage_names] +
+                             ["%.2f" % row["total"], "%.0f" % row["peak_mb"],
+                              "%.4g" % row["handle"], "%.4g" % row["tunnel"],
+                              "%.3f" % (row["handle"] / row["diag"]),
+                              "%.3f" % (row["tunnel"] / row["diag"]),
+                              "%.4f" % ((row["handle"] + row["tunnel"]) / row["diag"]),
+                              row.get("referee", "not run")])
+                    if a.reference:
+                        if reference is None:
+                            reference = greedy_reference(os.path.join(a.data, m), row["report"],
+                                                         a.timeout)
+                        cells.append(reference)
+                    for vname, flags in variants:
+                        v = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra + flags,
+                                    None, a.timeout)
+                        cells += (["%.4g" % v["handle"], "%.4g" % v["tunnel"]] if v["exit"] == 0
+                                  else ["exit %d" % v["exit"]] * 2)
+                    for _, flags in simplify_runs:
+                        if row["faces"] > 150000:
+                            cells += ["skipped (large)"] * 2
+                            continue
+                        if "volume" in flags and row["genus"] > 20:
+                            cells += ["skipped (one loop per round)"] * 2
+                            continue
+                        cells += simplify_one(a.htloops, os.path.join(a.data, m), out_dir, flags,
+                                              a.timeout)
+                if a.dls:
+                    try:
+                        d = run_one(a.htloops, os.path.join(a.data, m), out_dir,
+                                    a.extra + ["--engine", "dls"], referee, a.dls_timeout)
+                        cells += (["%.2f" % d["stages"].get("dls_" + k, 0.0) for _, k in DLS_STAGES] +
+                                  ["%.2f" % d["total"], "%.4g" % d["handle"], "%.4g" % d["tunnel"],
+                                   d.get("referee", "not run")] if d["exit"] == 0 else
+                                  [""] * len(DLS_STAGES) +
+                                  ["%.1f" % d["wall"], "", "", "exit %d: %s" % (d["exit"], d["error"])])
+                    except subprocess.TimeoutExpired:
+                        cells += [""] * len(DLS_STAGES) + [">%.0f" % a.dls_timeout, "", "", "timed out"]
+                print("| " + " | ".join(cells) + " |")
+                sys.stdout.flush()
 
 
 if __name__ == "__main__":

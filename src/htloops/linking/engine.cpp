@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <unordered_map>
 #include <mutex>
@@ -56,7 +57,8 @@ class TreeSearch {
       : m_(m), g_(g), dist_(m.num_vertices()), parent_(m.num_vertices()),
         reached_(m.num_vertices(), 0), done_(m.num_vertices(), 0) {}
 
-  void run(const Root& root) {
+  // Returns how many vertices it settled.
+  std::int64_t run(const Root& root) {
     ++gen_;
     order_.clear();
     heap_.clear();
@@ -80,6 +82,7 @@ class TreeSearch {
         }
       }
     }
+    return static_cast<std::int64_t>(order_.size());
   }
 
   bool settled(Index v) const { return done_[v] == gen_; }
@@ -273,25 +276,36 @@ class ComponentSolver {
   int roots() const { return static_cast<int>(roots_.size()); }
   Index classes() const { return static_cast<Index>(best_.size()); }
 
-  // Adds the candidates of these roots to the pool (the shortest per class).
-  void add_roots(const std::vector<Root>& fresh) {
-    const int base = static_cast<int>(roots_.size());
-    roots_.insert(roots_.end(), fresh.begin(), fresh.end());
-    std::vector<std::unordered_map<std::uint64_t, Candidate>> per(fresh.size());
-    parallel_for(threads_, fresh.size(), [&](size_t i, int t) {
-      search_[t]->run(fresh[i]);
-      search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), per[i]);
-    });
-    for (auto& m : per) {
-      for (auto& [key, cand] : m) {
-        auto [it, fresh_key] = best_.try_emplace(key);
-        if (fresh_key || cand < it->second) it->second = std::move(cand);
+  // Adds the candidates of these roots to the pool (the shortest per class), in batches
+  // while the work (settled vertices) stays within `budget`: deterministic, since each
+  // batch is fixed and its work is a count. Returns the work done.
+  std::int64_t add_roots(const std::vector<Root>& fresh,
+                         std::int64_t budget = std::numeric_limits<std::int64_t>::max()) {
+    constexpr size_t kBatch = 16;
+    std::int64_t spent = 0;
+    for (size_t b = 0; b < fresh.size() && spent < budget; b += kBatch) {
+      const size_t e = std::min(fresh.size(), b + kBatch);
+      const int base = static_cast<int>(roots_.size());
+      roots_.insert(roots_.end(), fresh.begin() + b, fresh.begin() + e);
+      std::vector<std::unordered_map<std::uint64_t, Candidate>> per(e - b);
+      std::vector<std::int64_t> work(e - b, 0);
+      parallel_for(threads_, e - b, [&](size_t i, int t) {
+        work[i] = search_[t]->run(fresh[b + i]);
+        search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), per[i]);
+      });
+      for (std::int64_t w : work) spent += w;
+      for (auto& m : per) {
+        for (auto& [key, cand] : m) {
+          auto [it, fresh_key] = best_.try_emplace(key);
+          if (fresh_key || cand < it->second) it->second = std::move(cand);
+        }
+        m.clear();
       }
-      m.clear();
     }
     pool_.clear();
     for (auto& [key, cand] : best_) pool_.push_back(cand);
     std::sort(pool_.begin(), pool_.end());
+    return spent;
   }
 
   // The closed walks of these candidates (trees computed again, once per root).
@@ -480,15 +494,70 @@ double total_length(const std::vector<Loop>& loops, LoopKind kind) {
   return s;
 }
 
-// Roots on the loops found so far, with balls just large enough to see every candidate
-// through them that is no longer than the loop: the shortest loop of a class passes
-// through its own vertices, and the loops found are near the shortest ones.
-std::vector<Root> roots_on(const std::vector<Loop>& loops, int per_loop) {
+// Roots on and near the loops found so far, with balls just large enough to see every
+// candidate through them that is no longer than the loop: the shortest loop of a class
+// passes through its own vertices, and it is near the loop found (a loop around a tube
+// slides along it to the tube's thinnest place). `on` evenly spaced vertices of the loop,
+// and `near` vertices of the band within a quarter of its length (farthest-point sampled).
+std::vector<Root> roots_near(const ComponentMesh& m, const SurfaceGraph& g,
+                             const std::vector<Loop>& loops, int on, int near) {
   std::vector<Root> roots;
-  for (const Loop& l : loops) {
+  std::vector<std::vector<Root>> nearby(loops.size());
+  std::vector<double> dist(m.num_vertices(), kInfinity);
+  std::vector<Index> band;
+  for (size_t li = 0; li < loops.size(); ++li) {
+    const Loop& l = loops[li];
     const size_t n = l.vertices.size();
-    const size_t k = std::min<size_t>(n, static_cast<size_t>(per_loop));
+    const size_t k = std::min<size_t>(n, static_cast<size_t>(on));
     for (size_t i = 0; i < k; ++i) roots.push_back({l.vertices[i * n / k], l.length / 2});
+    if (near <= 0) continue;
+    // The band: a Dijkstra from all of the loop's vertices up to a quarter of its length.
+    band.clear();
+    std::vector<std::pair<double, Index>> heap;
+    for (Index v : l.vertices) {
+      dist[v] = 0;
+      heap.push_back({0.0, v});
+    }
+    std::make_heap(heap.begin(), heap.end(), std::greater<>());
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      const auto [d, v] = heap.back();
+      heap.pop_back();
+      if (d > dist[v]) continue;
+      band.push_back(v);
+      for (Index k2 = g.begin[v]; k2 < g.begin[v + 1]; ++k2) {
+        const double nd = d + g.length[k2];
+        if (nd < dist[g.to[k2]] && nd <= l.length / 4) {
+          dist[g.to[k2]] = nd;
+          heap.push_back({nd, g.to[k2]});
+          std::push_heap(heap.begin(), heap.end(), std::greater<>());
+        }
+      }
+    }
+    // Farthest-point sampling of the band by its distance to the loop and the picks.
+    std::vector<double> spread(band.size());
+    for (size_t i = 0; i < band.size(); ++i) spread[i] = dist[band[i]];
+    for (int pick = 0; pick < near && !band.empty(); ++pick) {
+      size_t best = 0;
+      for (size_t i = 1; i < band.size(); ++i)
+        if (spread[i] > spread[best]) best = i;
+      if (spread[best] <= 0) break;
+      const Point& p = m.points[band[best]];
+      nearby[li].push_back({band[best], l.length / 2});
+      for (size_t i = 0; i < band.size(); ++i) {
+        const Point& q = m.points[band[i]];
+        const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+        spread[i] = std::min(spread[i], std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
+    }
+    for (Index v : band) dist[v] = kInfinity;
+  }
+  // Then the band roots, the loops taking turns (a budget may stop the list).
+  for (size_t pick = 0;; ++pick) {
+    bool any = false;
+    for (const auto& list : nearby)
+      if (pick < list.size()) roots.push_back(list[pick]), any = true;
+    if (!any) break;
   }
   return roots;
 }
@@ -527,7 +596,7 @@ bool wound_outward(const ComponentMesh& m) {
 
 // Settled vertices of the spread roots' trees, in all (per 64 classes: a candidate's
 // class takes a word per 64).
-constexpr double kRootBudget = 4e6;
+constexpr double kRootBudget = 1.5e6;
 
 ComponentLoops run_component(const Surface& surface, Index c, const std::string& name,
                              const LinkingOptions& options) {
@@ -605,8 +674,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // stands (both are bases of the same space).
   t0 = Clock::now();
   const int per_loop = g <= 16 ? 8 : 4;
-  for (int round = 0; round < 2; ++round) {
-    solver.add_roots(roots_on(loops, per_loop));  // vertex ids are still local
+  std::int64_t refine_budget = static_cast<std::int64_t>(std::max(kRootBudget, 4.0 * nv));
+  for (int round = 0; round < 8 && refine_budget > 0; ++round) {
+    // (vertex ids are still local)
+    refine_budget -= solver.add_roots(
+        roots_near(mesh, solver.graph(), loops, per_loop, g <= 16 ? 24 : 0), refine_budget);
     int completed_again = 0;
     std::vector<Loop> again = solver.loops(solver.select(completed_again));
     bool better = false;
