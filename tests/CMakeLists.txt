@@ -37,6 +37,14 @@ foreach(mesh ${SIMPLIFY_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
 endforeach()
+# The same with the linking engine's loops in every round.
+foreach(mesh cfwen__eight.off trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off
+             cgal551__turbine.off cgal551__cheese.off)
+  add_test(NAME simplify_linking.${mesh}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-linking-out both)
+  set_tests_properties(simplify_linking.${mesh} PROPERTIES ENVIRONMENT HTLOOPS_ENGINE=linking)
+endforeach()
 # --surface-loops: loops from the surface alone in every round (no TetGen), same checks.
 foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off
              cgal551__turbine.off)

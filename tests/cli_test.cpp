@@ -707,3 +707,46 @@ TEST(Cli, AFileNameWithANewlineStaysOnOneLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// The linking engine behind every subcommand that finds loops: loops, features, simplify
+// (each round) and classify; the reports name it.
+TEST(Cli, LinkingEngineInEverySubcommand) {
+  const fs::path d = scratch();
+  const std::string mesh = data("good/cfwen__eight.off");
+  const std::string json = (d / "lk.json").string();
+  CliRun r = run("loops " + mesh + " --engine linking -q --json " + json);
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json rep = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(rep["tool"]["engine"], "linking");
+  EXPECT_EQ(rep["components"][0]["linking"]["certified"], true);
+  EXPECT_EQ(rep["components"][0]["linking"]["rank_v"], 2);
+  EXPECT_FALSE(rep["components"][0].contains("volume"));  // no volume complex was built
+  ASSERT_EQ(rep["loops"].size(), 4u);
+
+  r = run("classify " + mesh + " " + json + " --engine linking -q --json " + (d / "cl.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json cl = nlohmann::json::parse(slurp(d / "cl.json"));
+  EXPECT_EQ(cl["tool"]["engine"], "linking");
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(cl["loops"][i]["kind"], rep["loops"][i]["kind"]) << i;
+
+  r = run("features " + mesh + " --engine linking -q -o " + (d / "f.ply").string() + " --json " +
+          (d / "f.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json fe = nlohmann::json::parse(slurp(d / "f.json"));
+  EXPECT_EQ(fe["tool"]["engine"], "linking");
+  EXPECT_EQ(fe["features"].size(), 4u);
+
+  r = run("simplify " + mesh + " --engine linking --genus0 -q -o " + (d / "s.off").string() +
+          " --json " + (d / "s.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json si = nlohmann::json::parse(slurp(d / "s.json"));
+  EXPECT_EQ(si["tool"]["engine"], "linking");
+  for (const auto& x : si["removed"]) EXPECT_EQ(x["loop_source"], "linking");
+
+  r = run("loops " + mesh + " --engine nonsense -q");
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace

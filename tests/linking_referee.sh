@@ -30,3 +30,16 @@ bad = [i for i, (g, f) in enumerate(zip(given, found)) if g["kind"] != f["kind"]
 assert not bad, "loops classified otherwise by the volume method: %s" % bad
 print("classify: %d loops, all agree" % len(given))
 PY
+# And the other way: HanTun's loops (the paper's, fastest settings) classified by the
+# linking form.
+"$htloops" loops "$mesh" --engine hantun --no-geodesic --no-shorten --json "$out/$name.hantun.json" -q >/dev/null
+"$htloops" classify "$mesh" "$out/$name.hantun.json" --engine linking --json "$out/$name.hantun.classified.json" -q >/dev/null
+/usr/bin/python3 - "$out/$name.hantun.json" "$out/$name.hantun.classified.json" <<'PY'
+import json, sys
+given = json.load(open(sys.argv[1]))["loops"]
+found = json.load(open(sys.argv[2]))["loops"]
+assert len(given) == len(found), (len(given), len(found))
+bad = [i for i, (g, f) in enumerate(zip(given, found)) if g["kind"] != f["kind"]]
+assert not bad, "HanTun loops classified otherwise by the linking form: %s" % bad
+print("classify --engine linking: %d HanTun loops, all agree" % len(given))
+PY

@@ -10,7 +10,10 @@
 #               the input loops reported as kept still classify as the same kind.
 # Usage: simplify_check.sh HTLOOPS MESH OUTDIR [genus0|count1|both|surface]
 set -euo pipefail
+# With HTLOOPS_ENGINE set (hantun or linking), every simplify runs with --engine.
 htloops=$1 mesh=$2 out=$3 what=${4:-both}
+engine=()
+if [[ -n "${HTLOOPS_ENGINE:-}" ]]; then engine=(--engine "$HTLOOPS_ENGINE"); fi
 mkdir -p "$out"
 name=$(basename "$mesh")
 referee=$(dirname "$0")/../../shared/tools/verify_loops.py
@@ -39,7 +42,7 @@ if [[ $what == genus0 || $what == both || $what == surface ]]; then
   if [[ $what == surface ]]; then
     flags=(--surface-loops) g0="$out/${name%.*}.genus0-surface.off" want_source=surface
   fi
-  "$htloops" simplify "$mesh" -o "$g0" --genus0 "${flags[@]}" --json "$g0.json" -q
+  "$htloops" simplify "$mesh" -o "$g0" --genus0 "${flags[@]}" "${engine[@]}" --json "$g0.json" -q
   log=$(/usr/bin/python3 "$referee" "$g0" "$out/$name.none.json" 2>&1) || {
     echo "FAIL: the referee rejects $g0:"; echo "$log"; exit 1; }
   bad=$(sed -n 's/^\[comp [0-9]*\] genus \([0-9]*\) .*/\1/p' <<<"$log" | grep -vc '^0$' || true)
@@ -57,7 +60,7 @@ if len(removed) != int(sys.argv[2]):
     sys.exit("FAIL: %d removals reported for a genus drop of %s" % (len(removed), sys.argv[2]))
 for x in removed:
     assert x["method"] in ("surgery", "volume") and x["loop_source"] in (
-        "hantun", "hantun-unshortened", "surface"), x
+        "hantun", "hantun-unshortened", "linking", "linking-unshortened", "surface"), x
     assert x["operation"] == ("cut" if x["kind"] == "handle" else "fill"), x
 sources = sorted(set(x["loop_source"] for x in removed))
 if sys.argv[3] and sources != [sys.argv[3]] and removed:
@@ -69,7 +72,7 @@ fi
 
 if [[ $what == count1 || $what == both ]]; then
   c1="$out/${name%.*}.count1.off"
-  "$htloops" simplify "$mesh" -o "$c1" --count 1 --json "$c1.json" -q
+  "$htloops" simplify "$mesh" -o "$c1" --count 1 "${engine[@]}" --json "$c1.json" -q
   genus_out=$(referee_genus "$c1")
   if [[ $genus_out != $((genus_in - 1)) ]]; then
     echo "FAIL: genus $genus_in -> $genus_out with --count 1"; exit 1

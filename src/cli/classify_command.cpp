@@ -14,6 +14,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
+#include "htloops/linking/engine.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/report/report.hpp"
@@ -82,7 +83,18 @@ int run_classify(const ClassifyArgs& a) {
   options.geodesic_order = false;
   options.shorten = false;
   if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
-  const LoopSet reference = compute_loops_hantun(surface, a.mesh, options);
+  LoopSet reference;
+  if (a.engine == "linking") {
+    LinkingOptions lo;
+    lo.threads = a.threads;
+    lo.shorten = false;
+    lo.refine = false;
+    lo.hantun = options;
+    lo.progress = options.progress;
+    reference = compute_loops_linking(surface, a.mesh, lo);
+  } else {
+    reference = compute_loops_hantun(surface, a.mesh, options);
+  }
   std::vector<LoopClass> classes;
   try {
     classes = classify_loops(surface, reference, loops);
@@ -91,6 +103,7 @@ int run_classify(const ClassifyArgs& a) {
   }
   nlohmann::json out;
   out["tool"] = tool_json();
+  out["tool"]["engine"] = a.engine == "exact" ? std::string("hantun") : a.engine;
   out["mesh"] = {{"path", a.mesh}};
   out["loops"] = nlohmann::json::array();
   std::ostringstream summary;
@@ -128,9 +141,12 @@ Command add_classify_command(CLI::App& app) {
   sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   sub->add_option("--engine", args->engine,
-                  "exact: Z/2 classes against the HanTun subspaces (any surface); dls: "
-                  "linking numbers with core-graph knots (graph-retractable surfaces)")
-      ->check(CLI::IsMember({"exact", "dls"}));
+                  "exact: Z/2 classes against the HanTun subspaces (any surface); linking: "
+                  "against the subspaces of the exact linking form (any surface, no volume "
+                  "complex); dls: linking numbers with core-graph knots (graph-retractable "
+                  "surfaces)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "linking", "dls"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_classify(*args); }};
 }

@@ -12,6 +12,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/write_mesh.hpp"
+#include "htloops/linking/engine.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/render/picture.hpp"
@@ -22,6 +23,7 @@ namespace {
 struct FeaturesArgs {
   std::string mesh, output, report, json;
   double ratio = 1.2;
+  std::string engine = "hantun";
   int threads = 2;
   bool quiet = false;
 };
@@ -47,10 +49,14 @@ int run_features(const FeaturesArgs& a) {
     }
     for (auto& [id, c] : by_component) loops.components.push_back(std::move(c));
   } else {
-    HantunOptions options;
-    options.threads = a.threads;
-    if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
-    loops = compute_loops_hantun(surface, a.mesh, options);
+    EngineOptions options;
+    options.engine = parse_engine(a.engine);
+    options.hantun.threads = options.linking.threads = a.threads;
+    if (!a.quiet)
+      options.hantun.progress = options.linking.progress = [](const std::string& s) {
+        std::cerr << "htloops: " << s << '\n';
+      };
+    loops = compute_loops(surface, a.mesh, options);
   }
   FeatureOptions fo;
   fo.ratio = a.ratio;
@@ -72,6 +78,7 @@ int run_features(const FeaturesArgs& a) {
 
   nlohmann::json report;
   report["tool"] = tool_json();
+  report["tool"]["engine"] = a.report.empty() ? a.engine : std::string("from --report");
   report["mesh"] = {{"path", a.mesh}, {"triangles", surface.mesh.triangles.size()}};
   report["ratio"] = a.ratio;
   report["features"] = nlohmann::json::array();
@@ -119,6 +126,11 @@ Command add_features_command(CLI::App& app) {
                   "stop a side's sweep when its front is longer than this times the loop")
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
+  sub->add_option("--engine", args->engine,
+                  "the loops' engine (without --report): hantun (persistence on a volume "
+                  "complex) or linking (the exact linking form, no volume complex)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hantun", "linking"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_features(*args); }};
 }

@@ -20,7 +20,7 @@
 namespace {
 
 struct SimplifyArgs {
-  std::string mesh, output, json, method = "surgery";
+  std::string mesh, output, json, method = "surgery", engine = "hantun";
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
@@ -61,6 +61,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (a.max_relative_length >= 0)
     options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
   options.hantun.threads = a.threads;
+  options.engine = parse_engine(a.engine);
   options.offset = a.offset;
   options.surface_loops = a.surface_loops;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
@@ -87,6 +88,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json report;
     report["tool"] = tool_json();
+  report["tool"]["engine"] = a.engine;
     report["input"] = {{"path", a.mesh},
                        {"vertices", surface.mesh.vertices.size()},
                        {"triangles", surface.mesh.triangles.size()},
@@ -177,6 +179,11 @@ Command add_simplify_command(CLI::App& app) {
                   "its nearest neighbour (then a quarter of it, if that fails)")
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
+  sub->add_option("--engine", args->engine,
+                  "the engine that finds the loops of each round: hantun (persistence on a "
+                  "volume complex) or linking (the exact linking form, no volume complex)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hantun", "linking"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_simplify(*args); }};
 }

@@ -581,7 +581,11 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
   // When that fails too, or TetGen cannot build the volume complex of a surface made by
   // earlier rounds, the round uses loops found on the surface alone (surface_candidates).
   enum Fallback { kNone, kUnshortened, kVolume, kSurface };
-  static const char* const kSource[] = {"hantun", "hantun-unshortened", "hantun", "surface"};
+  static const char* const kHantunSource[] = {"hantun", "hantun-unshortened", "hantun", "surface"};
+  static const char* const kLinkingSource[] = {"linking", "linking-unshortened", "linking",
+                                               "surface"};
+  const char* const* const kSource =
+      options.engine == Engine::Linking ? kLinkingSource : kHantunSource;
   int fallback = kNone;
   bool used_volume = false;
   for (int round = 1; round <= options.max_rounds; ++round) {
@@ -597,7 +601,16 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     LoopSet loops;
     if (fallback != kSurface) {
       try {
-        loops = compute_loops_hantun(current, name, hantun);
+        if (options.engine == Engine::Linking) {
+          LinkingOptions lo = options.linking;
+          lo.threads = hantun.threads;
+          lo.shorten = hantun.shorten;
+          lo.progress = hantun.progress;
+          lo.hantun = hantun;
+          loops = compute_loops_linking(current, name, lo);
+        } else {
+          loops = compute_loops_hantun(current, name, hantun);
+        }
       } catch (const Error& e) {
         // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
         // go on with loops found on the surface alone.

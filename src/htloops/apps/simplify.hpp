@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "htloops/linking/engine.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/loops/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -45,7 +46,10 @@ struct SimplifyOptions {
   // their side's faces; the two caps are as far apart.
   double offset = 0.2;
   int max_rounds = 200;
-  HantunOptions hantun;  // loops are recomputed after each round of removals
+  // The engine that recomputes the loops after each round of removals.
+  Engine engine = Engine::Hantun;
+  HantunOptions hantun;    // (also the linking engine's fallback)
+  LinkingOptions linking;
   std::function<void(const std::string&)> progress;
 };
 

@@ -675,7 +675,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   t0 = Clock::now();
   const int per_loop = g <= 16 ? 8 : 4;
   std::int64_t refine_budget = static_cast<std::int64_t>(std::max(kRootBudget, 4.0 * nv));
-  for (int round = 0; round < 8 && refine_budget > 0; ++round) {
+  for (int round = 0; options.refine && round < 8 && refine_budget > 0; ++round) {
     // (vertex ids are still local)
     refine_budget -= solver.add_roots(
         roots_near(mesh, solver.graph(), loops, per_loop, g <= 16 ? 24 : 0), refine_budget);
@@ -710,6 +710,22 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 }
 
 }  // namespace
+
+const char* engine_name(Engine e) { return e == Engine::Linking ? "linking" : "hantun"; }
+
+Engine parse_engine(const std::string& name) {
+  if (name == "hantun") return Engine::Hantun;
+  if (name == "linking") return Engine::Linking;
+  throw Error(ErrorKind::Usage, "unknown engine '" + name + "' (hantun or linking)");
+}
+
+LoopSet compute_loops(const Surface& surface, const std::string& name,
+                      const EngineOptions& options) {
+  if (options.engine == Engine::Hantun) return compute_loops_hantun(surface, name, options.hantun);
+  LinkingOptions lo = options.linking;
+  lo.hantun = options.hantun;
+  return compute_loops_linking(surface, name, lo);
+}
 
 LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
                               const LinkingOptions& options) {

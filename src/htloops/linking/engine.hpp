@@ -22,7 +22,11 @@ namespace htloops {
 struct LinkingOptions {
   int threads = 2;       // roots and shortening in parallel; the result is the same for any
   bool shorten = true;   // shorten every loop within its class (loops/shorten.hpp)
-  int roots = 0;         // candidate roots per component; 0: 8 + 2g, at most 64
+  // Candidate roots per component with whole trees; 0: as a work budget allows (design.md).
+  int roots = 0;
+  // Roots on and near the loops found, then select again (off: any basis will do, as for
+  // classification).
+  bool refine = true;
   // For a component whose certificate fails (and --engine linking's fallback).
   HantunOptions hantun;
   std::function<void(const std::string&)> progress;
@@ -30,5 +34,19 @@ struct LinkingOptions {
 
 LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
                               const LinkingOptions& options = {});
+
+// The engines that find loops on any closed surface, behind one call.
+enum class Engine { Hantun, Linking };
+const char* engine_name(Engine e);
+Engine parse_engine(const std::string& name);  // "hantun" or "linking"; else Error(Usage)
+
+struct EngineOptions {
+  Engine engine = Engine::Hantun;
+  HantunOptions hantun;    // also the linking engine's fallback
+  LinkingOptions linking;  // its `hantun` is taken from above
+};
+
+LoopSet compute_loops(const Surface& surface, const std::string& name,
+                      const EngineOptions& options);
 
 }  // namespace htloops
