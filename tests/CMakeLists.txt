@@ -20,6 +20,14 @@ foreach(mesh ${REFEREE_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_referee.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/linking-out)
 endforeach()
+# A generated surface of genus 529 (a plate with 23 x 23 square holes), exact lattice
+# coordinates and jittered.
+add_test(NAME linking.plate_genus529
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 23
+                 ${CMAKE_BINARY_DIR}/linking-out)
+add_test(NAME linking.plate_genus529_jittered
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 23
+                 ${CMAKE_BINARY_DIR}/linking-out 0.02)
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
