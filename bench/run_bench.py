@@ -57,6 +57,7 @@ def run_one(htloops, mesh, out_dir, extra, referee, timeout, tag=""):
         return row
     j = json.load(open(report))
     row["faces"] = j["mesh"]["triangles"]
+    row["vertices"] = j["mesh"]["vertices"]
     row["genus"] = j["genus"]
     stages = {}
     for c in j["components"]:
@@ -85,12 +86,15 @@ def run_one(htloops, mesh, out_dir, extra, referee, timeout, tag=""):
     return row
 
 
-def greedy_reference(mesh, report, timeout):
-    """The greedy reference's total (handles + tunnels) / diagonal, or why there is none."""
+def greedy_reference(mesh, report, timeout, vertices):
+    """The greedy reference's total (handles + tunnels) / diagonal, or why there is none:
+    over every root up to 6000 vertices, else 1500 seeded random roots (its run time grows
+    as vertices x roots)."""
     tool = os.path.join(ROOT, "..", "shared", "tools", "greedy_reference.py")
     out = report + ".greedy.json"
+    roots = [] if vertices <= 6000 else ["--roots", "1500"]
     try:
-        r = subprocess.run(["/usr/bin/python3", tool, mesh, report, "--json", out],
+        r = subprocess.run(["/usr/bin/python3", tool, mesh, report, "--json", out] + roots,
                            capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return "timed out"
@@ -98,7 +102,8 @@ def greedy_reference(mesh, report, timeout):
         last = (r.stderr.strip() or r.stdout.strip() or "failed").splitlines()[-1]
         return "n/a: " + last[:60]
     line = r.stdout.strip().splitlines()[-1]
-    return line.split("greedy ")[-1].split(" ")[0] if "greedy " in line else line
+    value = line.split("greedy ")[-1].split(" ")[0] if "greedy " in line else line
+    return value + ("" if not roots else " (1500 roots)")
 
 
 def simplify_one(htloops, mesh, out_dir, flags, timeout):
