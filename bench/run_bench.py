@@ -194,7 +194,7 @@ def main():
                     if a.reference:
                         if reference is None:
                             reference = greedy_reference(os.path.join(a.data, m), row["report"],
-                                                         a.timeout)
+                                                         a.timeout, row["vertices"])
                         cells.append(reference)
                     for vname, flags in variants:
                         v = run_one(a.htloops, os.path.join(a.data, m), out_dir, a.extra + flags,

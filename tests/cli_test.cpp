@@ -208,7 +208,7 @@ TEST(Cli, HugePagesChangeNoResult) {
 TEST(Cli, DelaunayRecoveryOptionReachesTetGen) {
   const fs::path d = scratch();
   const std::string mesh = data("good/vhacd__casting.off");
-  const CliRun def = run("loops -q " + mesh + " --json " + (d / "auto.json").string());
+  const CliRun def = run("loops -q --engine hantun " + mesh + " --json " + (d / "auto.json").string());
   const CliRun never = run("loops -q " + mesh + " --tetgen-delaunay-recovery never --json " +
                            (d / "never.json").string());
   ASSERT_EQ(def.code, 0) << def.err;
@@ -665,11 +665,12 @@ TEST(Options, VersionComesFromCMakeAndIsInEveryReport) {
 TEST(Options, HelpShowsDefaults) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
       {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:NONNEGATIVE=1800",
-                 "--geodesic-max-radius FLOAT:POSITIVE=0.25", "--engine TEXT:{hantun,dls}=hantun"}},
+                 "--geodesic-max-radius FLOAT:POSITIVE=0.25",
+                 "--engine TEXT:{hantun,linking,dls}=linking"}},
       {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:-1 OR NONNEGATIVE=-1",
                     "--method TEXT:{surgery,volume}=surgery"}},
       {"features", {"--threads INT:1..256=2", "--ratio FLOAT:POSITIVE=1.2"}},
-      {"classify", {"--threads INT:1..256=2", "--engine TEXT:{exact,dls}=exact"}},
+      {"classify", {"--threads INT:1..256=2", "--engine TEXT:{exact,linking,dls}=exact"}},
       {"render", {"--size TEXT=1200x900", "--loops TEXT:{all,handles,tunnels}=all"}},
   };
   for (const auto& [sub, shown] : helps) {
@@ -747,6 +748,44 @@ TEST(Cli, LinkingEngineInEverySubcommand) {
 
   r = run("loops " + mesh + " --engine nonsense -q");
   EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// The linking engine's loops do not depend on the thread count (a CAD part with coplanar
+// faces and hundreds of roots in two phases).
+TEST(Cli, LinkingEngineSameLoopsForAnyThreadCount) {
+  const fs::path d = scratch();
+  const std::string mesh = data("good/trimesh__fixed_top.ply");
+  std::vector<nlohmann::json> loops;
+  for (const std::string threads : {"1", "2", "3"}) {
+    const std::string json = (d / ("t" + threads + ".json")).string();
+    const CliRun r = run("loops " + mesh + " --engine linking -q --threads " + threads +
+                         " --json " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    loops.push_back(nlohmann::json::parse(slurp(json))["loops"]);
+  }
+  EXPECT_EQ(loops[0], loops[1]);
+  EXPECT_EQ(loops[0], loops[2]);
+  EXPECT_EQ(loops[0].size(), 14u);
+}
+
+// Without --engine, one of HanTun's own options selects HanTun.
+TEST(Cli, HantunOptionsSelectHantun) {
+  const fs::path d = scratch();
+  const std::string mesh = data("good/cfwen__eight.off");
+  CliRun r = run("loops " + mesh + " -q --json " + (d / "a.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "a.json"))["tool"]["engine"], "linking");
+  r = run("loops " + mesh + " --no-geodesic --json " + (d / "b.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "b.json"))["tool"]["engine"], "hantun");
+  EXPECT_NE(r.err.find("--no-geodesic is an option of the HanTun engine"), std::string::npos) << r.err;
+  r = run("loops " + mesh + " --engine linking --no-geodesic -q --json " + (d / "c.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "c.json"))["tool"]["engine"], "linking");
 }
 
 }  // namespace

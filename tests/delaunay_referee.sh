@@ -54,11 +54,11 @@ for case in torus:40 genus3:50 two_tori:70; do
   fi
 done
 
-# The default (auto) tries the Delaunay path on meshes: quietly taken on a Delaunay surface,
+# HanTun's default (auto) tries the Delaunay path on meshes: quietly taken on a Delaunay surface,
 # quietly (with -q) refused on the shared mesh, the reason in the report.
 for m in "$out/torus.ply" "$shared_mesh"; do
   j=$out/auto.$(basename "$m").json
-  if ! "$htloops" loops "$m" -q --json "$j" > /dev/null 2> "$out/auto.err" || [[ -s $out/auto.err ]]; then
+  if ! "$htloops" loops "$m" -q --engine hantun --json "$j" > /dev/null 2> "$out/auto.err" || [[ -s $out/auto.err ]]; then
     echo "FAIL auto $m: $(cat "$out/auto.err")"; fail=1; continue
   fi
   got=$(methods "$j")

@@ -20,26 +20,22 @@ for c in r["components"]:
 PY
 referee=$(dirname "$0")/../../shared/tools/verify_loops.py
 /usr/bin/python3 "$referee" "$mesh" "$out/$name.json" --quiet
-"$htloops" classify "$mesh" "$out/$name.json" --json "$out/$name.classified.json" -q >/dev/null
-/usr/bin/python3 - "$out/$name.json" "$out/$name.classified.json" <<'PY'
+# Every loop of GIVEN (a report) has the kind the classification FOUND gives it.
+same_kinds() {
+  /usr/bin/python3 - "$@" <<'PY'
 import json, sys
 given = json.load(open(sys.argv[1]))["loops"]
 found = json.load(open(sys.argv[2]))["loops"]
 assert len(given) == len(found), (len(given), len(found))
 bad = [i for i, (g, f) in enumerate(zip(given, found)) if g["kind"] != f["kind"]]
-assert not bad, "loops classified otherwise by the volume method: %s" % bad
-print("classify: %d loops, all agree" % len(given))
+assert not bad, "%s: loops classified otherwise: %s" % (sys.argv[3], bad)
+print("%s: %d loops, all agree" % (sys.argv[3], len(given)))
 PY
+}
+"$htloops" classify "$mesh" "$out/$name.json" --json "$out/$name.classified.json" -q >/dev/null
+same_kinds "$out/$name.json" "$out/$name.classified.json" "linking loops, classified by the volume method"
 # And the other way: HanTun's loops (the paper's, fastest settings) classified by the
 # linking form.
 "$htloops" loops "$mesh" --engine hantun --no-geodesic --no-shorten --json "$out/$name.hantun.json" -q >/dev/null
 "$htloops" classify "$mesh" "$out/$name.hantun.json" --engine linking --json "$out/$name.hantun.classified.json" -q >/dev/null
-/usr/bin/python3 - "$out/$name.hantun.json" "$out/$name.hantun.classified.json" <<'PY'
-import json, sys
-given = json.load(open(sys.argv[1]))["loops"]
-found = json.load(open(sys.argv[2]))["loops"]
-assert len(given) == len(found), (len(given), len(found))
-bad = [i for i, (g, f) in enumerate(zip(given, found)) if g["kind"] != f["kind"]]
-assert not bad, "HanTun loops classified otherwise by the linking form: %s" % bad
-print("classify --engine linking: %d HanTun loops, all agree" % len(given))
-PY
+same_kinds "$out/$name.hantun.json" "$out/$name.hantun.classified.json" "HanTun loops, classified by the linking form"

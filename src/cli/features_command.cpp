@@ -23,7 +23,7 @@ namespace {
 struct FeaturesArgs {
   std::string mesh, output, report, json;
   double ratio = 1.2;
-  std::string engine = "hantun";
+  std::string engine = htloops::engine_name(htloops::kDefaultEngine);
   int threads = 2;
   bool quiet = false;
 };

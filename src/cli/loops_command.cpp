@@ -65,8 +65,11 @@ struct LoopsArgs {
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
-  std::string engine = "hantun";
+  std::string engine = htloops::engine_name(htloops::kDefaultEngine);
   int linking_roots = 0;
+  // Options only HanTun has: given without --engine, they select it.
+  std::vector<const CLI::Option*> hantun_only;
+  const CLI::Option* engine_option = nullptr;
   std::string dls_collapse = "geodesic";
 };
 
@@ -210,11 +213,19 @@ int run_loops(const LoopsArgs& a) {
       if (how == "grid" || prefer_grid_volume(grid, m)) return build_volume_grid(grid, m, name);
       return build_volume_tetgen(m.points, m.triangles, name, volume_options, &m.global_vertex);
     };
+  std::string engine = a.engine;
+  if (a.engine_option && a.engine_option->count() == 0)
+    for (const CLI::Option* o : a.hantun_only)
+      if (o->count() > 0) {
+        engine = "hantun";
+        progress(o->get_name() + " is an option of the HanTun engine: using --engine hantun");
+        break;
+      }
   t = Clock::now();
   LoopSet loops;
-  if (a.engine == "dls") {
+  if (engine == "dls") {
     loops = dls::compute_loops_dls(surface, a.mesh, dls_collapse_order(a.dls_collapse));
-  } else if (a.engine == "linking") {
+  } else if (engine == "linking") {
     LinkingOptions lo;
     lo.threads = a.threads;
     lo.shorten = !a.no_shorten;
@@ -225,7 +236,7 @@ int run_loops(const LoopsArgs& a) {
   } else {
     loops = compute_loops_hantun(surface, a.mesh, options);
   }
-  info.engine = a.engine;
+  info.engine = engine;
   info.seconds["loops"] = since(t);
   for (const ComponentLoops& c : loops.components)
     if (!c.notes.empty())
@@ -304,10 +315,12 @@ Command add_loops_command(CLI::App& app) {
                     "write a picture of the loops (.png, as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads")->check(cli_options::thread_count());
   loops->add_option("--engine", la.engine,
-                    "hantun (default, any surface: persistence on a volume complex), linking "
-                    "(any surface, no volume complex: the exact linking form of surface "
-                    "cycles; a component whose certificate fails goes to hantun) or dls "
+                    "linking (any surface, no volume complex: the exact linking form of "
+                    "surface cycles; a component whose certificate fails goes to hantun), "
+                    "hantun (any surface: persistence on a volume complex, the paper's method; "
+                    "chosen when one of its own options is given without --engine) or dls "
                     "(linking with core graphs; graph-retractable surfaces)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"hantun", "linking", "dls"}));
   loops->add_option("--linking-roots", la.linking_roots,
                     "linking: roots of candidate loops per component (0: automatic)")
@@ -351,5 +364,11 @@ Command add_loops_command(CLI::App& app) {
       ->capture_default_str()
       ->check(cli_options::non_negative());
   loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
+  for (const char* name : {"--volume-complex", "--delaunay", "--tetgen-timeout", "--no-perturb",
+                           "--tetgen-delaunay-recovery", "--no-geodesic",
+                           "--no-first-surface-loop", "--geodesic-max-radius",
+                           "--geodesic-budget"})
+    la.hantun_only.push_back(loops->get_option(name));
+  la.engine_option = loops->get_option("--engine");
   return {loops, [args] { return run_loops(*args); }};
 }

@@ -19,6 +19,7 @@
 #include "htloops/loops/surface_homology.hpp"
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/self_intersections.hpp"
 
 namespace htloops {
 namespace {
@@ -601,12 +602,7 @@ constexpr double kRootBudget = 1.5e6;
 ComponentLoops run_component(const Surface& surface, Index c, const std::string& name,
                              const LinkingOptions& options) {
   const SurfaceComponent& sc = surface.components[c];
-  ComponentLoops out;
-  out.component = c;
-  out.genus = sc.genus;
-  out.vertices = static_cast<Index>(sc.vertices.size());
-  out.edges = sc.num_edges;
-  out.triangles = static_cast<Index>(sc.triangles.size());
+  ComponentLoops out = component_counts(sc, c);
   if (sc.genus == 0) return out;
   const std::string cname = name + " (component " + std::to_string(c) + ")";
   auto say = [&](const std::string& s) {
@@ -624,6 +620,39 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       te = {te[2], te[1], te[0]};
     }
   }
+  // The linking form is that of an embedded surface: check it, exactly (CGAL), on a second
+  // thread while the loops are found (TetGen finds intersections for HanTun).
+  std::vector<std::pair<Index, Index>> crossing;
+  double check_seconds = 0;
+  auto check_embedded = [&] {
+    const auto tc = Clock::now();
+    crossing = self_intersecting_pairs(mesh.points, mesh.triangles, 1);
+    check_seconds = since(tc);
+  };
+  std::thread checker;
+  if (options.threads > 1)
+    checker = std::thread(check_embedded);
+  else
+    check_embedded();
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{checker};
+  auto refuse_if_not_embedded = [&] {
+    if (checker.joinable()) checker.join();
+    out.seconds["self-intersection-test"] = check_seconds;
+    if (crossing.empty()) return;
+    auto at = [&](Index t) {
+      const Triangle& f = mesh.triangles[t];
+      return std::to_string(mesh.global_vertex[f[0]]) + " " + std::to_string(mesh.global_vertex[f[1]]) +
+             " " + std::to_string(mesh.global_vertex[f[2]]);
+    };
+    throw Error(ErrorKind::SelfIntersection,
+                cname + ": surface intersects itself: the triangles at vertices " +
+                    at(crossing[0].first) + " and " + at(crossing[0].second) + " intersect");
+  };
   ComponentSolver solver(mesh, options, cname);
   out.seconds["surface"] = since(t0);
 
@@ -651,6 +680,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   const bool certified = solver.certify(out.linking);
   out.seconds["linking-form"] = since(t0);
   if (!certified) {
+    refuse_if_not_embedded();
     const LinkingSummary& ls = out.linking;
     std::string why = std::string(ls.form_matches ? "" : "V + V^T differs from the intersection "
                                                          "form; ") +
@@ -675,7 +705,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // stands (both are bases of the same space).
   t0 = Clock::now();
   const int per_loop = g <= 16 ? 8 : 4;
-  std::int64_t refine_budget = static_cast<std::int64_t>(std::max(kRootBudget, 4.0 * nv));
+  // Work for the refinement's trees: the spread roots' budget, 4 trees of the whole
+  // surface, or 20000 settled vertices per loop, whichever is most (a high genus has many
+  // short loops, each with small balls).
+  std::int64_t refine_budget =
+      static_cast<std::int64_t>(std::max({kRootBudget, 4.0 * nv, 2e4 * 2 * g}));
   for (int round = 0; options.refine && round < 8 && refine_budget > 0; ++round) {
     // (vertex ids are still local)
     refine_budget -= solver.add_roots(
@@ -703,6 +737,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   std::stable_sort(loops.begin(), loops.end(), [](const Loop& a, const Loop& b) {
     return a.kind != b.kind ? a.kind < b.kind : a.length < b.length;
   });
+  refuse_if_not_embedded();
   for (Loop& l : loops)
     for (Index& v : l.vertices) v = mesh.global_vertex[v];
   out.loops = std::move(loops);

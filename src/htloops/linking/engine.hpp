@@ -37,11 +37,14 @@ LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
 
 // The engines that find loops on any closed surface, behind one call.
 enum class Engine { Hantun, Linking };
+// The library's default for `htloops loops` and `features` (docs/design.md, "The linking
+// engine": it passes the referee on every shared mesh, its loops are no longer, it is faster).
+constexpr Engine kDefaultEngine = Engine::Linking;
 const char* engine_name(Engine e);
 Engine parse_engine(const std::string& name);  // "hantun" or "linking"; else Error(Usage)
 
 struct EngineOptions {
-  Engine engine = Engine::Hantun;
+  Engine engine = kDefaultEngine;
   HantunOptions hantun;    // also the linking engine's fallback
   LinkingOptions linking;  // its `hantun` is taken from above
 };

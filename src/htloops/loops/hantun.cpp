@@ -32,12 +32,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 ComponentLoops run_component(const Surface& surface, Index c, const std::string& name,
                              const HantunOptions& options) {
   const SurfaceComponent& sc = surface.components[c];
-  ComponentLoops out;
-  out.component = c;
-  out.genus = sc.genus;
-  out.vertices = static_cast<Index>(sc.vertices.size());
-  out.edges = sc.num_edges;
-  out.triangles = static_cast<Index>(sc.triangles.size());
+  ComponentLoops out = component_counts(sc, c);
   if (sc.genus == 0) return out;
   const std::string cname = name + " (component " + std::to_string(c) + ")";
   auto say = [&](const std::string& s) {
@@ -340,6 +335,16 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 }
 
 }  // namespace
+
+ComponentLoops component_counts(const SurfaceComponent& sc, Index c) {
+  ComponentLoops out;
+  out.component = c;
+  out.genus = sc.genus;
+  out.vertices = static_cast<Index>(sc.vertices.size());
+  out.edges = sc.num_edges;
+  out.triangles = static_cast<Index>(sc.triangles.size());
+  return out;
+}
 
 std::vector<Loop> LoopSet::all_loops() const {
   std::vector<Loop> all;

@@ -59,6 +59,10 @@ struct ComponentLoops {
   std::vector<Loop> loops;
 };
 
+// The counts of component c of a validated surface, with no loops yet (every engine's start).
+struct SurfaceComponent;
+ComponentLoops component_counts(const SurfaceComponent& sc, Index c);
+
 struct LoopSet {
   std::vector<ComponentLoops> components;
   std::vector<Loop> all_loops() const;
