@@ -789,3 +789,22 @@ TEST(Cli, HantunOptionsSelectHantun) {
 }
 
 }  // namespace
+
+namespace {
+
+// The README's example output is the program's own (the first two lines of the summary of
+// the bundled example, as scripts/example.sh runs it).
+TEST(Cli, ReadmeExampleOutputIsTheProgramsOwn) {
+  const fs::path d = scratch();
+  const std::string cmd = std::string("cd ") + HTLOOPS_SOURCE_DIR + " && " + HTLOOPS_BINARY +
+                          " loops examples/eight.off -q >" + (d / "example.out").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string out = slurp(d / "example.out");
+  const std::string readme = slurp(fs::path(HTLOOPS_SOURCE_DIR) / "README.md");
+  std::istringstream lines_of(out);
+  std::string line;
+  for (int i = 0; i < 2 && std::getline(lines_of, line); ++i)
+    EXPECT_NE(readme.find(line), std::string::npos) << "README.md lacks: " << line;
+}
+
+}  // namespace
