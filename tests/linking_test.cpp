@@ -254,6 +254,22 @@ TEST(LinkingEngine, SameHandleAndTunnelSpacesAsHantun) {
   }
 }
 
+// A component whose certificate fails is computed by HanTun, and the summary says why.
+TEST(LinkingEngine, FailedCertificateFallsBackToHantun) {
+  const Surface s = validate_surface(testing::make_torus(24, 10), "torus");
+  LinkingOptions o;
+  o.fail_certificates = true;
+  const LoopSet lk = compute_loops_linking(s, "torus", o);
+  ASSERT_EQ(lk.components.size(), 1u);
+  const ComponentLoops& c = lk.components[0];
+  EXPECT_TRUE(c.linking.used);
+  EXPECT_FALSE(c.linking.certified);
+  EXPECT_FALSE(c.linking.fallback.empty());
+  EXPECT_FALSE(c.volume_method.empty());  // HanTun built a volume complex
+  EXPECT_NE(c.volume_method, "none (linking form)");
+  expect_same_spaces(s, lk, compute_loops_hantun(s, "torus"));
+}
+
 TEST(LinkingEngine, SameLoopsForAnyThreadCount) {
   const Surface s = validate_surface(cube_ring(), "ring");
   LinkingOptions one, two;

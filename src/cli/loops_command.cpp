@@ -239,6 +239,11 @@ int run_loops(const LoopsArgs& a) {
   info.engine = engine;
   info.seconds["loops"] = since(t);
   for (const ComponentLoops& c : loops.components)
+    if (!c.linking.fallback.empty())
+      std::cerr << "htloops: warning: component " << c.component
+                << ": the linking form's certificate failed (" << c.linking.fallback
+                << "); its loops are HanTun's\n";
+  for (const ComponentLoops& c : loops.components)
     if (!c.notes.empty())
       std::cerr << "htloops: warning: component " << c.component << " needed "
                 << c.volume_method << " after " << c.notes.size()

@@ -591,7 +591,8 @@ bool wound_outward(const ComponentMesh& m) {
             M(a[2]) * (M(b[0]) * M(c[1]) - M(b[1]) * M(c[0]));
   }
   if (exact.sign() == 0)
-    throw Error(ErrorKind::DegenerateFaces, "the component encloses no volume (flat)");
+    throw Error(ErrorKind::SelfIntersection,
+                "encloses no volume (a flat surface: its sides touch, so it is not embedded)");
   return exact.sign() > 0;
 }
 
@@ -613,7 +614,13 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   auto t0 = Clock::now();
   ComponentMesh mesh = extract_component(surface, c);
   // The push-off goes to the side the triangles' normals point to: make that the outside.
-  if (!wound_outward(mesh)) {
+  bool outward = true;
+  try {
+    outward = wound_outward(mesh);
+  } catch (const Error& e) {
+    throw Error(e.kind(), cname + ": " + e.what());
+  }
+  if (!outward) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
       auto& te = mesh.triangle_edges[t];  // (v0v2, v2v1, v1v0) after the swap
@@ -677,7 +684,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   t0 = Clock::now();
   out.linking.used = true;
-  const bool certified = solver.certify(out.linking);
+  bool certified = solver.certify(out.linking);
+  if (options.fail_certificates) certified = out.linking.certified = false;
   out.seconds["linking-form"] = since(t0);
   if (!certified) {
     refuse_if_not_embedded();

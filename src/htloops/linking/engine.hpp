@@ -27,6 +27,8 @@ struct LinkingOptions {
   // Roots on and near the loops found, then select again (off: any basis will do, as for
   // classification).
   bool refine = true;
+  // For tests of the fallback only: treat every certificate as failed.
+  bool fail_certificates = false;
   // For a component whose certificate fails (and --engine linking's fallback).
   HantunOptions hantun;
   std::function<void(const std::string&)> progress;
