@@ -773,10 +773,8 @@ LoopSet compute_loops(const Surface& surface, const std::string& name,
 
 LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
                               const LinkingOptions& options) {
-  LoopSet set;
-  for (Index c = 0; c < static_cast<Index>(surface.components.size()); ++c)
-    set.components.push_back(run_component(surface, c, name, options));
-  return set;
+  return each_component(static_cast<Index>(surface.components.size()),
+                        [&](Index c) { return run_component(surface, c, name, options); });
 }
 
 }  // namespace htloops

@@ -357,12 +357,16 @@ ComponentLoops compute_component_hantun(const Surface& surface, Index component,
   return run_component(surface, component, name, options);
 }
 
+LoopSet each_component(Index count, const std::function<ComponentLoops(Index)>& one) {
+  LoopSet set;
+  for (Index c = 0; c < count; ++c) set.components.push_back(one(c));
+  return set;
+}
+
 LoopSet compute_loops_hantun(const Surface& surface, const std::string& name,
                              const HantunOptions& options) {
-  LoopSet set;
-  for (Index c = 0; c < static_cast<Index>(surface.components.size()); ++c)
-    set.components.push_back(run_component(surface, c, name, options));
-  return set;
+  return each_component(static_cast<Index>(surface.components.size()),
+                        [&](Index c) { return run_component(surface, c, name, options); });
 }
 
 }  // namespace htloops

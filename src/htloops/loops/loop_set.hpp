@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -67,5 +68,8 @@ struct LoopSet {
   std::vector<ComponentLoops> components;
   std::vector<Loop> all_loops() const;
 };
+
+// The loops of components 0 .. count-1, each by `one` (an engine's per-component run).
+LoopSet each_component(Index count, const std::function<ComponentLoops(Index)>& one);
 
 }  // namespace htloops
