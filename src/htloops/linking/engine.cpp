@@ -666,14 +666,14 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // Candidates from spread roots with whole trees.
   t0 = Clock::now();
   // As many whole trees as fit in a budget of settled vertices (small meshes: hundreds of
-  // roots, the greedy over nearly all of Erickson-Whittlesey's candidates) and 32 per
+  // roots, the greedy over nearly all of Erickson-Whittlesey's candidates) and 64 per
   // handle (a genus-1 mesh needs no more), at least 8 + 2g up to 64.
   const Index nv = mesh.num_vertices();
   const int k = options.roots > 0
                     ? options.roots
                     : static_cast<int>(std::clamp<double>(
                           std::min<double>(kRootBudget / std::max<Index>(1, nv) / ((2 * g + 63) / 64),
-                                           32.0 * (g + 1)),
+                                           64.0 * (g + 1)),
                           std::min(64, 8 + 2 * g), 1024));
   std::vector<Root> spread;
   for (Index v : spread_roots(mesh, k)) spread.push_back({v, kInfinity});
