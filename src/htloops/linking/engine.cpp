@@ -270,6 +270,7 @@ class ComponentSolver {
         g_(mesh.genus), n_(2 * mesh.genus), words_(homology_.words()),
         threads_(std::max(1, options.threads)), fingerprints_(homology_.edge_fingerprints()) {
     for (int t = 0; t < threads_; ++t) search_.push_back(std::make_unique<TreeSearch>(m_, graph_));
+    local_.resize(threads_);
   }
 
   const SurfaceHomology& homology() const { return homology_; }
@@ -288,20 +289,21 @@ class ComponentSolver {
       const size_t e = std::min(fresh.size(), b + kBatch);
       const int base = static_cast<int>(roots_.size());
       roots_.insert(roots_.end(), fresh.begin() + b, fresh.begin() + e);
-      std::vector<std::unordered_map<std::uint64_t, Candidate>> per(e - b);
       std::vector<std::int64_t> work(e - b, 0);
+      // Each thread keeps its own shortest per class; the shortest of those is the same
+      // whichever thread saw which root (candidates are totally ordered).
       parallel_for(threads_, e - b, [&](size_t i, int t) {
         work[i] = search_[t]->run(fresh[b + i]);
-        search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), per[i]);
+        search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), local_[t]);
       });
       for (std::int64_t w : work) spent += w;
-      for (auto& m : per) {
-        for (auto& [key, cand] : m) {
-          auto [it, fresh_key] = best_.try_emplace(key);
-          if (fresh_key || cand < it->second) it->second = std::move(cand);
-        }
-        m.clear();
+    }
+    for (auto& m : local_) {
+      for (auto& [key, cand] : m) {
+        auto [it, fresh_key] = best_.try_emplace(key);
+        if (fresh_key || cand < it->second) it->second = std::move(cand);
       }
+      m.clear();
     }
     pool_.clear();
     for (auto& [key, cand] : best_) pool_.push_back(cand);
@@ -482,6 +484,7 @@ class ComponentSolver {
   std::vector<std::unique_ptr<TreeSearch>> search_;  // one per thread
   std::vector<Root> roots_;
   std::unordered_map<std::uint64_t, Candidate> best_;  // by class fingerprint
+  std::vector<std::unordered_map<std::uint64_t, Candidate>> local_;  // per thread, merged into best_
   std::vector<Candidate> pool_;  // best_ by length
   std::vector<Candidate> basis_;
   std::vector<std::vector<Index>> basis_cycles_;
@@ -713,11 +716,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // stands (both are bases of the same space).
   t0 = Clock::now();
   const int per_loop = g <= 16 ? 8 : 4;
-  // Work for the refinement's trees: the spread roots' budget, 4 trees of the whole
-  // surface, or 20000 settled vertices per loop, whichever is most (a high genus has many
+  // Work for the refinement's trees: a third of the spread roots' budget, 4 trees of the
+  // whole surface, or 20000 settled vertices per loop, whichever is most (a high genus has many
   // short loops, each with small balls).
   std::int64_t refine_budget =
-      static_cast<std::int64_t>(std::max({kRootBudget, 4.0 * nv, 2e4 * 2 * g}));
+      static_cast<std::int64_t>(std::max({kRootBudget / 3, 4.0 * nv, 2e4 * 2 * g}));
   for (int round = 0; options.refine && round < 8 && refine_budget > 0; ++round) {
     // (vertex ids are still local)
     refine_budget -= solver.add_roots(
