@@ -126,11 +126,7 @@ Command add_features_command(CLI::App& app) {
                   "stop a side's sweep when its front is longer than this times the loop")
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
-  sub->add_option("--engine", args->engine,
-                  "the loops' engine (without --report): hantun (persistence on a volume "
-                  "complex) or linking (the exact linking form, no volume complex)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hantun", "linking"}));
+  cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_features(*args); }};
 }

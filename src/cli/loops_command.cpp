@@ -225,16 +225,13 @@ int run_loops(const LoopsArgs& a) {
   LoopSet loops;
   if (engine == "dls") {
     loops = dls::compute_loops_dls(surface, a.mesh, dls_collapse_order(a.dls_collapse));
-  } else if (engine == "linking") {
-    LinkingOptions lo;
-    lo.threads = a.threads;
-    lo.shorten = !a.no_shorten;
-    lo.roots = a.linking_roots;
-    lo.hantun = options;
-    lo.progress = progress;
-    loops = compute_loops_linking(surface, a.mesh, lo);
   } else {
-    loops = compute_loops_hantun(surface, a.mesh, options);
+    EngineOptions eo{parse_engine(engine), options, {}};
+    eo.linking.threads = a.threads;
+    eo.linking.shorten = !a.no_shorten;
+    eo.linking.roots = a.linking_roots;
+    eo.linking.progress = progress;
+    loops = compute_loops(surface, a.mesh, eo);
   }
   info.engine = engine;
   info.seconds["loops"] = since(t);

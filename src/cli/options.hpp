@@ -82,4 +82,14 @@ inline void require_extension(const std::string& path, const std::string& option
                        path + ": " + option + " writes " + names + " files; name it so");
 }
 
+// --engine for a subcommand that finds loops with hantun or linking; `what` begins the help.
+inline CLI::Option* add_engine_option(CLI::App* sub, std::string& engine, const std::string& what) {
+  return sub
+      ->add_option("--engine", engine,
+                   what + ": hantun (persistence on a volume complex) or linking (the exact "
+                          "linking form, no volume complex)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hantun", "linking"}));
+}
+
 }  // namespace cli_options

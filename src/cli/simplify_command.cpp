@@ -179,11 +179,7 @@ Command add_simplify_command(CLI::App& app) {
                   "its nearest neighbour (then a quarter of it, if that fails)")
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
-  sub->add_option("--engine", args->engine,
-                  "the engine that finds the loops of each round: hantun (persistence on a "
-                  "volume complex) or linking (the exact linking form, no volume complex)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hantun", "linking"}));
+  cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   return {sub, [args] { return run_simplify(*args); }};
 }

@@ -601,16 +601,11 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
     LoopSet loops;
     if (fallback != kSurface) {
       try {
-        if (options.engine == Engine::Linking) {
-          LinkingOptions lo = options.linking;
-          lo.threads = hantun.threads;
-          lo.shorten = hantun.shorten;
-          lo.progress = hantun.progress;
-          lo.hantun = hantun;
-          loops = compute_loops_linking(current, name, lo);
-        } else {
-          loops = compute_loops_hantun(current, name, hantun);
-        }
+        EngineOptions engine{options.engine, hantun, options.linking};
+        engine.linking.threads = hantun.threads;
+        engine.linking.shorten = hantun.shorten;
+        engine.linking.progress = hantun.progress;
+        loops = compute_loops(current, name, engine);
       } catch (const Error& e) {
         // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
         // go on with loops found on the surface alone.

@@ -1,12 +1,10 @@
 #include "htloops/linking/engine.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <limits>
 #include <map>
 #include <unordered_map>
-#include <mutex>
 #include <thread>
 
 #include <CGAL/Mpzf.h>
@@ -20,6 +18,7 @@
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
+#include "htloops/util/parallel_for.hpp"
 
 namespace htloops {
 namespace {
@@ -59,18 +58,24 @@ class TreeSearch {
         reached_(m.num_vertices(), 0), done_(m.num_vertices(), 0) {}
 
   // Returns how many vertices it settled.
-  std::int64_t run(const Root& root) {
+  std::int64_t run(const Root& root) { return run(&root.vertex, 1, root.radius); }
+
+  // From several sources at once (a forest), up to `radius`.
+  std::int64_t run(const Index* sources, size_t count, double radius) {
     ++gen_;
     order_.clear();
     heap_.clear();
-    reach(root.vertex, 0, -1);
-    heap_.push_back({0.0, root.vertex});
+    for (size_t i = 0; i < count; ++i) {
+      reach(sources[i], 0, -1);
+      heap_.push_back({0.0, sources[i]});
+    }
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
     while (!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
       const auto [d, v] = heap_.back();
       heap_.pop_back();
       if (done_[v] == gen_ || d > dist_[v]) continue;
-      if (d > root.radius) break;
+      if (d > radius) break;
       done_[v] = gen_;
       order_.push_back(v);
       for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
@@ -87,6 +92,8 @@ class TreeSearch {
   }
 
   bool settled(Index v) const { return done_[v] == gen_; }
+  double dist(Index v) const { return dist_[v]; }  // of a settled vertex
+  const std::vector<Index>& order() const { return order_; }  // settled, in order
 
   // The loop of candidate edge e = (a, b): a up to the lowest common ancestor, down to b
   // (the walk closes with b -> a, which is e). Its class is the through-root loop's.
@@ -273,8 +280,8 @@ class ComponentSolver {
     local_.resize(threads_);
   }
 
-  const SurfaceHomology& homology() const { return homology_; }
-  const SurfaceGraph& graph() const { return graph_; }
+  // A tree search for the calling thread, outside add_roots and walks.
+  TreeSearch& search() { return *search_[0]; }
   int roots() const { return static_cast<int>(roots_.size()); }
   Index classes() const { return static_cast<Index>(best_.size()); }
 
@@ -454,26 +461,6 @@ class ComponentSolver {
     return cycle_to_walk(m_, homology_, edges);
   }
 
-  template <class F>
-  void parallel_for(int threads, size_t n, F&& f) {
-    std::atomic<size_t> next{0};
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    auto worker = [&](int t) {
-      try {
-        for (size_t i; (i = next.fetch_add(1)) < n;) f(i, t);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads && static_cast<size_t>(t) < n; ++t) pool.emplace_back(worker, t);
-    worker(0);
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-  }
-
   const ComponentMesh& m_;
   const LinkingOptions& o_;
   std::string cname_;
@@ -503,44 +490,22 @@ double total_length(const std::vector<Loop>& loops, LoopKind kind) {
 // passes through its own vertices, and it is near the loop found (a loop around a tube
 // slides along it to the tube's thinnest place). `on` evenly spaced vertices of the loop,
 // and `near` vertices of the band within a quarter of its length (farthest-point sampled).
-std::vector<Root> roots_near(const ComponentMesh& m, const SurfaceGraph& g,
+std::vector<Root> roots_near(const ComponentMesh& m, TreeSearch& search,
                              const std::vector<Loop>& loops, int on, int near) {
   std::vector<Root> roots;
   std::vector<std::vector<Root>> nearby(loops.size());
-  std::vector<double> dist(m.num_vertices(), kInfinity);
-  std::vector<Index> band;
   for (size_t li = 0; li < loops.size(); ++li) {
     const Loop& l = loops[li];
     const size_t n = l.vertices.size();
     const size_t k = std::min<size_t>(n, static_cast<size_t>(on));
     for (size_t i = 0; i < k; ++i) roots.push_back({l.vertices[i * n / k], l.length / 2});
     if (near <= 0) continue;
-    // The band: a Dijkstra from all of the loop's vertices up to a quarter of its length.
-    band.clear();
-    std::vector<std::pair<double, Index>> heap;
-    for (Index v : l.vertices) {
-      dist[v] = 0;
-      heap.push_back({0.0, v});
-    }
-    std::make_heap(heap.begin(), heap.end(), std::greater<>());
-    while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-      const auto [d, v] = heap.back();
-      heap.pop_back();
-      if (d > dist[v]) continue;
-      band.push_back(v);
-      for (Index k2 = g.begin[v]; k2 < g.begin[v + 1]; ++k2) {
-        const double nd = d + g.length[k2];
-        if (nd < dist[g.to[k2]] && nd <= l.length / 4) {
-          dist[g.to[k2]] = nd;
-          heap.push_back({nd, g.to[k2]});
-          std::push_heap(heap.begin(), heap.end(), std::greater<>());
-        }
-      }
-    }
+    // The band: the vertices within a quarter of the loop's length of it.
+    search.run(l.vertices.data(), l.vertices.size(), l.length / 4);
+    const std::vector<Index>& band = search.order();
     // Farthest-point sampling of the band by its distance to the loop and the picks.
     std::vector<double> spread(band.size());
-    for (size_t i = 0; i < band.size(); ++i) spread[i] = dist[band[i]];
+    for (size_t i = 0; i < band.size(); ++i) spread[i] = search.dist(band[i]);
     for (int pick = 0; pick < near && !band.empty(); ++pick) {
       size_t best = 0;
       for (size_t i = 1; i < band.size(); ++i)
@@ -554,7 +519,6 @@ std::vector<Root> roots_near(const ComponentMesh& m, const SurfaceGraph& g,
         spread[i] = std::min(spread[i], std::sqrt(dx * dx + dy * dy + dz * dz));
       }
     }
-    for (Index v : band) dist[v] = kInfinity;
   }
   // Then the band roots, the loops taking turns (a budget may stop the list).
   for (size_t pick = 0;; ++pick) {
@@ -624,11 +588,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     throw Error(e.kind(), cname + ": " + e.what());
   }
   if (!outward) {
-    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-      auto& te = mesh.triangle_edges[t];  // (v0v2, v2v1, v1v0) after the swap
-      te = {te[2], te[1], te[0]};
-    }
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+      reverse_winding(mesh.triangles[t], mesh.triangle_edges[t]);
   }
   // The linking form is that of an embedded surface: check it, exactly (CGAL), on a second
   // thread while the loops are found (TetGen finds intersections for HanTun).
@@ -724,7 +685,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   for (int round = 0; options.refine && round < 8 && refine_budget > 0; ++round) {
     // (vertex ids are still local)
     refine_budget -= solver.add_roots(
-        roots_near(mesh, solver.graph(), loops, per_loop, g <= 16 ? 24 : 0), refine_budget);
+        roots_near(mesh, solver.search(), loops, per_loop, g <= 16 ? 24 : 0), refine_budget);
     int completed_again = 0;
     std::vector<Loop> again = solver.loops(solver.select(completed_again));
     bool better = false;

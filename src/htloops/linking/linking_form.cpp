@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <thread>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/linking/symbolic.hpp"
+#include "htloops/util/parallel_for.hpp"
 
 namespace htloops::linking {
 namespace {
@@ -214,57 +214,37 @@ class FormBuilder {
   }
   const std::uint64_t* cls(Index u) const { return &c_[static_cast<size_t>(u) * words_]; }
 
+  // f(k) for k in [0, threads): job k takes the k-th of every `threads` items and its own
+  // accumulator, so the sums do not depend on which thread ran which job.
   template <class F>
   void run_threads(F&& f) {
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(threads_);
-    for (int t = 1; t < threads_; ++t)
-      pool.emplace_back([&, t] {
-        try {
-          f(t);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      });
-    try {
-      f(0);
-    } catch (...) {
-      errors[0] = std::current_exception();
-    }
-    for (auto& th : pool) th.join();
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    parallel_for(threads_, static_cast<size_t>(threads_),
+                 [&](size_t job, int) { f(static_cast<int>(job)); });
   }
 
-  // The face of edge e = (a, b), a < b, that holds the directed edge a -> b.
-  // Segments of p(e) near its endpoint w (the turn to w's point), into `segs`.
-  void path_near(Index e, Index w, std::vector<PushedPoint>& pts) const {
+  // Position in w's rotation (w an end of e = (a, b), a < b) of the face holding the
+  // directed edge a -> b: at a its corner has x = b; at b that face's corner has y = a, the
+  // one before the corner whose x is a.
+  Index face_position(Index e, Index w) const {
     const Index a = m_.edges[e][0], b = m_.edges[e][1];
-    // The face of e holding the directed edge a -> b, located in w's rotation: at a its
-    // corner has x = b; at b the same face's corner has y = a.
-    Index k;
-    if (w == a) {
-      k = pushoff_->position_of_x(a, b);
-    } else {
-      // corner at b of face (a, b, y) is (face, y, a): the one whose y is a.
-      const Index pa = pushoff_->position_of_x(b, a);  // face with b -> a (the other face)
-      k = (pa + pushoff_->degree(b) - 1) % pushoff_->degree(b);  // previous: its y is a
-    }
-    pushoff_->walk(w, k, pts);
+    if (w == a) return pushoff_->position_of_x(a, b);
+    const Index deg = pushoff_->degree(b);
+    return (pushoff_->position_of_x(b, a) + deg - 1) % deg;
+  }
+  // The turn of p(e) at its end w, to w's point.
+  void path_near(Index e, Index w, std::vector<PushedPoint>& pts) const {
+    pushoff_->walk(w, face_position(e, w), pts);
   }
   // The middle segment of p(e): in the face holding a -> b, from near a to near b.
   std::array<PushedPoint, 2> middle(Index e) const {
     const Index a = m_.edges[e][0], b = m_.edges[e][1];
-    const Index ka = pushoff_->position_of_x(a, b);
-    const Index pb = pushoff_->position_of_x(b, a);
-    const Index kb = (pb + pushoff_->degree(b) - 1) % pushoff_->degree(b);
-    return {pushoff_->face_point(a, ka), pushoff_->face_point(b, kb)};
+    return {pushoff_->face_point(a, face_position(e, a)), pushoff_->face_point(b, face_position(e, b))};
   }
 
-  // Crossings (mod 2) of edge ea (as it is, on the surface) passing above the pushed path
-  // of edge eb, restricted to the parts near the vertices in `near` (and the middle).
-  int crossings_with_path(const Projection& pr, Index ea, Index eb, const Index* near, int nnear,
-                          bool with_middle, Accumulator& acc) const {
+  // Crossings (mod 2) where edge ea (as it is, on the surface) passes above the polyline
+  // `path` and, if given, the segment `mid`.
+  int crossings_above(const Projection& pr, Index ea, const std::vector<PushedPoint>& path,
+                      const std::array<PushedPoint, 2>* mid, Accumulator& acc) const {
     PushedPoint a1, a2;
     a1.w = m_.edges[ea][0];
     a2.w = m_.edges[ea][1];
@@ -275,52 +255,52 @@ class FormBuilder {
       if (t.degenerate) acc.degenerate = true;
       if (t.crosses && t.first_above) parity ^= 1;
     };
+    for (size_t k = 0; k + 1 < path.size(); ++k) test(path[k], path[k + 1]);
+    if (mid) test((*mid)[0], (*mid)[1]);
+    return parity;
+  }
+
+  // The same against the whole pushed path of eb near both of its ends and in the middle.
+  int crossings_with_path(const Projection& pr, Index ea, Index eb, Accumulator& acc) const {
     std::vector<PushedPoint> pts;
-    for (int i = 0; i < nnear; ++i) {
-      path_near(eb, near[i], pts);
-      for (size_t k = 0; k + 1 < pts.size(); ++k) test(pts[k], pts[k + 1]);
-    }
-    if (with_middle) {
-      const auto mid = middle(eb);
-      test(mid[0], mid[1]);
+    const std::array<PushedPoint, 2> mid = middle(eb);
+    int parity = crossings_above(pr, ea, {}, &mid, acc);
+    for (Index w : m_.edges[eb]) {
+      path_near(eb, w, pts);
+      parity ^= crossings_above(pr, ea, pts, nullptr, acc);
     }
     return parity;
   }
 
   void near_field(const Projection& pr, int t, Accumulator& acc) const {
+    std::vector<PushedPoint> turn;
     for (size_t i = t; i < vertices_.size(); i += threads_) {
       const Index w = vertices_[i];
-      for (Index ka = vbegin_[w]; ka < vbegin_[w + 1]; ++ka) {
-        const Index ua = vunits_[ka];
-        const Index ea = units_[ua];
-        for (Index kb = vbegin_[w]; kb < vbegin_[w + 1]; ++kb) {
-          const Index ub = vunits_[kb];
-          const Index eb = units_[ub];
+      for (Index kb = vbegin_[w]; kb < vbegin_[w + 1]; ++kb) {
+        const Index ub = vunits_[kb];
+        const Index eb = units_[ub];
+        // p(eb) near w: its turn, the middle, and the position the turn starts from.
+        path_near(eb, w, turn);
+        const std::array<PushedPoint, 2> mid = middle(eb);
+        const Index k = face_position(eb, w);
+        for (Index ka = vbegin_[w]; ka < vbegin_[w + 1]; ++ka) {
+          const Index ua = vunits_[ka];
+          const Index ea = units_[ua];
           // The middle of p(eb) once per pair: at the shared vertex, or at the lower end of
           // an edge paired with itself.
           const bool with_middle = ea != eb || w == m_.edges[eb][0];
-          if (crossings_with_path(pr, ea, eb, &w, 1, with_middle, acc))
+          if (crossings_above(pr, ea, turn, with_middle ? &mid : nullptr, acc))
             xor_into(&acc.y[static_cast<size_t>(ua) * words_], cls(ub), words_);
           if (acc.degenerate) return;
           // On the surface: p(eb)'s turn at w crosses the edges (w, y_j) from its face's
           // position to the end of the rotation.
           const Index other = m_.edges[ea][0] == w ? m_.edges[ea][1] : m_.edges[ea][0];
-          const Index a = m_.edges[eb][0], b = m_.edges[eb][1];
-          Index k;
-          if (w == a) {
-            k = pushoff_->position_of_x(a, b);
-          } else {
-            const Index pa = pushoff_->position_of_x(b, a);
-            k = (pa + pushoff_->degree(b) - 1) % pushoff_->degree(b);
-          }
-          if (k != 0) {
-            const Index deg = pushoff_->degree(w);
-            for (Index j = k; j < deg; ++j)
-              if (pushoff_->corner(w, j).y == other) {
-                xor_into(&acc.z[static_cast<size_t>(ua) * words_], cls(ub), words_);
-                break;
-              }
-          }
+          if (k == 0) continue;
+          for (Index j = k; j < pushoff_->degree(w); ++j)
+            if (pushoff_->corner(w, j).y == other) {
+              xor_into(&acc.z[static_cast<size_t>(ua) * words_], cls(ub), words_);
+              break;
+            }
         }
       }
     }
@@ -416,10 +396,9 @@ class FormBuilder {
             }
             // A projection through a vertex of the other edge: the pushed paths decide
             // (both ways: each edge against the other's push-off, turns included).
-            const Index ends_b[2] = {b[0], b[1]}, ends_a[2] = {a[0], a[1]};
-            if (crossings_with_path(pr, units_[up], units_[uq], ends_b, 2, true, acc))
+            if (crossings_with_path(pr, units_[up], units_[uq], acc))
               xor_into(&acc.y[static_cast<size_t>(up) * words_], cls(uq), words_);
-            if (crossings_with_path(pr, units_[uq], units_[up], ends_a, 2, true, acc))
+            if (crossings_with_path(pr, units_[uq], units_[up], acc))
               xor_into(&acc.y[static_cast<size_t>(uq) * words_], cls(up), words_);
             if (acc.degenerate) return;
           }
@@ -446,25 +425,10 @@ LinkingForm compute_linking_form(const ComponentMesh& mesh,
   return builder.run();
 }
 
-int z2_rank(std::vector<Bits> rows, int words) {
+int z2_rank(const std::vector<Bits>& rows, int words) {
+  Z2Basis basis(words);
   int rank = 0;
-  const int n = static_cast<int>(rows.size());
-  for (int col = 0; col < 64 * words && rank < n; ++col) {
-    const int w = col / 64;
-    const std::uint64_t bit = std::uint64_t{1} << (col % 64);
-    int pivot = -1;
-    for (int r = rank; r < n; ++r)
-      if (rows[r][w] & bit) {
-        pivot = r;
-        break;
-      }
-    if (pivot < 0) continue;
-    std::swap(rows[rank], rows[pivot]);
-    for (int r = 0; r < n; ++r)
-      if (r != rank && (rows[r][w] & bit))
-        for (int k = 0; k < words; ++k) rows[r][k] ^= rows[rank][k];
-    ++rank;
-  }
+  for (const Bits& row : rows) rank += basis.add(row);
   return rank;
 }
 

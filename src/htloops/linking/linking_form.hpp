@@ -39,7 +39,7 @@ struct LinkingForm {
 LinkingForm compute_linking_form(const ComponentMesh& mesh,
                                  const std::vector<std::vector<Index>>& cycles, int threads = 1);
 
-// Rank over Z/2 of a square bit matrix given by rows.
-int z2_rank(std::vector<Bits> rows, int words);
+// Rank over Z/2 of a bit matrix given by rows (Z2Basis, loops/surface_homology.hpp).
+int z2_rank(const std::vector<Bits>& rows, int words);
 
 }  // namespace htloops::linking

@@ -4,8 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -20,6 +18,7 @@
 #include "htloops/loops/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/persistence/side_pairing.hpp"
+#include "htloops/util/parallel_for.hpp"
 #include "htloops/util/side_by_side.hpp"
 #include "htloops/volume/skeleton.hpp"
 
@@ -299,36 +298,21 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   const SurfaceGraph graph(mesh);
   const std::vector<std::uint64_t> fingerprints =
       options.shorten ? homology.edge_fingerprints() : std::vector<std::uint64_t>{};
-  std::atomic<size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    try {
-      LoopShortener shortener(mesh, graph, homology, fingerprints);
-      for (size_t i; (i = next.fetch_add(1)) < killed.size();) {
-        Loop& loop = loops[i];
-        loop.kind = killed[i].first;
-        loop.component = c;
-        loop.death = killed[i].second->death;
-        std::vector<Index> walk = cycle_to_walk(mesh, homology, killed[i].second->surface_edges);
-        loop.unshortened_length = walk_length(mesh, walk);
-        if (options.shorten) walk = shortener.shorten(std::move(walk));
-        loop.length = walk_length(mesh, walk);
-        loop.vertices.reserve(walk.size());
-        for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      error = std::current_exception();
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < options.threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+  std::vector<std::unique_ptr<LoopShortener>> shorteners(std::max(1, options.threads));
+  parallel_for(options.threads, killed.size(), [&](size_t i, int t) {
+    if (!shorteners[t])
+      shorteners[t] = std::make_unique<LoopShortener>(mesh, graph, homology, fingerprints);
+    Loop& loop = loops[i];
+    loop.kind = killed[i].first;
+    loop.component = c;
+    loop.death = killed[i].second->death;
+    std::vector<Index> walk = cycle_to_walk(mesh, homology, killed[i].second->surface_edges);
+    loop.unshortened_length = walk_length(mesh, walk);
+    if (options.shorten) walk = shorteners[t]->shorten(std::move(walk));
+    loop.length = walk_length(mesh, walk);
+    loop.vertices.reserve(walk.size());
+    for (Index v : walk) loop.vertices.push_back(mesh.global_vertex[v]);
+  });
   out.loops = std::move(loops);
   out.seconds["walks"] = since(t0);
   return out;
@@ -336,31 +320,9 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
 }  // namespace
 
-ComponentLoops component_counts(const SurfaceComponent& sc, Index c) {
-  ComponentLoops out;
-  out.component = c;
-  out.genus = sc.genus;
-  out.vertices = static_cast<Index>(sc.vertices.size());
-  out.edges = sc.num_edges;
-  out.triangles = static_cast<Index>(sc.triangles.size());
-  return out;
-}
-
-std::vector<Loop> LoopSet::all_loops() const {
-  std::vector<Loop> all;
-  for (const ComponentLoops& c : components) all.insert(all.end(), c.loops.begin(), c.loops.end());
-  return all;
-}
-
 ComponentLoops compute_component_hantun(const Surface& surface, Index component,
                                         const std::string& name, const HantunOptions& options) {
   return run_component(surface, component, name, options);
-}
-
-LoopSet each_component(Index count, const std::function<ComponentLoops(Index)>& one) {
-  LoopSet set;
-  for (Index c = 0; c < count; ++c) set.components.push_back(one(c));
-  return set;
 }
 
 LoopSet compute_loops_hantun(const Surface& surface, const std::string& name,

@@ -124,11 +124,6 @@ std::vector<std::uint64_t> SurfaceHomology::edge_fingerprints() const {
   return fp;
 }
 
-bool Z2Basis::contains(Bits v) const {
-  Z2Basis copy = *this;
-  return !copy.add(std::move(v));
-}
-
 bool Z2Basis::add(Bits v) {
   auto lead = [&](const Bits& b) {
     for (int w = words_; w-- > 0;)

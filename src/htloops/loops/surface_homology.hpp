@@ -45,8 +45,6 @@ class Z2Basis {
   explicit Z2Basis(int words) : words_(words) {}
   // Adds v if it is independent of the vectors so far; returns whether it was.
   bool add(Bits v);
-  // Whether v is in the span of the vectors so far (v is not changed).
-  bool contains(Bits v) const;
   int size() const { return static_cast<int>(rows_.size()); }
 
  private:

@@ -238,9 +238,7 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
     Index changed = 0;
     for (Index t : tris) {
       if ((flip[t] != 0) != invert) {
-        std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-        auto& te = s.triangle_edges[t];  // edges (v0v2, v2v1, v1v0) after the swap
-        te = {te[2], te[1], te[0]};
+        reverse_winding(mesh.triangles[t], s.triangle_edges[t]);
         ++changed;
       }
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "htloops/core/types.hpp"
@@ -45,6 +46,13 @@ struct ValidateOptions {
 // first problem found and where. `name` prefixes the messages (the file name).
 Surface validate_surface(TriangleMesh mesh, const std::string& name,
                          const ValidateOptions& options = {});
+
+// Reverses the winding of triangle t whose edge ids are `edges` = (v0v1, v1v2, v2v0):
+// (v0, v2, v1) with edges (v0v2, v2v1, v1v0).
+inline void reverse_winding(Triangle& t, std::array<Index, 3>& edges) {
+  std::swap(t[1], t[2]);
+  std::swap(edges[0], edges[2]);
+}
 
 // Id of edge (a, b) in surface.edges, or -1.
 Index find_edge(const Surface& surface, Index a, Index b);
