@@ -40,7 +40,7 @@ target_include_directories(htloops_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # tetgen.h is a third-party header: include it as a system header so its warnings stay out.
 target_include_directories(htloops_lib SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_include_directories(htloops_lib SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
-target_compile_definitions(htloops_lib PRIVATE TETLIBRARY)
+target_compile_definitions(htloops_lib PRIVATE TETLIBRARY HTLOOPS_WITH_DLS)
 target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG ZLIB::ZLIB CGAL::CGAL ${ITK_LIBRARIES})

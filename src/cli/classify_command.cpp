@@ -14,8 +14,8 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
-#include "htloops/linking/engine.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/htloops.hpp"
+#include "htloops/pipeline/run_engine.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/report/report.hpp"
 
@@ -25,7 +25,7 @@ struct ClassifyArgs {
   std::string mesh, loops, json;
   std::string engine = "exact";
   bool quiet = false;
-  int threads = 2;
+  int threads = htloops::ClassifyOptions{}.threads;
 };
 
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
@@ -77,24 +77,10 @@ int run_classify(const ClassifyArgs& a) {
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
-  // Any basis of the handle and tunnel spaces will do: the fastest settings.
-  HantunOptions options;
-  options.threads = a.threads;
-  options.geodesic_order = false;
-  options.shorten = false;
-  if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
-  LoopSet reference;
-  if (a.engine == "linking") {
-    LinkingOptions lo;
-    lo.threads = a.threads;
-    lo.shorten = false;
-    lo.refine = false;
-    lo.hantun = options;
-    lo.progress = options.progress;
-    reference = compute_loops_linking(surface, a.mesh, lo);
-  } else {
-    reference = compute_loops_hantun(surface, a.mesh, options);
-  }
+  std::function<void(const std::string&)> progress;
+  if (!a.quiet) progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+  const LoopSet reference = reference_loops(surface, a.mesh, a.engine == "linking" ? Engine::Linking : Engine::Hantun,
+                                            a.threads, progress);
   std::vector<LoopClass> classes;
   try {
     classes = classify_loops(surface, reference, loops);

@@ -12,8 +12,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/write_mesh.hpp"
-#include "htloops/linking/engine.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/pipeline/run_engine.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/render/picture.hpp"
 #include "htloops/report/report.hpp"
@@ -22,9 +21,9 @@ namespace {
 
 struct FeaturesArgs {
   std::string mesh, output, report, json;
-  double ratio = 1.2;
-  std::string engine = htloops::engine_name(htloops::kDefaultEngine);
-  int threads = 2;
+  double ratio = htloops::FeatureOptions{}.ratio;
+  std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
+  int threads = htloops::LoopsOptions{}.threads;
   bool quiet = false;
 };
 
@@ -49,14 +48,13 @@ int run_features(const FeaturesArgs& a) {
     }
     for (auto& [id, c] : by_component) loops.components.push_back(std::move(c));
   } else {
-    EngineOptions options;
+    LoopsOptions options;
+    options.name = a.mesh;
     options.engine = parse_engine(a.engine);
-    options.hantun.threads = options.linking.threads = a.threads;
-    if (!a.quiet)
-      options.hantun.progress = options.linking.progress = [](const std::string& s) {
-        std::cerr << "htloops: " << s << '\n';
-      };
-    loops = compute_loops(surface, a.mesh, options);
+    options.threads = a.threads;
+    if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+    options.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+    loops = run_engine(surface, options, nullptr, nullptr);
   }
   FeatureOptions fo;
   fo.ratio = a.ratio;

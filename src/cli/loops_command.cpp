@@ -11,33 +11,17 @@
 
 #include "cli/command.hpp"
 #include "cli/options.hpp"
-#include "htloops/dls/generate.hpp"
-#include "htloops/core/errors.hpp"
-#include "htloops/grid/grid_volume.hpp"
-#include "htloops/grid/iso_surface.hpp"
+#include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
-#include "htloops/io/volume.hpp"
 #include "htloops/io/write_mesh.hpp"
-#include "htloops/linking/engine.hpp"
-#include "htloops/loops/hantun.hpp"
-#include "htloops/mesh/surface.hpp"
 #include "htloops/render/image.hpp"
 #include "htloops/render/render_image.hpp"
 #include "htloops/report/report.hpp"
-#include "htloops/volume/delaunay_volume.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-htloops::dls::CollapseOrder dls_collapse_order(const std::string& name) {
-  namespace dls = htloops::dls;
-  if (name == "euclidean") return dls::CollapseOrder::Euclidean;
-  if (name == "geodesic-euclidean-astar") return dls::CollapseOrder::GeodesicEuclideanAStar;
-  if (name == "geodesic-dijkstra") return dls::CollapseOrder::GeodesicDijkstra;
-  return dls::CollapseOrder::Geodesic;
-}
 
 double peak_rss_mb() {
   rusage self{}, children{};
@@ -49,15 +33,16 @@ double peak_rss_mb() {
 struct LoopsArgs {
   std::string mesh, json, polyline, png, vtp;
   bool quiet = false;
-  int threads = 2;
-  double tetgen_timeout = 1800;
+  // Defaults are the library's (LoopsOptions).
+  int threads = htloops::LoopsOptions{}.threads;
+  double tetgen_timeout = htloops::LoopsOptions{}.tetgen_timeout;
   bool no_perturb = false;
   std::string delaunay_recovery = "auto";
   bool no_geodesic = false;
   bool no_first_surface_loop = false;
   bool no_shorten = false;
-  double max_radius = 0.25;
-  double budget = htloops::HantunOptions{}.geodesic_budget;
+  double max_radius = htloops::LoopsOptions{}.geodesic_max_radius;
+  double budget = htloops::LoopsOptions{}.geodesic_budget;
   // Volume inputs (issue 4): the iso-surface is the mesh.
   std::string write_surface, inside = "above", raw_type, raw_endian = "little";
   std::string volume_complex = "auto";
@@ -65,19 +50,16 @@ struct LoopsArgs {
   std::optional<double> iso;
   std::vector<std::int64_t> raw_dims;
   std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
-  std::string engine = htloops::engine_name(htloops::kDefaultEngine);
-  int linking_roots = 0;
+  std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
+  int linking_roots = htloops::LoopsOptions{}.linking_roots;
   // Options only HanTun has: given without --engine, they select it.
   std::vector<const CLI::Option*> hantun_only;
   const CLI::Option* engine_option = nullptr;
-  std::string dls_collapse = "geodesic";
+  std::string dls_collapse = htloops::dls::collapse_order_name(htloops::LoopsOptions{}.dls_collapse);
 };
 
-// Reads the volume `a.mesh` into `volume` and extracts its iso-surface; fills `grid` (for
-// the volume complex from the grid) and the report's "iso" entry.
-htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& info,
-                                       htloops::ScalarVolume& volume, htloops::IsoGrid& grid,
-                                       nlohmann::json& iso_report) {
+// Reads the volume `a.mesh` (with the .raw options, if given).
+htloops::ScalarVolume read_volume_input(const LoopsArgs& a) {
   using namespace htloops;
   if (!a.iso) throw Error(ErrorKind::Usage, a.mesh + ": a volume input needs --iso VALUE");
   RawVolumeSpec raw;
@@ -93,33 +75,50 @@ htloops::TriangleMesh read_iso_surface(const LoopsArgs& a, htloops::RunInfo& inf
     raw.type = parse_voxel_type(a.raw_type);
     raw.big_endian = a.raw_endian == "big";
   }
-  auto t = Clock::now();
-  volume = read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
-  info.seconds["read_volume"] = since(t);
-  t = Clock::now();
-  IsoOptions options;
-  options.iso = *a.iso;
-  options.inside_above = a.inside == "above";
-  IsoStats stats;
-  TriangleMesh mesh = extract_iso_surface(volume, options, &stats, &grid.vertex_edges);
-  grid.volume = &volume;
-  grid.options = options;
-  info.seconds["iso_surface"] = since(t);
-  iso_report = {{"iso", options.iso},
-                {"inside", a.inside},
-                {"format", volume.format},
-                {"voxel_type", voxel_type_name(volume.file_type)},
-                {"dims", volume.dims},
-                {"spacing", volume.spacing},
-                {"origin", volume.origin},
-                {"inside_points", stats.inside_points},
-                {"vertices_on_volume_boundary", stats.boundary_vertices},
-                {"surface", a.write_surface},
-                {"volume_complex", a.volume_complex}};
-  if (mesh.triangles.empty())
-    throw Error(ErrorKind::Empty, a.mesh + ": no iso-surface at " + std::to_string(options.iso) +
-                                      " (every voxel is on the same side)");
-  return mesh;
+  return read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
+}
+
+// The library's options for `a` (their defaults are LoopsOptions's own).
+htloops::LoopsOptions loops_options(const LoopsArgs& a,
+                                    const std::function<void(const std::string&)>& progress) {
+  using namespace htloops;
+  LoopsOptions o;
+  o.name = a.mesh;
+  o.threads = a.threads;
+  o.shorten = !a.no_shorten;
+  o.linking_roots = a.linking_roots;
+  o.tetgen_timeout = a.tetgen_timeout;
+  o.tetgen_perturb = !a.no_perturb;
+  if (a.delaunay_recovery == "always")
+    o.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<size_t>::max();
+  else if (a.delaunay_recovery == "never")
+    o.tetgen_delaunay_recovery_max_triangles = 0;
+  o.geodesic_order = !a.no_geodesic;
+  o.first_surface_loop = !a.no_first_surface_loop;
+  o.geodesic_max_radius = a.max_radius;
+  o.geodesic_budget = a.budget;
+  o.dls_collapse = dls::parse_collapse_order(a.dls_collapse);
+  std::string how = a.volume_complex;
+  if (a.delaunay) {
+    if (how != "auto" && how != "delaunay")
+      throw Error(ErrorKind::Usage, "--delaunay contradicts --volume-complex " + how);
+    how = "delaunay";
+  }
+  if (how == "grid" && !is_volume_path(a.mesh))
+    throw Error(ErrorKind::Usage, a.mesh + ": --volume-complex grid needs a volume input");
+  o.volume_complex = parse_volume_complex(how);
+  std::string engine = a.engine;
+  if (a.engine_option && a.engine_option->count() == 0)
+    for (const CLI::Option* opt : a.hantun_only)
+      if (opt->count() > 0) {
+        engine = "hantun";
+        progress(opt->get_name() + " is an option of the HanTun engine: using --engine hantun");
+        break;
+      }
+  o.engine = parse_engine(engine);
+  o.progress = progress;
+  o.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+  return o;
 }
 
 int run_loops(const LoopsArgs& a) {
@@ -149,102 +148,39 @@ int run_loops(const LoopsArgs& a) {
 
   RunInfo info;
   info.input_path = a.mesh;
-  auto t = Clock::now();
+  const LoopsOptions options = loops_options(a, progress);
+  Diagnostics d;
   nlohmann::json iso_report;
-  ScalarVolume volume;
-  IsoGrid grid;
-  TriangleMesh mesh =
-      volume_input ? read_iso_surface(a, info, volume, grid, iso_report) : read_mesh(a.mesh);
-  info.seconds["read"] = since(t);
-  progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
-           std::to_string(mesh.triangles.size()) + " triangles");
-
-  t = Clock::now();
-  const Surface surface = validate_surface(std::move(mesh), a.mesh);
-  info.seconds["validate"] = since(t);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
-
-  HantunOptions options;
-  options.threads = a.threads;
-  options.volume.tetgen_timeout_seconds = a.tetgen_timeout;
-  options.volume.allow_perturbation = !a.no_perturb;
-  if (a.delaunay_recovery == "always")
-    options.volume.delaunay_recovery_max_triangles = std::numeric_limits<size_t>::max();
-  else if (a.delaunay_recovery == "never")
-    options.volume.delaunay_recovery_max_triangles = 0;
-  options.progress = progress;
-  options.geodesic_order = !a.no_geodesic;
-  options.first_surface_loop = !a.no_first_surface_loop;
-  options.shorten = !a.no_shorten;
-  options.max_radius = a.max_radius;
-  options.geodesic_budget = a.budget;
-  std::string how = a.volume_complex;
-  if (a.delaunay) {
-    if (how != "auto" && how != "delaunay")
-      throw Error(ErrorKind::Usage, "--delaunay contradicts --volume-complex " + how);
-    how = "delaunay";
-  }
-  if (how == "grid" && !volume_input)
-    throw Error(ErrorKind::Usage, a.mesh + ": --volume-complex grid needs a volume input");
-  if (volume_input) iso_report["volume_complex"] = how;
-  // as compute_loops_hantun does without a builder
-  const VolumeOptions volume_options = with_threads(options.volume, a.threads);
-  // The Delaunay path (volume/delaunay_volume.hpp): forced, or for meshes by default, since
-  // its test costs a few percent of TetGen's time (docs/design.md, "Delaunay surfaces").
-  const bool try_delaunay = how == "delaunay" || (how == "auto" && !volume_input);
-  if (try_delaunay)
-    options.volume_builder = [&, forced = how == "delaunay"](const ComponentMesh& m,
-                                                             const std::string& name) {
-      VolumeComplex k = build_volume_delaunay_or_tetgen(m.points, m.triangles, name,
-                                                        volume_options, &m.global_vertex,
-                                                        /*quick_rejection=*/!forced);
-      if (k.delaunay_fallback.empty())
-        progress(name + ": a Delaunay subcomplex: the volume complex is its Delaunay triangulation");
-      else if (forced)
-        std::cerr << "htloops: warning: " << name << ": Delaunay path asked for, but " << k.delaunay_fallback
-                  << "; using TetGen\n";
-      else
-        progress(name + ": " + k.delaunay_fallback + "; using TetGen");
-      return k;
-    };
-  else if (volume_input && how != "tetgen")
-    options.volume_builder = [&grid, &how, &volume_options](const ComponentMesh& m,
-                                                            const std::string& name) {
-      if (how == "grid" || prefer_grid_volume(grid, m)) return build_volume_grid(grid, m, name);
-      return build_volume_tetgen(m.points, m.triangles, name, volume_options, &m.global_vertex);
-    };
-  std::string engine = a.engine;
-  if (a.engine_option && a.engine_option->count() == 0)
-    for (const CLI::Option* o : a.hantun_only)
-      if (o->count() > 0) {
-        engine = "hantun";
-        progress(o->get_name() + " is an option of the HanTun engine: using --engine hantun");
-        break;
-      }
-  t = Clock::now();
-  LoopSet loops;
-  if (engine == "dls") {
-    loops = dls::compute_loops_dls(surface, a.mesh, dls_collapse_order(a.dls_collapse));
+  auto t = Clock::now();
+  if (volume_input) {
+    const ScalarVolume volume = read_volume_input(a);
+    info.seconds["read_volume"] = since(t);
+    IsoOptions iso;
+    iso.iso = *a.iso;
+    iso.inside_above = a.inside == "above";
+    compute_loops_iso(volume, iso, options, &d);
+    iso_report = {{"iso", iso.iso},
+                  {"inside", a.inside},
+                  {"format", volume.format},
+                  {"voxel_type", voxel_type_name(volume.file_type)},
+                  {"dims", volume.dims},
+                  {"spacing", volume.spacing},
+                  {"origin", volume.origin},
+                  {"inside_points", d.iso.inside_points},
+                  {"vertices_on_volume_boundary", d.iso.boundary_vertices},
+                  {"surface", a.write_surface},
+                  {"volume_complex", volume_complex_name(options.volume_complex)}};
   } else {
-    EngineOptions eo{parse_engine(engine), options, {}};
-    eo.linking.threads = a.threads;
-    eo.linking.shorten = !a.no_shorten;
-    eo.linking.roots = a.linking_roots;
-    eo.linking.progress = progress;
-    loops = compute_loops(surface, a.mesh, eo);
+    TriangleMesh mesh = read_mesh(a.mesh);
+    info.seconds["read"] = since(t);
+    progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
+             std::to_string(mesh.triangles.size()) + " triangles");
+    compute_loops(std::move(mesh), options, &d);
   }
-  info.engine = engine;
-  info.seconds["loops"] = since(t);
-  for (const ComponentLoops& c : loops.components)
-    if (!c.linking.fallback.empty())
-      std::cerr << "htloops: warning: component " << c.component
-                << ": the linking form's certificate failed (" << c.linking.fallback
-                << "); its loops are HanTun's\n";
-  for (const ComponentLoops& c : loops.components)
-    if (!c.notes.empty())
-      std::cerr << "htloops: warning: component " << c.component << " needed "
-                << c.volume_method << " after " << c.notes.size()
-                << " failed TetGen run(s): " << c.notes.front() << '\n';
+  for (const auto& [stage, seconds] : d.seconds) info.seconds[stage] = seconds;
+  info.engine = d.engine;
+  const Surface& surface = d.surface;
+  const LoopSet& loops = d.detail;
 
   info.seconds["total"] = since(start);
   info.peak_rss_mb = peak_rss_mb();

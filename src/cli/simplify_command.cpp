@@ -24,8 +24,8 @@ struct SimplifyArgs {
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
-  int threads = 2;
-  double offset = 0.2;
+  int threads = htloops::LoopsOptions{}.threads;
+  double offset = htloops::SimplifyOptions{}.offset;
 };
 
 int run_simplify(const SimplifyArgs& a) {
@@ -60,14 +60,16 @@ int run_simplify(const SimplifyArgs& a) {
   if (a.max_length >= 0) options.max_length = a.max_length;
   if (a.max_relative_length >= 0)
     options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
-  options.hantun.threads = a.threads;
-  options.engine = parse_engine(a.engine);
+  options.loops.name = a.mesh;
+  options.loops.threads = a.threads;
+  options.loops.engine = parse_engine(a.engine);
+  options.loops.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
   options.offset = a.offset;
   options.surface_loops = a.surface_loops;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
     options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
-    options.hantun.progress = options.progress;
+    options.loops.progress = options.progress;
   }
   const SimplifyResult result = simplify_topology(surface, a.mesh, options);
   for (const std::string& n : result.notes) std::cerr << "htloops: warning: " << n << '\n';

@@ -15,6 +15,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/loops/surface_graph.hpp"
+#include "htloops/pipeline/run_engine.hpp"
 #include "htloops/loops/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
@@ -585,7 +586,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
   static const char* const kLinkingSource[] = {"linking", "linking-unshortened", "linking",
                                                "surface"};
   const char* const* const kSource =
-      options.engine == Engine::Linking ? kLinkingSource : kHantunSource;
+      options.loops.engine == Engine::Linking ? kLinkingSource : kHantunSource;
   int fallback = kNone;
   bool used_volume = false;
   for (int round = 1; round <= options.max_rounds; ++round) {
@@ -596,16 +597,13 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
 
     if (options.surface_loops && options.method == SimplifyMethod::Surgery) fallback = kSurface;
     auto t0 = std::chrono::steady_clock::now();
-    HantunOptions hantun = options.hantun;
-    if (fallback == kUnshortened) hantun.shorten = false;
+    LoopsOptions round_loops = options.loops;
+    round_loops.name = name;
+    if (fallback == kUnshortened) round_loops.shorten = false;
     LoopSet loops;
     if (fallback != kSurface) {
       try {
-        EngineOptions engine{options.engine, hantun, options.linking};
-        engine.linking.threads = hantun.threads;
-        engine.linking.shorten = hantun.shorten;
-        engine.linking.progress = hantun.progress;
-        loops = compute_loops(current, name, engine);
+        loops = run_engine(current, round_loops, nullptr, &result.notes);
       } catch (const Error& e) {
         // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
         // go on with loops found on the surface alone.
@@ -659,7 +657,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
         const size_t c = component_index.at(l.component);
         std::string reason;
         std::optional<VolumeRemoval> vr = remove_feature_by_tets(
-            current, static_cast<Index>(c), features.features[i], options.hantun.volume, name, reason);
+            current, static_cast<Index>(c), features.features[i], engine_options(options.loops, nullptr, nullptr).hantun.volume, name, reason);
         if (vr) {
           try {
             Surface s = validate_surface(vr->mesh, name);
@@ -859,7 +857,7 @@ SimplifyResult simplify_topology(const Surface& input, const std::string& name,
       result.seconds_checks += seconds_since(t0);
     }
     if (!next) {
-      if (fallback == kNone && options.hantun.shorten) {
+      if (fallback == kNone && options.loops.shorten) {
         fallback = kUnshortened;
       } else if (fallback < kVolume && options.volume_fallback) {
         fallback = kVolume;

@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "htloops/linking/engine.hpp"
-#include "htloops/loops/hantun.hpp"
 #include "htloops/loops/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
+#include "htloops/pipeline/loops_options.hpp"
 
 namespace htloops {
 
@@ -23,6 +22,12 @@ enum class SimplifyMethod {
   Surgery,  // cut along the loop, cap both sides (default)
   Volume,   // the papers' method: move the feature's tetrahedra to the other side
 };
+
+inline LoopsOptions hantun_loops() {
+  LoopsOptions o;
+  o.engine = Engine::Hantun;
+  return o;
+}
 
 struct SimplifyOptions {
   SimplifyMethod method = SimplifyMethod::Surgery;
@@ -46,10 +51,9 @@ struct SimplifyOptions {
   // their side's faces; the two caps are as far apart.
   double offset = 0.2;
   int max_rounds = 200;
-  // The engine that recomputes the loops after each round of removals.
-  Engine engine = Engine::Hantun;
-  HantunOptions hantun;    // (also the linking engine's fallback)
-  LinkingOptions linking;
+  // How the loops are recomputed after each round of removals (pipeline/run_engine.hpp);
+  // the engine is HanTun's unless set.
+  LoopsOptions loops = hantun_loops();
   std::function<void(const std::string&)> progress;
 };
 

@@ -11,18 +11,11 @@
 #include <vector>
 
 #include "htloops/core/types.hpp"
+#include "htloops/dls/collapse_order.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops::dls {
 
-// The order in which free facets are collapsed. Geodesic (the paper's medial geodesic
-// function, Dey and Sun 2006): the geodesic distance on the surface's edge graph between
-// the surface vertices of the facet's dual Delaunay edge, by one A* per distinct pair
-// guided by the larger of the Euclidean and the landmark lower bound. The same values by
-// A* guided by the Euclidean distance only (GeodesicEuclideanAStar) or by one Dijkstra per
-// source vertex settling all its partners (GeodesicDijkstra) are kept for comparison.
-// Euclidean: the length of the dual Delaunay edge (a lower bound of the geodesic one).
-enum class CollapseOrder { Geodesic, GeodesicEuclideanAStar, GeodesicDijkstra, Euclidean };
 
 struct Knot {
   std::vector<Point> polyline;   // closed: the last point joins the first

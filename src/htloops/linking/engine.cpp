@@ -719,17 +719,27 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
 }  // namespace
 
-const char* engine_name(Engine e) { return e == Engine::Linking ? "linking" : "hantun"; }
+const char* engine_name(Engine e) {
+  switch (e) {
+    case Engine::Hantun: return "hantun";
+    case Engine::Linking: return "linking";
+    case Engine::Dls: return "dls";
+  }
+  return "?";
+}
 
 Engine parse_engine(const std::string& name) {
   if (name == "hantun") return Engine::Hantun;
   if (name == "linking") return Engine::Linking;
-  throw Error(ErrorKind::Usage, "unknown engine '" + name + "' (hantun or linking)");
+  if (name == "dls") return Engine::Dls;
+  throw Error(ErrorKind::Usage, "unknown engine '" + name + "' (hantun, linking or dls)");
 }
 
 LoopSet compute_loops(const Surface& surface, const std::string& name,
                       const EngineOptions& options) {
   if (options.engine == Engine::Hantun) return compute_loops_hantun(surface, name, options.hantun);
+  if (options.engine == Engine::Dls)
+    throw Error(ErrorKind::Usage, name + ": the dls engine is not available here");
   LinkingOptions lo = options.linking;
   lo.hantun = options.hantun;
   return compute_loops_linking(surface, name, lo);

@@ -37,13 +37,15 @@ struct LinkingOptions {
 LoopSet compute_loops_linking(const Surface& surface, const std::string& name,
                               const LinkingOptions& options = {});
 
-// The engines that find loops on any closed surface, behind one call.
-enum class Engine { Hantun, Linking };
+// The engines that find loops: Hantun and Linking on any closed surface (behind
+// compute_loops below), Dls on graph-retractable ones (dls/generate.hpp; the facade,
+// pipeline/run_engine.hpp, runs all three).
+enum class Engine { Hantun, Linking, Dls };
 // The library's default for `htloops loops` and `features` (docs/design.md, "The linking
 // engine": it passes the referee on every shared mesh, its loops are no longer, it is faster).
 constexpr Engine kDefaultEngine = Engine::Linking;
 const char* engine_name(Engine e);
-Engine parse_engine(const std::string& name);  // "hantun" or "linking"; else Error(Usage)
+Engine parse_engine(const std::string& name);  // "hantun", "linking" or "dls"; else Error(Usage)
 
 struct EngineOptions {
   Engine engine = kDefaultEngine;
@@ -51,6 +53,7 @@ struct EngineOptions {
   LinkingOptions linking;  // its `hantun` is taken from above
 };
 
+// Hantun or Linking (Error(Usage) for Dls, which is not below this layer).
 LoopSet compute_loops(const Surface& surface, const std::string& name,
                       const EngineOptions& options);
 

@@ -12,11 +12,17 @@
 namespace htloops {
 namespace {
 
-// "face 12 (line 40)" or "face 12" for binary files.
+// "face 12 (line 40)", "face 12" for binary files, or "triangle 12" for a mesh built in
+// memory without source records.
 std::string where_face(const TriangleMesh& m, Index t) {
   std::ostringstream s;
+  if (static_cast<size_t>(t) >= m.source_face.size()) {
+    s << "triangle " << t;
+    return s.str();
+  }
   s << "face " << m.source_face[t];
-  if (m.source_line[t] > 0) s << " (line " << m.source_line[t] << ")";
+  if (static_cast<size_t>(t) < m.source_line.size() && m.source_line[t] > 0)
+    s << " (line " << m.source_line[t] << ")";
   return s.str();
 }
 

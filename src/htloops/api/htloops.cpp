@@ -1,0 +1,172 @@
+// The facade (htloops/htloops.hpp): validation, the pipeline's policy (run_engine), and the
+// split of what an engine returns into results and diagnostics.
+#include "htloops/htloops.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "htloops/grid/grid_volume.hpp"
+#include "htloops/pipeline/run_engine.hpp"
+
+namespace htloops {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+LoopsResult results_of(const LoopSet& loops) {
+  LoopsResult r;
+  for (const ComponentLoops& c : loops.components)
+    r.components.push_back({c.component, c.genus, c.vertices, c.edges, c.triangles});
+  r.loops = loops.all_loops();
+  return r;
+}
+
+Surface validated(TriangleMesh mesh, const std::string& name, Diagnostics& d,
+                  const std::function<void(const std::string&)>& warning) {
+  const auto t = Clock::now();
+  Surface surface = validate_surface(std::move(mesh), name);
+  d.seconds["validate"] = since(t);
+  for (const std::string& w : surface.warnings) {
+    d.warnings.push_back(w);
+    if (warning) warning(w);
+  }
+  return surface;
+}
+
+// The engine on a validated surface, into `d` (the one path of every facade call).
+void find_loops(const LoopsOptions& options, const IsoGrid* grid, Diagnostics& d) {
+  const auto t = Clock::now();
+  d.detail = run_engine(d.surface, options, grid, &d.warnings);
+  d.seconds["loops"] = since(t);
+  d.engine = engine_name(options.engine);
+  for (const ComponentLoops& c : d.detail.components) {
+    std::string w;
+    if (!c.linking.fallback.empty())
+      w = "component " + std::to_string(c.component) + ": the linking form's certificate failed (" +
+          c.linking.fallback + "); its loops are HanTun's";
+    else if (!c.notes.empty())
+      w = "component " + std::to_string(c.component) + " needed " + c.volume_method + " after " +
+          std::to_string(c.notes.size()) + " failed TetGen run(s): " + c.notes.front();
+    if (w.empty()) continue;
+    d.warnings.push_back(w);
+    if (options.warning) options.warning(w);
+  }
+}
+
+}  // namespace
+
+TriangleMesh make_mesh(std::span<const double> vertices, std::span<const std::int64_t> faces,
+                       const std::string& name) {
+  if (vertices.size() % 3 != 0)
+    throw Error(ErrorKind::Malformed, name + ": " + std::to_string(vertices.size()) +
+                                          " vertex coordinates, not 3 per vertex");
+  if (faces.size() % 3 != 0)
+    throw Error(ErrorKind::Malformed,
+                name + ": " + std::to_string(faces.size()) + " face ids, not 3 per triangle");
+  const std::size_t n = vertices.size() / 3;
+  if (n > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
+    throw Error(ErrorKind::Malformed, name + ": more vertices than htloops can number");
+  TriangleMesh mesh;
+  mesh.format = "arrays";
+  mesh.vertices.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    for (int d = 0; d < 3; ++d) {
+      const double x = vertices[3 * v + d];
+      if (!std::isfinite(x))
+        throw Error(ErrorKind::NonFinite, name + ": vertex " + std::to_string(v) +
+                                              " has a non-finite coordinate");
+      mesh.vertices[v][d] = x;
+    }
+  }
+  const std::size_t m = faces.size() / 3;
+  mesh.triangles.resize(m);
+  mesh.source_face.resize(m);
+  mesh.source_line.assign(m, 0);
+  for (std::size_t t = 0; t < m; ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const std::int64_t id = faces[3 * t + c];
+      if (id < 0 || static_cast<std::uint64_t>(id) >= n)
+        throw Error(ErrorKind::IndexOutOfRange, name + ": face " + std::to_string(t) +
+                                                    " refers to vertex " + std::to_string(id) +
+                                                    " of " + std::to_string(n));
+      mesh.triangles[t][c] = static_cast<Index>(id);
+    }
+    mesh.source_face[t] = static_cast<Index>(t);
+  }
+  return mesh;
+}
+
+LoopsResult compute_loops(TriangleMesh mesh, const LoopsOptions& options, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = validated(std::move(mesh), options.name, d, options.warning);
+  find_loops(options, nullptr, d);
+  return results_of(d.detail);
+}
+
+LoopsResult compute_loops(std::span<const double> vertices, std::span<const std::int64_t> faces,
+                          const LoopsOptions& options, Diagnostics* diagnostics) {
+  return compute_loops(make_mesh(vertices, faces, options.name), options, diagnostics);
+}
+
+LoopsResult compute_loops_iso(const ScalarVolume& volume, const IsoOptions& iso,
+                              const LoopsOptions& options, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  auto t = Clock::now();
+  IsoGrid grid;
+  TriangleMesh mesh = extract_iso_surface(volume, iso, &d.iso, &grid.vertex_edges);
+  grid.volume = &volume;
+  grid.options = iso;
+  d.seconds["iso_surface"] = since(t);
+  if (mesh.triangles.empty())
+    throw Error(ErrorKind::Empty, options.name + ": no iso-surface at " + std::to_string(iso.iso) +
+                                      " (every voxel is on the same side)");
+  d.surface = validated(std::move(mesh), options.name, d, options.warning);
+  find_loops(options, &grid, d);
+  return results_of(d.detail);
+}
+
+std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::vector<Index>>& loops,
+                                      const ClassifyOptions& options, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = validated(std::move(mesh), options.name, d, nullptr);
+  if (options.engine == Engine::Dls)
+    throw Error(ErrorKind::Usage, options.name + ": classify against dls core graphs is the CLI's "
+                                                 "`classify --engine dls`");
+  const auto t = Clock::now();
+  d.detail = reference_loops(d.surface, options.name, options.engine, options.threads, options.progress);
+  d.seconds["loops"] = since(t);
+  d.engine = engine_name(options.engine);
+  return classify_loops(d.surface, d.detail, loops);
+}
+
+FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& features,
+                                const LoopsOptions& loops, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = validated(std::move(mesh), loops.name, d, loops.warning);
+  find_loops(loops, nullptr, d);
+  FeaturesResult r;
+  r.loops = results_of(d.detail);
+  r.features = compute_features(d.surface, d.detail, features);
+  return r;
+}
+
+SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& options,
+                                 Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = validated(std::move(mesh), options.loops.name, d, options.loops.warning);
+  const auto t = Clock::now();
+  SimplifyResult r = simplify_topology(d.surface, options.loops.name, options);
+  d.seconds["simplify"] = since(t);
+  d.engine = engine_name(options.loops.engine);
+  for (const std::string& n : r.notes) d.warnings.push_back(n);
+  return r;
+}
+
+}  // namespace htloops

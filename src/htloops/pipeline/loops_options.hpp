@@ -1,0 +1,58 @@
+// Everything a caller may choose about how loops are found, with the library's defaults:
+// the one options struct behind `htloops loops`, the facade (htloops/htloops.hpp), the
+// Python module and the loops that classify, features and simplify compute. The CLI binds
+// its options to these fields, so `--help` shows these defaults.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "htloops/dls/collapse_order.hpp"
+#include "htloops/linking/engine.hpp"
+#include "htloops/loops/hantun.hpp"
+
+namespace htloops {
+
+// How HanTun's volume complex is built (volume/): TetGen's constrained tetrahedralization;
+// the Delaunay triangulation of the vertices when the surface is a subcomplex of it, else
+// TetGen; for iso-surfaces, the grid's Kuhn tets. Auto: meshes as Delaunay (quietly),
+// iso-surface components the grid when its box has at most one grid point per surface
+// triangle, else TetGen.
+enum class VolumeComplexMethod { Auto, Delaunay, Tetgen, Grid };
+const char* volume_complex_name(VolumeComplexMethod m);
+VolumeComplexMethod parse_volume_complex(const std::string& name);  // else Error(Usage)
+
+struct LoopsOptions {
+  Engine engine = kDefaultEngine;
+  // Worker threads (geodesic searches, candidate roots, shortening, TetGen strategies);
+  // the loops are the same for any number.
+  int threads = 2;
+  // Shorten every loop within its homology class (loops/shorten.hpp).
+  bool shorten = true;
+
+  // The linking engine: roots of candidate loops per component (0: as a work budget allows).
+  int linking_roots = 0;
+
+  // The HanTun engine (and the linking engine's fallback).
+  VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;
+  double tetgen_timeout = VolumeOptions{}.tetgen_timeout_seconds;  // per run; 0 = none
+  bool tetgen_perturb = true;  // retry TetGen on a slightly perturbed copy
+  std::size_t tetgen_delaunay_recovery_max_triangles = VolumeOptions{}.delaunay_recovery_max_triangles;
+  bool geodesic_order = HantunOptions{}.geodesic_order;            // the paper's Refinement 2
+  bool first_surface_loop = HantunOptions{}.first_surface_loop;    // its Refinement 1
+  double geodesic_max_radius = HantunOptions{}.max_radius;
+  double geodesic_budget = HantunOptions{}.geodesic_budget;
+
+  // The DLS engine.
+  dls::CollapseOrder dls_collapse = dls::CollapseOrder::Geodesic;
+
+  // Prefixes every message (a file name, say).
+  std::string name = "mesh";
+  // Progress lines as the work goes on; none by default (the library prints nothing).
+  std::function<void(const std::string&)> progress;
+  // Warnings as they happen (they are also returned in Diagnostics::warnings).
+  std::function<void(const std::string&)> warning;
+};
+
+}  // namespace htloops

@@ -1,0 +1,125 @@
+#include "htloops/pipeline/run_engine.hpp"
+
+#include <limits>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/grid/grid_volume.hpp"
+#include "htloops/mesh/component_mesh.hpp"
+#include "htloops/volume/delaunay_volume.hpp"
+#include "htloops/volume/volume_complex.hpp"
+#ifdef HTLOOPS_WITH_DLS
+#include "htloops/dls/generate.hpp"
+#endif
+
+namespace htloops {
+
+const char* volume_complex_name(VolumeComplexMethod m) {
+  switch (m) {
+    case VolumeComplexMethod::Auto: return "auto";
+    case VolumeComplexMethod::Delaunay: return "delaunay";
+    case VolumeComplexMethod::Tetgen: return "tetgen";
+    case VolumeComplexMethod::Grid: return "grid";
+  }
+  return "?";
+}
+
+VolumeComplexMethod parse_volume_complex(const std::string& name) {
+  for (VolumeComplexMethod m : {VolumeComplexMethod::Auto, VolumeComplexMethod::Delaunay,
+                                VolumeComplexMethod::Tetgen, VolumeComplexMethod::Grid})
+    if (name == volume_complex_name(m)) return m;
+  throw Error(ErrorKind::Usage,
+              "unknown volume complex '" + name + "' (auto, delaunay, tetgen or grid)");
+}
+
+namespace {
+
+// HanTun's volume builder for `options`, or none (TetGen, compute_loops_hantun's own).
+std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder(
+    const LoopsOptions& options, const IsoGrid* grid, const VolumeOptions& volume,
+    std::vector<std::string>* warnings) {
+  const VolumeComplexMethod how = options.volume_complex;
+  auto warn = [warnings, sink = options.warning](const std::string& w) {
+    if (warnings) warnings->push_back(w);
+    if (sink) sink(w);
+  };
+  auto progress = options.progress;
+  // The Delaunay path (volume/delaunay_volume.hpp): forced, or for meshes by default, since
+  // its test costs a few percent of TetGen's time (docs/design.md, "Delaunay surfaces").
+  if (how == VolumeComplexMethod::Delaunay || (how == VolumeComplexMethod::Auto && !grid))
+    return [volume, warn, progress, forced = how == VolumeComplexMethod::Delaunay](
+               const ComponentMesh& m, const std::string& name) {
+      VolumeComplex k = build_volume_delaunay_or_tetgen(m.points, m.triangles, name, volume,
+                                                        &m.global_vertex,
+                                                        /*quick_rejection=*/!forced);
+      if (k.delaunay_fallback.empty()) {
+        if (progress) progress(name + ": a Delaunay subcomplex: the volume complex is its Delaunay triangulation");
+      } else if (forced) {
+        warn(name + ": Delaunay path asked for, but " + k.delaunay_fallback + "; using TetGen");
+      } else if (progress) {
+        progress(name + ": " + k.delaunay_fallback + "; using TetGen");
+      }
+      return k;
+    };
+  if (grid && how != VolumeComplexMethod::Tetgen)
+    return [grid, how, volume](const ComponentMesh& m, const std::string& name) {
+      if (how == VolumeComplexMethod::Grid || prefer_grid_volume(*grid, m))
+        return build_volume_grid(*grid, m, name);
+      return build_volume_tetgen(m.points, m.triangles, name, volume, &m.global_vertex);
+    };
+  return {};
+}
+
+}  // namespace
+
+EngineOptions engine_options(const LoopsOptions& options, const IsoGrid* grid,
+                             std::vector<std::string>* warnings) {
+  if (options.volume_complex == VolumeComplexMethod::Grid && !grid)
+    throw Error(ErrorKind::Usage, options.name + ": the grid volume complex needs a volume input");
+  EngineOptions eo;
+  eo.engine = options.engine;
+  HantunOptions& h = eo.hantun;
+  h.threads = options.threads;
+  h.volume.tetgen_timeout_seconds = options.tetgen_timeout;
+  h.volume.allow_perturbation = options.tetgen_perturb;
+  h.volume.delaunay_recovery_max_triangles = options.tetgen_delaunay_recovery_max_triangles;
+  h.geodesic_order = options.geodesic_order;
+  h.first_surface_loop = options.first_surface_loop;
+  h.shorten = options.shorten;
+  h.max_radius = options.geodesic_max_radius;
+  h.geodesic_budget = options.geodesic_budget;
+  h.progress = options.progress;
+  // as compute_loops_hantun does without a builder
+  h.volume_builder = volume_builder(options, grid, with_threads(h.volume, options.threads), warnings);
+  LinkingOptions& l = eo.linking;
+  l.threads = options.threads;
+  l.shorten = options.shorten;
+  l.roots = options.linking_roots;
+  l.progress = options.progress;
+  return eo;
+}
+
+LoopSet run_engine(const Surface& surface, const LoopsOptions& options, const IsoGrid* grid,
+                   std::vector<std::string>* warnings) {
+  if (options.engine == Engine::Dls) {
+#ifdef HTLOOPS_WITH_DLS
+    return dls::compute_loops_dls(surface, options.name, options.dls_collapse);
+#else
+    throw Error(ErrorKind::Usage, options.name + ": this build of htloops has no dls engine");
+#endif
+  }
+  return compute_loops(surface, options.name, engine_options(options, grid, warnings));
+}
+
+LoopSet reference_loops(const Surface& surface, const std::string& name, Engine engine,
+                        int threads, const std::function<void(const std::string&)>& progress) {
+  EngineOptions eo;
+  eo.engine = engine;
+  eo.hantun.threads = eo.linking.threads = threads;
+  eo.hantun.geodesic_order = false;
+  eo.hantun.shorten = eo.linking.shorten = false;
+  eo.linking.refine = false;
+  eo.hantun.progress = eo.linking.progress = progress;
+  return compute_loops(surface, name, eo);
+}
+
+}  // namespace htloops
