@@ -10,60 +10,147 @@ endif()
 
 option(HTLOOPS_WERROR "Treat warnings as errors" ON)
 option(HTLOOPS_BUILD_TESTS "Build the tests" ON)
+option(HTLOOPS_BUILD_CLI "Build the htloops command (needs the volumes and render components)" ON)
+# The core library (htloops::htloops: meshes, both papers' engines, the linking engine,
+# classify, features, simplify) needs CGAL and TetGen only. The components:
+option(HTLOOPS_WITH_DLS "The DLS engine (core graphs, linking numbers) inside the core library" ON)
+option(HTLOOPS_WITH_VOLUMES "htloops::volumes: scalar volume files (NRRD, MetaImage, NIfTI, VTK) through ITK" ON)
+option(HTLOOPS_WITH_RENDER "htloops::render: pictures (OpenGL through EGL, PNG) and the HTML viewer" ON)
+if(HTLOOPS_BUILD_CLI AND NOT (HTLOOPS_WITH_VOLUMES AND HTLOOPS_WITH_RENDER AND HTLOOPS_WITH_DLS))
+  message(FATAL_ERROR "the htloops command needs HTLOOPS_WITH_VOLUMES, HTLOOPS_WITH_RENDER and "
+                      "HTLOOPS_WITH_DLS; for the library alone set HTLOOPS_BUILD_CLI=OFF "
+                      "(and HTLOOPS_BUILD_TESTS=OFF)")
+endif()
+if(HTLOOPS_BUILD_TESTS AND NOT HTLOOPS_BUILD_CLI)
+  message(FATAL_ERROR "the tests run the htloops command: set HTLOOPS_BUILD_TESTS=OFF too")
+endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
-# Pictures (src/htloops/render): OpenGL through EGL without a display (Mesa), PNG files.
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(PNG REQUIRED)
-# NIfTI headers are checked before ITK reads them (src/htloops/io/volume.cpp), .nii.gz too.
-find_package(ZLIB REQUIRED)
-# Exact self-intersection tests (src/htloops/mesh/self_intersections.cpp) and the DLS
-# engine (src/htloops/dls: 3D Delaunay, AABB trees, exact predicates). Header-only.
+# Exact self-intersection tests (src/htloops/mesh/self_intersections.cpp), exact numbers of
+# the linking engine and the DLS engine (src/htloops/dls: 3D Delaunay, AABB trees, exact
+# predicates). Header-only (with GMP).
 find_package(CGAL REQUIRED)
-# Scalar volumes (src/htloops/io/volume.cpp): ITK's image readers and writers. ITK's
-# config looks for HDF5, whose CMake module needs the C compiler.
-enable_language(C)
-find_package(ITK 5 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta ITKIONIFTI ITKIOVTK)
 
 set(HTLOOPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(HTLOOPS_WERROR)
   list(APPEND HTLOOPS_WARNINGS -Werror)
 endif()
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(HTLOOPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/htloops)
 
-file(GLOB_RECURSE HTLOOPS_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/*.cpp)
-add_library(htloops_lib STATIC ${HTLOOPS_LIB_SOURCES})
-target_include_directories(htloops_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# tetgen.h is a third-party header: include it as a system header so its warnings stay out.
-target_include_directories(htloops_lib SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
-target_include_directories(htloops_lib SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
-target_compile_definitions(htloops_lib PRIVATE TETLIBRARY HTLOOPS_WITH_DLS)
-target_compile_options(htloops_lib PRIVATE ${HTLOOPS_WARNINGS})
-target_link_libraries(htloops_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE ${TETGEN_LIBRARY} OpenGL::OpenGL OpenGL::EGL PNG::PNG ZLIB::ZLIB CGAL::CGAL ${ITK_LIBRARIES})
-# The viewer script (built by viewer/build.mjs, committed) is embedded into the binary.
-set(HTLOOPS_VIEWER_JS ${CMAKE_SOURCE_DIR}/viewer/dist/viewer.js)
-set(HTLOOPS_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/htloops/viewer_bundle.inc)
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/htloops)
-add_custom_command(OUTPUT ${HTLOOPS_VIEWER_INC}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${HTLOOPS_VIEWER_JS} -DOUTPUT=${HTLOOPS_VIEWER_INC}
-          -DNAME=kViewerJs -P ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
-  DEPENDS ${HTLOOPS_VIEWER_JS} ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
-  COMMENT "Embedding viewer/dist/viewer.js")
-target_sources(htloops_lib PRIVATE ${HTLOOPS_VIEWER_INC})
-# The version of project() above, for `htloops --version` and the reports' "tool" object.
+# Sources by component: render/ and io/volume.cpp are components of their own, dls/ is in
+# the core when HTLOOPS_WITH_DLS.
+file(GLOB_RECURSE HTLOOPS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/*.cpp)
+file(GLOB HTLOOPS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/render/*.cpp)
+set(HTLOOPS_VOLUME_SOURCES ${CMAKE_SOURCE_DIR}/src/htloops/io/volume.cpp)
+file(GLOB HTLOOPS_DLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/dls/*.cpp)
+list(REMOVE_ITEM HTLOOPS_CORE_SOURCES ${HTLOOPS_RENDER_SOURCES} ${HTLOOPS_VOLUME_SOURCES})
+if(NOT HTLOOPS_WITH_DLS)
+  list(REMOVE_ITEM HTLOOPS_CORE_SOURCES ${HTLOOPS_DLS_SOURCES})
+endif()
+
+# The version of project() above, for htloops::version(), `htloops --version` and the
+# reports' "tool" object.
 configure_file(${CMAKE_SOURCE_DIR}/src/htloops/report/version.hpp.in
                ${CMAKE_BINARY_DIR}/generated/htloops/report/version.hpp @ONLY)
-target_include_directories(htloops_lib PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
+# Every library: position-independent (the Python module links them into a shared object).
+function(htloops_library target export_name)
+  add_library(${target} ${ARGN})
+  add_library(htloops::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${target} PRIVATE ${HTLOOPS_WARNINGS})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+endfunction()
+
+htloops_library(htloops_core htloops ${HTLOOPS_CORE_SOURCES})
+set_target_properties(htloops_core PROPERTIES OUTPUT_NAME htloops VERSION ${PROJECT_VERSION})
+# tetgen.h is a third-party header: include it as a system header so its warnings stay out.
+target_include_directories(htloops_core SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
+target_include_directories(htloops_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(htloops_core PRIVATE TETLIBRARY $<$<BOOL:${HTLOOPS_WITH_DLS}>:HTLOOPS_WITH_DLS>)
+target_link_libraries(htloops_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE ${TETGEN_LIBRARY} CGAL::CGAL)
+set(HTLOOPS_INSTALLED_TARGETS htloops_core)
+
+if(HTLOOPS_WITH_VOLUMES)
+  # NIfTI headers are checked before ITK reads them (src/htloops/io/volume.cpp), .nii.gz too.
+  find_package(ZLIB REQUIRED)
+  # ITK's config looks for HDF5, whose CMake module needs the C compiler.
+  enable_language(C)
+  find_package(ITK 5 REQUIRED COMPONENTS ITKIOImageBase ITKIONRRD ITKIOMeta ITKIONIFTI ITKIOVTK)
+  htloops_library(htloops_volumes volumes ${HTLOOPS_VOLUME_SOURCES})
+  set_target_properties(htloops_volumes PROPERTIES OUTPUT_NAME htloops_volumes VERSION ${PROJECT_VERSION})
+  target_include_directories(htloops_volumes SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+  target_link_libraries(htloops_volumes PUBLIC htloops_core PRIVATE ZLIB::ZLIB ${ITK_LIBRARIES})
+endif()
+
+if(HTLOOPS_WITH_RENDER)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  find_package(PNG REQUIRED)
+  htloops_library(htloops_render render ${HTLOOPS_RENDER_SOURCES})
+  set_target_properties(htloops_render PROPERTIES OUTPUT_NAME htloops_render VERSION ${PROJECT_VERSION})
+  target_link_libraries(htloops_render PUBLIC htloops_core PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG)
+  # The viewer script (built by viewer/build.mjs, committed) is embedded into the binary.
+  set(HTLOOPS_VIEWER_JS ${CMAKE_SOURCE_DIR}/viewer/dist/viewer.js)
+  set(HTLOOPS_VIEWER_INC ${CMAKE_BINARY_DIR}/generated/htloops/viewer_bundle.inc)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/htloops)
+  add_custom_command(OUTPUT ${HTLOOPS_VIEWER_INC}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${HTLOOPS_VIEWER_JS} -DOUTPUT=${HTLOOPS_VIEWER_INC}
+            -DNAME=kViewerJs -P ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+    DEPENDS ${HTLOOPS_VIEWER_JS} ${CMAKE_SOURCE_DIR}/viewer/embed.cmake
+    COMMENT "Embedding viewer/dist/viewer.js")
+  target_sources(htloops_render PRIVATE ${HTLOOPS_VIEWER_INC})
+  target_include_directories(htloops_render PRIVATE ${CMAKE_BINARY_DIR}/generated)
+endif()
+
+# Everything the command and the tests use.
+add_library(htloops_lib INTERFACE)
+target_link_libraries(htloops_lib INTERFACE htloops_core $<TARGET_NAME_IF_EXISTS:htloops_volumes>
+                      $<TARGET_NAME_IF_EXISTS:htloops_render>)
+
+# Install: headers, the libraries, and a package config with version, so that
+#   find_package(htloops 0.1 [COMPONENTS volumes render])
+#   target_link_libraries(app PRIVATE htloops::htloops [htloops::volumes htloops::render])
+# work (tests/consumer/ is such a project, built against an installed copy by a test).
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/src/htloops DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+install(TARGETS htloops_core EXPORT htloops-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT htloops-targets NAMESPACE htloops:: DESTINATION ${HTLOOPS_CMAKE_DIR})
+set(HTLOOPS_COMPONENTS "")
+foreach(component volumes render)
+  if(TARGET htloops_${component})
+    install(TARGETS htloops_${component} EXPORT htloops-${component}-targets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(EXPORT htloops-${component}-targets NAMESPACE htloops:: DESTINATION ${HTLOOPS_CMAKE_DIR})
+    list(APPEND HTLOOPS_COMPONENTS ${component})
+  endif()
+endforeach()
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/htloopsConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/htloopsConfig.cmake INSTALL_DESTINATION ${HTLOOPS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/htloopsConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/htloopsConfig.cmake ${CMAKE_BINARY_DIR}/htloopsConfigVersion.cmake
+        DESTINATION ${HTLOOPS_CMAKE_DIR})
+install(FILES ${CMAKE_SOURCE_DIR}/LICENSE ${CMAKE_SOURCE_DIR}/NOTICE.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(NOT HTLOOPS_BUILD_CLI)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
 file(GLOB HTLOOPS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(htloops ${HTLOOPS_CLI_SOURCES})
 target_include_directories(htloops PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(htloops PRIVATE ${HTLOOPS_WARNINGS})
 target_link_libraries(htloops PRIVATE htloops_lib CLI11::CLI11)
+install(TARGETS htloops RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(HTLOOPS_BUILD_TESTS)
   enable_testing()

@@ -121,3 +121,8 @@ add_test(NAME vtk.readback
                  ${CMAKE_BINARY_DIR}/vtk-readback-out ${HTLOOPS_SHARED}/data/good/cfwen__eight.off
                  ${HTLOOPS_SHARED}/data/good/cgal551__knot2.off)
 set_tests_properties(vtk.readback PROPERTIES SKIP_RETURN_CODE 77)
+
+# The library installed and used by a project of its own (find_package(htloops)).
+add_test(NAME install.consumer
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)

@@ -29,9 +29,10 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/types.hpp"
 #include "htloops/grid/iso_surface.hpp"
+#include "htloops/io/read_mesh.hpp"  // read_mesh(path): OFF, OBJ, PLY, STL
 #include "htloops/io/volume.hpp"
 #include "htloops/loops/classify.hpp"
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/loops_options.hpp"
 

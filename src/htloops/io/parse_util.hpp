@@ -47,6 +47,13 @@ inline bool is_blank(std::string_view s) {
 // "the file has 4 vertices (0..3)", for index-out-of-range messages.
 std::string vertex_range_text(std::int64_t vertex_count);
 
+// `s` in ASCII lower case.
+inline std::string to_lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
 // ASCII case-insensitive comparison with a lower-case word.
 bool equals_lower(std::string_view s, std::string_view lower_word);
 

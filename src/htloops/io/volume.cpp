@@ -24,27 +24,11 @@
 #include <unistd.h>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/io/parse_util.hpp"
 
 namespace htloops {
+using io_detail::to_lower;
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The volume extension of a path ("nii.gz" counts as one), lower case, or "".
-std::string volume_extension(const std::string& path) {
-  const std::string p = lower(path);
-  for (const char* e : {".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".hdr", ".vtk",
-                        ".vti", ".raw"})
-    if (ends_with(p, e)) return std::string(e + 1);
-  return "";
-}
 
 // ITK's messages span several lines and start with "ITK ERROR: Class(0x...): ": keep the
 // description, on one line.
@@ -223,7 +207,7 @@ std::string trim(const std::string& s) {
 // A detached data file named in a header: relative to the header's folder. "" for lists
 // and patterns (several files).
 std::string data_file_path(const std::string& header, const std::string& name) {
-  if (name.empty() || lower(name).rfind("list", 0) == 0 || name.find('%') != std::string::npos ||
+  if (name.empty() || to_lower(name).rfind("list", 0) == 0 || name.find('%') != std::string::npos ||
       name.find(' ') != std::string::npos)
     return "";
   if (name[0] == '/') return name;
@@ -256,12 +240,12 @@ DataLayout nrrd_layout(const std::string& path) {
     if (line[0] == '#') continue;
     const size_t colon = line.find(':');
     if (colon == std::string::npos) continue;
-    const std::string key = lower(trim(line.substr(0, colon)));
+    const std::string key = to_lower(trim(line.substr(0, colon)));
     std::string value = line.substr(colon + 1);
     if (!value.empty() && value[0] == '=') continue;  // key/value pair, not a field
     value = trim(value);
     if (key == "encoding") {
-      const std::string e = lower(value);
+      const std::string e = to_lower(value);
       if (e == "raw") layout.encoding = DataLayout::Encoding::Raw;
       else if (e == "txt" || e == "text" || e == "ascii") layout.encoding = DataLayout::Encoding::Text;
       else if (e == "hex") layout.encoding = DataLayout::Encoding::Hex;
@@ -298,17 +282,17 @@ DataLayout metaimage_layout(const std::string& path) {
   for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
     const size_t eq = line.find('=');
     if (eq == std::string::npos) continue;
-    const std::string key = lower(trim(line.substr(0, eq)));
+    const std::string key = to_lower(trim(line.substr(0, eq)));
     const std::string value = trim(line.substr(eq + 1));
     if (key == "compresseddata") {
-      if (lower(value) == "true") layout.encoding = DataLayout::Encoding::Deflate;
+      if (to_lower(value) == "true") layout.encoding = DataLayout::Encoding::Deflate;
     } else if (key == "binarydata") {
-      if (lower(value) == "false" && layout.encoding == DataLayout::Encoding::Raw)
+      if (to_lower(value) == "false" && layout.encoding == DataLayout::Encoding::Raw)
         layout.encoding = DataLayout::Encoding::Text;
     } else if (key == "headersize") {
       if (!parse_int(value, header_size) || header_size < -1) return {};
     } else if (key == "elementdatafile") {  // always the last field
-      if (lower(value) == "local") {
+      if (to_lower(value) == "local") {
         const std::streamoff at = f.tellg();
         if (at < 0) return {};
         layout.file = path;
@@ -479,41 +463,6 @@ ScalarVolume read_raw(const std::string& path, const RawVolumeSpec* raw) {
 }
 
 }  // namespace
-
-const char* voxel_type_name(VoxelType type) {
-  switch (type) {
-    case VoxelType::UInt8: return "uint8";
-    case VoxelType::Int8: return "int8";
-    case VoxelType::UInt16: return "uint16";
-    case VoxelType::Int16: return "int16";
-    case VoxelType::UInt32: return "uint32";
-    case VoxelType::Int32: return "int32";
-    case VoxelType::UInt64: return "uint64";
-    case VoxelType::Int64: return "int64";
-    case VoxelType::Float32: return "float32";
-    case VoxelType::Float64: return "float64";
-  }
-  return "?";
-}
-
-VoxelType parse_voxel_type(const std::string& name) {
-  const std::string n = lower(name);
-  if (n == "uint8" || n == "uchar") return VoxelType::UInt8;
-  if (n == "int8" || n == "char") return VoxelType::Int8;
-  if (n == "uint16" || n == "ushort") return VoxelType::UInt16;
-  if (n == "int16" || n == "short") return VoxelType::Int16;
-  if (n == "uint32" || n == "uint") return VoxelType::UInt32;
-  if (n == "int32" || n == "int") return VoxelType::Int32;
-  if (n == "uint64") return VoxelType::UInt64;
-  if (n == "int64") return VoxelType::Int64;
-  if (n == "float32" || n == "float") return VoxelType::Float32;
-  if (n == "float64" || n == "double") return VoxelType::Float64;
-  throw Error(ErrorKind::Usage, "unknown voxel type '" + name +
-                                    "' (uint8 int8 uint16 int16 uint32 int32 uint64 int64 "
-                                    "float32 float64)");
-}
-
-bool is_volume_path(const std::string& path) { return !volume_extension(path).empty(); }
 
 ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
   const std::string ext = volume_extension(path);

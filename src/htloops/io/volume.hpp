@@ -50,6 +50,8 @@ constexpr std::uint64_t kMaxVolumeVoxels = std::uint64_t{1} << 31;
 // True when the extension names a volume (case-insensitive): .nrrd .nhdr .mha .mhd .nii
 // .nii.gz .hdr .vtk .vti .raw.
 bool is_volume_path(const std::string& path);
+// The volume extension of a path ("nii.gz" counts as one), lower case, or "".
+std::string volume_extension(const std::string& path);
 
 // Reads a scalar volume. `raw` is required for .raw files and ignored otherwise.
 // Throws htloops::Error with one line `<path>: <what>`:
