@@ -4,7 +4,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/loops/classify.hpp"
 #include "htloops/loops/hantun.hpp"
-#include "htloops/loops/walk.hpp"
+#include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"
 

@@ -17,7 +17,7 @@
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
 #include "htloops/loops/hantun.hpp"
-#include "htloops/loops/surface_graph.hpp"
+#include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"
 #include "../tools/knotty_solid.hpp"

@@ -5,9 +5,9 @@
 #include <random>
 
 #include "htloops/loops/geodesic_size.hpp"
-#include "htloops/loops/shorten.hpp"
-#include "htloops/loops/surface_graph.hpp"
-#include "htloops/loops/walk.hpp"
+#include "htloops/topology/shorten.hpp"
+#include "htloops/topology/surface_graph.hpp"
+#include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/volume/skeleton.hpp"
 #include "synthetic.hpp"

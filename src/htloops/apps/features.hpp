@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops {

@@ -14,9 +14,9 @@
 #include "htloops/apps/simplify_volume.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
-#include "htloops/loops/surface_graph.hpp"
+#include "htloops/topology/surface_graph.hpp"
 #include "htloops/pipeline/run_engine.hpp"
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 
@@ -456,6 +456,7 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
     const SurfaceGraph graph(mesh);
     const std::vector<std::uint64_t> fp = homology.edge_fingerprints();
     const Index nv = mesh.num_vertices();
+    ShortestPaths paths(graph);
     std::vector<double> dist(nv), to_bases(nv, kInfinity);
     std::vector<Index> parent(nv), parent_edge(nv), depth(nv);
     std::vector<std::uint64_t> path_fp(nv);
@@ -464,16 +465,14 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
     for (int b = 0; b < bases; ++b) {
       std::fill(dist.begin(), dist.end(), kInfinity);
       std::fill(parent.begin(), parent.end(), -1);
-      using Item = std::pair<double, Index>;
-      std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
       std::vector<Index> settled;
-      dist[base] = 0;
-      heap.push({0.0, base});
-      while (!heap.empty()) {
-        const auto [d, v] = heap.top();
-        heap.pop();
-        if (d > dist[v]) continue;
+      paths.clear();
+      paths.add_source(base);
+      paths.run(kInfinity, [&](Index v, double d) {
         settled.push_back(v);
+        dist[v] = d;
+        parent[v] = paths.parent(v);
+        parent_edge[v] = paths.parent_edge(v);
         if (parent[v] < 0) {
           depth[v] = 0;
           path_fp[v] = 0;
@@ -481,16 +480,8 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
           depth[v] = depth[parent[v]] + 1;
           path_fp[v] = path_fp[parent[v]] ^ fp[parent_edge[v]];
         }
-        for (Index k = graph.begin[v]; k < graph.begin[v + 1]; ++k) {
-          const Index w = graph.to[k];
-          if (d + graph.length[k] < dist[w]) {
-            dist[w] = d + graph.length[k];
-            parent[w] = v;
-            parent_edge[w] = graph.edge[k];
-            heap.push({dist[w], w});
-          }
-        }
-      }
+        return true;
+      });
       // Off-tree edges whose cycle has a non-zero fingerprint (so a non-zero class), by
       // the length of the cycle through the base point.
       std::vector<std::pair<double, Index>> edges;

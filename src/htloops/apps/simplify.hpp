@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/loops_options.hpp"
 

@@ -5,7 +5,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
 #include "htloops/core/vec.hpp"
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops {

@@ -25,7 +25,7 @@
 #include "htloops/core/vec.hpp"
 #include "htloops/dls/cgal.hpp"
 #include "htloops/dls/linking.hpp"
-#include "htloops/loops/surface_graph.hpp"
+#include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/util/union_find.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "htloops/dls/core_graph.hpp"
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops::dls {

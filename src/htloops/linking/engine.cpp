@@ -12,10 +12,10 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/linking/linking_form.hpp"
-#include "htloops/loops/shorten.hpp"
-#include "htloops/loops/surface_graph.hpp"
-#include "htloops/loops/surface_homology.hpp"
-#include "htloops/loops/walk.hpp"
+#include "htloops/topology/shorten.hpp"
+#include "htloops/topology/surface_graph.hpp"
+#include "htloops/topology/surface_homology.hpp"
+#include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/util/parallel_for.hpp"
@@ -25,10 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-Index other_end(const ComponentMesh& m, Index e, Index v) {
-  return m.edges[e][0] == v ? m.edges[e][1] : m.edges[e][0];
-}
 
 struct Candidate {
   double length = 0;  // through the root: d(a) + |ab| + d(b)
@@ -53,46 +49,24 @@ struct Root {
 // clearing), and the candidate loops of a tree.
 class TreeSearch {
  public:
-  TreeSearch(const ComponentMesh& m, const SurfaceGraph& g)
-      : m_(m), g_(g), dist_(m.num_vertices()), parent_(m.num_vertices()),
-        reached_(m.num_vertices(), 0), done_(m.num_vertices(), 0) {}
+  TreeSearch(const ComponentMesh& m, const SurfaceGraph& g) : m_(m), g_(g), paths_(g) {}
 
   // Returns how many vertices it settled.
   std::int64_t run(const Root& root) { return run(&root.vertex, 1, root.radius); }
 
   // From several sources at once (a forest), up to `radius`.
   std::int64_t run(const Index* sources, size_t count, double radius) {
-    ++gen_;
     order_.clear();
-    heap_.clear();
-    for (size_t i = 0; i < count; ++i) {
-      reach(sources[i], 0, -1);
-      heap_.push_back({0.0, sources[i]});
-    }
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [d, v] = heap_.back();
-      heap_.pop_back();
-      if (done_[v] == gen_ || d > dist_[v]) continue;
-      if (d > radius) break;
-      done_[v] = gen_;
+    paths_.clear();
+    for (size_t i = 0; i < count; ++i) paths_.add_source(sources[i]);
+    return paths_.run(radius, [this](Index v, double) {
       order_.push_back(v);
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-        const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
-        if (reached_[w] != gen_ || nd < dist_[w]) {
-          reach(w, nd, g_.edge[k]);
-          heap_.push_back({nd, w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
-      }
-    }
-    return static_cast<std::int64_t>(order_.size());
+      return true;
+    });
   }
 
-  bool settled(Index v) const { return done_[v] == gen_; }
-  double dist(Index v) const { return dist_[v]; }  // of a settled vertex
+  bool settled(Index v) const { return paths_.settled(v); }
+  double dist(Index v) const { return paths_.distance(v); }  // of a settled vertex
   const std::vector<Index>& order() const { return order_; }  // settled, in order
 
   // The loop of candidate edge e = (a, b): a up to the lowest common ancestor, down to b
@@ -100,8 +74,8 @@ class TreeSearch {
   std::vector<Index> walk(Index e) const {
     const Index a = m_.edges[e][0], b = m_.edges[e][1];
     std::vector<Index> up_a{a}, up_b{b};
-    for (Index v = a; parent_[v] >= 0;) up_a.push_back(v = other_end(m_, parent_[v], v));
-    for (Index v = b; parent_[v] >= 0;) up_b.push_back(v = other_end(m_, parent_[v], v));
+    for (Index v = a; paths_.parent(v) >= 0;) up_a.push_back(v = paths_.parent(v));
+    for (Index v = b; paths_.parent(v) >= 0;) up_b.push_back(v = paths_.parent(v));
     // Both end at the root: drop the common tail but the lowest common ancestor.
     while (up_a.size() > 1 && up_b.size() > 1 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
       up_a.pop_back();
@@ -127,13 +101,13 @@ class TreeSearch {
     }
     for (Index v : order_) {  // parents are settled first
       std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
-      const Index e = parent_[v];
+      const Index e = paths_.parent_edge(v);
       if (e < 0) {
         std::fill(av, av + words, 0);
         f_[v] = 0;
         continue;
       }
-      const Index p = other_end(m_, e, v);
+      const Index p = paths_.parent(v);
       const std::uint64_t* ap = &a_[static_cast<size_t>(p) * words];
       const std::uint64_t* mask = h.edge_mask(e);
       for (int w = 0; w < words; ++w) av[w] = ap[w] ^ mask[w];
@@ -142,11 +116,11 @@ class TreeSearch {
     for (Index u : order_)
       for (Index k = g_.begin[u]; k < g_.begin[u + 1]; ++k) {
         const Index v = g_.to[k], e = g_.edge[k];
-        if (v > u || !settled(v) || parent_[u] == e || parent_[v] == e) continue;
+        if (v > u || !settled(v) || paths_.parent_edge(u) == e || paths_.parent_edge(v) == e) continue;
         const std::uint64_t key = f_[u] ^ f_[v] ^ fp[e];
         if (key == 0) continue;  // a boundary (or, at 2^-64, a lost candidate)
         Candidate c;
-        c.length = dist_[u] + dist_[v] + g_.length[k];
+        c.length = paths_.distance(u) + paths_.distance(v) + g_.length[k];
         c.root = root_index;
         c.edge = e;
         auto [it, fresh] = best.try_emplace(key);
@@ -161,19 +135,10 @@ class TreeSearch {
   }
 
  private:
-  void reach(Index v, double d, Index e) {
-    reached_[v] = gen_;
-    dist_[v] = d;
-    parent_[v] = e;
-  }
   const ComponentMesh& m_;
   const SurfaceGraph& g_;
-  std::vector<double> dist_;
-  std::vector<Index> parent_;
-  std::vector<std::uint32_t> reached_, done_;
-  std::uint32_t gen_ = 0;
+  ShortestPaths paths_;
   std::vector<Index> order_;
-  std::vector<std::pair<double, Index>> heap_;
   std::vector<std::uint64_t> a_;  // per settled vertex: the class of its tree path
   std::vector<std::uint64_t> f_;  // ... and its fingerprint
 };

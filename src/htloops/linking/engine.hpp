@@ -14,7 +14,7 @@
 #include <string>
 
 #include "htloops/loops/hantun.hpp"
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "htloops/core/types.hpp"
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops::linking {

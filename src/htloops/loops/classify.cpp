@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "htloops/core/errors.hpp"
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops {

@@ -1,6 +1,6 @@
 #include "htloops/loops/geodesic_size.hpp"
 #include "htloops/core/box.hpp"
-#include "htloops/loops/surface_graph.hpp"
+#include "htloops/topology/surface_graph.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -112,11 +112,13 @@ SurfaceGraph breadth_first(const SurfaceGraph& g, std::vector<Index>& rank,
   out.begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i) out.begin[i + 1] = out.begin[i] + (g.begin[order[i] + 1] - g.begin[order[i]]);
   out.to.resize(g.to.size());
+  out.from.resize(g.to.size());
   out.edge.resize(g.edge.size());
   out.length.resize(g.length.size());
   for (Index i = 0; i < n; ++i) {
     Index slot = out.begin[i];
     for (Index k = g.begin[order[i]]; k < g.begin[order[i] + 1]; ++k, ++slot) {
+      out.from[slot] = i;
       out.to[slot] = rank[g.to[k]];
       out.edge[slot] = g.edge[k];
       out.length[slot] = g.length[k];

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/volume/volume_complex.hpp"
 

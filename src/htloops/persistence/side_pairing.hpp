@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/volume/skeleton.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops {

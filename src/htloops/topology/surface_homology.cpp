@@ -1,4 +1,4 @@
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 
 #include <bit>
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops {

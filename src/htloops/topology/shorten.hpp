@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "htloops/loops/surface_graph.hpp"
-#include "htloops/loops/surface_homology.hpp"
+#include "htloops/topology/surface_graph.hpp"
+#include "htloops/topology/surface_homology.hpp"
 
 namespace htloops {
 
@@ -38,10 +38,10 @@ class LoopShortener {
   const std::vector<std::uint64_t>& fp_;
   ShortenOptions o_;
   // Per-vertex scratch, reused across calls (stamped instead of cleared).
-  std::vector<std::uint32_t> band_stamp_, state_stamp_;
-  std::vector<double> band_dist_;
+  ShortestPaths band_;  // the vertices near the walk
+  std::vector<std::uint32_t> state_stamp_;
   std::vector<Index> first_state_;
-  std::uint32_t band_gen_ = 0, state_gen_ = 0;
+  std::uint32_t state_gen_ = 0;
 };
 
 }  // namespace htloops

@@ -1,10 +1,10 @@
-#include "htloops/loops/shorten.hpp"
+#include "htloops/topology/shorten.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <queue>
 
-#include "htloops/loops/walk.hpp"
+#include "htloops/topology/walk.hpp"
 
 namespace htloops {
 namespace {
@@ -23,34 +23,15 @@ LoopShortener::LoopShortener(const ComponentMesh& mesh, const SurfaceGraph& grap
                              const SurfaceHomology& homology,
                              const std::vector<std::uint64_t>& fingerprints, ShortenOptions options)
     : m_(mesh), g_(graph), h_(homology), fp_(fingerprints), o_(options),
-      band_stamp_(mesh.num_vertices(), 0), state_stamp_(mesh.num_vertices(), 0),
-      band_dist_(mesh.num_vertices(), 0), first_state_(mesh.num_vertices(), -1) {}
+      band_(graph), state_stamp_(mesh.num_vertices(), 0), first_state_(mesh.num_vertices(), -1) {}
 
 std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t target, double radius,
                                                    const std::vector<Index>& walk) {
   // The band: vertices within `radius` of the walk (multi-source Dijkstra).
-  ++band_gen_;
+  band_.clear();
+  for (Index v : walk) band_.add_source(v);
+  band_.run(radius);
   using Item = std::pair<double, Index>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  for (Index v : walk) {
-    band_stamp_[v] = band_gen_;
-    band_dist_[v] = 0;
-    heap.push({0.0, v});
-  }
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (d > band_dist_[v]) continue;
-    for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-      const Index w = g_.to[k];
-      const double nd = d + g_.length[k];
-      if (nd <= radius && (band_stamp_[w] != band_gen_ || nd < band_dist_[w])) {
-        band_stamp_[w] = band_gen_;
-        band_dist_[w] = nd;
-        heap.push({nd, w});
-      }
-    }
-  }
   // Dijkstra over (vertex, fingerprint) in the band, from (start, 0) to (start, target).
   ++state_gen_;
   std::vector<State> states;
@@ -89,7 +70,7 @@ std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t ta
     }
     for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
       const Index w = g_.to[k];
-      if (band_stamp_[w] != band_gen_) continue;
+      if (!band_.reached(w)) continue;
       const Index t = find_or_add(w, f ^ fp_[g_.edge[k]], d + g_.length[k], s);
       if (t >= 0) sheap.push({d + g_.length[k], t});
     }

@@ -1,4 +1,4 @@
-#include "htloops/loops/walk.hpp"
+#include "htloops/topology/walk.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "htloops/core/errors.hpp"
-#include "htloops/loops/surface_graph.hpp"
+#include "htloops/topology/surface_graph.hpp"
 
 namespace htloops {
 namespace {
@@ -54,38 +54,17 @@ std::vector<Index> euler_circuit(const ComponentMesh& m, const std::vector<Index
 // Shortest path on the surface from any vertex of `from` to any vertex of `to`.
 std::vector<Index> shortest_path(const ComponentMesh& m, const std::vector<Index>& from,
                                  const std::vector<Index>& to) {
-  const Index nv = m.num_vertices();
   const SurfaceGraph g(m);
-  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
-  std::vector<Index> prev(nv, -1);
-  std::vector<char> target(nv, 0);
+  ShortestPaths paths(g);
+  std::vector<char> target(m.num_vertices(), 0);
   for (Index v : to) target[v] = 1;
-  using Item = std::pair<double, Index>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  for (Index v : from) {
-    dist[v] = 0;
-    heap.push({0.0, v});
-  }
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (d > dist[v]) continue;
-    if (target[v]) {
-      std::vector<Index> path{v};
-      while (prev[path.back()] != -1) path.push_back(prev[path.back()]);
-      std::reverse(path.begin(), path.end());
-      return path;
-    }
-    for (Index k = g.begin[v]; k < g.begin[v + 1]; ++k) {
-      const Index w = g.to[k];
-      const double l = g.length[k];
-      if (d + l < dist[w]) {
-        dist[w] = d + l;
-        prev[w] = v;
-        heap.push({d + l, w});
-      }
-    }
-  }
+  for (Index v : from) paths.add_source(v);
+  Index found = -1;
+  paths.run(kInfinity, [&](Index v, double) {
+    if (target[v]) found = v;
+    return found < 0;
+  });
+  if (found >= 0) return paths.path_to(found);
   throw Error(ErrorKind::Internal, "loop pieces lie on different components");
 }
 

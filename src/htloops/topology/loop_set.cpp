@@ -1,4 +1,4 @@
-#include "htloops/loops/loop_set.hpp"
+#include "htloops/topology/loop_set.hpp"
 
 #include "htloops/mesh/surface.hpp"
 

@@ -19,6 +19,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The surface's edge graph in CSR form, with edge lengths.
 struct SurfaceGraph {
   std::vector<Index> begin, to, edge;  // CSR: neighbour and edge id per slot
+  std::vector<Index> from;             // per slot: the vertex whose slot it is
   std::vector<double> length;
   SurfaceGraph() = default;
   explicit SurfaceGraph(const ComponentMesh& m) : begin(m.num_vertices() + 1, 0) {
@@ -29,14 +30,17 @@ struct SurfaceGraph {
     for (Index v = 0; v < m.num_vertices(); ++v) begin[v + 1] += begin[v];
     to.resize(begin.back());
     edge.resize(begin.back());
+    from.resize(begin.back());
     length.resize(begin.back());
     std::vector<Index> fill(begin.begin(), begin.end() - 1);
     for (Index e = 0; e < m.num_edges(); ++e) {
       const double l = m.edge_length(e);
       const Index a = m.edges[e][0], b = m.edges[e][1];
+      from[fill[a]] = a;
       to[fill[a]] = b;
       edge[fill[a]] = e;
       length[fill[a]++] = l;
+      from[fill[b]] = b;
       to[fill[b]] = a;
       edge[fill[b]] = e;
       length[fill[b]++] = l;
@@ -44,25 +48,104 @@ struct SurfaceGraph {
   }
 };
 
-// Dijkstra from one source until every target is settled or the radius is passed. Per
-// thread state is reused across sources (stamps instead of clearing).
-class BoundedDijkstra {
+// Dijkstra on the surface's edge graph: the one implementation every shortest-path search
+// on the surface uses (HanTun's geodesic sizes, the linking engine's trees, shortening's
+// bands, walks, simplify's candidates, landmarks). From one or several sources at distance
+// 0, vertices are settled in increasing (distance, vertex id) order, so ties break the same
+// way everywhere; a vertex is reached when a path to it within the radius is known, and its
+// predecessor is the first vertex that gave its shortest distance. State is reused across
+// searches (stamps instead of clearing).
+class ShortestPaths {
  public:
-  explicit BoundedDijkstra(const SurfaceGraph& g)
-      : g_(g), state_(g.begin.size() - 1), target_(g.begin.size() - 1, 0) {}
+  explicit ShortestPaths(const SurfaceGraph& g) : g_(g), state_(g.begin.size() - 1) {}
 
-  // After run(): the shortest path from the source to v (which run() reached), as
-  // vertices from the source to v.
+  // Starts a new search: every vertex unreached, no sources.
+  void clear() {
+    generation_ += 2;
+    heap_.clear();
+  }
+  // A source at distance 0 (again: no effect).
+  void add_source(Index v) {
+    if (reached(v)) return;
+    state_[v] = {0.0, -1, generation_};
+    heap_.push_back({0.0, v});
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  }
+  // Settles the vertices within `radius` of the sources in order, calling settle(v, d) for
+  // each; the search stops early when settle returns false. Returns how many it settled.
+  template <class Settle>
+  std::int64_t run(double radius, Settle&& settle) {
+    std::int64_t settled = 0;
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [d, v] = heap_.back();
+      heap_.pop_back();
+      State& sv = state_[v];
+      if (sv.stamp != generation_ || d > sv.dist) continue;  // stale, or settled already
+      sv.stamp = generation_ + 1;
+      ++settled;
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) __builtin_prefetch(&state_[g_.to[k]]);
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k];
+        const double nd = d + g_.length[k];
+        State& sw = state_[w];
+        const bool unreached = sw.stamp != generation_ && sw.stamp != generation_ + 1;
+        if (nd <= radius && (unreached || (sw.stamp == generation_ && nd < sw.dist))) {
+          sw = {nd, k, generation_};
+          heap_.push_back({nd, w});
+          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        }
+      }
+      if (!settle(v, d)) break;
+    }
+    return settled;
+  }
+  // Settles everything within `radius`.
+  std::int64_t run(double radius = kInfinity) {
+    return run(radius, [](Index, double) { return true; });
+  }
+
+  bool reached(Index v) const { return state_[v].stamp == generation_ || settled(v); }
+  bool settled(Index v) const { return state_[v].stamp == generation_ + 1; }
+  double distance(Index v) const { return reached(v) ? state_[v].dist : kInfinity; }
+  // The edge and the vertex before v on its shortest path (-1 for a source).
+  Index parent_edge(Index v) const { return state_[v].slot < 0 ? -1 : g_.edge[state_[v].slot]; }
+  Index parent(Index v) const { return state_[v].slot < 0 ? -1 : g_.from[state_[v].slot]; }
+  // The shortest path from a source to v (reached), as vertices from the source to v.
   std::vector<Index> path_to(Index v) const {
     std::vector<Index> path{v};
-    while (state_[path.back()].prev != -1) path.push_back(state_[path.back()].prev);
+    while (parent(path.back()) != -1) path.push_back(parent(path.back()));
     std::reverse(path.begin(), path.end());
     return path;
   }
 
-  // Writes the distance to targets[i] into out[i] (+inf beyond the radius).
+ private:
+  // Distance, the graph slot it came through and stamp side by side: one cache line per
+  // vertex reached (the searches of a large surface are bound by memory, not arithmetic).
+  // stamp == generation_: reached; generation_ + 1: settled.
+  struct State {
+    double dist = kInfinity;
+    Index slot = -1;
+    std::uint32_t stamp = 0;
+  };
+  const SurfaceGraph& g_;
+  std::vector<State> state_;
+  std::uint32_t generation_ = 0;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
+// Dijkstra from one source until every target is settled or the radius is passed.
+class BoundedDijkstra {
+ public:
+  explicit BoundedDijkstra(const SurfaceGraph& g) : paths_(g), target_(g.begin.size() - 1, 0) {}
+
+  // After run(): the shortest path from the source to v (which run() reached), as
+  // vertices from the source to v.
+  std::vector<Index> path_to(Index v) const { return paths_.path_to(v); }
+
+  // Writes the distance to targets[i] into out[i] (+inf beyond the radius). Returns how
+  // many vertices it settled.
   std::int64_t run(Index source, const Index* targets, size_t count, double radius, double* out) {
-    ++generation_;
     ++target_generation_;
     size_t remaining = 0;
     for (size_t i = 0; i < count; ++i)
@@ -70,56 +153,28 @@ class BoundedDijkstra {
         target_[targets[i]] = target_generation_;
         ++remaining;
       }
-    heap_.clear();
-    set(source, 0.0, -1);
-    heap_.push_back({0.0, source});
-    std::int64_t settled = 0;
-    while (!heap_.empty() && remaining > 0) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const auto [d, v] = heap_.back();
-      heap_.pop_back();
-      if (d > get(v)) continue;  // stale entry
-      if (d > radius) break;
-      ++settled;
+    paths_.clear();
+    paths_.add_source(source);
+    const std::int64_t settled = remaining == 0 ? 0 : paths_.run(radius, [&](Index v, double) {
       if (target_[v] == target_generation_) {
         target_[v] = 0;
         --remaining;
       }
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) __builtin_prefetch(&state_[g_.to[k]]);
-      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
-        const Index w = g_.to[k];
-        const double nd = d + g_.length[k];
-        if (nd < get(w) && nd <= radius) {
-          set(w, nd, v);
-          heap_.push_back({nd, w});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
-      }
-    }
+      return remaining > 0;
+    });
     for (size_t i = 0; i < count; ++i) {
-      const double d = get(targets[i]);
+      const double d = paths_.distance(targets[i]);
       out[i] = d <= radius ? d : kInfinity;
     }
     return settled;
   }
 
-  double distance(Index v) const { return get(v); }
+  double distance(Index v) const { return paths_.distance(v); }
 
  private:
-  // Distance, predecessor and stamp side by side: one cache line per vertex reached (the
-  // searches of a large surface are bound by memory, not arithmetic).
-  struct State {
-    double dist = kInfinity;
-    Index prev = -1;
-    std::uint32_t stamp = 0;
-  };
-  double get(Index v) const { return state_[v].stamp == generation_ ? state_[v].dist : kInfinity; }
-  void set(Index v, double d, Index from) { state_[v] = {d, from, generation_}; }
-  const SurfaceGraph& g_;
-  std::vector<State> state_;
+  ShortestPaths paths_;
   std::vector<std::uint32_t> target_;
-  std::uint32_t generation_ = 0, target_generation_ = 0;
-  std::vector<std::pair<double, Index>> heap_;
+  std::uint32_t target_generation_ = 0;
 };
 
 // A* from one source to one target, guided by a lower bound h(v) of the distance from v
@@ -251,24 +306,13 @@ inline LandmarkTable farthest_point_landmarks(const SurfaceGraph& graph, int cou
   std::vector<std::vector<double>> fields;
   std::vector<double> nearest(n, kInfinity);
   Index next = 0;
+  ShortestPaths paths(graph);
   for (int k = 0; k < count && n > 0; ++k) {
-    std::vector<double> d(n, kInfinity);
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-    d[next] = 0;
-    heap.push({0.0, next});
-    while (!heap.empty()) {
-      const auto [dv, v] = heap.top();
-      heap.pop();
-      if (dv > d[v]) continue;
-      for (Index j = graph.begin[v]; j < graph.begin[v + 1]; ++j) {
-        const double nd = dv + graph.length[j];
-        if (nd < d[graph.to[j]]) {
-          d[graph.to[j]] = nd;
-          heap.push({nd, graph.to[j]});
-        }
-      }
-    }
+    paths.clear();
+    paths.add_source(next);
+    paths.run();
+    std::vector<double> d(n);
+    for (Index v = 0; v < n; ++v) d[v] = paths.distance(v);
     Index far = 0;
     for (Index v = 0; v < n; ++v) {
       nearest[v] = std::min(nearest[v], d[v]);
