@@ -168,7 +168,7 @@ TEST(Api, ClassifyAndFeaturesAndSimplify) {
     const std::vector<LoopClass> classes = classify_loops(m, walks, co);
     ASSERT_EQ(classes.size(), r.loops.size());
     for (size_t i = 0; i < classes.size(); ++i)
-      EXPECT_EQ(classes[i].kind, loop_kind_name(r.loops[i].kind)) << engine_name(e) << " loop " << i;
+      EXPECT_STREQ(loop_class_name(classes[i].kind), loop_kind_name(r.loops[i].kind)) << engine_name(e) << " loop " << i;
   }
   const FeaturesResult f = compute_features(m);
   EXPECT_EQ(f.features.features.size(), r.loops.size());

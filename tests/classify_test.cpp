@@ -39,13 +39,13 @@ TEST_F(ClassifyTorus, KindsOfKnownLoops) {
   const auto c = classify_loops(surface, reference,
                                 {meridian(), longitude(), diagonal(), triangle});
   ASSERT_EQ(c.size(), 4u);
-  EXPECT_EQ(c[0].kind, "handle");
-  EXPECT_EQ(c[1].kind, "tunnel");
-  EXPECT_EQ(c[2].kind, "neither");
+  EXPECT_EQ(c[0].kind, LoopClassKind::Handle);
+  EXPECT_EQ(c[1].kind, LoopClassKind::Tunnel);
+  EXPECT_EQ(c[2].kind, LoopClassKind::Neither);
   EXPECT_FALSE(c[2].trivial);
   EXPECT_EQ(c[2].handle_part.size(), 1u);
   EXPECT_EQ(c[2].tunnel_part.size(), 1u);
-  EXPECT_EQ(c[3].kind, "neither");
+  EXPECT_EQ(c[3].kind, LoopClassKind::Neither);
   EXPECT_TRUE(c[3].trivial);
 }
 
@@ -63,7 +63,7 @@ TEST(Classify, SumsOfEngineLoopsOnAGenusTwoSurface) {
   for (const Loop& l : ref.all_loops()) loops.push_back(l.vertices);
   const auto c = classify_loops(two, ref, loops);
   for (size_t i = 0; i < loops.size(); ++i)
-    EXPECT_EQ(c[i].kind, loop_kind_name(ref.all_loops()[i].kind)) << i;
+    EXPECT_STREQ(loop_class_name(c[i].kind), loop_kind_name(ref.all_loops()[i].kind)) << i;
 }
 
 }  // namespace

@@ -277,7 +277,7 @@ void expect_agreement(const Surface& surface, const std::string& name) {
     if (!exact[i].trivial) {
       EXPECT_EQ(got[i].kind, exact[i].kind) << name << " loop " << i;
     }
-    kinds[exact[i].kind == "handle" ? 0 : exact[i].kind == "tunnel" ? 1 : 2]++;
+    kinds[exact[i].kind == LoopClassKind::Handle ? 0 : exact[i].kind == LoopClassKind::Tunnel ? 1 : 2]++;
   }
   EXPECT_GT(kinds[0], 0);
   EXPECT_GT(kinds[1], 0);
@@ -361,15 +361,15 @@ TEST(DlsCoreGraphs, TorusKnotsAreCertifiedAndKnownLoopsClassified) {
   const std::vector<std::vector<Index>> loops = {meridian, longitude, concat(s, meridian, longitude),
                                                  twice, triangle};
   const auto c = dls::classify_loops_dls(s, {g}, loops);
-  EXPECT_EQ(c[0].kind, "handle");
+  EXPECT_EQ(c[0].kind, LoopClassKind::Handle);
   EXPECT_EQ(std::llabs(c[0].inside_linking[0]), 1);
   EXPECT_EQ(c[0].outside_linking[0], 0);
-  EXPECT_EQ(c[1].kind, "tunnel");
-  EXPECT_EQ(c[2].kind, "neither");
-  EXPECT_EQ(c[3].kind, "handle");  // twice a meridian: a handle class over Z...
+  EXPECT_EQ(c[1].kind, LoopClassKind::Tunnel);
+  EXPECT_EQ(c[2].kind, LoopClassKind::Neither);
+  EXPECT_EQ(c[3].kind, LoopClassKind::Handle);  // twice a meridian: a handle class over Z...
   EXPECT_EQ(std::llabs(c[3].inside_linking[0]), 2);
-  EXPECT_EQ(c[3].kind_mod2, "neither");  // ...but trivial over Z/2
-  EXPECT_EQ(c[4].kind, "neither");
+  EXPECT_EQ(c[3].kind_mod2, LoopClassKind::Neither);  // ...but trivial over Z/2
+  EXPECT_EQ(c[4].kind, LoopClassKind::Neither);
   // Agreement with the exact classifier (over Z/2).
   const LoopSet ref = compute_loops_hantun(s, "torus");
   const auto exact = classify_loops(s, ref, loops);
@@ -428,8 +428,8 @@ void expect_generated(const Surface& s, const std::string& name) {
   const auto graphs = dls::core_graphs_for(s, walks, name);
   const auto lk = dls::classify_loops_dls(s, graphs, walks);
   for (size_t i = 0; i < all.size(); ++i) {
-    EXPECT_EQ(exact[i].kind, loop_kind_name(all[i].kind)) << name << " loop " << i;
-    EXPECT_EQ(lk[i].kind, loop_kind_name(all[i].kind)) << name << " loop " << i;
+    EXPECT_STREQ(loop_class_name(exact[i].kind), loop_kind_name(all[i].kind)) << name << " loop " << i;
+    EXPECT_STREQ(loop_class_name(lk[i].kind), loop_kind_name(all[i].kind)) << name << " loop " << i;
     std::int64_t total = 0;
     for (auto x : lk[i].inside_linking) total += std::llabs(x);
     for (auto x : lk[i].outside_linking) total += std::llabs(x);
@@ -597,7 +597,7 @@ TEST(DlsCoreGraphs, SphereNeedsNoKnots) {
   const std::vector<std::vector<Index>> loops = {{0, 1, 2}};
   const auto graphs = dls::core_graphs_for(s, loops, "tet");
   const auto c = dls::classify_loops_dls(s, graphs, loops);
-  EXPECT_EQ(c[0].kind, "neither");
+  EXPECT_EQ(c[0].kind, LoopClassKind::Neither);
   EXPECT_TRUE(c[0].inside_linking.empty());
 }
 

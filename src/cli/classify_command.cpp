@@ -18,6 +18,7 @@
 #include "htloops/pipeline/run_engine.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/report/results_json.hpp"
 
 namespace {
 
@@ -87,24 +88,14 @@ int run_classify(const ClassifyArgs& a) {
   } catch (const Error& e) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
-  nlohmann::json out;
-  out["tool"] = tool_json();
-  out["tool"]["engine"] = a.engine == "exact" ? std::string("hantun") : a.engine;
-  out["mesh"] = {{"path", a.mesh}};
-  out["loops"] = nlohmann::json::array();
+  const nlohmann::json out =
+      classify_json(a.mesh, a.engine == "exact" ? std::string("hantun") : a.engine, classes, loops);
   std::ostringstream summary;
   for (size_t i = 0; i < classes.size(); ++i) {
     const LoopClass& c = classes[i];
-    out["loops"].push_back({{"index", i},
-                            {"kind", c.kind},
-                            {"component", c.component},
-                            {"trivial", c.trivial},
-                            {"handle_part", c.handle_part},
-                            {"tunnel_part", c.tunnel_part},
-                            {"vertices", loops[i]}});
-    summary << "loop " << i << ": " << c.kind;
+    summary << "loop " << i << ": " << loop_class_name(c.kind);
     if (c.trivial) summary << " (null-homologous on the surface)";
-    else if (c.kind == "neither")
+    else if (c.kind == LoopClassKind::Neither)
       summary << " (sum of " << c.handle_part.size() << " handle and " << c.tunnel_part.size()
               << " tunnel classes)";
     summary << ", component " << c.component << '\n';

@@ -16,6 +16,7 @@
 #include "htloops/mesh/surface.hpp"
 #include "htloops/render/picture.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/report/results_json.hpp"
 
 namespace {
 
@@ -74,28 +75,12 @@ int run_features(const FeaturesArgs& a) {
   }
   write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
 
-  nlohmann::json report;
-  report["tool"] = tool_json();
-  report["tool"]["engine"] = a.report.empty() ? a.engine : std::string("from --report");
-  report["mesh"] = {{"path", a.mesh}, {"triangles", surface.mesh.triangles.size()}};
-  report["ratio"] = a.ratio;
-  report["features"] = nlohmann::json::array();
-  report["loops"] = nlohmann::json::array();
-  std::ostringstream summary;
   const std::vector<Loop> all = loops.all_loops();
+  const nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
+                                              a.ratio, features, all);
+  std::ostringstream summary;
   for (size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];
-    report["features"].push_back({{"loop", f.loop},
-                                  {"kind", loop_kind_name(f.kind)},
-                                  {"component", f.component},
-                                  {"area", f.area},
-                                  {"loop_length", f.loop_length},
-                                  {"sweep_radius", {f.radius[0], f.radius[1]}},
-                                  {"faces", f.faces}});
-    report["loops"].push_back({{"kind", loop_kind_name(all[i].kind)},
-                               {"component", all[i].component},
-                               {"length", all[i].length},
-                               {"vertices", all[i].vertices}});
     summary << "feature " << i << ": " << loop_kind_name(f.kind) << ", component " << f.component
             << ", " << f.faces.size() << " faces, area " << f.area << ", loop length "
             << f.loop_length << '\n';

@@ -16,6 +16,7 @@
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/report/results_json.hpp"
 
 namespace {
 
@@ -88,55 +89,8 @@ int run_simplify(const SimplifyArgs& a) {
             << " in component " << r.component << ": " << r.reason << '\n';
 
   if (!a.json.empty()) {
-    nlohmann::json report;
-    report["tool"] = tool_json();
-  report["tool"]["engine"] = a.engine;
-    report["input"] = {{"path", a.mesh},
-                       {"vertices", surface.mesh.vertices.size()},
-                       {"triangles", surface.mesh.triangles.size()},
-                       {"genus", result.genus_before}};
-    report["output"] = {{"path", a.output},
-                        {"vertices", result.mesh.vertices.size()},
-                        {"triangles", result.mesh.triangles.size()},
-                        {"genus", result.genus_after}};
-    report["rounds"] = result.rounds;
-    report["notes"] = result.notes;
-    report["vertex_ids"] = result.vertex_map.empty()
-                               ? "input ids kept; added vertices follow"
-                               : "renumbered: vertices left on no face by the volume method were dropped";
-    report["removed"] = nlohmann::json::array();
-    for (const Removal& r : result.removed)
-      report["removed"].push_back({{"kind", loop_kind_name(r.kind)},
-                                   {"operation", r.kind == LoopKind::Handle ? "cut" : "fill"},
-                                   {"method", r.method == SimplifyMethod::Volume ? "volume" : "surgery"},
-                                   {"loop_source", r.loop_source},
-                                   {"component", r.component},
-                                   {"round", r.round},
-                                   {"loop_length", r.loop_length},
-                                   {"loop_vertices", r.loop_vertices},
-                                   {"cap_area", r.cap_area},
-                                   {"vertices_added", r.vertices_added},
-                                   {"faces_added", r.faces_added}});
-    report["refused"] = nlohmann::json::array();
-    for (const Refusal& r : result.refused)
-      report["refused"].push_back({{"kind", loop_kind_name(r.kind)},
-                                   {"component", r.component},
-                                   {"round", r.round},
-                                   {"loop_length", r.loop_length},
-                                   {"reason", r.reason}});
-    // Input loops that survive unchanged (same vertex ids) on the output.
-    report["kept_loops"] = nlohmann::json::array();
-    for (const Loop& l : result.kept)
-      report["kept_loops"].push_back({{"kind", loop_kind_name(l.kind)},
-                                      {"component", l.component},
-                                      {"length", l.length},
-                                      {"vertices", l.vertices}});
-    report["seconds"] = {{"loops", result.seconds_loops},
-                         {"surgery", result.seconds_surgery},
-                         {"checks", result.seconds_checks},
-                         {"total", std::chrono::duration<double>(
-                                       std::chrono::steady_clock::now() - start)
-                                       .count()}};
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();

@@ -85,7 +85,7 @@ std::vector<DlsLoopClass> classify_loops_dls(const Surface& surface,
       auto nonzero = [&](std::int64_t x) { return modulus ? x % modulus != 0 : x != 0; };
       const bool in = std::any_of(c.inside_linking.begin(), c.inside_linking.end(), nonzero);
       const bool outl = std::any_of(c.outside_linking.begin(), c.outside_linking.end(), nonzero);
-      return in && !outl ? "handle" : outl && !in ? "tunnel" : "neither";
+      return in && !outl ? LoopClassKind::Handle : outl && !in ? LoopClassKind::Tunnel : LoopClassKind::Neither;
     };
     c.kind = rule(0);
     c.kind_mod2 = rule(2);

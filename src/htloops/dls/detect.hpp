@@ -10,13 +10,14 @@
 #include <vector>
 
 #include "htloops/dls/core_graph.hpp"
+#include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops::dls {
 
 struct DlsLoopClass {
-  std::string kind;       // Theorem 3 with integer linking numbers: handle, tunnel, neither
-  std::string kind_mod2;  // the same rule with linking numbers mod 2 (classes over Z/2, as
+  LoopClassKind kind = LoopClassKind::Neither;       // Theorem 3 with integer linking numbers
+  LoopClassKind kind_mod2 = LoopClassKind::Neither;  // the same rule with linking numbers mod 2 (classes over Z/2, as
                           // the exact classifier and the referee count a walk's edges)
   Index component = -1;
   std::vector<std::int64_t> inside_linking, outside_linking;  // lk(loop, K^I_i), lk(loop, K^O_i)

@@ -136,10 +136,10 @@ std::vector<LoopClass> classify_loops(const Surface& s, const LoopSet& reference
     const std::vector<int> parts = ctx.basis.empty() ? std::vector<int>{} : solve(ctx.basis, c);
     for (int p : parts) (p < ctx.handles ? lc.handle_part : lc.tunnel_part).push_back(p < ctx.handles ? p : p - ctx.handles);
     lc.trivial = parts.empty();
-    lc.kind = lc.trivial ? "neither"
-              : lc.tunnel_part.empty() ? "handle"
-              : lc.handle_part.empty() ? "tunnel"
-                                       : "neither";
+    lc.kind = lc.trivial                ? LoopClassKind::Neither
+              : lc.tunnel_part.empty() ? LoopClassKind::Handle
+              : lc.handle_part.empty() ? LoopClassKind::Tunnel
+                                       : LoopClassKind::Neither;
     out.push_back(std::move(lc));
   }
   return out;

@@ -14,7 +14,7 @@
 namespace htloops {
 
 struct LoopClass {
-  std::string kind;              // "handle", "tunnel" or "neither"
+  LoopClassKind kind = LoopClassKind::Neither;
   Index component = -1;
   bool trivial = false;          // null-homologous on the surface (then kind is "neither")
   // The class as a sum of the reference loops of its component (indices into that

@@ -14,6 +14,12 @@ namespace htloops {
 enum class LoopKind { Handle, Tunnel };
 inline const char* loop_kind_name(LoopKind k) { return k == LoopKind::Handle ? "handle" : "tunnel"; }
 
+// What a given loop is found to be (classify): a handle loop, a tunnel loop or neither.
+enum class LoopClassKind { Handle, Tunnel, Neither };
+inline const char* loop_class_name(LoopClassKind k) {
+  return k == LoopClassKind::Handle ? "handle" : k == LoopClassKind::Tunnel ? "tunnel" : "neither";
+}
+
 struct Loop {
   LoopKind kind = LoopKind::Handle;
   Index component = 0;

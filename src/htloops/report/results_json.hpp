@@ -1,0 +1,42 @@
+// The JSON of every result besides the loops report (report.hpp): simplify, classify (both
+// classifiers) and features. The CLI writes them; the Python module returns them as dicts.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "htloops/apps/features.hpp"
+#include "htloops/apps/simplify.hpp"
+#include "htloops/dls/detect.hpp"
+#include "htloops/loops/classify.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops {
+
+// `htloops simplify --json`: input and output (paths, sizes, genus per component), every
+// removal and refusal, the loops kept, the rounds, notes and seconds.
+nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
+                             const std::string& input_path, const std::string& output_path,
+                             const std::string& engine, double total_seconds);
+
+// `htloops classify --json`: per given loop (same order) its kind, component, whether it is
+// null-homologous and its parts in the reference's basis.
+nlohmann::json classify_json(const std::string& mesh_path, const std::string& engine,
+                             const std::vector<LoopClass>& classes,
+                             const std::vector<std::vector<Index>>& loops);
+
+// `htloops classify --engine dls --json`: the core graphs and each loop's linking numbers.
+nlohmann::json dls_classify_json(const std::string& mesh_path,
+                                 const std::vector<dls::CoreGraphs>& graphs,
+                                 const std::vector<dls::DlsLoopClass>& classes,
+                                 const std::vector<std::vector<Index>>& loops);
+
+// `htloops features --json`: per feature its loop, kind, area, sweep radii and faces, and
+// the loops themselves.
+nlohmann::json features_json(const Surface& surface, const std::string& mesh_path,
+                             const std::string& engine, double ratio, const FeatureSet& features,
+                             const std::vector<Loop>& loops);
+
+}  // namespace htloops
