@@ -72,14 +72,41 @@ INSTANTIATE_TEST_SUITE_P(
                       "good/trimesh__1002_tray_bottom.STL", "good/trimesh__fixed_top.ply",
                       "good/igltut__fertility.off", "good/vhacd__casting.off", "good/cgal551__knot2.off",
                       "good/cgal551__cheese.off", "good/cgal551__turbine.off", "good/c3dtm__rocker-arm.obj",
-                      "good/oded__skull.obj", "tricky/cgal551__double-torus-example.off",
-                      "tricky/gamer__complex-myocardial-surfacemesh.off"),
+                      "good/oded__skull.obj", "good/derived__cheese_subdiv2.ply",
+                      "good/derived__Teapot_subdiv2.ply", "tricky/cgal551__double-torus-example.off",
+                      "tricky/gamer__complex-myocardial-surfacemesh.off", "tricky/c3dtm__spot.obj",
+                      "tricky/vhacd__octopus.off"),
     [](const ::testing::TestParamInfo<const char*>& p) {
       std::string n = fs::path(p.param).stem().string();
       for (char& c : n)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return n;
     });
+
+// Every bad mesh: the library throws the Error whose kind is the command's exit code.
+TEST(Api, BadMeshesThrowTheCommandsErrorKind) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(data("bad"))) {
+    const std::string mesh = entry.path().string();
+    if (entry.path().extension() == ".md" || entry.path().extension() == ".txt") continue;
+    const std::string cmd = std::string(HTLOOPS_BINARY) + " loops -q " + mesh + " >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << mesh;
+    const int code = WEXITSTATUS(status);
+    EXPECT_NE(code, 0) << mesh;
+    int kind = 0;
+    try {
+      LoopsOptions options;
+      options.name = mesh;
+      compute_loops(read_mesh(mesh), options);
+    } catch (const Error& e) {
+      kind = e.exit_code();
+    }
+    EXPECT_EQ(kind, code) << mesh;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
 
 TEST(Api, EveryEngineAsTheCommand) {
   const std::string mesh = data("good/vhacd__casting.off");
