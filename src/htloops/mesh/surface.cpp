@@ -75,32 +75,12 @@ struct HalfEdgeRecord {
   }
 };
 
-}  // namespace
-
-Index find_edge(const Surface& s, Index a, Index b) {
-  if (a > b) std::swap(a, b);
-  const Edge key{a, b};
-  auto it = std::lower_bound(s.edges.begin(), s.edges.end(), key);
-  if (it == s.edges.end() || *it != key) return -1;
-  return static_cast<Index>(it - s.edges.begin());
-}
-
-Surface validate_surface(TriangleMesh mesh, const std::string& name,
-                         const ValidateOptions& options) {
-  Surface s;
+// The unique edges of `mesh` and the triangles on each into s.edges and s.triangle_edges;
+// Error(NonManifold) for an edge on more than two faces, Error(Boundary) for one on a single
+// face. Returns the pairs of triangles across each edge: (t1, corner1, t2, corner2).
+std::vector<std::array<Index, 4>> build_edges(const TriangleMesh& mesh, const std::string& name,
+                                              Surface& s) {
   const Index nt = static_cast<Index>(mesh.triangles.size());
-  const Index nv = static_cast<Index>(mesh.vertices.size());
-  if (nt == 0) fail(ErrorKind::Empty, name, "no faces (mesh is empty)");
-  for (const Triangle& f : mesh.triangles)
-    for (Index v : f)
-      if (v < 0 || v >= nv)
-        throw Error(ErrorKind::IndexOutOfRange,
-                    name + ": face refers to vertex " + std::to_string(v) + " of " +
-                        std::to_string(nv));
-  check_repeated_vertices(mesh, name);
-  check_duplicate_faces(mesh, name);
-
-  // Unique edges, and the triangles on each.
   std::vector<HalfEdgeRecord> rec;
   rec.reserve(3 * static_cast<size_t>(nt));
   for (Index t = 0; t < nt; ++t)
@@ -110,7 +90,6 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
     }
   std::sort(rec.begin(), rec.end());
   s.triangle_edges.assign(nt, {-1, -1, -1});
-  // Pairs of triangles across each interior edge: (t1, corner1, t2, corner2).
   std::vector<std::array<Index, 4>> adjacent;
   adjacent.reserve(rec.size() / 2);
   Index boundary = 0, nonmanifold = 0;
@@ -149,40 +128,52 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
              " boundary edge(s), first at vertices " + std::to_string(r.a) + "-" +
              std::to_string(r.b) + " of " + where_face(mesh, r.tri));
   }
-  rec.clear();
-  rec.shrink_to_fit();
 
-  // Pinched vertices: the corners around a vertex must form a single fan.
-  {
-    UnionFind corners(3 * nt);
-    for (const auto& adj : adjacent) {
-      const Triangle& f1 = mesh.triangles[adj[0]];
-      const Triangle& f2 = mesh.triangles[adj[2]];
-      for (int k = 0; k < 2; ++k) {  // both endpoints of the shared edge
-        const Index v = f1[(adj[1] + k) % 3];
-        const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
-        corners.unite(3 * adj[0] + (adj[1] + k) % 3, 3 * adj[2] + c2);
+  return adjacent;
+}
+
+// Pinched vertices: the corners around a vertex must form a single fan (Error(NonManifold)).
+// Counts the vertices on no face into s.unreferenced_vertices.
+void check_fans(const TriangleMesh& mesh, const std::vector<std::array<Index, 4>>& adjacent,
+                const std::string& name, Surface& s) {
+  const Index nt = static_cast<Index>(mesh.triangles.size());
+  const Index nv = static_cast<Index>(mesh.vertices.size());
+  UnionFind corners(3 * nt);
+  for (const auto& adj : adjacent) {
+    const Triangle& f1 = mesh.triangles[adj[0]];
+    const Triangle& f2 = mesh.triangles[adj[2]];
+    for (int k = 0; k < 2; ++k) {  // both endpoints of the shared edge
+      const Index v = f1[(adj[1] + k) % 3];
+      const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
+      corners.unite(3 * adj[0] + (adj[1] + k) % 3, 3 * adj[2] + c2);
+    }
+  }
+  std::vector<Index> fan_of_vertex(nv, -1);
+  for (Index t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      const Index v = mesh.triangles[t][i];
+      const Index root = corners.find(3 * t + i);
+      if (fan_of_vertex[v] == -1) {
+        fan_of_vertex[v] = root;
+      } else if (fan_of_vertex[v] != root) {
+        fail(ErrorKind::NonManifold, name,
+             "mesh is not manifold: vertex " + std::to_string(v) +
+                 " is pinched (its faces form more than one fan; see " + where_face(mesh, t) +
+                 ")");
       }
     }
-    std::vector<Index> fan_of_vertex(nv, -1);
-    for (Index t = 0; t < nt; ++t)
-      for (int i = 0; i < 3; ++i) {
-        const Index v = mesh.triangles[t][i];
-        const Index root = corners.find(3 * t + i);
-        if (fan_of_vertex[v] == -1) {
-          fan_of_vertex[v] = root;
-        } else if (fan_of_vertex[v] != root) {
-          fail(ErrorKind::NonManifold, name,
-               "mesh is not manifold: vertex " + std::to_string(v) +
-                   " is pinched (its faces form more than one fan; see " + where_face(mesh, t) +
-                   ")");
-        }
-      }
-    for (Index v = 0; v < nv; ++v)
-      if (fan_of_vertex[v] == -1) ++s.unreferenced_vertices;
-  }
+  for (Index v = 0; v < nv; ++v)
+    if (fan_of_vertex[v] == -1) ++s.unreferenced_vertices;
+}
 
-  // Components and a consistent orientation, by breadth-first search over adjacency.
+// Components by breadth-first search over adjacency, and a consistent winding: the
+// majority's in each component, the other faces re-wound (Error(NonOrientable) if none
+// exists). Fills s.component_of_triangle (numbered in the order found) and returns each
+// component's triangles.
+std::vector<std::vector<Index>> orient_components(TriangleMesh& mesh,
+                                                  const std::vector<std::array<Index, 4>>& adjacent,
+                                                  const std::string& name, Surface& s) {
+  const Index nt = static_cast<Index>(mesh.triangles.size());
   std::vector<Index> adj_begin(nt + 1, 0);
   for (const auto& adj : adjacent) {
     ++adj_begin[adj[0] + 1];
@@ -203,8 +194,6 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
       adj_list[fill[adj[2]]++] = {adj[0], same_direction};
     }
   }
-  adjacent.clear();
-  adjacent.shrink_to_fit();
 
   s.component_of_triangle.assign(nt, -1);
   std::vector<int8_t> flip(nt, 0);
@@ -260,62 +249,73 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
                          " face(s) to orient every component consistently");
   }
 
-  // Geometry: finite coordinates are the reader's job; here coincident vertices and
-  // zero-area faces, which no volume complex can accommodate.
-  if (options.check_coincident_vertices) {
-    std::vector<Index> order;
-    order.reserve(nv);
-    std::vector<char> used(nv, 0);
-    for (const Triangle& f : mesh.triangles)
-      for (Index v : f) used[v] = 1;
-    for (Index v = 0; v < nv; ++v)
-      if (used[v]) order.push_back(v);
-    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
-      return mesh.vertices[a] != mesh.vertices[b] ? mesh.vertices[a] < mesh.vertices[b] : a < b;
-    });
-    Index pairs = 0;
-    Index fa = -1, fb = -1;
-    for (size_t i = 1; i < order.size(); ++i)
-      if (mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]) {
-        if (pairs++ == 0) {
-          fa = std::min(order[i - 1], order[i]);
-          fb = std::max(order[i - 1], order[i]);
-        }
-      }
-    if (pairs > 0) {
-      const Point& p = mesh.vertices[fa];
-      std::ostringstream msg;
-      msg << pairs << " pair(s) of vertices at the same position, first vertices " << fa
-          << " and " << fb << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
-      fail(ErrorKind::CoincidentVertices, name, msg.str());
-    }
-  }
-  if (options.check_zero_area) {
-    Index degenerate = 0, first = -1;
-    for (Index t = 0; t < nt; ++t) {
-      const Point& a = mesh.vertices[mesh.triangles[t][0]];
-      const Point& b = mesh.vertices[mesh.triangles[t][1]];
-      const Point& c = mesh.vertices[mesh.triangles[t][2]];
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                           u[0] * w[1] - u[1] * w[0]};
-      const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-      const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-      // Clearly non-degenerate in floating point: skip the exact test.
-      if (nn > 1e-20 * uu * ww) continue;
-      if (collinear_exact(a, b, c)) {
-        if (degenerate++ == 0) first = t;
-      }
-    }
-    if (degenerate > 0)
-      fail(ErrorKind::DegenerateFaces, name,
-           std::to_string(degenerate) + " face(s) with zero area (collinear vertices), first " +
-               where_face(mesh, first));
-  }
+  return comp_tris;
+}
 
-  // Component records, numbered by smallest vertex id as the referee does.
+// Vertices at identical positions (Error(CoincidentVertices)), which no volume complex can
+// separate.
+void check_coincident_vertices(const TriangleMesh& mesh, const std::string& name) {
+  const Index nv = static_cast<Index>(mesh.vertices.size());
+  std::vector<Index> order;
+  order.reserve(nv);
+  std::vector<char> used(nv, 0);
+  for (const Triangle& f : mesh.triangles)
+    for (Index v : f) used[v] = 1;
+  for (Index v = 0; v < nv; ++v)
+    if (used[v]) order.push_back(v);
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return mesh.vertices[a] != mesh.vertices[b] ? mesh.vertices[a] < mesh.vertices[b] : a < b;
+  });
+  Index pairs = 0;
+  Index fa = -1, fb = -1;
+  for (size_t i = 1; i < order.size(); ++i)
+    if (mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]) {
+      if (pairs++ == 0) {
+        fa = std::min(order[i - 1], order[i]);
+        fb = std::max(order[i - 1], order[i]);
+      }
+    }
+  if (pairs > 0) {
+    const Point& p = mesh.vertices[fa];
+    std::ostringstream msg;
+    msg << pairs << " pair(s) of vertices at the same position, first vertices " << fa
+        << " and " << fb << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+    fail(ErrorKind::CoincidentVertices, name, msg.str());
+  }
+}
+
+// Faces of zero area (collinear corners, exactly): Error(DegenerateFaces).
+void check_zero_area(const TriangleMesh& mesh, const std::string& name) {
+  const Index nt = static_cast<Index>(mesh.triangles.size());
+  Index degenerate = 0, first = -1;
+  for (Index t = 0; t < nt; ++t) {
+    const Point& a = mesh.vertices[mesh.triangles[t][0]];
+    const Point& b = mesh.vertices[mesh.triangles[t][1]];
+    const Point& c = mesh.vertices[mesh.triangles[t][2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                         u[0] * w[1] - u[1] * w[0]};
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    // Clearly non-degenerate in floating point: skip the exact test.
+    if (nn > 1e-20 * uu * ww) continue;
+    if (collinear_exact(a, b, c)) {
+      if (degenerate++ == 0) first = t;
+    }
+  }
+  if (degenerate > 0)
+    fail(ErrorKind::DegenerateFaces, name,
+         std::to_string(degenerate) + " face(s) with zero area (collinear vertices), first " +
+             where_face(mesh, first));
+}
+
+// The component records, numbered by smallest vertex id as the referee does, with their
+// Euler characteristic and genus; s.component_of_triangle renumbered to match.
+void number_components(const TriangleMesh& mesh, std::vector<std::vector<Index>>& comp_tris,
+                       const std::string& name, Surface& s) {
+  const Index nv = static_cast<Index>(mesh.vertices.size());
   std::vector<Index> vertex_mark(nv, -1);
   std::vector<SurfaceComponent> comps(comp_tris.size());
   for (size_t c = 0; c < comp_tris.size(); ++c) {
@@ -348,6 +348,42 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
     s.components.back().id = static_cast<Index>(i);
   }
   for (Index& c : s.component_of_triangle) c = new_id[c];
+}
+
+}  // namespace
+
+Index find_edge(const Surface& s, Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  const Edge key{a, b};
+  auto it = std::lower_bound(s.edges.begin(), s.edges.end(), key);
+  if (it == s.edges.end() || *it != key) return -1;
+  return static_cast<Index>(it - s.edges.begin());
+}
+
+Surface validate_surface(TriangleMesh mesh, const std::string& name,
+                         const ValidateOptions& options) {
+  Surface s;
+  const Index nv = static_cast<Index>(mesh.vertices.size());
+  if (mesh.triangles.empty()) fail(ErrorKind::Empty, name, "no faces (mesh is empty)");
+  for (const Triangle& f : mesh.triangles)
+    for (Index v : f)
+      if (v < 0 || v >= nv)
+        throw Error(ErrorKind::IndexOutOfRange,
+                    name + ": face refers to vertex " + std::to_string(v) + " of " +
+                        std::to_string(nv));
+  check_repeated_vertices(mesh, name);
+  check_duplicate_faces(mesh, name);
+  std::vector<std::vector<Index>> comp_tris;
+  {
+    const std::vector<std::array<Index, 4>> adjacent = build_edges(mesh, name, s);
+    check_fans(mesh, adjacent, name, s);
+    comp_tris = orient_components(mesh, adjacent, name, s);
+  }
+  // Geometry: finite coordinates are the reader's job; here coincident vertices and
+  // zero-area faces, which no volume complex can accommodate.
+  if (options.check_coincident_vertices) check_coincident_vertices(mesh, name);
+  if (options.check_zero_area) check_zero_area(mesh, name);
+  number_components(mesh, comp_tris, name, s);
   s.mesh = std::move(mesh);
   return s;
 }
