@@ -149,3 +149,50 @@ TEST_F(SmallTorus, ShorteningKeepsTheClassAndNeverLengthens) {
 
 }  // namespace
 }  // namespace htloops
+
+namespace htloops {
+namespace {
+
+// The path graph 0 - 1 - 2 - 3 with unit edges, in SurfaceGraph's CSR form.
+SurfaceGraph path_graph() {
+  SurfaceGraph g;
+  g.begin = {0, 1, 3, 5, 6};
+  g.from = {0, 1, 1, 2, 2, 3};
+  g.to = {1, 0, 2, 1, 3, 2};
+  g.edge = {0, 0, 1, 1, 2, 2};
+  g.length = {1, 1, 1, 1, 1, 1};
+  return g;
+}
+
+// A search on a fresh ShortestPaths (no clear() first) starts from its sources: a fresh
+// state was once taken for "reached", so the walk's shortest path found nothing.
+TEST(ShortestPaths, FreshSearchAndReuse) {
+  const SurfaceGraph g = path_graph();
+  ShortestPaths p(g);
+  EXPECT_FALSE(p.reached(0));
+  p.add_source(0);
+  EXPECT_EQ(p.run(), 4);
+  EXPECT_EQ(p.distance(3), 3.0);
+  EXPECT_EQ(p.path_to(3), (std::vector<Index>{0, 1, 2, 3}));
+  EXPECT_EQ(p.parent_edge(2), 1);
+  // Again from 3, within radius 1: 2 is reached, 0 and 1 are not.
+  p.clear();
+  p.add_source(3);
+  EXPECT_EQ(p.run(1.0), 2);
+  EXPECT_TRUE(p.settled(2));
+  EXPECT_FALSE(p.reached(1));
+  EXPECT_EQ(p.distance(0), kInfinity);
+  // Stopping early: the first settled vertex that is a target ends the search.
+  p.clear();
+  p.add_source(0);
+  p.add_source(3);
+  Index first = -1;
+  p.run(kInfinity, [&](Index v, double) {
+    if (v == 1 || v == 2) first = v;
+    return first < 0;
+  });
+  EXPECT_EQ(first, 1);  // ties (1 and 2 both at 1) break by vertex id
+}
+
+}  // namespace
+}  // namespace htloops

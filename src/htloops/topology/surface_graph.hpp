@@ -130,7 +130,7 @@ class ShortestPaths {
   };
   const SurfaceGraph& g_;
   std::vector<State> state_;
-  std::uint32_t generation_ = 0;
+  std::uint32_t generation_ = 2;  // fresh states (stamp 0) are neither reached nor settled
   std::vector<std::pair<double, Index>> heap_;
 };
 
