@@ -160,28 +160,34 @@ struct Voronoi {
   } facets[2];
 };
 
-// Collapses one side's complex and builds its core graph and knots.
-void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const SurfaceGraph& sg,
-                 const LandmarkTable& landmarks, const std::vector<Index>& rep,
-                 const Routing& routing, CoreGraph& g) {
-  const auto& F = vor.facets[s];
+// One side's complex seen from its edges: the facets around each Voronoi edge (CSR) and
+// how many of them are still there (an edge with one left is free).
+struct EdgeFacets {
+  std::vector<Index> count;
+  std::vector<Index> begin, facets;
+};
+
+EdgeFacets edge_facets(const Voronoi::Facets& F, Index ne) {
   const Index nf = static_cast<Index>(F.key.size());
+  EdgeFacets ef;
+  ef.count.assign(ne, 0);
+  for (Index e : F.edges) ++ef.count[e];
+  ef.begin.assign(ne + 1, 0);
+  for (Index e = 0; e < ne; ++e) ef.begin[e + 1] = ef.begin[e] + ef.count[e];
+  ef.facets.resize(ef.begin.back());
+  std::vector<Index> fill(ef.begin.begin(), ef.begin.end() - 1);
+  for (Index f = 0; f < nf; ++f)
+    for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) ef.facets[fill[F.edges[k]]++] = f;
+  return ef;
+}
+
+// The Voronoi edges of the side's complex (those with a facet), its vertex, edge and facet
+// counts recorded in g.
+std::vector<char> complex_closure(const Voronoi& vor, const EdgeFacets& ef, Index nf, CoreGraph& g) {
   const Index ne = static_cast<Index>(vor.edges.size());
-  const Index nv = vor.finite_cells + 1;
-  // Edge -> facets.
-  std::vector<Index> count(ne, 0);
-  for (Index e : F.edges) ++count[e];
-  std::vector<Index> eb(ne + 1, 0);
-  for (Index e = 0; e < ne; ++e) eb[e + 1] = eb[e] + count[e];
-  std::vector<Index> ef(eb.back());
-  {
-    std::vector<Index> fill(eb.begin(), eb.end() - 1);
-    for (Index f = 0; f < nf; ++f)
-      for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) ef[fill[F.edges[k]]++] = f;
-  }
-  std::vector<char> in_closure(ne, 0), vertex_seen(nv, 0);
+  std::vector<char> in_closure(ne, 0), vertex_seen(vor.finite_cells + 1, 0);
   for (Index e = 0; e < ne; ++e)
-    if (count[e] > 0) {
+    if (ef.count[e] > 0) {
       in_closure[e] = 1;
       ++g.complex_edges;
       for (Index v : {vor.edges[e].a, vor.edges[e].b})
@@ -191,8 +197,47 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
         }
     }
   g.complex_facets = nf;
+  return in_closure;
+}
 
-  // Collapse facets through free edges, smallest key first.
+// When the collapse is stuck: the facets that close a 2-cycle among the live ones (zero
+// columns of the Z/2 boundary reduction, pivot = largest edge id). Closed pockets (b2 > 0)
+// cannot be part of a complex homotopy equivalent to a side (H2 of either side of a
+// connected surface is 0): they are a sampling artefact, and removing these facets
+// punctures them. Stuck facets without a pocket are a true obstruction.
+std::vector<Index> pocket_closing_facets(const Voronoi::Facets& F,
+                                         const std::vector<char>& facet_alive, Index ne) {
+  const Index nf = static_cast<Index>(F.key.size());
+  std::vector<std::vector<Index>> cols;
+  std::vector<Index> pivot_col(ne, -1), closing_facets;
+  for (Index f = 0; f < nf; ++f) {
+    if (!facet_alive[f]) continue;
+    std::vector<Index> col(F.edges.begin() + F.begin[f], F.edges.begin() + F.begin[f + 1]);
+    std::sort(col.begin(), col.end());
+    while (!col.empty() && pivot_col[col.back()] >= 0) {
+      const std::vector<Index>& other = cols[pivot_col[col.back()]];
+      std::vector<Index> sum;
+      std::set_symmetric_difference(col.begin(), col.end(), other.begin(), other.end(),
+                                    std::back_inserter(sum));
+      col.swap(sum);
+    }
+    if (col.empty()) {
+      closing_facets.push_back(f);
+    } else {
+      pivot_col[col.back()] = static_cast<Index>(cols.size());
+      cols.push_back(std::move(col));
+    }
+  }
+  return closing_facets;
+}
+
+// Collapses the side's facets through free edges, smallest (key, tie) first, puncturing
+// closed pockets when stuck. Records g.facets_left (0 on success) and g.pockets_punctured;
+// returns the edges removed with a facet.
+std::vector<char> collapse_facets(const Voronoi::Facets& F, EdgeFacets& ef, CoreGraph& g) {
+  const Index nf = static_cast<Index>(F.key.size());
+  const Index ne = static_cast<Index>(ef.count.size());
+  std::vector<Index>& count = ef.count;
   std::vector<char> facet_alive(nf, 1), edge_removed(ne, 0);
   using Item = std::tuple<double, double, Index>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
@@ -210,8 +255,9 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
     for (Index k = F.begin[f]; k < F.begin[f + 1]; ++k) {
       const Index e = F.edges[k];
       if (--count[e] == 1)
-        for (Index j = eb[e]; j < eb[e + 1]; ++j)
-          if (facet_alive[ef[j]]) heap.push({F.key[ef[j]], F.tie[ef[j]], ef[j]});
+        for (Index j = ef.begin[e]; j < ef.begin[e + 1]; ++j)
+          if (facet_alive[ef.facets[j]])
+            heap.push({F.key[ef.facets[j]], F.tie[ef.facets[j]], ef.facets[j]});
     }
   };
   for (;;) {
@@ -230,39 +276,21 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
       remove_facet(f);
     }
     if (left == 0) break;
-    // Stuck. Closed pockets (2-cycles, b2 > 0 over Z/2) cannot be part of a complex
-    // homotopy equivalent to a side (H2 of either side of a connected surface is 0): they
-    // are a sampling artefact, and removing the facet that closes each one (a zero column
-    // of the reduction, pivot = largest edge id) punctures them. Stuck facets without a
-    // pocket are a true obstruction.
-    std::vector<std::vector<Index>> cols;
-    std::vector<Index> pivot_col(ne, -1), closing_facets;
-    for (Index f = 0; f < nf; ++f) {
-      if (!facet_alive[f]) continue;
-      std::vector<Index> col(F.edges.begin() + F.begin[f], F.edges.begin() + F.begin[f + 1]);
-      std::sort(col.begin(), col.end());
-      while (!col.empty() && pivot_col[col.back()] >= 0) {
-        const std::vector<Index>& other = cols[pivot_col[col.back()]];
-        std::vector<Index> sum;
-        std::set_symmetric_difference(col.begin(), col.end(), other.begin(), other.end(),
-                                      std::back_inserter(sum));
-        col.swap(sum);
-      }
-      if (col.empty()) {
-        closing_facets.push_back(f);
-      } else {
-        pivot_col[col.back()] = static_cast<Index>(cols.size());
-        cols.push_back(std::move(col));
-      }
-    }
+    const std::vector<Index> closing_facets = pocket_closing_facets(F, facet_alive, ne);
     if (closing_facets.empty()) break;
     g.pockets_punctured += static_cast<Index>(closing_facets.size());
     for (Index f : closing_facets) remove_facet(f);
   }
   g.facets_left = left;
-  if (left > 0) return;
+  return edge_removed;
+}
 
-  // Collapse free edges (degree-1 vertices) until only cycles remain.
+// Collapses free edges (degree-1 vertices) of what the facet collapse left until only
+// cycles remain; returns the edges that remain.
+std::vector<char> collapse_free_edges(const Voronoi& vor, const std::vector<char>& in_closure,
+                                      const std::vector<char>& edge_removed) {
+  const Index ne = static_cast<Index>(vor.edges.size());
+  const Index nv = vor.finite_cells + 1;
   std::vector<Index> deg(nv, 0);
   std::vector<std::vector<Index>> inc(nv);
   std::vector<char> edge_alive(ne, 0);
@@ -290,30 +318,47 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
         break;
       }
   }
+  return edge_alive;
+}
 
-  // The skeleton with local ids.
-  std::vector<Index> local(nv, -1), skel_edge_of;  // skeleton edge -> Voronoi edge
-  std::vector<Index> vor_of_local;
+// The skeleton's link to the Voronoi diagram: the Voronoi edge of each skeleton edge, and
+// the skeleton vertex at infinity (-1 if none).
+struct SkeletonOrigin {
+  std::vector<Index> vor_edge;
+  Index infinity = -1;
+};
+
+// The skeleton (the edges left) with local vertex ids into g.points and g.edges; the
+// vertex at infinity is placed at the routing's north pole.
+SkeletonOrigin extract_skeleton(const Voronoi& vor, const std::vector<char>& edge_alive,
+                                const Routing& routing, CoreGraph& g) {
+  const Index ne = static_cast<Index>(vor.edges.size());
+  std::vector<Index> local(vor.finite_cells + 1, -1);
+  SkeletonOrigin origin;
+  Index sv = 0;
   for (Index e = 0; e < ne; ++e)
     if (edge_alive[e]) {
       for (Index v : {vor.edges[e].a, vor.edges[e].b})
         if (local[v] < 0) {
-          local[v] = static_cast<Index>(vor_of_local.size());
-          vor_of_local.push_back(v);
+          local[v] = sv++;
           g.points.push_back(v == vor.finite_cells ? routing.north() : vor.centre[v]);
         }
       g.edges.push_back({local[vor.edges[e].a], local[vor.edges[e].b]});
-      skel_edge_of.push_back(e);
+      origin.vor_edge.push_back(e);
     }
-  const Index sv = static_cast<Index>(vor_of_local.size());
-  const Index se = static_cast<Index>(g.edges.size());
   g.skeleton_vertices = sv;
-  g.skeleton_edges = se;
+  g.skeleton_edges = static_cast<Index>(g.edges.size());
+  origin.infinity = local[vor.finite_cells];
+  return origin;
+}
 
-  // Geodesic size of each skeleton edge: the geodesic circle through the three vertices of
-  // its dual Delaunay triangle, on the surface's edge graph.
-  // A* with the larger of the Euclidean distance (an edge path is never shorter than the
-  // straight segment) and the landmark bound as heuristic, both admissible and consistent.
+// Geodesic size of each skeleton edge: the geodesic circle through the three vertices of
+// its dual Delaunay triangle, on the surface's edge graph.
+// A* with the larger of the Euclidean distance (an edge path is never shorter than the
+// straight segment) and the landmark bound as heuristic, both admissible and consistent.
+void size_skeleton_edges(const Voronoi& vor, const SkeletonOrigin& origin, const ComponentMesh& cm,
+                         const SurfaceGraph& sg, const LandmarkTable& landmarks,
+                         const std::vector<Index>& rep, CoreGraph& g) {
   AStarSearch astar(sg);
   auto distance = [&](Index a, Index b) {
     const Point& pb = cm.points[b];
@@ -322,14 +367,19 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
     };
     return astar.run(a, b, bound);
   };
+  const Index se = g.skeleton_edges;
   g.edge_size.resize(se);
   for (Index k = 0; k < se; ++k) {
-    const auto& ts = vor.edges[skel_edge_of[k]].tri;
+    const auto& ts = vor.edges[origin.vor_edge[k]].tri;
     const std::array<Index, 3> t = {rep[ts[0]], rep[ts[1]], rep[ts[2]]};
     g.edge_size[k] = distance(t[0], t[1]) + distance(t[1], t[2]) + distance(t[2], t[0]);
   }
+}
 
-  // Graph structure: nodes of degree > 2, chains between them.
+// The graph structure of the skeleton: nodes of degree > 2 (one per plain cycle), chains
+// between them, components and cycle rank.
+void count_graph(CoreGraph& g) {
+  const Index sv = g.skeleton_vertices, se = g.skeleton_edges;
   std::vector<Index> sdeg(sv, 0);
   for (const auto& e : g.edges) {
     ++sdeg[e[0]];
@@ -355,88 +405,123 @@ void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const Surfa
       ++g.graph_edges;
     }
   g.cycle_rank = static_cast<int>(se - sv + g.graph_components);
+}
 
-  // Maximum spanning forest by geodesic size; each edge left out closes one knot. (On the
-  // skeleton this is the paper's maximum spanning tree of the graph with g(E) = min over
-  // the chain E: Kruskal meets a chain's smallest edge last, and that is the edge left out.)
+// A maximum spanning forest of the skeleton by geodesic size, rooted: each vertex's edge to
+// its parent and its depth, and the edges left out (each closes one knot). On the skeleton
+// this is the paper's maximum spanning tree of the graph with g(E) = min over the chain E:
+// Kruskal meets a chain's smallest edge last, and that is the edge left out.
+struct SpanningForest {
+  std::vector<Index> parent_edge, depth, closing;
+};
+
+SpanningForest max_spanning_forest(const CoreGraph& g) {
+  const Index sv = g.skeleton_vertices, se = g.skeleton_edges;
   std::vector<Index> order(se);
   for (Index k = 0; k < se; ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(),
                    [&](Index a, Index b) { return g.edge_size[a] > g.edge_size[b]; });
   UnionFind forest(sv);
   std::vector<std::vector<Index>> tree_inc(sv);
-  std::vector<Index> closing;
+  SpanningForest out;
   for (Index k : order) {
     if (forest.unite(g.edges[k][0], g.edges[k][1])) {
       tree_inc[g.edges[k][0]].push_back(k);
       tree_inc[g.edges[k][1]].push_back(k);
     } else {
-      closing.push_back(k);
+      out.closing.push_back(k);
     }
   }
-  std::vector<Index> parent_edge(sv, -1), depth(sv, -1);
+  out.parent_edge.assign(sv, -1);
+  out.depth.assign(sv, -1);
   for (Index r = 0; r < sv; ++r) {
-    if (depth[r] >= 0) continue;
-    depth[r] = 0;
+    if (out.depth[r] >= 0) continue;
+    out.depth[r] = 0;
     std::vector<Index> stack{r};
     while (!stack.empty()) {
       const Index v = stack.back();
       stack.pop_back();
       for (Index k : tree_inc[v]) {
         const Index w = g.edges[k][0] == v ? g.edges[k][1] : g.edges[k][0];
-        if (depth[w] >= 0) continue;
-        depth[w] = depth[v] + 1;
-        parent_edge[w] = k;
+        if (out.depth[w] >= 0) continue;
+        out.depth[w] = out.depth[v] + 1;
+        out.parent_edge[w] = k;
         stack.push_back(w);
       }
     }
   }
+  return out;
+}
+
+// The knot closed by skeleton edge c: its cycle in the forest as a polyline, with every
+// pass through infinity routed over the routing sphere; its size and base triangle.
+Knot knot_of(Index c, const SpanningForest& forest, const Voronoi& vor,
+             const SkeletonOrigin& origin, const ComponentMesh& cm,
+             const std::vector<Index>& rep, const Routing& routing, const CoreGraph& g) {
   auto other = [&](Index k, Index v) { return g.edges[k][0] == v ? g.edges[k][1] : g.edges[k][0]; };
-  const Index inf_local = local[vor.finite_cells];
-  for (Index c : closing) {
-    // The cycle as (vertex, edge to the next vertex): u -> ... -> lca -> ... -> v -> u.
-    Index u = g.edges[c][0], v = g.edges[c][1];
-    std::vector<std::pair<Index, Index>> up, down;  // u side forwards, v side backwards
-    Index x = u, y = v;
-    while (x != y) {
-      if (depth[x] >= depth[y]) {
-        up.push_back({x, parent_edge[x]});
-        x = other(parent_edge[x], x);
-      } else {
-        down.push_back({y, parent_edge[y]});
-        y = other(parent_edge[y], y);
-      }
+  const std::vector<Index>& depth = forest.depth;
+  const std::vector<Index>& parent_edge = forest.parent_edge;
+  const Index inf_local = origin.infinity;
+  // The cycle as (vertex, edge to the next vertex): u -> ... -> lca -> ... -> v -> u.
+  Index u = g.edges[c][0], v = g.edges[c][1];
+  std::vector<std::pair<Index, Index>> up, down;  // u side forwards, v side backwards
+  Index x = u, y = v;
+  while (x != y) {
+    if (depth[x] >= depth[y]) {
+      up.push_back({x, parent_edge[x]});
+      x = other(parent_edge[x], x);
+    } else {
+      down.push_back({y, parent_edge[y]});
+      y = other(parent_edge[y], y);
     }
-    std::vector<std::pair<Index, Index>> cycle = up;
-    // From the lca down to v: vertex then the edge towards v.
-    Index cur = x;
-    for (auto it = down.rbegin(); it != down.rend(); ++it) {
-      cycle.push_back({cur, it->second});
-      cur = it->first;
-    }
-    cycle.push_back({cur, c});  // cur == v, closing edge back to u
-    Knot knot;
-    for (size_t i = 0; i < cycle.size(); ++i) {
-      const auto [vx, ed] = cycle[i];
-      const Index next = other(ed, vx);
-      const VEdge& ve = vor.edges[skel_edge_of[ed]];
-      if (vx != inf_local) knot.polyline.push_back(g.points[vx]);
-      if (next == inf_local) {
-        knot.polyline.push_back(ve.exit);
-        for (const Point& p : routing.route_from(ve.exit)) knot.polyline.push_back(p);
-      } else if (vx == inf_local) {
-        std::vector<Point> r = routing.route_from(ve.exit);
-        r.pop_back();  // the common point is already there
-        std::reverse(r.begin(), r.end());
-        for (const Point& p : r) knot.polyline.push_back(p);
-        knot.polyline.push_back(ve.exit);
-      }
-    }
-    knot.size = g.edge_size[c];
-    const auto& t = vor.edges[skel_edge_of[c]].tri;
-    for (int k = 0; k < 3; ++k) knot.base_triangle[k] = cm.global_vertex[rep[t[k]]];
-    g.knots.push_back(std::move(knot));
   }
+  std::vector<std::pair<Index, Index>> cycle = up;
+  // From the lca down to v: vertex then the edge towards v.
+  Index cur = x;
+  for (auto it = down.rbegin(); it != down.rend(); ++it) {
+    cycle.push_back({cur, it->second});
+    cur = it->first;
+  }
+  cycle.push_back({cur, c});  // cur == v, closing edge back to u
+  Knot knot;
+  for (size_t i = 0; i < cycle.size(); ++i) {
+    const auto [vx, ed] = cycle[i];
+    const Index next = other(ed, vx);
+    const VEdge& ve = vor.edges[origin.vor_edge[ed]];
+    if (vx != inf_local) knot.polyline.push_back(g.points[vx]);
+    if (next == inf_local) {
+      knot.polyline.push_back(ve.exit);
+      for (const Point& p : routing.route_from(ve.exit)) knot.polyline.push_back(p);
+    } else if (vx == inf_local) {
+      std::vector<Point> r = routing.route_from(ve.exit);
+      r.pop_back();  // the common point is already there
+      std::reverse(r.begin(), r.end());
+      for (const Point& p : r) knot.polyline.push_back(p);
+      knot.polyline.push_back(ve.exit);
+    }
+  }
+  knot.size = g.edge_size[c];
+  const auto& t = vor.edges[origin.vor_edge[c]].tri;
+  for (int k = 0; k < 3; ++k) knot.base_triangle[k] = cm.global_vertex[rep[t[k]]];
+  return knot;
+}
+
+// Collapses one side's complex and builds its core graph and knots.
+void build_graph(const Voronoi& vor, int s, const ComponentMesh& cm, const SurfaceGraph& sg,
+                 const LandmarkTable& landmarks, const std::vector<Index>& rep,
+                 const Routing& routing, CoreGraph& g) {
+  const auto& F = vor.facets[s];
+  EdgeFacets ef = edge_facets(F, static_cast<Index>(vor.edges.size()));
+  const std::vector<char> in_closure =
+      complex_closure(vor, ef, static_cast<Index>(F.key.size()), g);
+  const std::vector<char> edge_removed = collapse_facets(F, ef, g);
+  if (g.facets_left > 0) return;
+  const std::vector<char> edge_alive = collapse_free_edges(vor, in_closure, edge_removed);
+  const SkeletonOrigin origin = extract_skeleton(vor, edge_alive, routing, g);
+  size_skeleton_edges(vor, origin, cm, sg, landmarks, rep, g);
+  count_graph(g);
+  const SpanningForest forest = max_spanning_forest(g);
+  for (Index c : forest.closing) g.knots.push_back(knot_of(c, forest, vor, origin, cm, rep, routing, g));
   // Smallest geodesic size first (the most significant handles and tunnels last).
   std::stable_sort(g.knots.begin(), g.knots.end(),
                    [](const Knot& a, const Knot& b) { return a.size < b.size; });
@@ -548,6 +633,373 @@ MgfStats medial_geodesic_keys(const ComponentMesh& cm, const SurfaceGraph& sg,
   return st;
 }
 
+// The Delaunay cells in iteration order (each cell's info() set to its index there) and
+// the Voronoi vertex of each: the finite cells 0..finite_cells-1, the infinite ones the
+// vertex at infinity (finite_cells).
+struct DelaunayCells {
+  std::vector<Delaunay::Cell_handle> cells;
+  std::vector<Index> vertex;
+};
+
+DelaunayCells number_cells(const Delaunay& dt, Voronoi& vor) {
+  DelaunayCells dc;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    c->info() = static_cast<Index>(dc.cells.size());
+    dc.cells.push_back(c);
+  }
+  dc.vertex.resize(dc.cells.size());
+  for (size_t i = 0; i < dc.cells.size(); ++i)
+    if (!dt.is_infinite(dc.cells[i])) dc.vertex[i] = vor.finite_cells++;
+  for (size_t i = 0; i < dc.cells.size(); ++i)
+    if (dt.is_infinite(dc.cells[i])) dc.vertex[i] = vor.finite_cells;
+  return dc;
+}
+
+// The Voronoi vertices: circumcentres, and the side of the surface each lies on (the
+// vertex at infinity is outside), counted in `out`.
+void locate_voronoi_vertices(const Delaunay& dt, const DelaunayCells& dc, const SideOf& side_of,
+                             Voronoi& vor, CoreGraphs& out) {
+  const Index inf = vor.finite_cells;
+  vor.centre.resize(inf);
+  vor.side.assign(inf + 1, kNone);
+  vor.side[inf] = kOutside;
+  for (size_t i = 0; i < dc.cells.size(); ++i) {
+    if (dc.vertex[i] == inf) continue;
+    const KPoint c = dt.dual(dc.cells[i]);
+    const Index v = dc.vertex[i];
+    vor.centre[v] = to_point(c);
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !std::isfinite(c.z())) continue;
+    const CGAL::Bounded_side b = side_of(c);
+    vor.side[v] = b == CGAL::ON_BOUNDED_SIDE ? kInside : b == CGAL::ON_UNBOUNDED_SIDE ? kOutside : kNone;
+    if (vor.side[v] == kInside) ++out.voronoi_inside;
+    else if (vor.side[v] == kOutside) ++out.voronoi_outside;
+    else ++out.voronoi_on_surface;
+  }
+}
+
+// The side of a Voronoi edge e (e.a finite), the dual of facet fi of cell fc: an edge
+// between two vertices of one side is on it if its segment misses the surface; a ray from
+// an outside vertex is outside if it reaches the routing sphere (e.exit) without crossing it.
+void classify_voronoi_edge(VEdge& e, Delaunay::Cell_handle fc, int fi, const Voronoi& vor,
+                           const std::vector<Point>& samples, const Tree& tree,
+                           const Routing& routing) {
+  const Index inf = vor.finite_cells;
+  for (int k = 0, m = 0; k < 4; ++k)
+    if (k != fi) e.tri[m++] = fc->vertex(k)->info();
+  const int s = vor.side[e.a];
+  if (e.b != inf && s != kNone && vor.side[e.b] == s) {
+    const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
+    const KPoint q(vor.centre[e.b][0], vor.centre[e.b][1], vor.centre[e.b][2]);
+    if (p == q || !tree.do_intersect(KSegment(p, q))) e.side = s;
+  } else if (e.b == inf && s == kOutside) {
+    // A ray, perpendicular to the hull facet, away from the cell.
+    const Point& p0 = samples[e.tri[0]];
+    const Point& p1 = samples[e.tri[1]];
+    const Point& p2 = samples[e.tri[2]];
+    const Point& pi = samples[fc->vertex(fi)->info()];
+    double u[3], w[3], d[3];
+    for (int k = 0; k < 3; ++k) {
+      u[k] = p1[k] - p0[k];
+      w[k] = p2[k] - p0[k];
+    }
+    d[0] = u[1] * w[2] - u[2] * w[1];
+    d[1] = u[2] * w[0] - u[0] * w[2];
+    d[2] = u[0] * w[1] - u[1] * w[0];
+    const double dot = d[0] * (pi[0] - p0[0]) + d[1] * (pi[1] - p0[1]) + d[2] * (pi[2] - p0[2]);
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (len > 0) {
+      for (double& x : d) x = (dot > 0 ? -x : x) / len;
+      e.exit = routing.exit_point(vor.centre[e.a], d);
+      const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
+      const KPoint q(e.exit[0], e.exit[1], e.exit[2]);
+      if (!tree.do_intersect(KSegment(p, q))) e.side = kOutside;
+    }
+  }
+}
+
+// The Voronoi edges, one per Delaunay facet (between the Voronoi vertices of its two
+// cells, the finite one first), with their sides. Returns the edge of facet i of cell c
+// at 4 c + i.
+std::vector<Index> voronoi_edges(const DelaunayCells& dc, const std::vector<Point>& samples,
+                                 const Tree& tree, const Routing& routing, Voronoi& vor) {
+  const Index inf = vor.finite_cells;
+  std::vector<Index> edge_of(4 * dc.cells.size(), -1);
+  for (size_t ci = 0; ci < dc.cells.size(); ++ci) {
+    const auto c = dc.cells[ci];
+    for (int i = 0; i < 4; ++i) {
+      const auto nb = c->neighbor(i);
+      if (static_cast<size_t>(nb->info()) < ci) continue;
+      VEdge e;
+      e.a = dc.vertex[ci];
+      e.b = dc.vertex[nb->info()];
+      Delaunay::Cell_handle fc = c;
+      int fi = i;
+      if (e.a == inf) {
+        std::swap(e.a, e.b);
+        fc = nb;
+        fi = nb->index(c);
+      }
+      const Index id = static_cast<Index>(vor.edges.size());
+      edge_of[4 * ci + i] = id;
+      edge_of[4 * nb->info() + nb->index(c)] = id;
+      if (e.a != inf) classify_voronoi_edge(e, fc, fi, vor, samples, tree, routing);
+      vor.edges.push_back(e);
+    }
+  }
+  return edge_of;
+}
+
+// Whether a Voronoi facet misses the surface (a thin tube or wall can pierce a facet
+// without touching its edges; such a facet spans a hole of its side and would kill the
+// cycle around it). The facet is tested as a fan of triangles over its Voronoi vertices; a
+// facet through infinity is cut far out (beyond the routing sphere, where it misses the
+// surface): its rays go out to distance T, with one more point on their bisector.
+class FacetPierceTest {
+ public:
+  FacetPierceTest(const Voronoi& vor, const Routing& routing, const Tree& tree)
+      : vor_(vor), tree_(tree) {
+    double far_radius = routing.rho;
+    for (Index v = 0; v < vor.finite_cells; ++v)
+      if (vor.side[v] != kNone)
+        far_radius = std::max(far_radius, norm(sub(vor.centre[v], routing.centre)));
+    far_t_ = 4 * (routing.rho + far_radius);
+  }
+
+  // ring: the facet's Voronoi edges around it; ring_vertex[k]: the Voronoi vertex before
+  // ring edge k.
+  bool misses_surface(const std::vector<Index>& ring, const std::vector<Index>& ring_vertex) {
+    const Index inf = vor_.finite_cells;
+    const double far_t = far_t_;
+    std::vector<Point>& polygon = polygon_;
+    polygon.clear();
+    const size_t m = ring.size();
+    for (size_t k = 0; k < m; ++k) {
+      const Index v = ring_vertex[k];
+      if (v != inf) {
+        polygon.push_back(vor_.centre[v]);
+        continue;
+      }
+      // v is infinity: ring edge k-1 is the ray from a, ring edge k the ray to b.
+      const VEdge& ra = vor_.edges[ring[(k + m - 1) % m]];
+      const VEdge& rb = vor_.edges[ring[k]];
+      if (ra.b != inf || rb.b != inf) return true;  // not a facet through infinity: keep as before
+      const Point& a = vor_.centre[ra.a];
+      const Point& b = vor_.centre[rb.a];
+      Point da = sub(ra.exit, a), db = sub(rb.exit, b);
+      const double la = norm(da), lb = norm(db);
+      if (!(la > 0) || !(lb > 0)) return true;
+      for (int i = 0; i < 3; ++i) {
+        da[i] /= la;
+        db[i] /= lb;
+      }
+      polygon.push_back({a[0] + far_t * da[0], a[1] + far_t * da[1], a[2] + far_t * da[2]});
+      Point u = {da[0] + db[0], da[1] + db[1], da[2] + db[2]};
+      const double lu = norm(u);
+      if (lu > 1e-6) {
+        polygon.push_back({(a[0] + b[0]) / 2 + far_t * u[0] / lu, (a[1] + b[1]) / 2 + far_t * u[1] / lu,
+                           (a[2] + b[2]) / 2 + far_t * u[2] / lu});
+      }
+      polygon.push_back({b[0] + far_t * db[0], b[1] + far_t * db[1], b[2] + far_t * db[2]});
+    }
+    auto kp = [](const Point& p) { return KPoint(p[0], p[1], p[2]); };
+    const KPoint p0 = kp(polygon[0]);
+    for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+      const KPoint p1 = kp(polygon[i]), p2 = kp(polygon[i + 1]);
+      if (CGAL::collinear(p0, p1, p2)) continue;  // its points are on the other triangles' sides
+      if (tree_.do_intersect(KTriangle(p0, p1, p2))) return false;
+    }
+    return true;
+  }
+
+ private:
+  const Voronoi& vor_;
+  const Tree& tree_;
+  double far_t_ = 0;
+  std::vector<Point> polygon_;  // reused from facet to facet
+};
+
+// The finite Delaunay edges, each as (its incident cell of smallest index, i < j), in
+// cell order. Not CGAL's finite_edges iterator: it reports an edge at its incident cell of
+// smallest *address* (the cells have no time stamps, so handles compare by pointer), and
+// the cells' addresses follow the heap layout (ASLR, malloc tunables, earlier
+// allocations). The facets' numbering and their rings' start and direction then did too,
+// and the collapse breaks ties of (key, tie) by facet number and takes a facet's first
+// free edge: the same input gave different core graphs and loops from run to run.
+std::vector<Delaunay::Edge> finite_edges_in_cell_order(const Delaunay& dt,
+                                                       const DelaunayCells& dc) {
+  std::vector<Delaunay::Edge> finite_edges;
+  for (size_t ci = 0; ci < dc.cells.size(); ++ci) {
+    const Delaunay::Cell_handle c = dc.cells[ci];
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        if (dt.is_infinite(c->vertex(i)) || dt.is_infinite(c->vertex(j))) continue;
+        auto circ = dt.incident_cells(c, i, j);
+        const auto done = circ;
+        bool smallest = true;
+        do {
+          if (static_cast<size_t>(circ->info()) < ci) {
+            smallest = false;
+            break;
+          }
+        } while (++circ != done);
+        if (smallest) finite_edges.emplace_back(c, i, j);
+      }
+  }
+  return finite_edges;
+}
+
+// The Voronoi facets (duals of finite Delaunay edges) of each side: those all of whose
+// edges are on the side (and, with check_facets, that the surface misses), with their
+// rings of edges, Euclidean ties and dual samples; the pierced ones counted in `out`.
+void voronoi_facets(const Delaunay& dt, const DelaunayCells& dc, const std::vector<Index>& edge_of,
+                    bool check_facets, FacetPierceTest& pierce, Voronoi& vor, CoreGraphs& out) {
+  const Index inf = vor.finite_cells;
+  std::vector<Index> ring_vertex;
+  for (const Delaunay::Edge& de : finite_edges_in_cell_order(dt, dc)) {
+    std::vector<Index> ring;
+    ring_vertex.clear();
+    int s = -1;
+    bool ok = true;
+    auto circ = dt.incident_cells(de), done = circ;
+    do {
+      const Delaunay::Cell_handle c = circ;
+      ++circ;
+      const Delaunay::Cell_handle c_next = circ;
+      const Index e = edge_of[4 * static_cast<size_t>(c->info()) + static_cast<size_t>(c->index(c_next))];
+      const VEdge& ve = vor.edges[e];
+      if (ve.a == inf && ve.b == inf) continue;  // the two infinite cells of a hull edge
+      if (ve.side == kNone || (s >= 0 && ve.side != s)) {
+        ok = false;
+        break;
+      }
+      s = ve.side;
+      ring.push_back(e);
+      ring_vertex.push_back(dc.vertex[static_cast<size_t>(c->info())]);
+    } while (circ != done);
+    if (!ok || s < 0 || ring.size() < 2) continue;
+    if (check_facets && !pierce.misses_surface(ring, ring_vertex)) {
+      ++(s == kInside ? out.inside : out.outside).facets_pierced;
+      continue;
+    }
+    auto& F = vor.facets[s];
+    F.edges.insert(F.edges.end(), ring.begin(), ring.end());
+    F.begin.push_back(static_cast<Index>(F.edges.size()));
+    const auto vp = de.first->vertex(de.second), vq = de.first->vertex(de.third);
+    F.tie.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(vp->point(), vq->point()))));
+    F.ends.push_back({vp->info(), vq->info()});
+  }
+}
+
+// Collapse keys: the medial geodesic function of each facet, or the Euclidean length.
+void collapse_keys(const ComponentMesh& cm, const SurfaceGraph& sg, const LandmarkTable& landmarks,
+                   const std::vector<Index>& rep, CollapseOrder order, Voronoi& vor,
+                   CoreGraphs& out) {
+  for (int s : {kInside, kOutside}) {
+    auto& F = vor.facets[s];
+    if (order == CollapseOrder::Euclidean) F.key = F.tie;
+    else F.key.assign(F.tie.size(), 0.0);
+  }
+  if (order != CollapseOrder::Euclidean) {
+    const MgfStats st = medial_geodesic_keys(cm, sg, landmarks, rep, order, vor.facets);
+    out.mgf_pairs = st.pairs;
+    out.mgf_settled = st.settled;
+    out.mgf_capped = st.capped;
+  }
+}
+
+// Why the core graphs cannot stand for the sides (nothing if they can): a complex that
+// does not collapse to a graph, or a cycle rank below the genus (strict: other than it).
+void check_cycle_ranks(const CoreGraphs& out, bool strict, std::ostringstream& why) {
+  for (int s : {kInside, kOutside}) {
+    const CoreGraph& g = s == kInside ? out.inside : out.outside;
+    const bool bad = g.facets_left > 0 || g.cycle_rank < out.genus ||
+                     (strict && g.cycle_rank != out.genus);
+    if (bad && !why.str().empty()) why << "; ";
+    if (g.facets_left > 0)
+      why << "the " << side_name(s) << " Voronoi 2-complex does not collapse to a graph ("
+          << g.facets_left << " of " << g.complex_facets
+          << " facets left, and no closed pocket to puncture): the surface is not "
+             "graph-retractable";
+    else if (g.cycle_rank < out.genus || (strict && g.cycle_rank != out.genus))
+      why << "the " << side_name(s) << " core graph has cycle rank " << g.cycle_rank
+          << ", not the genus " << out.genus;
+  }
+}
+
+// Up to g of the vectors vec(count - 1), ..., vec(0), from the last down, each kept if it
+// raises the rank mod a prime; the indices kept, in increasing order.
+template <class Vec>
+std::vector<size_t> independent_from_last(size_t count, int g, Vec&& vec) {
+  constexpr std::int64_t p = 2147483647;
+  std::vector<std::vector<std::int64_t>> basis;  // echelon rows mod p
+  std::vector<size_t> pivots, kept;
+  for (size_t k = count; k-- > 0 && kept.size() < static_cast<size_t>(g);) {
+    std::vector<std::int64_t> v = vec(k);
+    for (auto& x : v) x = ((x % p) + p) % p;
+    for (size_t b = 0; b < basis.size(); ++b) {
+      const std::int64_t f = v[pivots[b]];
+      if (f == 0) continue;
+      for (size_t c = 0; c < v.size(); ++c) v[c] = ((v[c] - f * basis[b][c]) % p + p) % p;
+    }
+    size_t piv = 0;
+    while (piv < v.size() && v[piv] == 0) ++piv;
+    if (piv == v.size()) continue;
+    // normalise the pivot to 1: multiply by its inverse (Fermat)
+    std::int64_t inv = 1, base = v[piv], e = p - 2;
+    while (e > 0) {
+      if (e & 1) inv = inv * base % p;
+      base = base * base % p;
+      e >>= 1;
+    }
+    for (auto& x : v) x = x * inv % p;
+    basis.push_back(v);
+    pivots.push_back(piv);
+    kept.push_back(k);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+// The linking matrix of all inside knots with all outside knots. Knots are tried from
+// the largest geodesic size down: a row (column) is kept if it raises the rank (mod a
+// prime); the kept g x g minor must then have determinant +-1 exactly. On success the
+// sides keep the g knots chosen; otherwise `why` says what failed.
+void certify_by_linking(CoreGraphs& out, std::ostringstream& why) {
+  const int g = out.genus;
+  const size_t ri = out.inside.knots.size(), ro = out.outside.knots.size();
+  std::vector<std::vector<Point>> pi, po;
+  for (const Knot& k : out.inside.knots) pi.push_back(k.polyline);
+  for (const Knot& k : out.outside.knots) po.push_back(k.polyline);
+  const std::vector<std::vector<std::int64_t>> L = linking_matrix(pi, po);
+  // knots are sorted by increasing size, so index order is size order
+  const std::vector<size_t> rows = independent_from_last(ri, g, [&](size_t i) { return L[i]; });
+  const std::vector<size_t> cols = independent_from_last(ro, g, [&](size_t j) {
+    std::vector<std::int64_t> c;
+    for (size_t i : rows) c.push_back(L[i][j]);
+    return c;
+  });
+  if (rows.size() != static_cast<size_t>(g) || cols.size() != static_cast<size_t>(g)) {
+    why << "the core-graph knots do not link with rank " << g << " (rank " << rows.size()
+        << " of " << ri << " inside and " << ro << " outside knots)";
+    return;
+  }
+  out.knot_linking.assign(g, std::vector<std::int64_t>(g, 0));
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) out.knot_linking[i][j] = L[rows[i]][cols[j]];
+  out.knot_linking_determinant = determinant(out.knot_linking);
+  if (std::llabs(out.knot_linking_determinant) != 1) {
+    why << "the core-graph knots are not bases of H1(I) and H1(O): their linking matrix "
+           "has determinant "
+        << out.knot_linking_determinant << ", not +-1";
+    return;
+  }
+  std::vector<Knot> ki, ko;
+  for (size_t i : rows) ki.push_back(out.inside.knots[i]);
+  for (size_t j : cols) ko.push_back(out.outside.knots[j]);
+  out.inside.knots = std::move(ki);
+  out.outside.knots = std::move(ko);
+}
+
 // One attempt with the given sample points (the surface vertices first); rep[i] is the
 // surface vertex standing in for sample i in geodesic sizes.
 CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
@@ -572,33 +1024,9 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
   t0 = Clock::now();
 
   Voronoi vor;
-  std::vector<Delaunay::Cell_handle> cells;
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    c->info() = static_cast<Index>(cells.size());
-    cells.push_back(c);
-  }
-  std::vector<Index> cell_vertex(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i)
-    if (!dt.is_infinite(cells[i])) cell_vertex[i] = vor.finite_cells++;
-  const Index inf = vor.finite_cells;
-  for (size_t i = 0; i < cells.size(); ++i)
-    if (dt.is_infinite(cells[i])) cell_vertex[i] = inf;
+  const DelaunayCells dc = number_cells(dt, vor);
   out.delaunay_tets = vor.finite_cells;
-  vor.centre.resize(inf);
-  vor.side.assign(inf + 1, kNone);
-  vor.side[inf] = kOutside;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    if (cell_vertex[i] == inf) continue;
-    const KPoint c = dt.dual(cells[i]);
-    const Index v = cell_vertex[i];
-    vor.centre[v] = to_point(c);
-    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !std::isfinite(c.z())) continue;
-    const CGAL::Bounded_side b = side_of(c);
-    vor.side[v] = b == CGAL::ON_BOUNDED_SIDE ? kInside : b == CGAL::ON_UNBOUNDED_SIDE ? kOutside : kNone;
-    if (vor.side[v] == kInside) ++out.voronoi_inside;
-    else if (vor.side[v] == kOutside) ++out.voronoi_outside;
-    else ++out.voronoi_on_surface;
-  }
+  locate_voronoi_vertices(dt, dc, side_of, vor, out);
   out.seconds["voronoi_sides"] = since(t0);
   t0 = Clock::now();
 
@@ -606,190 +1034,13 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
   Routing routing;
   routing.centre = box.centre();
   routing.rho = std::max(box.diagonal(), 1e-300);  // 2x the half diagonal
-
-  // Voronoi edges.
-  std::vector<Index> edge_of(4 * cells.size(), -1);
-  for (size_t ci = 0; ci < cells.size(); ++ci) {
-    const auto c = cells[ci];
-    for (int i = 0; i < 4; ++i) {
-      const auto nb = c->neighbor(i);
-      if (static_cast<size_t>(nb->info()) < ci) continue;
-      VEdge e;
-      e.a = cell_vertex[ci];
-      e.b = cell_vertex[nb->info()];
-      Delaunay::Cell_handle fc = c;
-      int fi = i;
-      if (e.a == inf) {
-        std::swap(e.a, e.b);
-        fc = nb;
-        fi = nb->index(c);
-      }
-      const Index id = static_cast<Index>(vor.edges.size());
-      edge_of[4 * ci + i] = id;
-      edge_of[4 * nb->info() + nb->index(c)] = id;
-      if (e.a != inf) {
-        for (int k = 0, m = 0; k < 4; ++k)
-          if (k != fi) e.tri[m++] = fc->vertex(k)->info();
-        const int s = vor.side[e.a];
-        if (e.b != inf && s != kNone && vor.side[e.b] == s) {
-          const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
-          const KPoint q(vor.centre[e.b][0], vor.centre[e.b][1], vor.centre[e.b][2]);
-          if (p == q || !tree.do_intersect(KSegment(p, q))) e.side = s;
-        } else if (e.b == inf && s == kOutside) {
-          // A ray, perpendicular to the hull facet, away from the cell.
-          const Point& p0 = samples[e.tri[0]];
-          const Point& p1 = samples[e.tri[1]];
-          const Point& p2 = samples[e.tri[2]];
-          const Point& pi = samples[fc->vertex(fi)->info()];
-          double u[3], w[3], d[3];
-          for (int k = 0; k < 3; ++k) {
-            u[k] = p1[k] - p0[k];
-            w[k] = p2[k] - p0[k];
-          }
-          d[0] = u[1] * w[2] - u[2] * w[1];
-          d[1] = u[2] * w[0] - u[0] * w[2];
-          d[2] = u[0] * w[1] - u[1] * w[0];
-          const double dot = d[0] * (pi[0] - p0[0]) + d[1] * (pi[1] - p0[1]) + d[2] * (pi[2] - p0[2]);
-          const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-          if (len > 0) {
-            for (double& x : d) x = (dot > 0 ? -x : x) / len;
-            e.exit = routing.exit_point(vor.centre[e.a], d);
-            const KPoint p(vor.centre[e.a][0], vor.centre[e.a][1], vor.centre[e.a][2]);
-            const KPoint q(e.exit[0], e.exit[1], e.exit[2]);
-            if (!tree.do_intersect(KSegment(p, q))) e.side = kOutside;
-          }
-        }
-      }
-      vor.edges.push_back(e);
-    }
-  }
-
-  // Voronoi facets: duals of finite Delaunay edges, on a side if all their edges are and
-  // the facet itself misses the surface (a thin tube or wall can pierce a facet without
-  // touching its edges; such a facet spans a hole of its side and would kill the cycle
-  // around it). The facet is tested as a fan of triangles over its Voronoi vertices; a
-  // facet through infinity is cut far out (beyond the routing sphere, where it misses the
-  // surface): its rays go out to distance T, with one more point on their bisector.
-  double far_radius = routing.rho;
-  for (Index v = 0; v < inf; ++v)
-    if (vor.side[v] != kNone) far_radius = std::max(far_radius, norm(sub(vor.centre[v], routing.centre)));
-  const double far_t = 4 * (routing.rho + far_radius);
-  std::vector<Index> ring_vertex;
-  std::vector<Point> polygon;
-  auto facet_misses_surface = [&](const std::vector<Index>& ring) {
-    // ring_vertex[k]: the Voronoi vertex before ring edge k; ring edges run around the facet.
-    polygon.clear();
-    const size_t m = ring.size();
-    for (size_t k = 0; k < m; ++k) {
-      const Index v = ring_vertex[k];
-      if (v != inf) {
-        polygon.push_back(vor.centre[v]);
-        continue;
-      }
-      // v is infinity: ring edge k-1 is the ray from a, ring edge k the ray to b.
-      const VEdge& ra = vor.edges[ring[(k + m - 1) % m]];
-      const VEdge& rb = vor.edges[ring[k]];
-      if (ra.b != inf || rb.b != inf) return true;  // not a facet through infinity: keep as before
-      const Point& a = vor.centre[ra.a];
-      const Point& b = vor.centre[rb.a];
-      Point da = sub(ra.exit, a), db = sub(rb.exit, b);
-      const double la = norm(da), lb = norm(db);
-      if (!(la > 0) || !(lb > 0)) return true;
-      for (int i = 0; i < 3; ++i) {
-        da[i] /= la;
-        db[i] /= lb;
-      }
-      polygon.push_back({a[0] + far_t * da[0], a[1] + far_t * da[1], a[2] + far_t * da[2]});
-      Point u = {da[0] + db[0], da[1] + db[1], da[2] + db[2]};
-      const double lu = norm(u);
-      if (lu > 1e-6) {
-        polygon.push_back({(a[0] + b[0]) / 2 + far_t * u[0] / lu, (a[1] + b[1]) / 2 + far_t * u[1] / lu,
-                           (a[2] + b[2]) / 2 + far_t * u[2] / lu});
-      }
-      polygon.push_back({b[0] + far_t * db[0], b[1] + far_t * db[1], b[2] + far_t * db[2]});
-    }
-    auto kp = [](const Point& p) { return KPoint(p[0], p[1], p[2]); };
-    const KPoint p0 = kp(polygon[0]);
-    for (size_t i = 1; i + 1 < polygon.size(); ++i) {
-      const KPoint p1 = kp(polygon[i]), p2 = kp(polygon[i + 1]);
-      if (CGAL::collinear(p0, p1, p2)) continue;  // its points are on the other triangles' sides
-      if (tree.do_intersect(KTriangle(p0, p1, p2))) return false;
-    }
-    return true;
-  };
-  // The finite Delaunay edges, each as (its incident cell of smallest index, i < j), in
-  // cell order. Not CGAL's finite_edges iterator: it reports an edge at its incident cell of
-  // smallest *address* (the cells have no time stamps, so handles compare by pointer), and
-  // the cells' addresses follow the heap layout (ASLR, malloc tunables, earlier
-  // allocations). The facets' numbering and their rings' start and direction then did too,
-  // and the collapse breaks ties of (key, tie) by facet number and takes a facet's first
-  // free edge: the same input gave different core graphs and loops from run to run.
-  std::vector<Delaunay::Edge> finite_edges;
-  for (size_t ci = 0; ci < cells.size(); ++ci) {
-    const Delaunay::Cell_handle c = cells[ci];
-    for (int i = 0; i < 3; ++i)
-      for (int j = i + 1; j < 4; ++j) {
-        if (dt.is_infinite(c->vertex(i)) || dt.is_infinite(c->vertex(j))) continue;
-        auto circ = dt.incident_cells(c, i, j);
-        const auto done = circ;
-        bool smallest = true;
-        do {
-          if (static_cast<size_t>(circ->info()) < ci) {
-            smallest = false;
-            break;
-          }
-        } while (++circ != done);
-        if (smallest) finite_edges.emplace_back(c, i, j);
-      }
-  }
-  for (const Delaunay::Edge& de : finite_edges) {
-    std::vector<Index> ring;
-    ring_vertex.clear();
-    int s = -1;
-    bool ok = true;
-    auto circ = dt.incident_cells(de), done = circ;
-    do {
-      const Delaunay::Cell_handle c = circ;
-      ++circ;
-      const Delaunay::Cell_handle c_next = circ;
-      const Index e = edge_of[4 * static_cast<size_t>(c->info()) + static_cast<size_t>(c->index(c_next))];
-      const VEdge& ve = vor.edges[e];
-      if (ve.a == inf && ve.b == inf) continue;  // the two infinite cells of a hull edge
-      if (ve.side == kNone || (s >= 0 && ve.side != s)) {
-        ok = false;
-        break;
-      }
-      s = ve.side;
-      ring.push_back(e);
-      ring_vertex.push_back(cell_vertex[static_cast<size_t>(c->info())]);
-    } while (circ != done);
-    if (!ok || s < 0 || ring.size() < 2) continue;
-    if (check_facets && !facet_misses_surface(ring)) {
-      ++(s == kInside ? out.inside : out.outside).facets_pierced;
-      continue;
-    }
-    auto& F = vor.facets[s];
-    F.edges.insert(F.edges.end(), ring.begin(), ring.end());
-    F.begin.push_back(static_cast<Index>(F.edges.size()));
-    const auto vp = de.first->vertex(de.second), vq = de.first->vertex(de.third);
-    F.tie.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(vp->point(), vq->point()))));
-    F.ends.push_back({vp->info(), vq->info()});
-  }
+  const std::vector<Index> edge_of = voronoi_edges(dc, samples, tree, routing, vor);
+  FacetPierceTest pierce(vor, routing, tree);
+  voronoi_facets(dt, dc, edge_of, check_facets, pierce, vor, out);
   out.seconds["voronoi_complex"] = since(t0);
   t0 = Clock::now();
 
-  // Collapse keys: the medial geodesic function of each facet, or the Euclidean length.
-  for (int s : {kInside, kOutside}) {
-    auto& F = vor.facets[s];
-    if (order == CollapseOrder::Euclidean) F.key = F.tie;
-    else F.key.assign(F.tie.size(), 0.0);
-  }
-  if (order != CollapseOrder::Euclidean) {
-    const MgfStats st = medial_geodesic_keys(cm, sg, landmarks, rep, order, vor.facets);
-    out.mgf_pairs = st.pairs;
-    out.mgf_settled = st.settled;
-    out.mgf_capped = st.capped;
-  }
+  collapse_keys(cm, sg, landmarks, rep, order, vor, out);
   out.seconds["medial_geodesic"] = since(t0);
   t0 = Clock::now();
 
@@ -799,88 +1050,8 @@ CoreGraphs attempt(const ComponentMesh& cm, const SurfaceGraph& sg,
   t0 = Clock::now();
 
   std::ostringstream why;
-  for (int s : {kInside, kOutside}) {
-    const CoreGraph& g = s == kInside ? out.inside : out.outside;
-    const bool bad = g.facets_left > 0 || g.cycle_rank < out.genus ||
-                     (strict && g.cycle_rank != out.genus);
-    if (bad && !why.str().empty()) why << "; ";
-    if (g.facets_left > 0)
-      why << "the " << side_name(s) << " Voronoi 2-complex does not collapse to a graph ("
-          << g.facets_left << " of " << g.complex_facets
-          << " facets left, and no closed pocket to puncture): the surface is not "
-             "graph-retractable";
-    else if (g.cycle_rank < out.genus || (strict && g.cycle_rank != out.genus))
-      why << "the " << side_name(s) << " core graph has cycle rank " << g.cycle_rank
-          << ", not the genus " << out.genus;
-  }
-  if (why.str().empty()) {
-    // The linking matrix of all inside knots with all outside knots. Knots are tried from
-    // the largest geodesic size down: a row (column) is kept if it raises the rank (mod a
-    // prime); the kept g x g minor must then have determinant +-1 exactly.
-    const int g = out.genus;
-    const size_t ri = out.inside.knots.size(), ro = out.outside.knots.size();
-    std::vector<std::vector<Point>> pi, po;
-    for (const Knot& k : out.inside.knots) pi.push_back(k.polyline);
-    for (const Knot& k : out.outside.knots) po.push_back(k.polyline);
-    const std::vector<std::vector<std::int64_t>> L = linking_matrix(pi, po);
-    auto pick = [&](size_t count, auto&& vec) {
-      constexpr std::int64_t p = 2147483647;
-      std::vector<std::vector<std::int64_t>> basis;  // echelon rows mod p
-      std::vector<size_t> pivots, kept;
-      for (size_t k = count; k-- > 0 && kept.size() < static_cast<size_t>(g);) {
-        std::vector<std::int64_t> v = vec(k);
-        for (auto& x : v) x = ((x % p) + p) % p;
-        for (size_t b = 0; b < basis.size(); ++b) {
-          const std::int64_t f = v[pivots[b]];
-          if (f == 0) continue;
-          for (size_t c = 0; c < v.size(); ++c) v[c] = ((v[c] - f * basis[b][c]) % p + p) % p;
-        }
-        size_t piv = 0;
-        while (piv < v.size() && v[piv] == 0) ++piv;
-        if (piv == v.size()) continue;
-        // normalise the pivot to 1: multiply by its inverse (Fermat)
-        std::int64_t inv = 1, base = v[piv], e = p - 2;
-        while (e > 0) {
-          if (e & 1) inv = inv * base % p;
-          base = base * base % p;
-          e >>= 1;
-        }
-        for (auto& x : v) x = x * inv % p;
-        basis.push_back(v);
-        pivots.push_back(piv);
-        kept.push_back(k);
-      }
-      std::sort(kept.begin(), kept.end());
-      return kept;
-    };
-    // knots are sorted by increasing size, so index order is size order
-    const std::vector<size_t> rows = pick(ri, [&](size_t i) { return L[i]; });
-    const std::vector<size_t> cols = pick(ro, [&](size_t j) {
-      std::vector<std::int64_t> c;
-      for (size_t i : rows) c.push_back(L[i][j]);
-      return c;
-    });
-    if (rows.size() != static_cast<size_t>(g) || cols.size() != static_cast<size_t>(g)) {
-      why << "the core-graph knots do not link with rank " << g << " (rank " << rows.size()
-          << " of " << ri << " inside and " << ro << " outside knots)";
-    } else {
-      out.knot_linking.assign(g, std::vector<std::int64_t>(g, 0));
-      for (int i = 0; i < g; ++i)
-        for (int j = 0; j < g; ++j) out.knot_linking[i][j] = L[rows[i]][cols[j]];
-      out.knot_linking_determinant = determinant(out.knot_linking);
-      if (std::llabs(out.knot_linking_determinant) != 1) {
-        why << "the core-graph knots are not bases of H1(I) and H1(O): their linking matrix "
-               "has determinant "
-            << out.knot_linking_determinant << ", not +-1";
-      } else {
-        std::vector<Knot> ki, ko;
-        for (size_t i : rows) ki.push_back(out.inside.knots[i]);
-        for (size_t j : cols) ko.push_back(out.outside.knots[j]);
-        out.inside.knots = std::move(ki);
-        out.outside.knots = std::move(ko);
-      }
-    }
-  }
+  check_cycle_ranks(out, strict, why);
+  if (why.str().empty()) certify_by_linking(out, why);
   out.seconds["certificate"] = since(t0);
   out.problem = why.str();
   return out;
