@@ -172,10 +172,17 @@ struct GeodesicRounds {
     return want;
   }
 
+  // What one doubling step did: vertices settled, whether a search call completed, and
+  // the pairs found beyond its radius.
+  struct Step {
+    std::int64_t settled = 0;
+    bool ran = false;
+    Index beyond = 0;
+  };
+
   // One search call of a step: the sizes of the sides in `mask` up to radius rs. Returns
   // false when the step is to stop here (over the budget).
-  bool search_call(double rs, int mask, GeodesicSizeStats& gs, std::int64_t& step_settled,
-                   bool& ran, Index& beyond) {
+  bool search_call(double rs, int mask, GeodesicSizeStats& gs, Step& step) {
     const std::vector<char> want = edges_of_sides(mask);
     // A later step runs only if it fits the budget, as predicted by a sample: the
     // pairs of every k-th source vertex (GeodesicSizer::sample_stride), whose settled
@@ -186,19 +193,19 @@ struct GeodesicRounds {
       const double rest = static_cast<double>(sample.settled) *
                           static_cast<double>(sources - sample.sources) /
                           static_cast<double>(std::max<Index>(1, sample.sources));
-      return static_cast<double>(spent + step_settled + sample.settled - first_step) + rest <=
+      return static_cast<double>(spent + step.settled + sample.settled - first_step) + rest <=
              budget;
     };
     const bool complete =
         sizer.search(want, rs, &gs, searched > 0 ? GeodesicSizer::SampleCheck(fits)
                                                  : GeodesicSizer::SampleCheck());
-    step_settled += gs.settled;
+    step.settled += gs.settled;
     if (!complete) {
       over_budget = true;
       return false;
     }
-    ran = true;
-    beyond += gs.beyond_radius;
+    step.ran = true;
+    step.beyond += gs.beyond_radius;
     for (Side side : {kInside, kOutside})
       if ((mask >> side) & 1) reached[side] = gs.beyond_radius == 0 ? kInfinity : rs;
     say("geodesic sizes up to " + std::to_string(rs) + " (" +
@@ -209,7 +216,7 @@ struct GeodesicRounds {
         " vertices settled");
     // A step that went past the budget (too small to sample, or its sample was
     // low) is the last one.
-    if (searched > 0 && static_cast<double>(spent + step_settled - first_step) > budget) {
+    if (searched > 0 && static_cast<double>(spent + step.settled - first_step) > budget) {
       over_budget = true;
       return false;
     }
@@ -226,7 +233,6 @@ struct GeodesicRounds {
     for (Side side : {kInside, kOutside})
       if (need[side]) round_radius = std::max(round_radius, target[side]);
     GeodesicSizeStats gs;
-    Index beyond = 0;
     bool searched_this_round = false;
     for (double r = searched > 0 ? std::min(round_radius, 2 * searched) : round_radius;;
          r = std::min(round_radius, 2 * r)) {
@@ -245,17 +251,15 @@ struct GeodesicRounds {
       // nearly done (the inside, with few long pairs left) goes on when the other side's
       // next step would pass the budget.
       std::sort(calls.begin(), calls.end());
-      std::int64_t step_settled = 0;
-      bool ran = false;
-      beyond = 0;
+      Step step;
       for (const auto& [rs, mask] : calls)
-        if (!search_call(rs, mask, gs, step_settled, ran, beyond)) break;
-      if (!ran) break;
-      spent += step_settled;
-      if (searched == 0) first_step = step_settled;
+        if (!search_call(rs, mask, gs, step)) break;
+      if (!step.ran) break;
+      spent += step.settled;
+      if (searched == 0) first_step = step.settled;
       searched = r;
       searched_this_round = true;
-      if (over_budget || r >= round_radius || beyond == 0) break;
+      if (over_budget || r >= round_radius || step.beyond == 0) break;
     }
     return searched_this_round;
   }
