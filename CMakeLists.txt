@@ -16,6 +16,7 @@ option(HTLOOPS_BUILD_CLI "Build the htloops command (needs the volumes and rende
 option(HTLOOPS_WITH_DLS "The DLS engine (core graphs, linking numbers) inside the core library" ON)
 option(HTLOOPS_WITH_VOLUMES "htloops::volumes: scalar volume files (NRRD, MetaImage, NIfTI, VTK) through ITK" ON)
 option(HTLOOPS_WITH_RENDER "htloops::render: pictures (OpenGL through EGL, PNG) and the HTML viewer" ON)
+option(HTLOOPS_PYTHON "The Python module htloops._htloops (pybind11; python/, README \"Python\")" OFF)
 if(HTLOOPS_BUILD_CLI AND NOT (HTLOOPS_WITH_VOLUMES AND HTLOOPS_WITH_RENDER AND HTLOOPS_WITH_DLS))
   message(FATAL_ERROR "the htloops command needs HTLOOPS_WITH_VOLUMES, HTLOOPS_WITH_RENDER and "
                       "HTLOOPS_WITH_DLS; for the library alone set HTLOOPS_BUILD_CLI=OFF "
@@ -140,6 +141,12 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/htloopsConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/htloopsConfig.cmake ${CMAKE_BINARY_DIR}/htloopsConfigVersion.cmake
         DESTINATION ${HTLOOPS_CMAKE_DIR})
 install(FILES ${CMAKE_SOURCE_DIR}/LICENSE ${CMAKE_SOURCE_DIR}/NOTICE.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# The Python module (needs the core, and htloops::render for render()); its tests are
+# added with the others (tests/CMakeLists.txt).
+if(HTLOOPS_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(NOT HTLOOPS_BUILD_CLI)
   return()

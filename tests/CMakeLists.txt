@@ -126,3 +126,20 @@ set_tests_properties(vtk.readback PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME install.consumer
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)
+
+# The Python module (-DHTLOOPS_PYTHON=ON): its pytest suite (python/tests: the CLI's reports,
+# meshio, the bad files' error kinds, classify/features/simplify/render, the GIL, the Dask
+# batch mode) with the interpreter the module was built for; and the README's offline install
+# into a fresh venv (reusing this build tree: setup.py re-runs this configuration unchanged
+# and finds _htloops up to date; alone, since it re-runs CMake here).
+if(HTLOOPS_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${HTLOOPS_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${HTLOOPS_PYTHONPATH};HTLOOPS_BINARY=$<TARGET_FILE:htloops>;HTLOOPS_SHARED_DIR=${HTLOOPS_SHARED}")
+  add_test(NAME python.venv_install
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/python_venv.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python-venv)
+  set_tests_properties(python.venv_install PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,206 @@
+"""htloops: handle and tunnel loops of closed triangle meshes, on numpy arrays.
+
+A closed surface of genus g has g handle loops (each bounds a disk inside) and g tunnel
+loops (each bounds one outside)::
+
+    import htloops
+    V, F = htloops.read_mesh("eight.off")      # or any (n, 3) floats and (m, 3) ints
+    r = htloops.loops(V, F)                    # engine="linking" (default), "hantun", "dls"
+    for loop in r["loops"]:
+        loop["kind"], loop["component"], loop["vertices"], loop["length"]
+    r["report"]                                # what `htloops loops MESH --json` writes
+
+Every keyword option is a field of the C++ library's LoopsOptions
+(src/htloops/pipeline/loops_options.hpp), with its default: engine, threads, shorten,
+linking_roots, volume_complex, tetgen_timeout, tetgen_perturb, tetgen_delaunay_recovery
+("auto" | "always" | "never"), tetgen_delaunay_recovery_max_triangles, geodesic_order,
+first_surface_loop, geodesic_max_radius, geodesic_budget, dls_collapse, name (prefixes every
+message), progress and warning (callables given each line). An unknown keyword is a
+TypeError. What the library refuses raises htloops.Error (a ValueError) with the CLI's
+one-line message, ``.kind`` and ``.exit_code``.
+
+The GIL is released while the library computes: other Python threads run meanwhile, and
+several threads may compute at once.
+"""
+
+import json as _json
+
+import numpy as _np
+
+from ._errors import Error
+from . import _htloops as _lib
+
+__version__ = _lib.version()
+
+#: The error kinds and the exit codes the CLI gives for them, e.g. {"boundary": 8, ...}.
+ERROR_KINDS = dict(_lib.error_kinds())
+
+__all__ = ["Error", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
+           "features", "simplify", "render", "__version__"]
+
+
+def _malformed(message):
+    return Error(message, "malformed", ERROR_KINDS["malformed"])
+
+
+def _mesh_arrays(V, F):
+    """V as C-contiguous float64 (n, 3), F as int64 (m, 3); htloops.Error(malformed) else."""
+    V = _np.asarray(V)
+    F = _np.asarray(F)
+    if V.ndim != 2 or V.shape[1] != 3:
+        raise _malformed(f"V must be an (n, 3) array of vertex coordinates, not of shape {V.shape}")
+    if V.dtype.kind not in "fiu":
+        raise _malformed(f"V must hold numbers, not {V.dtype}")
+    if F.ndim != 2 or F.shape[1] != 3:
+        raise _malformed(f"F must be an (m, 3) array of vertex ids (triangles), not of shape {F.shape}")
+    if F.dtype.kind not in "iu":
+        raise _malformed(f"F must be an integer array, not {F.dtype}")
+    if F.dtype.kind == "u" and F.size and F.max() > _np.iinfo(_np.int64).max:
+        raise Error(f"F refers to vertex {F.max()} of {len(V)}", "index-out-of-range",
+                    ERROR_KINDS["index-out-of-range"])
+    return (_np.ascontiguousarray(V, dtype=_np.float64),
+            _np.ascontiguousarray(F, dtype=_np.int64))
+
+
+def loops(V, F, **options):
+    """The handle and tunnel loops of every component of the closed mesh (V, F).
+
+    V: (n, 3) vertex coordinates; F: (m, 3) vertex ids of the triangles (any integer dtype).
+    Returns a dict:
+      "loops":      per component its g handle loops, then its g tunnel loops; each a dict
+                    {"kind": "handle"|"tunnel", "component", "vertices": int64 array of
+                    vertex ids (a closed walk along mesh edges), "length"}
+      "components": [{"id", "genus", "vertices", "edges", "triangles"}, ...]
+      "genus":      the sum of the components' genera
+      "engine", "warnings"
+      "report":     the JSON report of `htloops loops --json`, as a dict
+    """
+    V, F = _mesh_arrays(V, F)
+    return _lib.loops(V, F, options)
+
+
+def loops_file(path, **options):
+    """loops() of a mesh file read as the CLI reads it (OFF, OBJ, PLY, STL): the report is
+    `htloops loops PATH --json`'s, timings and memory aside."""
+    return _lib.loops_file(str(path), options)
+
+
+def read_mesh(path):
+    """(V, F) of a mesh file, read as the CLI reads it: float64 (n, 3), int64 (m, 3); the
+    file's vertex order, polygons fan-triangulated, identical STL corners welded."""
+    return _lib.read_mesh(str(path))
+
+
+def loops_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), inside="above",
+              **options):
+    """loops() of the iso-surface of a scalar volume: the boundary of the voxels with value
+    >= iso (inside="above") or < iso ("below").
+
+    volume[i, j, k] is the value at origin + (i, j, k) * spacing. The result has also
+    "surface": (V, F), the surface whose vertex ids the loops use.
+    """
+    a = _np.asarray(volume)
+    if a.ndim != 3:
+        raise _malformed(f"the volume must be a 3D array, not of shape {a.shape}")
+    if a.dtype.kind not in "fiub":
+        raise _malformed(f"the volume must hold numbers, not {a.dtype}")
+    spacing = tuple(float(s) for s in spacing)
+    origin = tuple(float(o) for o in origin)
+    if len(spacing) != 3 or len(origin) != 3:
+        raise Error("spacing and origin take three numbers each", "usage", ERROR_KINDS["usage"])
+    return _lib.loops_iso(_np.asfortranarray(a, dtype=_np.float64), float(iso), inside, spacing,
+                          origin, options)
+
+
+def _loop_list(loops, what):
+    """The loops of a loops() result, a report dict or a list (of loop dicts or id sequences)."""
+    if isinstance(loops, dict):
+        if "loops" not in loops:
+            raise _malformed(f"{what}: a dict of loops needs a \"loops\" entry")
+        loops = loops["loops"]
+    if isinstance(loops, _np.ndarray) and loops.ndim == 1 and loops.dtype.kind in "iu":
+        loops = [loops]
+    return list(loops)
+
+
+def _walk(loop, i):
+    ids = loop["vertices"] if isinstance(loop, dict) else loop
+    a = _np.asarray(ids)
+    if a.ndim != 1 or (a.size and a.dtype.kind not in "iu"):
+        raise _malformed(f"loop {i}: its vertices must be a sequence of vertex ids")
+    return a.astype(_np.int64).tolist()
+
+
+def classify(V, F, loops, engine="hantun", threads=2, **options):
+    """Classifies each loop (a closed walk of vertex ids along mesh edges) as "handle",
+    "tunnel" or "neither", exactly over Z/2, in the given order.
+
+    loops: a loops() result or report dict, or a list of loops (dicts with "vertices", or id
+    sequences). engine: the subspaces to classify against ("hantun" or "linking"). Returns
+    [{"kind", "component", "trivial", "handle_part", "tunnel_part"}, ...] as the CLI's
+    `classify --json` (handle_part / tunnel_part: the class in the component's basis).
+    """
+    V, F = _mesh_arrays(V, F)
+    walks = [_walk(l, i) for i, l in enumerate(_loop_list(loops, "classify"))]
+    return _lib.classify(V, F, walks, dict(options, engine=engine, threads=threads))
+
+
+def features(V, F, ratio=1.2, **options):
+    """The handle and tunnel features: the region of the surface around each loop, swept
+    from it on both sides until the wave front is longer than ratio times the loop.
+
+    Returns {"loops": as loops(), "features": [{"loop", "kind", "component", "faces" (int64
+    triangle ids), "area", "loop_length", "sweep_radius"}], "face_label": per triangle its
+    feature or -1, "ratio"}.
+    """
+    V, F = _mesh_arrays(V, F)
+    return _lib.features(V, F, dict(options, ratio=ratio))
+
+
+def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="hantun", **options):
+    """Removes handles (cut) and tunnels (fill) by surgery along their loops.
+
+    genus0: remove every one until each component is a sphere (the shorter loop of a
+    crossing handle and tunnel first); count: the K shortest (-1: no limit); max_length:
+    loops up to this length (max_relative_length: as a fraction of the bounding-box
+    diagonal). Also handles= / tunnels= (which kinds may go; both by default),
+    method="surgery"|"volume", offset, surface_loops, volume_fallback, feature_ratio,
+    max_rounds, and the loops' options (engine: "hantun" by default, as the CLI's).
+    Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids and adds
+    new ones after them) and the CLI's `simplify --json` report as a dict.
+    """
+    V, F = _mesh_arrays(V, F)
+    return _lib.simplify(V, F, dict(options, genus0=genus0, count=count,
+                                    max_length=max_length, engine=engine))
+
+
+def _plain(x):
+    if isinstance(x, _np.ndarray):
+        return x.tolist()
+    if isinstance(x, _np.generic):
+        return x.item()
+    raise TypeError(f"cannot show a {type(x).__name__} in a picture")
+
+
+def render(V, F, loops=None, width=1200, height=900, path=None, **options):
+    """A picture of the surface with its loops as tubes (headless OpenGL).
+
+    loops: a loops() or features() result, a report dict, a list of loop dicts
+    ({"kind", "vertices", ...}), or None (the surface alone). Options: background ("white",
+    "black", "grey", "transparent", "#rrggbb[aa]"), view (the direction towards the camera,
+    three numbers; default the view that shows the most loops), tube_pixels, show_hidden.
+    Returns the image, (height, width, 3) uint8 (RGB; (height, width, 4) RGBA when the
+    background is not opaque); with path= also writes it as a PNG file.
+    """
+    V, F = _mesh_arrays(V, F)
+    picture = {}
+    if loops is not None:
+        if isinstance(loops, dict) and "features" in loops:
+            picture["features"] = [{"kind": f["kind"], "faces": f["faces"]} for f in loops["features"]]
+        picture["loops"] = [{k: v for k, v in l.items() if k in ("kind", "component", "vertices", "length")}
+                            if isinstance(l, dict) else {"vertices": l}
+                            for l in _loop_list(loops, "render")]
+    kwargs = dict(options, width=width, height=height)
+    if path is not None:
+        kwargs["path"] = str(path)
+    return _lib.render(V, F, _json.dumps(picture, default=_plain), kwargs)

@@ -1,0 +1,686 @@
+// htloops._htloops: the library's facade (htloops/htloops.hpp) on numpy arrays. The
+// package's Python side (python/htloops/__init__.py) checks the arrays' shapes and types
+// and hands over C-contiguous float64 (n, 3) vertices and int64 (m, 3) faces.
+//
+// - Keyword options are LoopsOptions' fields by name (and each function's own); an unknown
+//   one is a TypeError naming it, a value of the wrong type a TypeError naming the option.
+// - htloops::Error becomes htloops.Error (python/htloops/_errors.py) with the library's one
+//   line as its message, .kind its ErrorKind name and .exit_code the CLI's exit code.
+// - The GIL is released while the library computes; Python callbacks (progress, warning)
+//   take it back, and since the library may call them from its worker threads, an exception
+//   a callback raises is kept and raised when the call returns, never unwound through C++.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "htloops/core/box.hpp"
+#include "htloops/htloops.hpp"
+#include "htloops/io/read_mesh.hpp"
+#include "htloops/report/report.hpp"
+#ifdef HTLOOPS_PYTHON_RENDER  // built with htloops::render (HTLOOPS_WITH_RENDER)
+#include "htloops/render/image.hpp"
+#include "htloops/render/picture.hpp"
+#include "htloops/render/render_image.hpp"
+#endif
+
+namespace py = pybind11;
+using namespace htloops;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+using Vertices = py::array_t<double, py::array::c_style>;
+using Faces = py::array_t<std::int64_t, py::array::c_style>;
+
+constexpr int kMaxThreads = 256;  // as the CLI's --threads
+
+// ---------------------------------------------------------------------------------------
+// Errors
+
+void raise_python_error(const Error& e) {
+  py::object type = py::module_::import("htloops._errors").attr("Error");
+  py::object value = type(e.what(), error_kind_name(e.kind()), e.exit_code());
+  PyErr_SetObject(type.ptr(), value.ptr());
+}
+
+[[noreturn]] void usage(const std::string& message) { throw Error(ErrorKind::Usage, message); }
+
+// ---------------------------------------------------------------------------------------
+// Callbacks
+
+// Python callables given to the library as std::function. Each wrapper holds a shared
+// pointer to this state (copies of options copy only that pointer, without the GIL); the
+// Python objects die with the last owner, which is the binding's own options (with the GIL).
+class Callbacks {
+ public:
+  Callbacks() : state_(std::make_shared<State>()) {}
+
+  std::function<void(const std::string&)> wrap(const py::object& fn, const std::string& option) {
+    if (fn.is_none()) return {};
+    if (!PyCallable_Check(fn.ptr())) throw py::type_error(option + " must be callable");
+    state_->functions.push_back(fn);
+    const std::size_t i = state_->functions.size() - 1;
+    std::shared_ptr<State> s = state_;
+    return [s, i](const std::string& line) {
+      py::gil_scoped_acquire gil;
+      if (s->failed) return;
+      try {
+        s->functions[i](line);
+      } catch (py::error_already_set& e) {
+        s->failed = true;
+        s->error = e.value();
+      }
+    };
+  }
+
+  // With the GIL, after the computation: the first exception a callback raised.
+  void raise_if_failed() {
+    if (!state_->failed) return;
+    py::object value = state_->error;
+    PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(value.ptr())), value.ptr());
+    throw py::error_already_set();
+  }
+
+ private:
+  struct State {
+    std::vector<py::object> functions;
+    bool failed = false;  // guarded by the GIL
+    py::object error;
+  };
+  std::shared_ptr<State> state_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Keyword options
+
+// The keyword arguments of one call: each is taken by name and checked; finish() names the
+// ones nobody took.
+class Kwargs {
+ public:
+  Kwargs(py::dict kwargs, std::string function) : kwargs_(std::move(kwargs)), function_(std::move(function)) {}
+
+  std::optional<py::object> take(const std::string& name) {
+    py::str key(name);
+    if (!kwargs_.contains(key)) return std::nullopt;
+    py::object value = kwargs_[key];
+    PyDict_DelItem(kwargs_.ptr(), key.ptr());
+    return value;
+  }
+
+  void integer(const std::string& name, int& out, long long lo, long long hi) {
+    auto v = take(name);
+    if (!v) return;
+    if (PyBool_Check(v->ptr()) || !PyIndex_Check(v->ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be an integer, not " + type_name(*v));
+    const long long x = py::int_(*v).cast<long long>();
+    if (x < lo || x > hi)
+      usage(function_ + "(): " + name + " = " + std::to_string(x) + " is outside " +
+            std::to_string(lo) + ".." + std::to_string(hi));
+    out = static_cast<int>(x);
+  }
+
+  void size(const std::string& name, std::size_t& out) {
+    auto v = take(name);
+    if (!v) return;
+    if (PyBool_Check(v->ptr()) || !PyIndex_Check(v->ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be an integer, not " + type_name(*v));
+    const long long y = py::int_(*v).cast<long long>();
+    if (y < 0) usage(function_ + "(): " + name + " must be >= 0");
+    out = static_cast<std::size_t>(y);
+  }
+
+  // A finite number (or +inf where `infinite` allows) at least `lo` (above it if `open`).
+  void number(const std::string& name, double& out, double lo, bool open, bool infinite = false) {
+    auto v = take(name);
+    if (!v) return;
+    if (PyBool_Check(v->ptr()) || !(PyFloat_Check(v->ptr()) || PyIndex_Check(v->ptr()) ||
+                                    py::hasattr(*v, "__float__")) ||
+        PyUnicode_Check(v->ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be a number, not " + type_name(*v));
+    const double x = py::float_(*v).cast<double>();
+    const bool ok = (std::isfinite(x) || (infinite && x == std::numeric_limits<double>::infinity())) &&
+                    (open ? x > lo : x >= lo);
+    if (!ok) {
+      std::string bound = std::string(open ? "> " : ">= ") + py::str(py::float_(lo)).cast<std::string>();
+      usage(function_ + "(): " + name + " must be a finite number " + bound);
+    }
+    out = x;
+  }
+
+  void flag(const std::string& name, bool& out) {
+    auto v = take(name);
+    if (!v) return;
+    const bool numpy_bool = py::hasattr(*v, "dtype") && py::str(v->attr("dtype")).cast<std::string>() == "bool";
+    if (!PyBool_Check(v->ptr()) && !numpy_bool)
+      throw py::type_error(function_ + "(): " + name + " must be True or False, not " + type_name(*v));
+    out = v->cast<bool>();
+  }
+
+  std::optional<std::string> text(const std::string& name) {
+    auto v = take(name);
+    if (!v) return std::nullopt;
+    if (!PyUnicode_Check(v->ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be a str, not " + type_name(*v));
+    return v->cast<std::string>();
+  }
+
+  void text(const std::string& name, std::string& out) {
+    if (auto v = text(name)) out = *v;
+  }
+
+  // TypeError naming every keyword nobody took (as Python does for a wrong keyword).
+  void finish() const {
+    if (kwargs_.empty()) return;
+    std::string names;
+    for (auto item : kwargs_) names += (names.empty() ? "'" : ", '") + py::str(item.first).cast<std::string>() + "'";
+    throw py::type_error(function_ + "() got unexpected keyword argument" +
+                         (kwargs_.size() > 1 ? "s " : " ") + names);
+  }
+
+  const std::string& function() const { return function_; }
+
+ private:
+  static std::string type_name(const py::object& v) {
+    return py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
+  }
+  py::dict kwargs_;
+  std::string function_;
+};
+
+// LoopsOptions from its fields by name (the Python names are the C++ ones; the CLI's
+// --tetgen-delaunay-recovery auto|always|never is `tetgen_delaunay_recovery` too).
+LoopsOptions take_loops_options(Kwargs& kw, Callbacks& callbacks, LoopsOptions o = {}) {
+  if (auto e = kw.text("engine")) o.engine = parse_engine(*e);
+  kw.integer("threads", o.threads, 1, kMaxThreads);
+  kw.flag("shorten", o.shorten);
+  kw.integer("linking_roots", o.linking_roots, 0, std::numeric_limits<int>::max());
+  if (auto v = kw.text("volume_complex")) {
+    o.volume_complex = parse_volume_complex(*v);
+  }
+  kw.number("tetgen_timeout", o.tetgen_timeout, 0, false);
+  kw.flag("tetgen_perturb", o.tetgen_perturb);
+  kw.size("tetgen_delaunay_recovery_max_triangles", o.tetgen_delaunay_recovery_max_triangles);
+  if (auto v = kw.text("tetgen_delaunay_recovery")) {
+    if (*v == "always") o.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<std::size_t>::max();
+    else if (*v == "never") o.tetgen_delaunay_recovery_max_triangles = 0;
+    else if (*v != "auto")
+      usage(kw.function() + "(): tetgen_delaunay_recovery must be auto, always or never, not " + *v);
+  }
+  kw.flag("geodesic_order", o.geodesic_order);
+  kw.flag("first_surface_loop", o.first_surface_loop);
+  kw.number("geodesic_max_radius", o.geodesic_max_radius, 0, true);
+  kw.number("geodesic_budget", o.geodesic_budget, 0, false);
+  if (auto v = kw.text("dls_collapse")) o.dls_collapse = dls::parse_collapse_order(*v);
+  kw.text("name", o.name);
+  if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
+  if (auto f = kw.take("warning")) o.warning = callbacks.wrap(*f, "warning");
+  return o;
+}
+
+// ---------------------------------------------------------------------------------------
+// Arrays
+
+TriangleMesh mesh_of(const Vertices& V, const Faces& F, const std::string& name) {
+  return make_mesh(std::span<const double>(V.data(), static_cast<std::size_t>(V.size())),
+                   std::span<const std::int64_t>(F.data(), static_cast<std::size_t>(F.size())), name);
+}
+
+py::array_t<std::int64_t> ids_array(const std::vector<Index>& ids) {
+  py::array_t<std::int64_t> a(static_cast<py::ssize_t>(ids.size()));
+  std::copy(ids.begin(), ids.end(), a.mutable_data());
+  return a;
+}
+
+py::array_t<double> vertices_array(const std::vector<Point>& points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  double* out = a.mutable_data();
+  for (const Point& p : points) out = std::copy(p.begin(), p.end(), out);
+  return a;
+}
+
+py::array_t<std::int64_t> faces_array(const std::vector<Triangle>& triangles) {
+  py::array_t<std::int64_t> a({static_cast<py::ssize_t>(triangles.size()), py::ssize_t{3}});
+  std::int64_t* out = a.mutable_data();
+  for (const Triangle& t : triangles) out = std::copy(t.begin(), t.end(), out);
+  return a;
+}
+
+py::object python_json(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+py::list loops_list(const std::vector<Loop>& loops) {
+  py::list out;
+  for (const Loop& l : loops) {
+    py::dict d;
+    d["kind"] = loop_kind_name(l.kind);
+    d["component"] = l.component;
+    d["vertices"] = ids_array(l.vertices);
+    d["length"] = l.length;
+    out.append(d);
+  }
+  return out;
+}
+
+double peak_rss_mb() {
+  rusage self{}, children{};
+  getrusage(RUSAGE_SELF, &self);
+  getrusage(RUSAGE_CHILDREN, &children);
+  return static_cast<double>(std::max(self.ru_maxrss, children.ru_maxrss)) / 1024.0;
+}
+
+// ---------------------------------------------------------------------------------------
+// loops
+
+// The loops' result: what LoopsResult holds, and the CLI's --json report (make_report).
+py::dict loops_result(const LoopsResult& r, const Diagnostics& d, RunInfo info) {
+  for (const auto& [stage, seconds] : d.seconds) info.seconds[stage] = seconds;
+  info.engine = d.engine;
+  info.peak_rss_mb = peak_rss_mb();
+  py::dict out;
+  py::list components;
+  int genus = 0;
+  for (const ComponentInfo& c : r.components) {
+    py::dict pc;
+    pc["id"] = c.id;
+    pc["genus"] = c.genus;
+    pc["vertices"] = c.vertices;
+    pc["edges"] = c.edges;
+    pc["triangles"] = c.triangles;
+    components.append(pc);
+    genus += c.genus;
+  }
+  out["genus"] = genus;
+  out["components"] = components;
+  out["loops"] = loops_list(r.loops);
+  out["engine"] = d.engine;
+  out["warnings"] = d.warnings;
+  out["report"] = python_json(make_report(d.surface, d.detail, info));
+  return out;
+}
+
+py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, Callbacks& callbacks,
+                       RunInfo info, Clock::time_point start) {
+  Diagnostics d;
+  LoopsResult r;
+  {
+    py::gil_scoped_release release;
+    r = compute_loops(std::move(mesh), options, &d);
+    info.seconds["total"] = since(start);
+  }
+  callbacks.raise_if_failed();
+  return loops_result(r, d, std::move(info));
+}
+
+py::dict loops(const Vertices& V, const Faces& F, py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "loops");
+  const LoopsOptions options = take_loops_options(kw, callbacks);
+  kw.finish();
+  RunInfo info;
+  info.input_path = options.name;
+  return loops_of_mesh(mesh_of(V, F, options.name), options, callbacks, info, start);
+}
+
+// The CLI's `htloops loops FILE --json`: the library's reader (same vertex ids, STL welding,
+// the file's face numbers in messages), then loops; the report is the CLI's but for timings.
+py::dict loops_file(const std::string& path, py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "loops_file");
+  LoopsOptions defaults;
+  defaults.name = path;
+  const LoopsOptions options = take_loops_options(kw, callbacks, defaults);
+  kw.finish();
+  RunInfo info;
+  info.input_path = path;
+  TriangleMesh mesh;
+  {
+    py::gil_scoped_release release;
+    const auto t = Clock::now();
+    mesh = read_mesh(path);
+    info.seconds["read"] = since(t);
+  }
+  return loops_of_mesh(std::move(mesh), options, callbacks, info, start);
+}
+
+py::tuple read_mesh_arrays(const std::string& path) {
+  TriangleMesh mesh;
+  {
+    py::gil_scoped_release release;
+    mesh = read_mesh(path);
+  }
+  return py::make_tuple(vertices_array(mesh.vertices), faces_array(mesh.triangles));
+}
+
+// `values` holds volume[i, j, k] with i fastest (Fortran order, as ScalarVolume stores it).
+py::dict loops_iso(const py::array_t<double, py::array::f_style>& values, double iso,
+                   const std::string& inside, const std::array<double, 3>& spacing,
+                   const std::array<double, 3>& origin, py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "loops_iso");
+  const LoopsOptions options = take_loops_options(kw, callbacks);
+  kw.finish();
+  if (values.ndim() != 3) throw Error(ErrorKind::Malformed, options.name + ": the volume must be a 3D array");
+  if (!std::isfinite(iso)) usage("loops_iso(): iso must be finite");
+  if (inside != "above" && inside != "below") usage("loops_iso(): inside must be 'above' or 'below'");
+  ScalarVolume volume;
+  for (int a = 0; a < 3; ++a) {
+    volume.dims[a] = values.shape(a);
+    if (!(spacing[a] > 0) || !std::isfinite(spacing[a]))
+      usage("loops_iso(): spacing must be three finite numbers > 0");
+    if (!std::isfinite(origin[a])) usage("loops_iso(): origin must be three finite numbers");
+    volume.spacing[a] = spacing[a];
+    volume.origin[a] = origin[a];
+  }
+  volume.values.assign(values.data(), values.data() + values.size());
+  for (std::size_t i = 0; i < volume.values.size(); ++i)
+    if (!std::isfinite(volume.values[i]))
+      throw Error(ErrorKind::NonFinite, options.name + ": voxel " + std::to_string(i) + " is not finite");
+  volume.format = "array";
+  volume.file_type = VoxelType::Float64;
+  IsoOptions io;
+  io.iso = iso;
+  io.inside_above = inside == "above";
+  Diagnostics d;
+  LoopsResult r;
+  RunInfo info;
+  info.input_path = options.name;
+  {
+    py::gil_scoped_release release;
+    r = compute_loops_iso(volume, io, options, &d);
+    info.seconds["total"] = since(start);
+  }
+  callbacks.raise_if_failed();
+  py::dict out = loops_result(r, d, info);
+  out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices),
+                                  faces_array(d.surface.mesh.triangles));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// classify, features, simplify
+
+py::list classify(const Vertices& V, const Faces& F, const std::vector<std::vector<std::int64_t>>& walks,
+                  py::dict kwargs) {
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "classify");
+  ClassifyOptions o;
+  if (auto e = kw.text("engine")) o.engine = parse_engine(*e);
+  kw.integer("threads", o.threads, 1, kMaxThreads);
+  kw.text("name", o.name);
+  if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
+  kw.finish();
+  std::vector<std::vector<Index>> loops;
+  for (std::size_t i = 0; i < walks.size(); ++i) {
+    std::vector<Index>& l = loops.emplace_back();
+    for (const std::int64_t v : walks[i]) {
+      if (v < 0 || v >= V.shape(0))
+        throw Error(ErrorKind::IndexOutOfRange, o.name + ": loop " + std::to_string(i) +
+                                                    " refers to vertex " + std::to_string(v) +
+                                                    " of " + std::to_string(V.shape(0)));
+      l.push_back(static_cast<Index>(v));
+    }
+  }
+  TriangleMesh mesh = mesh_of(V, F, o.name);
+  std::vector<LoopClass> classes;
+  {
+    py::gil_scoped_release release;
+    classes = classify_loops(std::move(mesh), loops, o);
+  }
+  callbacks.raise_if_failed();
+  py::list out;
+  for (const LoopClass& c : classes) {
+    py::dict d;
+    d["kind"] = c.kind;
+    d["component"] = c.component;
+    d["trivial"] = c.trivial;
+    d["handle_part"] = c.handle_part;
+    d["tunnel_part"] = c.tunnel_part;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "features");
+  FeatureOptions fo;
+  kw.number("ratio", fo.ratio, 0, true);
+  const LoopsOptions options = take_loops_options(kw, callbacks);
+  kw.finish();
+  TriangleMesh mesh = mesh_of(V, F, options.name);
+  FeaturesResult r;
+  {
+    py::gil_scoped_release release;
+    r = compute_features(std::move(mesh), fo, options);
+  }
+  callbacks.raise_if_failed();
+  py::list feats;
+  for (const Feature& f : r.features.features) {
+    py::dict d;
+    d["loop"] = f.loop;
+    d["kind"] = loop_kind_name(f.kind);
+    d["component"] = f.component;
+    d["faces"] = ids_array(f.faces);
+    d["area"] = f.area;
+    d["loop_length"] = f.loop_length;
+    d["sweep_radius"] = py::make_tuple(f.radius[0], f.radius[1]);
+    feats.append(d);
+  }
+  py::dict out;
+  out["loops"] = loops_list(r.loops.loops);
+  out["features"] = feats;
+  out["face_label"] = ids_array(r.features.face_label);
+  out["ratio"] = fo.ratio;
+  return out;
+}
+
+struct SimplifyArgs {
+  SimplifyOptions options;
+  double max_relative_length = -1;  // a fraction of the bounding-box diagonal; -1: none
+};
+
+SimplifyArgs take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
+  SimplifyArgs a;
+  SimplifyOptions& o = a.options;
+  kw.flag("genus0", o.genus0);
+  kw.integer("count", o.count, -1, std::numeric_limits<int>::max());
+  kw.number("max_length", o.max_length, 0, false, true);
+  kw.number("max_relative_length", a.max_relative_length, 0, false);
+  kw.flag("handles", o.handles);
+  kw.flag("tunnels", o.tunnels);
+  if (auto m = kw.text("method")) {
+    if (*m == "volume") o.method = SimplifyMethod::Volume;
+    else if (*m != "surgery") usage("simplify(): method must be 'surgery' or 'volume', not " + *m);
+  }
+  kw.number("offset", o.offset, 0, true);
+  if (!(o.offset < 0.5)) usage("simplify(): offset must be below 0.5");
+  kw.flag("surface_loops", o.surface_loops);
+  kw.flag("volume_fallback", o.volume_fallback);
+  kw.number("feature_ratio", o.feature_ratio, 0, true);
+  kw.integer("max_rounds", o.max_rounds, 1, std::numeric_limits<int>::max());
+  o.loops = take_loops_options(kw, callbacks, o.loops);
+  o.progress = o.loops.progress;
+  if (!o.handles && !o.tunnels) usage("simplify(): handles=False and tunnels=False leave nothing to remove");
+  if (o.genus0 && !(o.handles && o.tunnels))
+    usage("simplify(): genus0 removes both kinds; drop handles=/tunnels=");
+  if (o.genus0 && o.count >= 0)
+    usage("simplify(): genus0 removes every loop, count=" + std::to_string(o.count) +
+          " only that many; give one of them");
+  return a;
+}
+
+// The CLI's `simplify --json` report, without paths.
+py::dict simplify_report(const SimplifyResult& r, const Surface& input, double seconds) {
+  nlohmann::json report;
+  report["input"] = {{"vertices", input.mesh.vertices.size()},
+                     {"triangles", input.mesh.triangles.size()},
+                     {"genus", r.genus_before}};
+  report["output"] = {{"vertices", r.mesh.vertices.size()},
+                      {"triangles", r.mesh.triangles.size()},
+                      {"genus", r.genus_after}};
+  report["rounds"] = r.rounds;
+  report["notes"] = r.notes;
+  report["removed"] = nlohmann::json::array();
+  for (const Removal& m : r.removed)
+    report["removed"].push_back({{"kind", loop_kind_name(m.kind)},
+                                 {"operation", m.kind == LoopKind::Handle ? "cut" : "fill"},
+                                 {"method", m.method == SimplifyMethod::Volume ? "volume" : "surgery"},
+                                 {"loop_source", m.loop_source},
+                                 {"component", m.component},
+                                 {"round", m.round},
+                                 {"loop_length", m.loop_length},
+                                 {"loop_vertices", m.loop_vertices},
+                                 {"cap_area", m.cap_area},
+                                 {"vertices_added", m.vertices_added},
+                                 {"faces_added", m.faces_added}});
+  report["refused"] = nlohmann::json::array();
+  for (const Refusal& f : r.refused)
+    report["refused"].push_back({{"kind", loop_kind_name(f.kind)},
+                                 {"component", f.component},
+                                 {"round", f.round},
+                                 {"loop_length", f.loop_length},
+                                 {"reason", f.reason}});
+  report["kept_loops"] = nlohmann::json::array();
+  for (const Loop& l : r.kept)
+    report["kept_loops"].push_back({{"kind", loop_kind_name(l.kind)},
+                                    {"component", l.component},
+                                    {"length", l.length},
+                                    {"vertices", l.vertices}});
+  report["seconds"] = {{"loops", r.seconds_loops},
+                       {"surgery", r.seconds_surgery},
+                       {"checks", r.seconds_checks},
+                       {"total", seconds}};
+  py::dict out = python_json(report);
+  py::dict tool = python_json(tool_json());
+  out["tool"] = tool;
+  if (!r.vertex_map.empty()) out["vertex_map"] = ids_array(r.vertex_map);
+  return out;
+}
+
+py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "simplify");
+  SimplifyArgs a = take_simplify_options(kw, callbacks);
+  SimplifyOptions& o = a.options;
+  kw.finish();
+  TriangleMesh mesh = mesh_of(V, F, o.loops.name);
+  SimplifyResult r;
+  Diagnostics d;
+  {
+    py::gil_scoped_release release;
+    if (a.max_relative_length >= 0)  // as the CLI's --max-relative-length
+      o.max_length = std::min(o.max_length, a.max_relative_length * bounding_box(mesh).diagonal());
+    r = simplify_topology(std::move(mesh), o, &d);
+  }
+  callbacks.raise_if_failed();
+  py::dict report = simplify_report(r, d.surface, since(start));
+  report["tool"]["engine"] = engine_name(o.loops.engine);
+  return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), report);
+}
+
+// ---------------------------------------------------------------------------------------
+// render
+
+#ifdef HTLOOPS_PYTHON_RENDER
+// `picture` is a report's JSON ({"loops": [...], "features": [...]}, both optional).
+py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::string& picture,
+                                 py::dict kwargs) {
+  Kwargs kw(std::move(kwargs), "render");
+  RenderOptions ro;
+  kw.integer("width", ro.width, 1, 8192);
+  kw.integer("height", ro.height, 1, 8192);
+  if (auto b = kw.text("background")) ro.background = parse_color(*b);
+  if (auto v = kw.take("view"); v && !v->is_none()) {
+    const auto dir = v->cast<std::vector<double>>();
+    if (dir.size() != 3 || std::any_of(dir.begin(), dir.end(), [](double x) { return !std::isfinite(x); }) ||
+        (dir[0] == 0 && dir[1] == 0 && dir[2] == 0))
+      usage("render(): view must be three finite numbers, not all zero");
+    ro.view_direction = {dir[0], dir[1], dir[2]};
+  }
+  kw.number("tube_pixels", ro.tube_pixels, 0, false);
+  kw.flag("show_hidden", ro.show_hidden);
+  const std::string path = kw.text("path").value_or("");
+  std::string name = "mesh";
+  kw.text("name", name);
+  kw.finish();
+  if (!path.empty()) {
+    const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+    if (ext != ".png" && ext != ".PNG") throw Error(ErrorKind::Output, path + ": render writes .png files; name it so");
+    check_writable(path);
+  }
+  TriangleMesh mesh = mesh_of(V, F, name);
+  Image image;
+  {
+    py::gil_scoped_release release;
+    const Surface surface = validate_surface(std::move(mesh), name);
+    nlohmann::json report = nlohmann::json::parse(picture);
+    if (!report.contains("loops")) report["loops"] = nlohmann::json::array();
+    const Picture p = picture_from_report(report, surface, name);
+    image = render_picture(surface, p, ro);
+    if (!path.empty()) write_png(path, image);
+  }
+  const py::ssize_t channels = ro.background[3] < 1 ? 4 : 3;
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(image.height),
+                                 static_cast<py::ssize_t>(image.width), channels});
+  std::uint8_t* o = out.mutable_data();
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  for (std::size_t i = 0; i < pixels; ++i)
+    for (py::ssize_t c = 0; c < channels; ++c) *o++ = image.rgba[4 * i + static_cast<std::size_t>(c)];
+  return out;
+}
+#else
+py::array_t<std::uint8_t> render(const Vertices&, const Faces&, const std::string&, py::dict) {
+  usage("render(): this build of htloops has no pictures (HTLOOPS_WITH_RENDER=OFF)");
+}
+#endif
+
+py::dict error_kinds() {
+  py::dict out;
+  for (int code = static_cast<int>(ErrorKind::Usage); code <= static_cast<int>(ErrorKind::NotGraphRetractable); ++code)
+    out[error_kind_name(static_cast<ErrorKind>(code))] = code;
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_htloops, m) {
+  m.doc() = "htloops' C++ library (use the htloops package, not this module)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      raise_python_error(e);
+    }
+  });
+  m.def("version", [] { return std::string(htloops::version()); });
+  m.def("error_kinds", &error_kinds);
+  m.def("loops", &loops);
+  m.def("loops_file", &loops_file);
+  m.def("loops_iso", &loops_iso);
+  m.def("read_mesh", &read_mesh_arrays);
+  m.def("classify", &classify);
+  m.def("features", &features);
+  m.def("simplify", &simplify);
+  m.def("render", &render);
+}

@@ -1,0 +1,315 @@
+"""The Python module against the CLI, meshio, the shared bad files, and itself."""
+
+import struct
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import htloops
+from conftest import BAD, BAD_KINDS, GOOD, loop_tuples
+
+
+def without_run_facts(report):
+    """A report without what differs from run to run (timings, memory, huge pages)."""
+    if isinstance(report, dict):
+        return {k: without_run_facts(v) for k, v in report.items()
+                if k not in ("timings", "peak_rss_mb", "huge_pages")}
+    if isinstance(report, list):
+        return [without_run_facts(v) for v in report]
+    return report
+
+
+@pytest.mark.parametrize("name", ["cfwen__eight.off", "igltests__TinyTorus.obj",
+                                  "trimesh__fixed_top.ply", "avax__Kitten.off"])
+def test_loops_equal_the_cli_report(shared, cli, name):
+    mesh = GOOD / name
+    c = cli(mesh)
+    assert c.code == 0, c.err
+    V, F = htloops.read_mesh(mesh)
+    r = htloops.loops(V, F)
+    assert loop_tuples(r["loops"]) == loop_tuples(c.report["loops"])
+    assert [x["genus"] for x in r["components"]] == [x["genus"] for x in c.report["components"]]
+    assert r["genus"] == c.report["genus"] and r["genus"] > 0
+    assert r["engine"] == c.report["tool"]["engine"] == "linking"
+    for l in r["loops"]:
+        assert isinstance(l["vertices"], np.ndarray) and l["vertices"].dtype == np.int64
+    # The report itself: the CLI's but for the run's facts and the mesh's origin.
+    assert without_run_facts(r["report"])["loops"] == without_run_facts(c.report)["loops"]
+    assert r["report"]["components"][0]["genus"] == c.report["components"][0]["genus"]
+    # Read as the CLI reads it, the whole report is the CLI's.
+    f = htloops.loops_file(mesh)
+    assert without_run_facts(f["report"]) == without_run_facts(c.report)
+
+
+def test_hantun_engine_equals_the_cli(shared, cli):
+    mesh = GOOD / "cfwen__eight.off"
+    c = cli(mesh, "--engine", "hantun")
+    assert c.code == 0, c.err
+    r = htloops.loops(*htloops.read_mesh(mesh), engine="hantun", threads=1)
+    assert r["engine"] == "hantun"
+    assert loop_tuples(r["loops"]) == loop_tuples(c.report["loops"])
+    assert without_run_facts(htloops.loops_file(mesh, engine="hantun")["report"]) == \
+        without_run_facts(c.report)
+
+
+@pytest.mark.parametrize("name", ["cfwen__eight.off", "igltests__TinyTorus.obj"])
+def test_a_mesh_read_by_meshio_gives_the_same_loops(shared, cli, name):
+    meshio = pytest.importorskip("meshio")
+    m = meshio.read(GOOD / name)
+    triangles = [c.data for c in m.cells if c.type == "triangle"]
+    assert len(triangles) == 1
+    r = htloops.loops(m.points, triangles[0].astype(np.int32))  # any integer dtype
+    c = cli(GOOD / name)
+    assert loop_tuples(r["loops"]) == loop_tuples(c.report["loops"])
+    assert r["genus"] == c.report["genus"]
+
+
+@pytest.mark.parametrize("name", sorted(BAD_KINDS))
+def test_each_bad_file_raises_its_error_kind(shared, cli, name):
+    c = cli(BAD / name)
+    assert c.code == htloops.ERROR_KINDS[BAD_KINDS[name]], c.err
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops_file(BAD / name)
+    assert e.value.kind == BAD_KINDS[name]
+    assert e.value.exit_code == c.code
+    assert isinstance(e.value, ValueError)
+    # The message is the library's one line, as the CLI prints it after "htloops: ".
+    assert "htloops: " + str(e.value) + "\n" == c.err
+
+
+@pytest.mark.parametrize("name", ["cfwen__eight.hole.off", "gamer__klein.off", "vhacd__crank.off",
+                                  "cgal551__elk.off"])
+def test_bad_meshes_as_arrays_raise_their_kind(shared, name):
+    V, F = htloops.read_mesh(BAD / name)
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, F)
+    assert e.value.kind == BAD_KINDS[name]
+
+
+def tetrahedron():
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+    F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    return V, F
+
+
+def test_arrays_are_checked():
+    V, F = tetrahedron()
+    assert htloops.loops(V, F)["genus"] == 0
+    for bad_v in (V[:, :2], V.ravel(), np.array(["a"] * 12).reshape(4, 3)):
+        with pytest.raises(ValueError, match="V must"):
+            htloops.loops(bad_v, F)
+    for bad_f in (F[:, :2], F.astype(float), F.ravel()):
+        with pytest.raises(ValueError, match="F must"):
+            htloops.loops(V, bad_f)
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, F + 1)
+    assert e.value.kind == "index-out-of-range" and "vertex 4" in str(e.value)
+    V2 = V.copy()
+    V2[1, 1] = np.nan
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V2, F)
+    assert e.value.kind == "non-finite"
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, np.zeros((0, 3), dtype=np.uint8))
+    assert e.value.kind == "empty"
+    for dtype in (np.int8, np.uint16, np.int32, np.uint64):  # any integer dtype, any layout
+        assert htloops.loops(V.astype(np.float32), np.asfortranarray(F.astype(dtype)))["genus"] == 0
+
+
+def test_options_are_checked():
+    V, F = tetrahedron()
+    with pytest.raises(TypeError, match="'thread', 'engines'"):
+        htloops.loops(V, F, thread=2, engines="hantun")
+    with pytest.raises(TypeError, match="threads must be an integer"):
+        htloops.loops(V, F, threads="2")
+    with pytest.raises(TypeError, match="shorten must be True or False"):
+        htloops.loops(V, F, shorten=1)
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, F, threads=0)
+    assert e.value.kind == "usage" and e.value.exit_code == 2
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, F, engine="fast")
+    assert e.value.kind == "usage"
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        htloops.simplify(V, F, bogus=1)
+    with pytest.raises(htloops.Error, match="genus0"):
+        htloops.simplify(V, F, genus0=True, count=1)
+
+
+def test_options_reach_the_library(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    short = htloops.loops(V, F, engine="hantun")
+    raw = htloops.loops(V, F, engine="hantun", shorten=False, geodesic_order=False,
+                        first_surface_loop=False)
+    total = lambda r: sum(l["length"] for l in r["loops"])
+    assert total(raw) > total(short)
+    lines = []
+    htloops.loops(V, F, engine="hantun", progress=lines.append, name="eight")
+    assert lines and all(isinstance(s, str) for s in lines)
+
+
+def test_a_callback_error_is_raised_after_the_call(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+
+    def progress(line):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError, match="stop"):
+        htloops.loops(V, F, engine="hantun", progress=progress)
+
+
+def test_classify(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    r = htloops.loops(V, F)
+    triangle = F[0]  # the boundary of a face bounds on the surface
+    for engine in ("hantun", "linking"):
+        c = htloops.classify(V, F, r["loops"] + [triangle], engine=engine)
+        assert [x["kind"] for x in c] == [l["kind"] for l in r["loops"]] + ["neither"]
+        assert [x["trivial"] for x in c] == [False] * len(r["loops"]) + [True]
+        assert all(x["component"] == 0 for x in c)
+    assert [x["kind"] for x in htloops.classify(V, F, r)] == [l["kind"] for l in r["loops"]]
+    with pytest.raises(htloops.Error) as e:
+        htloops.classify(V, F, [[0, 500]])  # not joined by an edge
+    assert e.value.kind == "malformed"
+
+
+def test_features(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    r = htloops.features(V, F, ratio=1.2)
+    assert len(r["features"]) == len(r["loops"]) == 4
+    label = r["face_label"]
+    assert label.shape == (len(F),)
+    for i, (f, l) in enumerate(zip(r["features"], r["loops"])):
+        assert f["kind"] == l["kind"] and f["loop"] == i
+        assert len(f["faces"]) > 0 and f["area"] > 0
+        # Overlapping features: a face is labelled with the feature of the nearest loop.
+        assert set(np.flatnonzero(label == i)) <= set(f["faces"].tolist())
+    covered = set().union(*(f["faces"].tolist() for f in r["features"]))
+    assert covered == set(np.flatnonzero(label >= 0))
+    wider = htloops.features(V, F, ratio=2.0)
+    assert (wider["face_label"] >= 0).sum() > (label >= 0).sum()
+
+
+@pytest.mark.parametrize("name", ["cfwen__eight.off", "igltests__TinyTorus.obj"])
+def test_simplify_to_genus_0(shared, name):
+    V, F = htloops.read_mesh(GOOD / name)
+    genus = htloops.loops(V, F)["genus"]
+    V2, F2, report = htloops.simplify(V, F, genus0=True)
+    assert V2.shape[1] == 3 and F2.shape[1] == 3 and len(F2) > len(F)
+    # Surgery keeps the input's vertex ids; only the vertices of cut loops move (towards
+    # their side's faces).
+    moved = (V2[:len(V)] != V).any(axis=1).sum()
+    assert 0 < moved <= sum(r["loop_vertices"] for r in report["removed"])
+    assert htloops.loops(V2, F2)["genus"] == 0
+    assert sum(report["input"]["genus"]) == genus
+    assert report["output"]["genus"] == [0]
+    assert len(report["removed"]) == genus
+    assert report["tool"]["name"] == "htloops"
+
+
+def test_simplify_count_one(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    V2, F2, report = htloops.simplify(V, F, count=1, engine="linking")
+    assert htloops.loops(V2, F2)["genus"] == 1
+    assert len(report["removed"]) == 1 and report["tool"]["engine"] == "linking"
+
+
+def png_size(data):
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = struct.unpack(">II", data[16:24])
+    return width, height
+
+
+def test_render(shared, tmp_path):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    r = htloops.loops(V, F)
+    image = htloops.render(V, F, r, width=320, height=240)
+    assert image.shape == (240, 320, 3) and image.dtype == np.uint8
+    rgb = image.reshape(-1, 3).astype(int)
+    greenish = (rgb[:, 1] > rgb[:, 0] + 60) & (rgb[:, 1] > rgb[:, 2] + 60)  # handles
+    reddish = (rgb[:, 0] > rgb[:, 1] + 60) & (rgb[:, 0] > rgb[:, 2] + 60)  # tunnels
+    assert greenish.sum() > 50 and reddish.sum() > 50
+    plain = htloops.render(V, F, None, width=320, height=240)
+    p = plain.reshape(-1, 3).astype(int)
+    assert not ((p[:, 1] > p[:, 0] + 60) & (p[:, 1] > p[:, 2] + 60)).any()
+    assert (plain != 255).any()  # the surface is there
+    path = tmp_path / "eight.png"
+    rgba = htloops.render(V, F, r["report"], width=200, height=100, path=path, background="transparent")
+    assert rgba.shape == (100, 200, 4) and (rgba[..., 3] == 0).any()
+    assert png_size(path.read_bytes()) == (200, 100)
+    with pytest.raises(htloops.Error) as e:
+        htloops.render(V, F, r, path=tmp_path / "eight.jpg")
+    assert e.value.kind == "output"
+    feats = htloops.features(V, F)
+    assert htloops.render(V, F, feats, width=64, height=48).shape == (48, 64, 3)
+
+
+def test_loops_iso_of_a_voxel_torus():
+    n = 40
+    x, y, z = np.meshgrid(*(np.arange(n) - (n - 1) / 2,) * 3, indexing="ij")
+    torus = (np.hypot(x, y) - 11) ** 2 + z ** 2 < 5 ** 2
+    r = htloops.loops_iso(torus.astype(np.uint8), 0.5, spacing=(0.5, 0.5, 0.5), origin=(1, 2, 3))
+    assert r["genus"] == 1
+    assert sorted(l["kind"] for l in r["loops"]) == ["handle", "tunnel"]
+    V, F = r["surface"]
+    assert V.min(axis=0)[0] >= 1 and V.max(axis=0)[0] <= 1 + 0.5 * (n - 1)
+    assert htloops.loops(V, F)["genus"] == 1
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops_iso(np.zeros((4, 4, 4)), 0.5)
+    assert e.value.kind == "empty"
+
+
+def test_the_gil_is_released_while_computing(shared):
+    """With a switch interval far longer than the test, a thread waiting for the GIL gets it
+    only when the running thread lets it go: the main thread can run while the other is in
+    loops() only if loops() released the GIL."""
+    V, F = htloops.read_mesh(GOOD / "avax__Kitten.off")
+    entered = threading.Event()
+    seen = {}
+    main_ran = []
+
+    def work():
+        entered.set()  # wakes the main thread, which must wait for the GIL
+        r = htloops.loops(V, F, engine="hantun", threads=1)
+        seen["main ran during loops()"] = bool(main_ran)
+        seen["genus"] = r["genus"]
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        t = threading.Thread(target=work)
+        t.start()
+        entered.wait()
+        main_ran.append(True)
+        t.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert seen == {"main ran during loops()": True, "genus": 1}
+
+
+def test_two_threads_compute_at_once(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    alone = loop_tuples(htloops.loops(V, F)["loops"])
+    results = [None, None]
+
+    def work(i):
+        results[i] = loop_tuples(htloops.loops(V, F)["loops"])
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == [alone, alone]
+
+
+def test_error_pickles_with_its_kind():
+    import pickle
+    e = pickle.loads(pickle.dumps(htloops.Error("x: not closed", "boundary", 8)))
+    assert (str(e), e.kind, e.exit_code) == ("x: not closed", "boundary", 8)
+
+
+def test_version():
+    assert htloops.__version__.count(".") == 2
