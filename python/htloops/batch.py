@@ -1,0 +1,304 @@
+"""Handle and tunnel loops of many meshes on a Dask cluster.
+
+    python3 -m htloops.batch INPUTS... -o OUT_DIR [--scheduler ADDRESS] [--workers N]
+        [--timeout S] [--memory-limit SIZE] [--engine E] [--threads N] [--retry-failed] [-q]
+
+INPUTS are mesh files, folders (their .off .obj .ply .stl files) or glob patterns. One task
+per mesh, on a local cluster of N worker processes on this machine (loopback only) or, with
+--scheduler, on an existing Dask cluster (`dask-scheduler`, `dask-worker ADDRESS` on other
+machines; they need htloops installed and OUT_DIR and the inputs at the same paths).
+
+Each task runs the mesh in a subprocess of its worker (python3 -m htloops._one), so a mesh
+that crashes, hangs (killed after --timeout seconds) or runs out of memory (--memory-limit,
+the address space of that subprocess; also the local workers' Dask memory limit) is
+recorded as failed and never takes a worker or the batch down. Per mesh OUT_DIR gets
+NAME.json (the report of `htloops loops MESH --json`) and NAME.status.json (its summary
+row); OUT_DIR/summary.csv has one row per input. A second run over the same OUT_DIR skips
+the meshes already done (same path, size and modification time): ok ones always, failed
+ones unless --retry-failed.
+"""
+
+import argparse
+import csv
+import glob
+import hashlib
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+MESH_EXTENSIONS = (".off", ".obj", ".ply", ".stl")
+COLUMNS = ["file", "faces", "components", "genus", "handles", "tunnels", "handle_length",
+           "tunnel_length", "seconds", "peak_memory_mb", "status", "error_kind", "error_message"]
+
+
+def find_inputs(inputs):
+    """The mesh files INPUTS name, in order, each once (absolute paths)."""
+    found = []
+    for spec in inputs:
+        if os.path.isdir(spec):
+            paths = sorted(os.path.join(spec, n) for n in os.listdir(spec)
+                           if n.lower().endswith(MESH_EXTENSIONS))
+        elif os.path.exists(spec):
+            paths = [spec]
+        else:
+            paths = sorted(glob.glob(spec, recursive=True))
+            if not paths:
+                raise SystemExit(f"htloops.batch: {spec}: no such file, folder or match")
+        found.extend(os.path.abspath(p) for p in paths if os.path.isfile(p))
+    unique = list(dict.fromkeys(found))
+    if not unique:
+        raise SystemExit("htloops.batch: no mesh files in the inputs")
+    return unique
+
+
+def output_names(paths):
+    """A name per path for its files in OUT_DIR: the file name, and where two inputs share
+    one, the file name with a hash of the path."""
+    base = [os.path.basename(p) for p in paths]
+    names = []
+    for p, b in zip(paths, base):
+        if base.count(b) > 1:
+            b = f"{b}-{hashlib.sha1(p.encode()).hexdigest()[:8]}"
+        names.append(b)
+    return names
+
+
+def _stamp(path):
+    st = os.stat(path)
+    return {"size": st.st_size, "mtime_ns": st.st_mtime_ns}
+
+
+def row_from_report(path, report):
+    """The summary row of a successful run's report (the CLI's format)."""
+    comps = report["components"]
+    return {"file": path, "faces": report["mesh"]["triangles"], "components": len(comps),
+            "genus": report["genus"],
+            "handles": sum(c["handles"] for c in comps),
+            "tunnels": sum(c["tunnels"] for c in comps),
+            "handle_length": sum(c["handle_length"] for c in comps),
+            "tunnel_length": sum(c["tunnel_length"] for c in comps),
+            "status": "ok", "error_kind": "", "error_message": ""}
+
+
+def _write_json(path, data):
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1)
+    os.replace(tmp, path)
+
+
+def _last_line(text):
+    lines = [l for l in text.splitlines() if l.strip()]
+    return lines[-1] if lines else ""
+
+
+def run_one(path, out_dir, name, options):
+    """The task: the mesh at `path` in a subprocess; writes NAME.json (on success) and
+    NAME.status.json; returns the summary row. Never raises for a bad mesh."""
+    report_path = os.path.join(out_dir, name + ".json")
+    cmd = list(options.get("runner") or [sys.executable, "-m", "htloops._one"])
+    cmd += [path, report_path, "--threads", str(options.get("threads", 1))]
+    if options.get("engine"):
+        cmd += ["--engine", options["engine"]]
+    if options.get("memory_limit"):
+        cmd += ["--memory-limit", str(int(options["memory_limit"]))]
+    row = {c: "" for c in COLUMNS}
+    row.update(file=path, status="failed")
+    start = time.monotonic()
+    # Its own session: a timeout kills TetGen's children too.
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=options.get("timeout") or None)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        row.update(seconds=time.monotonic() - start, error_kind="timeout",
+                   error_message=f"{path}: no answer within {options['timeout']} s (killed)")
+        return _record(out_dir, name, path, row)
+    row["seconds"] = time.monotonic() - start
+    try:
+        record = json.loads(_last_line(out))
+    except ValueError:
+        record = None
+    if proc.returncode < 0:
+        sig = signal.Signals(-proc.returncode).name
+        row.update(error_kind="crash", error_message=f"{path}: the computation died of {sig}")
+    elif not isinstance(record, dict):
+        row.update(error_kind="internal",
+                   error_message=f"{path}: exit code {proc.returncode}: {_last_line(err)}"[:500])
+    else:
+        row["peak_memory_mb"] = record.get("peak_memory_mb", "")
+        if record.get("status") == "ok":
+            with open(report_path) as f:
+                report = json.load(f)
+            row.update(row_from_report(path, report))
+        else:
+            row.update(error_kind=record.get("error_kind", "internal"),
+                       error_message=record.get("error_message", ""))
+    return _record(out_dir, name, path, row)
+
+
+def _record(out_dir, name, path, row):
+    try:
+        row["stamp"] = _stamp(path)
+    except OSError:
+        row["stamp"] = None
+    _write_json(os.path.join(out_dir, name + ".status.json"), row)
+    return row
+
+
+def finished_row(out_dir, name, path, retry_failed):
+    """The row of an earlier run of this very file (same path, size, mtime), if it counts
+    as done: ok with its report present, or failed (unless retry_failed)."""
+    try:
+        with open(os.path.join(out_dir, name + ".status.json")) as f:
+            row = json.load(f)
+        if row.get("file") != path or row.get("stamp") != _stamp(path):
+            return None
+    except (OSError, ValueError):
+        return None
+    if row.get("status") == "ok":
+        return row if os.path.exists(os.path.join(out_dir, name + ".json")) else None
+    return None if retry_failed else row
+
+
+def write_summary(out_dir, rows):
+    path = os.path.join(out_dir, "summary.csv")
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: ("" if row.get(k) is None else row.get(k, "")) for k in COLUMNS})
+    os.replace(tmp, path)
+    return path
+
+
+class Progress:
+    """A one-line progress bar on stderr (a line per mesh when stderr is not a terminal)."""
+
+    def __init__(self, total, skipped, quiet):
+        self.total, self.done, self.failed, self.skipped = total, skipped, 0, skipped
+        self.quiet = quiet
+        self.tty = sys.stderr.isatty()
+        self.show("")
+
+    def update(self, row):
+        self.done += 1
+        self.failed += row["status"] != "ok"
+        self.show(os.path.basename(row["file"]) + (" failed: " + row["error_kind"]
+                                                  if row["status"] != "ok" else " ok"))
+
+    def show(self, last):
+        if self.quiet:
+            return
+        width = 30
+        filled = width * self.done // max(self.total, 1)
+        line = (f"[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} meshes"
+                f" ({self.skipped} skipped, {self.failed} failed) {last}")
+        if self.tty:
+            sys.stderr.write("\r\033[K" + line)
+            if self.done == self.total:
+                sys.stderr.write("\n")
+        else:
+            sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+
+def _client(args):
+    from distributed import Client, LocalCluster
+    if args.scheduler:
+        return Client(args.scheduler), None
+    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                           host="127.0.0.1", dashboard_address=None,
+                           memory_limit=args.memory_limit or "auto", silence_logs=40)
+    return Client(cluster), cluster
+
+
+def run(args):
+    from dask.utils import parse_bytes
+    from distributed import as_completed
+
+    paths = find_inputs(args.inputs)
+    names = output_names(paths)
+    os.makedirs(args.out, exist_ok=True)
+    out_dir = os.path.abspath(args.out)
+    rows = {}
+    todo = []
+    for path, name in zip(paths, names):
+        row = finished_row(out_dir, name, path, args.retry_failed)
+        if row is not None:
+            rows[path] = row
+        else:
+            todo.append((path, name))
+    memory = parse_bytes(args.memory_limit) if args.memory_limit else 0
+    if not memory and not args.scheduler:  # the local workers' share of this machine
+        memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // args.workers
+    options = {"timeout": args.timeout, "engine": args.engine, "threads": args.threads,
+               "memory_limit": memory, "runner": args.runner.split() if args.runner else None}
+    progress = Progress(len(paths), len(rows), args.quiet)
+    if todo:
+        client, cluster = _client(args)
+        try:
+            futures = {client.submit(run_one, path, out_dir, name, options, pure=False,
+                                     key=f"htloops-{name}-{time.time_ns()}"): path
+                       for path, name in todo}
+            for future in as_completed(futures):
+                path = futures[future]
+                try:
+                    row = future.result()
+                except Exception as e:  # the worker died (KilledWorker) or the task failed
+                    row = {c: "" for c in COLUMNS}
+                    row.update(file=path, status="failed", error_kind="worker",
+                               error_message=f"{path}: {type(e).__name__}: {e}"[:500])
+                rows[path] = row
+                progress.update(row)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    summary = write_summary(out_dir, [rows[p] for p in paths])
+    failed = sum(rows[p]["status"] != "ok" for p in paths)
+    if not args.quiet:
+        print(f"{summary}: {len(paths)} meshes, {len(paths) - failed} ok, {failed} failed, "
+              f"{progress.skipped} skipped (done before)")
+    return 0
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m htloops.batch",
+                                description="handle and tunnel loops of many meshes on Dask")
+    p.add_argument("inputs", nargs="+", metavar="INPUT", help="mesh files, folders or globs")
+    p.add_argument("-o", "--out", required=True, metavar="OUT_DIR")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="an existing Dask scheduler (tcp://host:8786); default a local cluster")
+    p.add_argument("--workers", type=int, default=2, help="local cluster: worker processes (2)")
+    p.add_argument("--timeout", type=float, default=3600,
+                   help="seconds per mesh before it is killed (3600; 0: none)")
+    p.add_argument("--memory-limit", metavar="SIZE",
+                   help="memory per mesh (its subprocess's address space) and per local worker, "
+                        "e.g. 4GB (default: this machine's memory / workers)")
+    p.add_argument("--engine", choices=["linking", "hantun", "dls"], help="default linking")
+    p.add_argument("--threads", type=int, default=1, help="threads per mesh (1)")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="run meshes that failed in an earlier run again (ok ones are skipped)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--runner", help=argparse.SUPPRESS)  # tests: the command run per mesh
+    args = p.parse_args(argv)
+    if args.workers < 1:
+        p.error("--workers must be at least 1")
+    if args.threads < 1:
+        p.error("--threads must be at least 1")
+    if args.timeout < 0:
+        p.error("--timeout must be >= 0")
+    return run(args)
+
+
+if __name__ == "__main__":
+    # Through the package, so that the workers unpickle htloops.batch.run_one, not __main__'s.
+    from htloops.batch import main as _main
+    sys.exit(_main())

@@ -1,0 +1,144 @@
+"""python3 -m htloops.batch on a 2-worker local Dask cluster (loopback): the shared small
+good meshes and the bad ones mixed, against single runs of the CLI; the skip on a re-run;
+crashing, hanging and out-of-memory meshes."""
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import htloops
+from conftest import BAD, BAD_KINDS, GOOD, HERE, SMALL_GOOD, loop_tuples, run_cli
+
+pytest.importorskip("distributed")
+
+
+def batch(*args):
+    """Runs the batch command as a user would; returns (exit code, stdout, stderr)."""
+    p = subprocess.run([sys.executable, "-m", "htloops.batch", *map(str, args)],
+                       capture_output=True, text=True, timeout=1800)
+    return p.returncode, p.stdout, p.stderr
+
+
+def summary(out_dir):
+    with open(Path(out_dir) / "summary.csv", newline="") as f:
+        return {row["file"]: row for row in csv.DictReader(f)}
+
+
+@pytest.fixture(scope="module")
+def mixed(tmp_path_factory):
+    """One batch over the small good meshes (files and a glob) and the bad folder."""
+    if not GOOD.is_dir():
+        pytest.skip("no shared data")
+    out = tmp_path_factory.mktemp("batch")
+    inputs = [GOOD / SMALL_GOOD[0], GOOD / SMALL_GOOD[1], str(GOOD / "*.off"),
+              GOOD / "trimesh__fixed_top.ply", GOOD / "c3dtm__rocker-arm.obj", BAD]
+    code, stdout, stderr = batch(*inputs, "-o", out / "run", "--workers", 2, "--timeout", 900)
+    assert code == 0, stderr
+    return out, stdout, stderr
+
+
+def test_the_summary_has_every_mesh_once(mixed):
+    out, stdout, stderr = mixed
+    rows = summary(out / "run")
+    expected = {str(GOOD / n) for n in SMALL_GOOD} | {str(BAD / n) for n in BAD_KINDS}
+    assert set(rows) == expected
+    with open(out / "run" / "summary.csv") as f:
+        assert f.readline().strip() == ("file,faces,components,genus,handles,tunnels,handle_length,"
+                                        "tunnel_length,seconds,peak_memory_mb,status,error_kind,"
+                                        "error_message")
+    assert f"{len(expected)}/{len(expected)} meshes" in stderr  # the progress bar's last state
+    assert f"{len(SMALL_GOOD)} ok, {len(BAD_KINDS)} failed" in stdout
+
+
+def test_good_rows_and_reports_equal_single_runs(mixed, tmp_path):
+    out, _, _ = mixed
+    rows = summary(out / "run")
+    for name in SMALL_GOOD:
+        row = rows[str(GOOD / name)]
+        cli = run_cli(GOOD / name, tmp_path)
+        assert cli.code == 0, cli.err
+        comps = cli.report["components"]
+        assert row["status"] == "ok" and row["error_kind"] == "" and row["error_message"] == ""
+        assert int(row["faces"]) == cli.report["mesh"]["triangles"]
+        assert int(row["components"]) == len(comps)
+        assert int(row["genus"]) == cli.report["genus"]
+        assert int(row["handles"]) == sum(c["handles"] for c in comps) == int(row["genus"])
+        assert int(row["tunnels"]) == sum(c["tunnels"] for c in comps)
+        assert float(row["handle_length"]) == pytest.approx(sum(c["handle_length"] for c in comps), rel=1e-12)
+        assert float(row["tunnel_length"]) == pytest.approx(sum(c["tunnel_length"] for c in comps), rel=1e-12)
+        assert float(row["seconds"]) > 0 and float(row["peak_memory_mb"]) > 0
+        report = json.loads((out / "run" / (name + ".json")).read_text())
+        assert loop_tuples(report["loops"]) == loop_tuples(cli.report["loops"])
+
+
+def test_bad_rows_carry_the_cli_error(mixed, tmp_path):
+    out, _, _ = mixed
+    rows = summary(out / "run")
+    for name, kind in BAD_KINDS.items():
+        row = rows[str(BAD / name)]
+        cli = run_cli(BAD / name, tmp_path)
+        assert row["status"] == "failed"
+        assert row["error_kind"] == kind
+        assert htloops.ERROR_KINDS[kind] == cli.code
+        assert "htloops: " + row["error_message"] + "\n" == cli.err
+        assert not (out / "run" / (name + ".json")).exists()
+
+
+def test_a_second_run_skips_finished_meshes(mixed):
+    out, _, _ = mixed
+    run = out / "run"
+    extra = out / "extra.obj"  # a mesh the first run did not have
+    shutil.copy(GOOD / "igltests__TinyTorus.obj", extra)
+    before = {p.name: p.stat().st_mtime_ns for p in run.glob("*.json")}
+    first = summary(run)
+    code, stdout, stderr = batch(*first, extra, "-o", run, "--workers", 2)
+    assert code == 0, stderr
+    after = {p.name: p.stat().st_mtime_ns for p in run.glob("*.json")}
+    assert {k: after[k] for k in before} == before  # nothing redone
+    rows = summary(run)
+    assert set(rows) == set(first) | {str(extra)}
+    for path, row in first.items():
+        assert rows[path] == row
+    assert rows[str(extra)]["status"] == "ok" and rows[str(extra)]["genus"] == "1"
+    assert f"{len(first)} skipped" in stdout
+
+
+def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
+    inputs = tmp_path / "in"
+    inputs.mkdir()
+    for name in ("crash.obj", "hang.obj", "fine.obj"):
+        shutil.copy(GOOD / "igltests__TinyTorus.obj", inputs / name)
+    runner = f"{sys.executable} {HERE / 'fake_one.py'}"
+    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 2, "--timeout", 5,
+                                 "--runner", runner)
+    assert code == 0, stderr
+    rows = {Path(k).name: v for k, v in summary(tmp_path / "out").items()}
+    assert rows["crash.obj"]["status"] == "failed" and rows["crash.obj"]["error_kind"] == "crash"
+    assert "SIGABRT" in rows["crash.obj"]["error_message"]
+    assert rows["hang.obj"]["status"] == "failed" and rows["hang.obj"]["error_kind"] == "timeout"
+    assert rows["fine.obj"]["status"] == "ok" and rows["fine.obj"]["genus"] == "1"
+    # --retry-failed runs them again (and they fail again); ok ones stay skipped.
+    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 1, "--timeout", 5,
+                                 "--runner", runner, "--retry-failed")
+    assert code == 0, stderr
+    assert "1 skipped" in stdout
+
+
+def test_a_mesh_over_its_memory_limit_fails_as_memory(shared, tmp_path):
+    out = tmp_path / "kitten.json"
+    p = subprocess.run([sys.executable, "-m", "htloops._one", str(GOOD / "avax__Kitten.off"),
+                        str(out), "--memory-limit", str(20 * 2 ** 20)], capture_output=True, text=True)
+    record = json.loads(p.stdout.strip().splitlines()[-1])
+    assert p.returncode != 0
+    assert record["status"] == "failed" and record["error_kind"] == "memory", p.stderr
+    assert not out.exists()
+    p = subprocess.run([sys.executable, "-m", "htloops._one", str(GOOD / "avax__Kitten.off"),
+                        str(out), "--memory-limit", str(4 * 2 ** 30)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert json.loads(out.read_text())["genus"] == 1
