@@ -212,7 +212,11 @@ class Progress:
 def _client(args):
     from distributed import Client, LocalCluster
     if args.scheduler:
-        return Client(args.scheduler), None
+        client = Client(args.scheduler)
+        if not client.scheduler_info()["workers"]:
+            print(f"htloops.batch: waiting for a worker at {args.scheduler} "
+                  f"(dask-worker {args.scheduler})", file=sys.stderr)
+        return client, None
     cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                            host="127.0.0.1", dashboard_address=None,
                            memory_limit=args.memory_limit or "auto", silence_logs=40)

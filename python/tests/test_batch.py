@@ -142,3 +142,31 @@ def test_a_mesh_over_its_memory_limit_fails_as_memory(shared, tmp_path):
                         str(out), "--memory-limit", str(4 * 2 ** 30)], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert json.loads(out.read_text())["genus"] == 1
+
+
+def test_an_existing_cluster_by_scheduler_address(shared, tmp_path):
+    """--scheduler: a dask-scheduler and a dask-worker started apart, as on other machines."""
+    env = dict(os.environ)
+    address_file = tmp_path / "scheduler.json"
+    procs = [subprocess.Popen(["dask-scheduler", "--host", "127.0.0.1", "--port", "0",
+                               "--no-dashboard", "--scheduler-file", str(address_file)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)]
+    try:
+        procs.append(subprocess.Popen(["dask-worker", "--scheduler-file", str(address_file),
+                                       "--host", "127.0.0.1", "--nworkers", "1", "--nthreads", "1",
+                                       "--no-dashboard"],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env))
+        from distributed import Client
+        with Client(scheduler_file=str(address_file), timeout=120) as client:
+            client.wait_for_workers(1, timeout=120)
+            address = client.scheduler.address
+        code, stdout, stderr = batch(GOOD / "cfwen__eight.off", BAD / "gamer__klein.off",
+                                     "-o", tmp_path / "out", "--scheduler", address)
+        assert code == 0, stderr
+        rows = summary(tmp_path / "out")
+        assert rows[str(GOOD / "cfwen__eight.off")]["genus"] == "2"
+        assert rows[str(BAD / "gamer__klein.off")]["error_kind"] == "non-orientable"
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=60)

@@ -1,0 +1,52 @@
+"""Builds the extension htloops._htloops with the project's CMake (HTLOOPS_PYTHON=ON) and
+packages it with python/htloops/. The CMake build directory persists between installs
+(build/python-<interpreter>, or HTLOOPS_BUILD_DIR), so a re-install rebuilds only what
+changed; HTLOOPS_BUILD_JOBS sets the parallel jobs (default: the CPU count)."""
+
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+ROOT = os.path.dirname(os.path.abspath(__file__))
+os.makedirs(os.path.join(ROOT, "build", "setuptools"), exist_ok=True)  # setup.cfg's egg_base
+
+
+def project_version():
+    with open(os.path.join(ROOT, "CMakeLists.txt")) as f:
+        return re.search(r"project\(htloops VERSION ([0-9.]+)", f.read()).group(1)
+
+
+class CMakeBuild(build_ext):
+    def build_extension(self, ext):
+        build_dir = os.environ.get("HTLOOPS_BUILD_DIR")
+        configure = ["cmake", "-S", ROOT, "-DHTLOOPS_PYTHON=ON", f"-DPython_EXECUTABLE={sys.executable}"]
+        if build_dir:  # someone's own build: turn the module on, leave the rest as it is
+            configure += ["-B", build_dir]
+        else:
+            build_dir = os.path.join(ROOT, "build", "python-" + sys.implementation.cache_tag)
+            configure += ["-B", build_dir, "-DCMAKE_BUILD_TYPE=Release", "-DHTLOOPS_BUILD_TESTS=OFF"]
+        jobs = os.environ.get("HTLOOPS_BUILD_JOBS", str(os.cpu_count() or 1))
+        subprocess.check_call(configure)
+        subprocess.check_call(["cmake", "--build", build_dir, "--target", "_htloops", "-j", jobs])
+        built = glob.glob(os.path.join(build_dir, "python", "htloops", "_htloops*.so"))
+        if len(built) != 1:
+            raise RuntimeError(f"expected one _htloops*.so in {build_dir}/python/htloops, found {built}")
+        target = self.get_ext_fullpath(ext.name)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copyfile(built[0], target)
+
+
+setup(
+    version=project_version(),
+    packages=["htloops"],
+    package_dir={"": "python"},
+    ext_modules=[Extension("htloops._htloops", sources=[])],
+    cmdclass={"build_ext": CMakeBuild},
+    zip_safe=False,
+)
