@@ -3,12 +3,12 @@ packages it with python/htloops/. The CMake build directory persists between ins
 (build/python-<interpreter>, or HTLOOPS_BUILD_DIR), so a re-install rebuilds only what
 changed; HTLOOPS_BUILD_JOBS sets the parallel jobs (default: the CPU count)."""
 
-import glob
 import os
 import re
 import shutil
 import subprocess
 import sys
+import sysconfig
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -25,21 +25,25 @@ def project_version():
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
         build_dir = os.environ.get("HTLOOPS_BUILD_DIR")
-        configure = ["cmake", "-S", ROOT, "-DHTLOOPS_PYTHON=ON", f"-DPython_EXECUTABLE={sys.executable}"]
+        configure = ["cmake", "-S", ROOT, "-DHTLOOPS_PYTHON=ON"]
         if build_dir:  # someone's own build: turn the module on, leave the rest as it is
             configure += ["-B", build_dir]
         else:
             build_dir = os.path.join(ROOT, "build", "python-" + sys.implementation.cache_tag)
-            configure += ["-B", build_dir, "-DCMAKE_BUILD_TYPE=Release", "-DHTLOOPS_BUILD_TESTS=OFF"]
+            configure += ["-B", build_dir, "-DCMAKE_BUILD_TYPE=Release", "-DHTLOOPS_BUILD_TESTS=OFF",
+                          f"-DPython_EXECUTABLE={sys.executable}"]
         jobs = os.environ.get("HTLOOPS_BUILD_JOBS", str(os.cpu_count() or 1))
         subprocess.check_call(configure)
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "_htloops", "-j", jobs])
-        built = glob.glob(os.path.join(build_dir, "python", "htloops", "_htloops*.so"))
-        if len(built) != 1:
-            raise RuntimeError(f"expected one _htloops*.so in {build_dir}/python/htloops, found {built}")
+        # The module of this interpreter (an own build dir may have been made for another).
+        name = "_htloops" + sysconfig.get_config_var("EXT_SUFFIX")
+        built = os.path.join(build_dir, "python", "htloops", name)
+        if not os.path.exists(built):
+            raise RuntimeError(f"{built} was not built: {build_dir} is configured for another "
+                               "Python (its Python_EXECUTABLE); use another HTLOOPS_BUILD_DIR")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        shutil.copyfile(built[0], target)
+        shutil.copyfile(built, target)
 
 
 setup(

@@ -612,7 +612,12 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
   kw.integer("height", ro.height, 1, 8192);
   if (auto b = kw.text("background")) ro.background = parse_color(*b);
   if (auto v = kw.take("view"); v && !v->is_none()) {
-    const auto dir = v->cast<std::vector<double>>();
+    std::vector<double> dir;
+    try {
+      dir = v->cast<std::vector<double>>();
+    } catch (const py::cast_error&) {
+      throw py::type_error("render(): view must be three numbers");
+    }
     if (dir.size() != 3 || std::any_of(dir.begin(), dir.end(), [](double x) { return !std::isfinite(x); }) ||
         (dir[0] == 0 && dir[1] == 0 && dir[2] == 0))
       usage("render(): view must be three finite numbers, not all zero");

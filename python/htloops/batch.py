@@ -224,8 +224,12 @@ def _client(args):
 
 
 def run(args):
-    from dask.utils import parse_bytes
-    from distributed import as_completed
+    try:
+        from dask.utils import parse_bytes
+        from distributed import as_completed
+    except ImportError as e:
+        raise SystemExit(f"htloops.batch needs Dask's distributed ({e}; Debian: apt-get install "
+                         "python3-distributed)")
 
     paths = find_inputs(args.inputs)
     names = output_names(paths)
