@@ -43,14 +43,15 @@ def test_loops_equal_the_cli_report(shared, cli, name):
     assert without_run_facts(f["report"]) == without_run_facts(c.report)
 
 
-def test_hantun_engine_equals_the_cli(shared, cli):
+@pytest.mark.parametrize("engine", ["hantun", "dls"])
+def test_other_engines_equal_the_cli(shared, cli, engine):
     mesh = GOOD / "cfwen__eight.off"
-    c = cli(mesh, "--engine", "hantun")
+    c = cli(mesh, "--engine", engine)
     assert c.code == 0, c.err
-    r = htloops.loops(*htloops.read_mesh(mesh), engine="hantun", threads=1)
-    assert r["engine"] == "hantun"
+    r = htloops.loops(*htloops.read_mesh(mesh), engine=engine, threads=1)
+    assert r["engine"] == engine
     assert loop_tuples(r["loops"]) == loop_tuples(c.report["loops"])
-    assert without_run_facts(htloops.loops_file(mesh, engine="hantun")["report"]) == \
+    assert without_run_facts(htloops.loops_file(mesh, engine=engine)["report"]) == \
         without_run_facts(c.report)
 
 
