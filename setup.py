@@ -30,7 +30,9 @@ class CMakeBuild(build_ext):
             configure += ["-B", build_dir]
         else:
             build_dir = os.path.join(ROOT, "build", "python-" + sys.implementation.cache_tag)
+            # The module needs the core and the pictures only: no command, tests or ITK.
             configure += ["-B", build_dir, "-DCMAKE_BUILD_TYPE=Release", "-DHTLOOPS_BUILD_TESTS=OFF",
+                          "-DHTLOOPS_BUILD_CLI=OFF", "-DHTLOOPS_WITH_VOLUMES=OFF",
                           f"-DPython_EXECUTABLE={sys.executable}"]
         jobs = os.environ.get("HTLOOPS_BUILD_JOBS", str(os.cpu_count() or 1))
         subprocess.check_call(configure)
