@@ -115,7 +115,8 @@ def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
     for name in ("crash.obj", "hang.obj", "fine.obj"):
         shutil.copy(GOOD / "igltests__TinyTorus.obj", inputs / name)
     runner = f"{sys.executable} {HERE / 'fake_one.py'}"
-    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 2, "--timeout", 5,
+    # The timeout: long enough for fine.obj on a loaded machine; hang.obj never answers.
+    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 2, "--timeout", 30,
                                  "--runner", runner)
     assert code == 0, stderr
     rows = {Path(k).name: v for k, v in summary(tmp_path / "out").items()}
@@ -124,7 +125,7 @@ def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
     assert rows["hang.obj"]["status"] == "failed" and rows["hang.obj"]["error_kind"] == "timeout"
     assert rows["fine.obj"]["status"] == "ok" and rows["fine.obj"]["genus"] == "1"
     # --retry-failed runs them again (and they fail again); ok ones stay skipped.
-    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 1, "--timeout", 5,
+    code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 1, "--timeout", 30,
                                  "--runner", runner, "--retry-failed")
     assert code == 0, stderr
     assert "1 skipped" in stdout
