@@ -30,6 +30,7 @@
 #include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/report/results_json.hpp"
 #ifdef HTLOOPS_PYTHON_RENDER  // built with htloops::render (HTLOOPS_WITH_RENDER)
 #include "htloops/render/image.hpp"
 #include "htloops/render/picture.hpp"
@@ -449,7 +450,7 @@ py::list classify(const Vertices& V, const Faces& F, const std::vector<std::vect
   py::list out;
   for (const LoopClass& c : classes) {
     py::dict d;
-    d["kind"] = c.kind;
+    d["kind"] = loop_class_name(c.kind);
     d["component"] = c.component;
     d["trivial"] = c.trivial;
     d["handle_part"] = c.handle_part;
@@ -468,28 +469,32 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   kw.finish();
   TriangleMesh mesh = mesh_of(V, F, options.name);
   FeaturesResult r;
+  Diagnostics d;
   {
     py::gil_scoped_release release;
-    r = compute_features(std::move(mesh), fo, options);
+    r = compute_features(std::move(mesh), fo, options, &d);
   }
   callbacks.raise_if_failed();
   py::list feats;
   for (const Feature& f : r.features.features) {
-    py::dict d;
-    d["loop"] = f.loop;
-    d["kind"] = loop_kind_name(f.kind);
-    d["component"] = f.component;
-    d["faces"] = ids_array(f.faces);
-    d["area"] = f.area;
-    d["loop_length"] = f.loop_length;
-    d["sweep_radius"] = py::make_tuple(f.radius[0], f.radius[1]);
-    feats.append(d);
+    py::dict pf;
+    pf["loop"] = f.loop;
+    pf["kind"] = loop_kind_name(f.kind);
+    pf["component"] = f.component;
+    pf["faces"] = ids_array(f.faces);
+    pf["area"] = f.area;
+    pf["loop_length"] = f.loop_length;
+    pf["sweep_radius"] = py::make_tuple(f.radius[0], f.radius[1]);
+    feats.append(pf);
   }
   py::dict out;
   out["loops"] = loops_list(r.loops.loops);
   out["features"] = feats;
   out["face_label"] = ids_array(r.features.face_label);
   out["ratio"] = fo.ratio;
+  // The CLI's `features --json`.
+  out["report"] = python_json(features_json(d.surface, options.name, d.engine, fo.ratio,
+                                            r.features, r.loops.loops));
   return out;
 }
 
@@ -528,54 +533,6 @@ SimplifyArgs take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
   return a;
 }
 
-// The CLI's `simplify --json` report, without paths.
-py::dict simplify_report(const SimplifyResult& r, const Surface& input, double seconds) {
-  nlohmann::json report;
-  report["input"] = {{"vertices", input.mesh.vertices.size()},
-                     {"triangles", input.mesh.triangles.size()},
-                     {"genus", r.genus_before}};
-  report["output"] = {{"vertices", r.mesh.vertices.size()},
-                      {"triangles", r.mesh.triangles.size()},
-                      {"genus", r.genus_after}};
-  report["rounds"] = r.rounds;
-  report["notes"] = r.notes;
-  report["removed"] = nlohmann::json::array();
-  for (const Removal& m : r.removed)
-    report["removed"].push_back({{"kind", loop_kind_name(m.kind)},
-                                 {"operation", m.kind == LoopKind::Handle ? "cut" : "fill"},
-                                 {"method", m.method == SimplifyMethod::Volume ? "volume" : "surgery"},
-                                 {"loop_source", m.loop_source},
-                                 {"component", m.component},
-                                 {"round", m.round},
-                                 {"loop_length", m.loop_length},
-                                 {"loop_vertices", m.loop_vertices},
-                                 {"cap_area", m.cap_area},
-                                 {"vertices_added", m.vertices_added},
-                                 {"faces_added", m.faces_added}});
-  report["refused"] = nlohmann::json::array();
-  for (const Refusal& f : r.refused)
-    report["refused"].push_back({{"kind", loop_kind_name(f.kind)},
-                                 {"component", f.component},
-                                 {"round", f.round},
-                                 {"loop_length", f.loop_length},
-                                 {"reason", f.reason}});
-  report["kept_loops"] = nlohmann::json::array();
-  for (const Loop& l : r.kept)
-    report["kept_loops"].push_back({{"kind", loop_kind_name(l.kind)},
-                                    {"component", l.component},
-                                    {"length", l.length},
-                                    {"vertices", l.vertices}});
-  report["seconds"] = {{"loops", r.seconds_loops},
-                       {"surgery", r.seconds_surgery},
-                       {"checks", r.seconds_checks},
-                       {"total", seconds}};
-  py::dict out = python_json(report);
-  py::dict tool = python_json(tool_json());
-  out["tool"] = tool;
-  if (!r.vertex_map.empty()) out["vertex_map"] = ids_array(r.vertex_map);
-  return out;
-}
-
 py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
@@ -593,8 +550,10 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
     r = simplify_topology(std::move(mesh), o, &d);
   }
   callbacks.raise_if_failed();
-  py::dict report = simplify_report(r, d.surface, since(start));
-  report["tool"]["engine"] = engine_name(o.loops.engine);
+  // The CLI's `simplify --json` report; no output file, so no output path.
+  py::dict report = python_json(simplify_json(d.surface, r, o.loops.name, "",
+                                              engine_name(o.loops.engine), since(start)));
+  if (!r.vertex_map.empty()) report["vertex_map"] = ids_array(r.vertex_map);
   return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), report);
 }
 

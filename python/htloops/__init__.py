@@ -151,7 +151,7 @@ def features(V, F, ratio=1.2, **options):
 
     Returns {"loops": as loops(), "features": [{"loop", "kind", "component", "faces" (int64
     triangle ids), "area", "loop_length", "sweep_radius"}], "face_label": per triangle its
-    feature or -1, "ratio"}.
+    feature or -1, "ratio", "report": the CLI's `features --json` as a dict}.
     """
     V, F = _mesh_arrays(V, F)
     return _lib.features(V, F, dict(options, ratio=ratio))

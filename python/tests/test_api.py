@@ -189,6 +189,9 @@ def test_features(shared):
         assert set(np.flatnonzero(label == i)) <= set(f["faces"].tolist())
     covered = set().union(*(f["faces"].tolist() for f in r["features"]))
     assert covered == set(np.flatnonzero(label >= 0))
+    report = r["report"]  # the CLI's `features --json`
+    assert [f["faces"] for f in report["features"]] == [f["faces"].tolist() for f in r["features"]]
+    assert report["ratio"] == 1.2 and report["tool"]["engine"] == "linking"
     wider = htloops.features(V, F, ratio=2.0)
     assert (wider["face_label"] >= 0).sum() > (label >= 0).sum()
 
