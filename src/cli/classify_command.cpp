@@ -12,6 +12,7 @@
 #include "cli/options.hpp"
 #include "cli/dls_classify.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/io/input_file.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/loops/classify.hpp"
 #include "htloops/htloops.hpp"
@@ -32,9 +33,7 @@ struct ClassifyArgs {
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
   using htloops::Error;
   using htloops::ErrorKind;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(ErrorKind::Unreadable, path + ": is a folder, not a JSON file");
+  htloops::require_regular_input(path, "a JSON file");
   std::ifstream f(path);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot open");
   nlohmann::json j;

@@ -16,6 +16,7 @@
 #endif
 
 #include "htloops/core/errors.hpp"
+#include "htloops/io/input_file.hpp"
 #include "htloops/io/parse_util.hpp"
 
 namespace htloops {
@@ -59,12 +60,14 @@ std::filesystem::file_status check_exists(const std::string& path) {
   if (std::filesystem::is_directory(status)) {
     fail(ErrorKind::Unreadable, path, 0, "cannot read: is a directory, not a mesh file");
   }
+  require_regular_input(path, "a mesh file");
   return status;
 }
 
 // The bytes of a file. Regular files are mapped (MAP_POPULATE): no copy and no zero-filled
 // buffer, which matters where page faults are expensive (the 20 MB teapot reads ~60 ms
-// faster in our sandbox VM). Anything else (pipes, /proc, failed mmap) is read with fread.
+// faster in our sandbox VM). Anything else (empty /proc files, failed mmap) is read with
+// fread; FIFOs and devices are refused before (require_regular_input).
 class FileContents {
  public:
   FileContents(const std::string& path, const std::filesystem::file_status& status) {

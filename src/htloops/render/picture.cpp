@@ -8,6 +8,7 @@
 
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/io/input_file.hpp"
 
 namespace htloops {
 namespace {
@@ -206,6 +207,7 @@ Picture picture_from_report(const nlohmann::json& report, const Surface& s,
 }
 
 Picture read_picture_report(const std::string& path, const Surface& s) {
+  require_regular_input(path, "a JSON report");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot read the report");
   std::stringstream buffer;
