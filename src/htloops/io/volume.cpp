@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/io/input_file.hpp"
 #include "htloops/io/parse_util.hpp"
 
 namespace htloops {
@@ -37,6 +38,7 @@ std::string one_line(std::string s) {
     const std::size_t colon = s.find("): ");
     if (colon != std::string::npos) s = s.substr(colon + 3);
   }
+  if (s.rfind("** ERROR: ", 0) == 0) s = s.substr(10);  // NIfTI's C library
   // Teem's NrrdIO chains its messages, outermost first: the innermost says what is wrong.
   const std::size_t last = s.rfind("[nrrd] ");
   if (last != std::string::npos) s = s.substr(last + 7);
@@ -145,23 +147,57 @@ const char* format_name(const std::string& ext) {
 
 // MetaIO (inside ITK) reports some problems only by printing to std::cerr / std::cout
 // (e.g. truncated data): capture both while ITK runs, so that nothing reaches the terminal,
-// and treat anything printed as an error.
+// and treat anything printed as an error. NIfTI's C library prints to the C stderr
+// ("** ERROR: nifti_convert_nhdr2nim: bad dim[0]") and then fails: file descriptor 2 goes
+// to a temporary file meanwhile, and what it got is the reason given when ITK fails.
 class CaptureStreams {
  public:
-  CaptureStreams() : err_(std::cerr.rdbuf(buffer_.rdbuf())), out_(std::cout.rdbuf(buffer_.rdbuf())) {}
+  CaptureStreams() : err_(std::cerr.rdbuf(buffer_.rdbuf())), out_(std::cout.rdbuf(buffer_.rdbuf())) {
+    std::fflush(stderr);
+    c_file_ = std::tmpfile();
+    saved_fd_ = c_file_ ? ::dup(2) : -1;
+    if (saved_fd_ >= 0) ::dup2(::fileno(c_file_), 2);
+  }
   ~CaptureStreams() {
     std::cerr.rdbuf(err_);
     std::cout.rdbuf(out_);
+    if (saved_fd_ >= 0) {
+      std::fflush(stderr);
+      ::dup2(saved_fd_, 2);
+      ::close(saved_fd_);
+    }
+    if (c_file_) std::fclose(c_file_);
   }
   CaptureStreams(const CaptureStreams&) = delete;
   CaptureStreams& operator=(const CaptureStreams&) = delete;
-  // The captured text on one line ("" if nothing was printed).
+  // The text printed to the C++ streams, on one line ("" if nothing was printed).
   std::string text() const { return one_line(buffer_.str()); }
+  // Also what the C stderr got: the reason when ITK failed.
+  std::string reason() const {
+    std::string c;
+    if (saved_fd_ >= 0) {
+      std::fflush(stderr);
+      char chunk[512];
+      const long end = std::ftell(c_file_);
+      std::rewind(c_file_);
+      for (long left = std::min(end, 4096L); left > 0;) {
+        const size_t got = std::fread(chunk, 1, std::min<size_t>(sizeof chunk, static_cast<size_t>(left)), c_file_);
+        if (got == 0) break;
+        c.append(chunk, got);
+        left -= static_cast<long>(got);
+      }
+      std::fseek(c_file_, 0, SEEK_END);
+    }
+    const std::string streams = text(), from_c = one_line(c);
+    return streams.empty() ? from_c : from_c.empty() ? streams : streams + "; " + from_c;
+  }
 
  private:
   std::stringstream buffer_;
   std::streambuf* err_;
   std::streambuf* out_;
+  std::FILE* c_file_ = nullptr;
+  int saved_fd_ = -1;
 };
 
 // "2000 x 2000 x 2000"
@@ -196,6 +232,10 @@ struct DataLayout {
   std::uint64_t offset = 0;   // where they begin in it
   bool at_end = false;        // "byte skip: -1", "HeaderSize = -1": the file's last bytes
   Encoding encoding = Encoding::Raw;
+  // MetaImage's CompressedDataSize, the bytes MetaIO allocates and reads (0 = not given;
+  // the largest if given twice); `bad_compressed_size` the text of one that is no size.
+  std::uint64_t compressed_size = 0;
+  std::string bad_compressed_size;
 };
 
 std::string trim(const std::string& s) {
@@ -289,6 +329,10 @@ DataLayout metaimage_layout(const std::string& path) {
     } else if (key == "binarydata") {
       if (to_lower(value) == "false" && layout.encoding == DataLayout::Encoding::Raw)
         layout.encoding = DataLayout::Encoding::Text;
+    } else if (key == "compresseddatasize") {
+      long long size = 0;
+      if (!parse_int(value, size) || size < 0) layout.bad_compressed_size = value;
+      else layout.compressed_size = std::max(layout.compressed_size, static_cast<std::uint64_t>(size));
     } else if (key == "headersize") {
       if (!parse_int(value, header_size) || header_size < -1) return {};
     } else if (key == "elementdatafile") {  // always the last field
@@ -309,22 +353,46 @@ DataLayout metaimage_layout(const std::string& path) {
   return {};
 }
 
+DataLayout data_layout(const std::string& path, const std::string& ext) {
+  if (ext == "nrrd" || ext == "nhdr") return nrrd_layout(path);
+  if (ext == "mha" || ext == "mhd") return metaimage_layout(path);
+  return {};
+}
+
+// Before ITK opens it: a detached data file that is a FIFO would block its reader (already
+// when NrrdIO reads the header), a device never end. NIfTI's .img beside a .hdr likewise.
+void check_data_file_kind(const std::string& path, const std::string& ext) {
+  std::string data = data_layout(path, ext).file;
+  if (ext == "hdr") data = path.substr(0, path.size() - 3) + (path.back() == 'R' ? "IMG" : "img");
+  struct stat st{};
+  if (!data.empty() && data != path && ::stat(data.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    require_regular_data_file(path, data);
+}
+
 // Error(Malformed) when the data file is too short for `n` voxels of `bytes` bytes in all,
 // before anything that size is allocated.
 void check_data_size(const std::string& path, const std::string& ext, std::uint64_t n,
                      std::uint64_t bytes, const std::array<std::int64_t, 3>& dims, VoxelType type) {
-  DataLayout layout;
-  if (ext == "nrrd" || ext == "nhdr") layout = nrrd_layout(path);
-  else if (ext == "mha" || ext == "mhd") layout = metaimage_layout(path);
+  const DataLayout layout = data_layout(path, ext);
   // NrrdIO says so only after touching the whole buffer.
   if (layout.encoding == DataLayout::Encoding::Bzip2)
     throw Error(ErrorKind::Unreadable, path + ": bzip2-compressed NRRD data are not supported "
                                               "(raw, text, hex and gzip are)");
+  // MetaIO reads it as an unsigned size: -1 would be 2^64 - 1 bytes.
+  if (!layout.bad_compressed_size.empty())
+    throw Error(ErrorKind::Malformed, path + ": bad header: CompressedDataSize '" +
+                                          layout.bad_compressed_size + "' is not a size in bytes");
   if (layout.file.empty() || layout.encoding == DataLayout::Encoding::Other) return;
   struct stat st{};
   if (::stat(layout.file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;  // ITK will say
   const auto size = static_cast<std::uint64_t>(st.st_size);
   const std::uint64_t available = layout.at_end ? size : (size > layout.offset ? size - layout.offset : 0);
+  // MetaIO allocates CompressedDataSize bytes before it reads them.
+  if (layout.compressed_size > available)
+    throw Error(ErrorKind::Malformed,
+                path + ": bad header: CompressedDataSize is " + std::to_string(layout.compressed_size) +
+                    " bytes, but " + (layout.file == path ? "the file" : layout.file) + " holds " +
+                    std::to_string(available) + " bytes of data");
   // The fewest bytes that can hold the data: deflate's largest ratio is 1032:1, a text
   // value takes a character at least, hex two per byte.
   std::uint64_t needed = bytes;
@@ -362,6 +430,8 @@ void check_geometry(const ScalarVolume& v, const std::string& path) {
 // infinite quaternion, offset or affine row: check the NIfTI-1 header's geometry first
 // (the first 348 bytes, through zlib for .nii.gz). Error(NonFinite) for one; headers that
 // are not NIfTI-1 are left to ITK.
+constexpr double kMaxNiftiGeometry = 1e15;
+
 void check_nifti_geometry(const std::string& path) {
   unsigned char h[348];
   gzFile f = gzopen(path.c_str(), "rb");  // reads plain files as they are
@@ -391,27 +461,31 @@ void check_nifti_geometry(const std::string& path) {
     std::memcpy(&x, b, 2);
     return x;
   };
-  auto refuse = [&](const std::string& what, double x) {
-    throw Error(ErrorKind::NonFinite, path + ": bad header: " + what + " is " +
-                                          (std::isnan(x) ? "NaN" : "infinite"));
+  // A finite but huge entry (3.4e38) overflows the float SVD ITK orients the image with,
+  // which then never ends: entries are bounded by kMaxNiftiGeometry too (Malformed).
+  auto check = [&](const std::string& what, int at, bool in_svd = true) {
+    const double x = number(at);
+    if (!std::isfinite(x))
+      throw Error(ErrorKind::NonFinite, path + ": bad header: " + what + " is " +
+                                            (std::isnan(x) ? "NaN" : "infinite"));
+    if (in_svd && std::abs(x) > kMaxNiftiGeometry) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%g, more than %g in magnitude", x, kMaxNiftiGeometry);
+      throw Error(ErrorKind::Malformed, path + ": bad header: " + what + " is " + text);
+    }
   };
   for (int i = 0; i <= 3; ++i)  // pixdim[0] is qfac, then the spacing
-    if (!std::isfinite(number(76 + 4 * i))) refuse(i == 0 ? "pixdim[0] (qfac)" : "the spacing", number(76 + 4 * i));
+    check(i == 0 ? "pixdim[0] (qfac)" : "the spacing", 76 + 4 * i);
   if (code(252) > 0) {
-    for (int at = 256; at < 268; at += 4)
-      if (!std::isfinite(number(at))) refuse("the direction (qform quaternion)", number(at));
-    for (int at = 268; at < 280; at += 4)
-      if (!std::isfinite(number(at))) refuse("the origin (qform offset)", number(at));
+    for (int at = 256; at < 268; at += 4) check("the direction (qform quaternion)", at);
+    for (int at = 268; at < 280; at += 4) check("the origin (qform offset)", at, false);
   }
   if (code(254) > 0)
-    for (int at = 280; at < 328; at += 4)
-      if (!std::isfinite(number(at))) refuse("the sform affine", number(at));
+    for (int at = 280; at < 328; at += 4) check("the sform affine", at, (at - 280) % 16 != 12);
 }
 
 void check_readable(const std::string& path) {
-  struct stat st{};
-  if (::stat(path.c_str(), &st) != 0) throw Error(ErrorKind::Unreadable, path + ": no such file");
-  if (S_ISDIR(st.st_mode)) throw Error(ErrorKind::Unreadable, path + ": is a directory");
+  require_regular_input(path, "a volume file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot be opened for reading");
 }
@@ -476,13 +550,14 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
   if (ext == "raw") {
     v = read_raw(path, raw);
   } else {
+    check_data_file_kind(path, ext);
     itk::Object::GlobalWarningDisplayOff();
     itk::ImageIOBase::Pointer io = make_io(ext);
     {
       CaptureStreams capture;
       try {
         if (!io->CanReadFile(path.c_str())) {
-          const std::string why = capture.text();
+          const std::string why = capture.reason();
           throw Error(ErrorKind::Malformed, path + ": not a valid " + format_name(ext) + " file" +
                                                 (why.empty() ? "" : ": " + why));
         }
@@ -490,7 +565,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
         if (ext == "nii" || ext == "nii.gz" || ext == "hdr") check_nifti_geometry(path);
         io->ReadImageInformation();
       } catch (const itk::ExceptionObject& e) {
-        const std::string why = capture.text();
+        const std::string why = capture.reason();
         throw Error(ErrorKind::Malformed,
                     path + ": bad header: " + (why.empty() ? one_line(e.GetDescription()) : why));
       }
@@ -563,7 +638,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
       try {
         io->Read(buffer.get());
       } catch (const itk::ExceptionObject& e) {
-        const std::string why = capture.text();
+        const std::string why = capture.reason();
         throw Error(ErrorKind::Malformed,
                     path + ": bad data: " + (why.empty() ? one_line(e.GetDescription()) : why));
       }
