@@ -27,6 +27,8 @@
 #include "htloops/dls/linking.hpp"
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/enclosed_volume.hpp"
+#include "htloops/mesh/self_intersections.hpp"
 #include "htloops/util/union_find.hpp"
 
 namespace htloops::dls {
@@ -1076,6 +1078,14 @@ void adaptive_samples(const ComponentMesh& cm, const Tree& tree, const std::vect
 }
 
 }  // namespace
+
+void refuse_unembedded(const Surface& surface, Index component, const std::string& name) {
+  const std::string cname = name + " (component " + std::to_string(component) + ")";
+  const ComponentMesh mesh = extract_component(surface, component);
+  wound_outward(mesh, cname);
+  refuse_if_crossing(self_intersecting_pairs(mesh.points, mesh.triangles, 1), mesh.triangles,
+                     mesh.global_vertex, cname);
+}
 
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level,
                                bool strict, CollapseOrder order, int min_level,

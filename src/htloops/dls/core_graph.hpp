@@ -77,6 +77,12 @@ struct CoreGraphs {
 // pierce_test: a facet all of whose edges are on a side is kept only if the surface misses
 // it too (a fan of exact triangle tests; off by default: on cheese no inside facet is
 // pierced and the pierced outside facets are exactly the punctured pockets).
+// Core graphs and linking numbers are those of an embedded surface: Error(SelfIntersection)
+// for a component that is flat (encloses no volume) or intersects itself (CGAL's exact
+// test), named "<name> (component c)". Run before compute_core_graphs: on such a surface
+// the knots never certify, and denser samples were tried for minutes.
+void refuse_unembedded(const Surface& surface, Index component, const std::string& name);
+
 CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_level = 3,
                                bool strict = false,
                                CollapseOrder order = CollapseOrder::Geodesic,

@@ -46,6 +46,7 @@ std::vector<CoreGraphs> core_graphs_for(const Surface& surface,
     out[c].component = static_cast<Index>(c);
     out[c].genus = surface.components[c].genus;
     if (!needed[c] || surface.components[c].genus == 0) continue;
+    refuse_unembedded(surface, static_cast<Index>(c), name);
     out[c] = compute_core_graphs(surface, static_cast<Index>(c));
     if (!out[c].problem.empty())
       throw Error(ErrorKind::NotGraphRetractable,

@@ -245,6 +245,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
+    refuse_unembedded(surface, sc.id, name);
     const CoreGraphs g = compute_core_graphs(surface, sc.id, 3, false, order);
     if (!g.problem.empty())
       throw Error(ErrorKind::NotGraphRetractable,

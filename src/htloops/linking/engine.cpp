@@ -7,8 +7,6 @@
 #include <unordered_map>
 #include <thread>
 
-#include <CGAL/Mpzf.h>
-
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/linking/linking_form.hpp"
@@ -17,6 +15,7 @@
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/enclosed_volume.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/util/parallel_for.hpp"
 
@@ -495,39 +494,6 @@ std::vector<Root> roots_near(const ComponentMesh& m, TreeSearch& search,
   return roots;
 }
 
-// Whether the triangles of a closed component are wound so that their normals point out
-// of the solid (validation makes the winding consistent, not outward): the sign of the
-// enclosed volume, sum over triangles of det(a - o, b - o, c - o) / 6. In doubles with an
-// error bound; when the sum is within it (a flat component), exactly (Mpzf: exact sums of
-// exact products of doubles).
-bool wound_outward(const ComponentMesh& m) {
-  Point o{0, 0, 0};
-  for (const Point& p : m.points)
-    for (int i = 0; i < 3; ++i) o[i] += p[i] / static_cast<double>(m.points.size());
-  double sum = 0, magnitude = 0;
-  for (const Triangle& t : m.triangles) {
-    const Point a = sub(m.points[t[0]], o), b = sub(m.points[t[1]], o), c = sub(m.points[t[2]], o);
-    sum += dot(a, cross(b, c));
-    magnitude += norm(a) * norm(b) * norm(c);
-  }
-  if (std::abs(sum) > 1e-10 * magnitude) return sum > 0;
-  CGAL::Mpzf exact(0);
-  for (const Triangle& t : m.triangles) {
-    const Point& a = m.points[t[0]];
-    const Point& b = m.points[t[1]];
-    const Point& c = m.points[t[2]];
-    // det(a, b, c) about the origin: the same sum as about o for a closed surface.
-    using M = CGAL::Mpzf;
-    exact = exact + M(a[0]) * (M(b[1]) * M(c[2]) - M(b[2]) * M(c[1])) -
-            M(a[1]) * (M(b[0]) * M(c[2]) - M(b[2]) * M(c[0])) +
-            M(a[2]) * (M(b[0]) * M(c[1]) - M(b[1]) * M(c[0]));
-  }
-  if (exact.sign() == 0)
-    throw Error(ErrorKind::SelfIntersection,
-                "encloses no volume (a flat surface: its sides touch, so it is not embedded)");
-  return exact.sign() > 0;
-}
-
 // Settled vertices of the spread roots' trees, in all (per 64 classes: a candidate's
 // class takes a word per 64).
 constexpr double kRootBudget = 1.5e6;
@@ -546,13 +512,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   auto t0 = Clock::now();
   ComponentMesh mesh = extract_component(surface, c);
   // The push-off goes to the side the triangles' normals point to: make that the outside.
-  bool outward = true;
-  try {
-    outward = wound_outward(mesh);
-  } catch (const Error& e) {
-    throw Error(e.kind(), cname + ": " + e.what());
-  }
-  if (!outward) {
+  if (!wound_outward(mesh, cname)) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
       reverse_winding(mesh.triangles[t], mesh.triangle_edges[t]);
   }
@@ -579,15 +539,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   auto refuse_if_not_embedded = [&] {
     if (checker.joinable()) checker.join();
     out.seconds["self-intersection-test"] = check_seconds;
-    if (crossing.empty()) return;
-    auto at = [&](Index t) {
-      const Triangle& f = mesh.triangles[t];
-      return std::to_string(mesh.global_vertex[f[0]]) + " " + std::to_string(mesh.global_vertex[f[1]]) +
-             " " + std::to_string(mesh.global_vertex[f[2]]);
-    };
-    throw Error(ErrorKind::SelfIntersection,
-                cname + ": surface intersects itself: the triangles at vertices " +
-                    at(crossing[0].first) + " and " + at(crossing[0].second) + " intersect");
+    refuse_if_crossing(crossing, mesh.triangles, mesh.global_vertex, cname);
   };
   ComponentSolver solver(mesh, options, cname);
   out.seconds["surface"] = since(t0);

@@ -17,6 +17,7 @@
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/enclosed_volume.hpp"
 #include "htloops/persistence/side_pairing.hpp"
 #include "htloops/util/parallel_for.hpp"
 #include "htloops/util/side_by_side.hpp"
@@ -40,6 +41,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   auto t0 = Clock::now();
   const ComponentMesh mesh = extract_component(surface, c);
+  // A flat component is refused before TetGen, which crashes or runs for minutes on one.
+  wound_outward(mesh, cname);
   const SurfaceHomology homology(mesh);
   out.seconds["surface"] = since(t0);
 

@@ -98,4 +98,18 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
   return pairs;
 }
 
+void refuse_if_crossing(const std::vector<std::pair<Index, Index>>& pairs,
+                        const std::vector<Triangle>& triangles,
+                        const std::vector<Index>& vertex_ids, const std::string& name) {
+  if (pairs.empty()) return;
+  auto at = [&](Index t) {
+    const Triangle& f = triangles[t];
+    return std::to_string(vertex_ids[f[0]]) + " " + std::to_string(vertex_ids[f[1]]) + " " +
+           std::to_string(vertex_ids[f[2]]);
+  };
+  throw Error(ErrorKind::SelfIntersection, name + ": surface intersects itself: the triangles at vertices " +
+                                               at(pairs[0].first) + " and " + at(pairs[0].second) +
+                                               " intersect");
+}
+
 }  // namespace htloops

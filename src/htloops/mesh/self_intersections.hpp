@@ -1,6 +1,7 @@
 // Exact self-intersection test of a closed triangle surface (CGAL, exact predicates).
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,5 +26,12 @@ std::vector<std::pair<Index, Index>> self_intersecting_pairs(
 std::vector<std::pair<Index, Index>> self_intersecting_pairs_near(
     const std::vector<Point>& points, const std::vector<Triangle>& triangles,
     const std::vector<Index>& focus, size_t max_pairs = 0);
+
+// Throws Error(SelfIntersection), "<name>: surface intersects itself: the triangles at
+// vertices a b c and d e f intersect" for the first of `pairs` (vertices named by
+// `vertex_ids`, e.g. input ids); does nothing when `pairs` is empty.
+void refuse_if_crossing(const std::vector<std::pair<Index, Index>>& pairs,
+                        const std::vector<Triangle>& triangles,
+                        const std::vector<Index>& vertex_ids, const std::string& name);
 
 }  // namespace htloops
