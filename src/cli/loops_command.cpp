@@ -271,8 +271,11 @@ Command add_loops_command(CLI::App& app) {
       ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
                              "euclidean"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
-                    "seconds per TetGen run before it is abandoned (0 = none)")
-      ->check(cli_options::non_negative());
+                    "seconds per TetGen run before it is abandoned (0 = none; default: 10 s + "
+                    "1 ms per surface triangle of the component)")
+      ->default_str("auto")
+      ->check(cli_options::finite_number(0, cli_options::kMaxTetgenTimeout, false,
+                                         "0.." + cli_options::readable(cli_options::kMaxTetgenTimeout)));
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
   loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,

@@ -16,6 +16,9 @@
 
 namespace cli_options {
 
+// The longest --tetgen-timeout: a day (a TetGen run of a million faces takes about 20 s).
+constexpr double kMaxTetgenTimeout = 86400;
+
 // The most threads any subcommand starts (each is a TetGen child or a worker thread).
 constexpr int kMaxThreads = 256;
 

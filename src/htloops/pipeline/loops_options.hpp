@@ -36,7 +36,9 @@ struct LoopsOptions {
 
   // The HanTun engine (and the linking engine's fallback).
   VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;
-  double tetgen_timeout = VolumeOptions{}.tetgen_timeout_seconds;  // per run; 0 = none
+  // Per TetGen run; 0 = none, < 0 (the default) = default_tetgen_timeout(triangles):
+  // 10 s + 1 ms per surface triangle of the component.
+  double tetgen_timeout = VolumeOptions{}.tetgen_timeout_seconds;
   bool tetgen_perturb = true;  // retry TetGen on a slightly perturbed copy
   std::size_t tetgen_delaunay_recovery_max_triangles = VolumeOptions{}.delaunay_recovery_max_triangles;
   bool geodesic_order = HantunOptions{}.geodesic_order;            // the paper's Refinement 2

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -271,7 +272,9 @@ class TetgenJob {
     if (wait_ms() == 0) {
       ::kill(pid_, SIGKILL);
       reap();
-      fail("timed out after " + std::to_string(static_cast<int>(timeout_)) + " s");
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", timeout_);
+      fail(std::string("timed out after ") + limit + " s");
       return;
     }
     // The header, then each array straight into its vector; past them only the end of
@@ -515,6 +518,9 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     return input;
   };
   const bool delaunay_recovery = triangles.size() <= options.delaunay_recovery_max_triangles;
+  const double timeout = options.tetgen_timeout_seconds < 0
+                             ? default_tetgen_timeout(triangles.size())
+                             : options.tetgen_timeout_seconds;
   auto label_of = [&](const Attempt& attempt) {
     return std::string("tetgen -") + attempt.flags + (attempt.perturb ? " on a perturbed copy" : "") +
            (delaunay_recovery ? "" : ", without Delaunay recovery");
@@ -567,7 +573,7 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
     for (size_t i = first; i < last; ++i)
       jobs.push_back(std::make_unique<TetgenJob>(input_of(attempts[i]), plc_triangles,
                                                  attempts[i].flags,
-                                                 options.tetgen_timeout_seconds,
+                                                 timeout,
                                                  ChildRole{options.prefault_thread && last - first == 1,
                                                            i > first, delaunay_recovery}));
     std::vector<TetgenJob*> pending;
@@ -585,7 +591,7 @@ VolumeComplex build_volume_tetgen(const std::vector<Point>& points,
   // intersect; TetGen often crashes on such input rather than saying so.)
   // (On the surface alone: with the box around it TetGen 1.5 -d can abort.)
   TetgenResult d = run_tetgen_isolated(points, to_facets(triangles), "pdQz",
-                                       options.tetgen_timeout_seconds);
+                                       timeout);
   if ((d.status == 0 && !d.faces.empty()) || (d.status != 0 && saw_self_intersection)) {
     std::string detail;
     if (!d.faces.empty()) {

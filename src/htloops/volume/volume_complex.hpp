@@ -39,7 +39,8 @@ struct VolumeComplex {
 
 struct VolumeOptions {
   double box_padding = 0.5;          // the box is the bounding box grown by this x its size
-  double tetgen_timeout_seconds = 1800;  // per tetgen run; 0 = none
+  // Per TetGen run: 0 = none, < 0 = default_tetgen_timeout of the surface's triangles.
+  double tetgen_timeout_seconds = -1;
   bool allow_perturbation = true;    // -Y on a copy moved by 1e-6 x shortest edge
   // TetGen strategies run this many at a time (each a process); the result is the same.
   int parallel_runs = 1;
@@ -54,6 +55,15 @@ struct VolumeOptions {
   // are a quarter of TetGen's time while changing few tets (docs/design.md).
   size_t delaunay_recovery_max_triangles = 600000;
 };
+
+// TetGen's time limit per run when none is given: 10 s + 1 ms per surface triangle (10.5 s
+// for 500 triangles, 110 s for 100k, 1010 s for 1M). TetGen takes well under a second up
+// to 10k triangles and about 20 s at 1M on two shared cores (docs/design.md), so a run
+// that reaches the limit has hung on a bad surface; a hang is then found in seconds on
+// small inputs, not after half an hour.
+inline double default_tetgen_timeout(size_t triangles) {
+  return 10.0 + 1e-3 * static_cast<double>(triangles);
+}
 
 // `options` for a run with `threads` threads: with two or more, TetGen strategies race two
 // at a time and a lone TetGen run pre-faults its heap on a second thread.
