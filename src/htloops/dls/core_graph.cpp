@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <queue>
 #include <random>
 #include <sstream>
@@ -973,6 +975,29 @@ std::int64_t uniform_sample_count(const ComponentMesh& cm, int level) {
          static_cast<std::int64_t>(cm.triangles.size()) * ((m - 1) * (m - 2) / 2);
 }
 
+// The thin-wall level is not tried past about this many samples (its base level and the
+// bisection points; cheese_subdiv2 certifies with 1056559 in 2.7 GB): a surface far
+// thinner than its triangles (a torus flattened to 1e-12 of its size) would need 10^24
+// samples, and took all memory before this bound.
+constexpr double kAdaptiveMaxSamples = 2.5e6;
+
+// About how many points adaptive_samples' bisection adds: 2 area / spacing^2 on each
+// thin triangle (the mirror points not counted).
+double thin_sample_estimate(const ComponentMesh& cm, const std::vector<double>& thickness) {
+  double total = 0;
+  for (size_t t = 0; t < cm.triangles.size(); ++t) {
+    if (!std::isfinite(thickness[t])) continue;
+    const double s = kThinSpacing * thickness[t];
+    const Triangle& tr = cm.triangles[t];
+    const Point& a = cm.points[tr[0]];
+    const Point& b = cm.points[tr[1]];
+    const Point& c = cm.points[tr[2]];
+    const double area = triangle_area(a, b, c);
+    total += s > 0 ? 2 * area / (s * s) : std::numeric_limits<double>::infinity();
+  }
+  return total;
+}
+
 // Adaptive samples: the uniform level `base` everywhere, and where the surface is thin
 // next to a triangle (spacing > kThinSpacing x its thickness) the vertices of its longest-
 // edge bisection down to edges of at most that length (about 2 area / spacing^2 points,
@@ -1125,6 +1150,18 @@ CoreGraphs compute_core_graphs(const Surface& surface, Index component, int max_
     } else {
       const auto tt = Clock::now();
       const std::vector<double> thickness = triangle_thickness(cm, tree);
+      const double estimate = static_cast<double>(uniform_sample_count(cm, adaptive_base)) +
+                              thin_sample_estimate(cm, thickness);
+      if (estimate > kAdaptiveMaxSamples) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "the thin-wall level would need about %.3g samples, more than %.3g "
+                      "(the surface is much thinner than its triangles)",
+                      estimate, kAdaptiveMaxSamples);
+        out.problem = text;
+        tried.push_back(text);
+        break;
+      }
       adaptive_samples(cm, tree, thickness, adaptive_base, samples, rep, thin_triangles);
       thin_seconds = since(tt);
     }
