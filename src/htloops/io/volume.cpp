@@ -359,9 +359,31 @@ DataLayout data_layout(const std::string& path, const std::string& ext) {
   return {};
 }
 
-// Before ITK opens it: a detached data file that is a FIFO would block its reader (already
-// when NrrdIO reads the header), a device never end. NIfTI's .img beside a .hdr likewise.
-void check_data_file_kind(const std::string& path, const std::string& ext) {
+// MetaIO reads NDims numbers for each array field: an NDims it cannot use (-1 is read as
+// 2^64 - 1) made it read past the header for ever. Error(Malformed) unless it is 1 to 10,
+// MetaIO's limit.
+void check_metaimage_ndims(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = lower(trim(line.substr(0, eq)));
+    if (key == "elementdatafile") return;  // the header's last field
+    if (key != "ndims") continue;
+    const std::string value = trim(line.substr(eq + 1));
+    long long n = 0;
+    if (!parse_int(value, n) || n < 1 || n > 10)
+      throw Error(ErrorKind::Malformed,
+                  path + ": bad header: NDims = " + value + " (must be 1 to 10)");
+  }
+}
+
+// Before ITK opens the header: NDims (MetaImage), and a detached data file that is a FIFO
+// would block its reader (already when NrrdIO reads the header) or a device that never
+// ends; NIfTI's .img beside a .hdr likewise.
+void check_header_before_itk(const std::string& path, const std::string& ext) {
+  if (ext == "mha" || ext == "mhd") check_metaimage_ndims(path);
   std::string data = data_layout(path, ext).file;
   if (ext == "hdr") data = path.substr(0, path.size() - 3) + (path.back() == 'R' ? "IMG" : "img");
   struct stat st{};
@@ -550,7 +572,7 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
   if (ext == "raw") {
     v = read_raw(path, raw);
   } else {
-    check_data_file_kind(path, ext);
+    check_header_before_itk(path, ext);
     itk::Object::GlobalWarningDisplayOff();
     itk::ImageIOBase::Pointer io = make_io(ext);
     {
