@@ -664,7 +664,7 @@ TEST(Options, VersionComesFromCMakeAndIsInEveryReport) {
 
 TEST(Options, HelpShowsDefaults) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
-      {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:NONNEGATIVE=1800",
+      {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:0..86400=auto",
                  "--geodesic-max-radius FLOAT:POSITIVE=0.25",
                  "--engine TEXT:{hantun,linking,dls}=linking"}},
       {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:-1 OR NONNEGATIVE=-1",
@@ -705,6 +705,71 @@ TEST(Cli, AFileNameWithANewlineStaysOnOneLine) {
   EXPECT_EQ(r.code, 15) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("no\\tsuch/x\\x01.json"), std::string::npos) << r.err;
+  // A run that succeeds: its progress on stderr and its summary on stdout name the file,
+  // escaped too.
+  const fs::path odd = d / "c\nd.obj";
+  fs::copy_file(data("good/igltests__TinyTorus.obj"), odd);
+  r = run("loops '" + odd.string() + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::istringstream err(r.err);
+  for (std::string line; std::getline(err, line);) EXPECT_EQ(line.rfind("htloops: ", 0), 0u) << line;
+  EXPECT_NE(r.err.find("c\\nd.obj"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.rfind((d / "c\\nd.obj: 24 vertices").string(), 0), 0u) << r.out;
+  EXPECT_EQ(lines(r.out), 3) << r.out;
+}
+
+// The first face of `from` written backwards into `to` (an OFF file): validation re-winds
+// it, with a warning.
+void write_with_first_face_reversed(const fs::path& from, const fs::path& to) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string line;
+  bool done = false;
+  int row = 0;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    if (!done && ++row > 2 && w.size() == 4 && w[0] == "3") {
+      line = "3 " + w[1] + " " + w[3] + " " + w[2];
+      done = true;
+    }
+    out << line << '\n';
+  }
+}
+
+// -q: a failed run prints exactly one line, its error, even after a warning; a run that
+// succeeds prints its warnings (at the end). Without -q the warning comes first.
+TEST(Cli, QuietFailureIsOneLineEvenAfterAWarning) {
+  const fs::path d = fresh_dir("quiet");
+  const fs::path flat = d / "flat.off", torus = d / "torus.off";
+  write_with_first_face_reversed(fs::path(HTLOOPS_SOURCE_DIR) / "tests/fuzz_regressions/flat_double_torus_hantun/flat.off", flat);
+  write_with_first_face_reversed(fs::path(HTLOOPS_SOURCE_DIR) / "examples/eight.off", torus);
+  for (const char* engine : {"hantun", "linking"}) {
+    CliRun r = run("loops -q --engine " + std::string(engine) + " " + flat.string());
+    EXPECT_EQ(r.code, 13) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("encloses no volume"), std::string::npos) << r.err;
+    r = run("loops --engine " + std::string(engine) + " " + flat.string());
+    EXPECT_EQ(r.code, 13) << r.err;
+    EXPECT_NE(r.err.find("htloops: warning: "), std::string::npos) << r.err;
+    EXPECT_LT(r.err.find("htloops: warning: "), r.err.find("encloses no volume")) << r.err;
+  }
+  const CliRun r = run("loops -q " + torus.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("htloops: warning: ", 0), 0u) << r.err;
+}
+
+// TetGen's limit: --tetgen-timeout wins over the default (10 s + 1 ms per triangle), and
+// is bounded.
+TEST(Options, TetgenTimeoutIsAppliedAndBounded) {
+  const std::string mesh = std::string(HTLOOPS_SOURCE_DIR) + "/examples/eight.off";
+  const CliRun r = run("loops -q " + mesh + " --volume-complex tetgen --no-perturb --tetgen-timeout 0.001");
+  EXPECT_EQ(r.code, 14) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("timed out after 0.001 s"), std::string::npos) << r.err;
+  expect_usage_error("loops " + mesh + " --tetgen-timeout 1e6", "--tetgen-timeout: 1e6 is too large: must be at most 86400");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "cli/dls_classify.hpp"
 #include "htloops/core/errors.hpp"
@@ -71,14 +72,15 @@ std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
 }
 
 int run_classify(const ClassifyArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   check_output_paths({{"MESH", a.mesh}, {"LOOPS", a.loops}}, {{"--json", a.json}});
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  for (const std::string& w : surface.warnings) cli_messages::warning(w);
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
   std::function<void(const std::string&)> progress;
-  if (!a.quiet) progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+  if (!a.quiet) progress = [](const std::string& s) { cli_messages::progress(s); };
   const LoopSet reference = reference_loops(surface, a.mesh, a.engine == "linking" ? Engine::Linking : Engine::Hantun,
                                             a.threads, progress);
   std::vector<LoopClass> classes;
@@ -123,6 +125,8 @@ Command add_classify_command(CLI::App& app) {
                   "surfaces)")
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "linking", "dls"}));
-  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "no progress on stderr; warnings are printed at the end, and only when the run "
+                "succeeds (a failed run prints one line, its error)");
   return {sub, [args] { return run_classify(*args); }};
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/features.hpp"
 #include "htloops/core/errors.hpp"
@@ -29,6 +30,7 @@ struct FeaturesArgs {
 };
 
 int run_features(const FeaturesArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   const std::string ext = extension_of(a.output);
   if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
@@ -36,7 +38,7 @@ int run_features(const FeaturesArgs& a) {
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}},
                      {{"-o", a.output}, {"--json", a.json}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  for (const std::string& w : surface.warnings) cli_messages::warning(w);
   LoopSet loops;
   if (!a.report.empty()) {
     // Loops from an earlier `htloops loops --json` (checked against the mesh).
@@ -53,8 +55,8 @@ int run_features(const FeaturesArgs& a) {
     options.name = a.mesh;
     options.engine = parse_engine(a.engine);
     options.threads = a.threads;
-    if (!a.quiet) options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
-    options.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+    if (!a.quiet) options.progress = [](const std::string& s) { cli_messages::progress(s); };
+    options.warning = [](const std::string& w) { cli_messages::warning(w); };
     loops = run_engine(surface, options, nullptr, nullptr);
   }
   FeatureOptions fo;
@@ -110,6 +112,8 @@ Command add_features_command(CLI::App& app) {
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
-  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "no progress on stderr; warnings are printed at the end, and only when the run "
+                "succeeds (a failed run prints one line, its error)");
   return {sub, [args] { return run_features(*args); }};
 }

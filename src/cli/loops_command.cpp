@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -117,11 +118,12 @@ htloops::LoopsOptions loops_options(const LoopsArgs& a,
       }
   o.engine = parse_engine(engine);
   o.progress = progress;
-  o.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+  o.warning = [](const std::string& w) { cli_messages::warning(w); };
   return o;
 }
 
 int run_loops(const LoopsArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   const auto start = Clock::now();
   const bool volume_input = is_volume_path(a.mesh);
@@ -143,7 +145,7 @@ int run_loops(const LoopsArgs& a) {
                                           {"--png", a.png},
                                           {"--write-surface", a.write_surface}});
   auto progress = [&](const std::string& s) {
-    if (!a.quiet) std::cerr << "htloops: " << s << '\n';
+    cli_messages::progress(s);
   };
 
   RunInfo info;
@@ -195,7 +197,9 @@ int run_loops(const LoopsArgs& a) {
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
   if (!a.vtp.empty()) write_file_atomically(a.vtp, make_polyline_vtp(surface, loops));
   if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
-  std::cout << make_summary(surface, loops, info);
+  RunInfo shown = info;  // the summary's first line names the input: keep it one line
+  shown.input_path = cli_messages::one_line(info.input_path);
+  std::cout << make_summary(surface, loops, shown);
   return 0;
 }
 
@@ -304,7 +308,9 @@ Command add_loops_command(CLI::App& app) {
                     "bound (more: exact further out, slower)")
       ->capture_default_str()
       ->check(cli_options::non_negative());
-  loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
+  loops->add_flag("-q,--quiet", la.quiet,
+                "no progress on stderr; warnings are printed at the end, and only when the run "
+                "succeeds (a failed run prints one line, its error)");
   for (const char* name : {"--volume-complex", "--delaunay", "--tetgen-timeout", "--no-perturb",
                            "--tetgen-delaunay-recovery", "--no-geodesic",
                            "--no-first-surface-loop", "--geodesic-max-radius",

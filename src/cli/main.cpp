@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/report/report.hpp"
 
@@ -37,26 +38,6 @@ void use_huge_pages(char** argv) {
   tunables += (tunables.empty() ? "" : ":") + std::string(kHugeTunable) + "1";
   if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
-}
-
-// Errors are one line: a file name may hold a newline or another control character, shown
-// escaped (\n, \t, \xHH) so that the line stays one.
-std::string one_line(const std::string& message) {
-  std::string out;
-  for (const char c : message) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (u < 0x20 || u == 0x7f) {
-      const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[u >> 4];
-      out += hex[u & 15];
-    } else {
-      out += c;
-    }
-  }
-  return out;
 }
 
 // CLI11 says "The following arguments were not expected: x.json --jsn" for a mistyped
@@ -110,24 +91,28 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ExtrasError&) {
-    std::cerr << "htloops: " << one_line(unexpected_arguments(app)) << '\n';
+    std::cerr << "htloops: " << cli_messages::one_line(unexpected_arguments(app)) << '\n';
     return static_cast<int>(htloops::ErrorKind::Usage);
   } catch (const CLI::ParseError& e) {
     // One line and the usage exit code, like every other bad input.
-    std::cerr << "htloops: " << one_line(e.what()) << " (see htloops --help)\n";
+    std::cerr << "htloops: " << cli_messages::one_line(e.what()) << " (see htloops --help)\n";
     return static_cast<int>(htloops::ErrorKind::Usage);
   }
   try {
     for (const Command& c : commands)
-      if (c.app->parsed()) return c.run();
+      if (c.app->parsed()) {
+        const int code = c.run();
+        if (code == 0) cli_messages::print_held_warnings();
+        return code;
+      }
   } catch (const htloops::Error& e) {
-    std::cerr << "htloops: " << one_line(e.what()) << '\n';
+    std::cerr << "htloops: " << cli_messages::one_line(e.what()) << '\n';
     return e.exit_code();
   } catch (const std::bad_alloc&) {
     std::cerr << "htloops: out of memory\n";
     return static_cast<int>(htloops::ErrorKind::Internal);
   } catch (const std::exception& e) {
-    std::cerr << "htloops: internal error: " << one_line(e.what()) << '\n';
+    std::cerr << "htloops: internal error: " << cli_messages::one_line(e.what()) << '\n';
     return static_cast<int>(htloops::ErrorKind::Internal);
   }
   return 0;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -33,7 +34,7 @@ int run_render(const RenderArgs& a) {
   cli_options::require_extension(a.output, "render -o", {"png"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  for (const std::string& w : surface.warnings) cli_messages::warning(w);
   Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
   // Keeping one kind keeps the shades the loops have in the full picture.
   if (a.loops != "all")

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
 #include "htloops/core/errors.hpp"
@@ -30,6 +31,7 @@ struct SimplifyArgs {
 };
 
 int run_simplify(const SimplifyArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   const auto start = std::chrono::steady_clock::now();
   const std::string ext = extension_of(a.output);
@@ -47,7 +49,7 @@ int run_simplify(const SimplifyArgs& a) {
                     " only that many; give one of them");
   check_output_paths({{"MESH", a.mesh}}, {{"-o", a.output}, {"--json", a.json}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  for (const std::string& w : surface.warnings) cli_messages::warning(w);
 
   SimplifyOptions options;
   options.genus0 = a.genus0;
@@ -64,16 +66,16 @@ int run_simplify(const SimplifyArgs& a) {
   options.loops.name = a.mesh;
   options.loops.threads = a.threads;
   options.loops.engine = parse_engine(a.engine);
-  options.loops.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+  options.loops.warning = [](const std::string& w) { cli_messages::warning(w); };
   options.offset = a.offset;
   options.surface_loops = a.surface_loops;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
-    options.progress = [](const std::string& s) { std::cerr << "htloops: " << s << '\n'; };
+    options.progress = [](const std::string& s) { cli_messages::progress(s); };
     options.loops.progress = options.progress;
   }
   const SimplifyResult result = simplify_topology(surface, a.mesh, options);
-  for (const std::string& n : result.notes) std::cerr << "htloops: warning: " << n << '\n';
+  for (const std::string& n : result.notes) cli_messages::warning(n);
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 
   int before = 0, after = 0;
@@ -136,6 +138,8 @@ Command add_simplify_command(CLI::App& app) {
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
-  sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "no progress on stderr; warnings are printed at the end, and only when the run "
+                "succeeds (a failed run prints one line, its error)");
   return {sub, [args] { return run_simplify(*args); }};
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -22,7 +23,7 @@ int run_view(const ViewArgs& a) {
   cli_options::require_extension(a.output, "view -o", {"html", "htm"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
   const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
-  for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
+  for (const std::string& w : surface.warnings) cli_messages::warning(w);
   const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
   ViewerOptions options;
   options.title = a.title.empty() ? std::filesystem::path(a.mesh).filename().string() : a.title;
