@@ -57,6 +57,8 @@ import zlib
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOCUMENTED_EXITS = {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17}
+OUTPUT_OPTIONS = ("--json", "--polyline", "--vtp", "--png", "--write-surface", "-o", "--output",
+                  "--mrk-json")
 FAILURES = ("crash", "hang", "exit-16", "exit-other", "stderr", "destroyed", "litter")
 
 # ----------------------------------------------------------------------------- seeds
@@ -899,7 +901,14 @@ class Run:
     def __init__(self, number, args, what, workdir, binary, memory_bytes, timeout):
         self.number, self.args, self.what, self.workdir = number, args, what, workdir
         self.timeout = timeout
-        self.inputs = [a for a in args[1:2] if a]
+        # what the run reads (never to change) and the outputs it was asked to write
+        self.inputs = {os.path.realpath(a) for a in args[1:3 if args[0] == "classify" else 2] if a}
+        self.outputs = set()
+        for i, a in enumerate(args[:-1]):
+            if a == "--report":
+                self.inputs.add(os.path.realpath(args[i + 1]))
+            if a in OUTPUT_OPTIONS and args[i + 1]:
+                self.outputs.add(os.path.abspath(args[i + 1]))
         self.before = snapshot(files_of(workdir))
         self.stdout = open(os.path.join(workdir, ".stdout"), "wb")
         self.stderr = open(os.path.join(workdir, ".stderr"), "wb")
@@ -970,8 +979,7 @@ class Run:
             if os.path.basename(p) in (".stdout", ".stderr"):
                 continue
             now = after.get(p)
-            is_output = p not in self.inputs and not p.endswith((".raw", ".img")) and \
-                os.path.basename(p) not in ("m.off", "r.json") and not os.path.basename(p).startswith("in.")
+            is_output = p in self.outputs and os.path.realpath(p) not in self.inputs
             regular = entry["mode"] == stat.S_IFREG
             if is_output and regular and code == 0:
                 continue  # a successful run may replace a regular output
