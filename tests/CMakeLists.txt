@@ -136,3 +136,9 @@ add_test(NAME fuzz.short
 # Every input the fuzzer found a bug with, with its expected exit code and one-line error.
 add_test(NAME fuzz.regressions
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/fuzz_regressions.py $<TARGET_FILE:htloops>)
+# The loops as 3D Slicer markups (--mrk-json), read back with Python's json and checked
+# against Slicer's markups schema v1.0.3 and the report (tests/markups_check.py).
+add_test(NAME markups.readback
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/markups_check.py $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/markups-out ${CMAKE_SOURCE_DIR}/examples/eight.off
+                 ${HTLOOPS_SHARED}/data/good/cgal551__knot2.off)

@@ -32,7 +32,7 @@ double peak_rss_mb() {
 }
 
 struct LoopsArgs {
-  std::string mesh, json, polyline, png, vtp;
+  std::string mesh, json, polyline, png, vtp, mrk_json;
   bool quiet = false;
   // Defaults are the library's (LoopsOptions).
   int threads = htloops::LoopsOptions{}.threads;
@@ -138,10 +138,14 @@ int run_loops(const LoopsArgs& a) {
   cli_options::require_extension(a.polyline, "--polyline", {"obj"});
   cli_options::require_extension(a.vtp, "--vtp", {"vtp"});
   cli_options::require_extension(a.png, "--png", {"png"});
+  if (!a.mrk_json.empty() && !cli_options::ends_with_lower(a.mrk_json, ".mrk.json"))
+    throw Error(ErrorKind::Output,
+                a.mrk_json + ": --mrk-json writes 3D Slicer markups, .mrk.json files; name it so");
   // Fail on unwritable, non-regular, clashing outputs now, not after the computation.
   check_output_paths({{"MESH", a.mesh}}, {{"--json", a.json},
                                           {"--polyline", a.polyline},
                                           {"--vtp", a.vtp},
+                                          {"--mrk-json", a.mrk_json},
                                           {"--png", a.png},
                                           {"--write-surface", a.write_surface}});
   auto progress = [&](const std::string& s) {
@@ -196,6 +200,7 @@ int run_loops(const LoopsArgs& a) {
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
   if (!a.vtp.empty()) write_file_atomically(a.vtp, make_polyline_vtp(surface, loops));
+  if (!a.mrk_json.empty()) write_file_atomically(a.mrk_json, make_markups_json(surface, loops));
   if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
   RunInfo shown = info;  // the summary's first line names the input: keep it one line
   shown.input_path = cli_messages::one_line(info.input_path);
@@ -253,6 +258,10 @@ Command add_loops_command(CLI::App& app) {
                     "write the loops as VTK XML PolyData (.vtp, for ParaView and 3D Slicer): one "
                     "closed polyline per loop, cell data kind (0 handle, 1 tunnel), component "
                     "and loop (its index in the report), point data vertex_id");
+  loops->add_option("--mrk-json", la.mrk_json,
+                    "write the loops as 3D Slicer markups (.mrk.json): one closed curve per "
+                    "loop, named handle-N or tunnel-N, its control points the loop's vertices "
+                    "(coordinates as in the mesh, declared LPS)");
   loops->add_option("--png", la.png,
                     "write a picture of the loops (.png, as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads")->check(cli_options::thread_count());

@@ -85,6 +85,16 @@ inline void require_extension(const std::string& path, const std::string& option
                        path + ": " + option + " writes " + names + " files; name it so");
 }
 
+// Whether `path` ends in `suffix` (lower case), ignoring case.
+inline bool ends_with_lower(const std::string& path, const std::string& suffix) {
+  if (path.size() < suffix.size()) return false;
+  for (size_t i = 0; i < suffix.size(); ++i) {
+    const char c = path[path.size() - suffix.size() + i];
+    if ((c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c) != suffix[i]) return false;
+  }
+  return true;
+}
+
 // --engine for a subcommand that finds loops with hantun or linking; `what` begins the help.
 inline CLI::Option* add_engine_option(CLI::App* sub, std::string& engine, const std::string& what) {
   return sub

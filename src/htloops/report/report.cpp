@@ -202,6 +202,59 @@ std::string make_polyline_vtp(const Surface& s, const LoopSet& set) {
   return out.str();
 }
 
+std::string make_markups_json(const Surface& s, const LoopSet& set) {
+  nlohmann::json markups = nlohmann::json::array();
+  int count[2] = {0, 0};
+  for (const Loop& l : set.all_loops()) {
+    const bool handle = l.kind == LoopKind::Handle;
+    const int i = count[handle ? 0 : 1]++;
+    const std::string name = std::string(handle ? "handle-" : "tunnel-") + std::to_string(i);
+    // Five shades per kind, so that neighbouring loops tell apart.
+    const double shade = 0.45 + 0.125 * (i % 5);
+    const std::vector<double> color =
+        handle ? std::vector<double>{0.1, shade, 0.1} : std::vector<double>{shade, 0.1, 0.1};
+    nlohmann::json points = nlohmann::json::array();
+    for (size_t k = 0; k < l.vertices.size(); ++k) {
+      const Point& p = s.mesh.vertices[l.vertices[k]];
+      points.push_back({{"id", std::to_string(k + 1)},
+                        {"label", name + "-" + std::to_string(k + 1)},
+                        {"description", "vertex " + std::to_string(l.vertices[k])},
+                        {"position", {p[0], p[1], p[2]}},
+                        {"selected", false},
+                        {"locked", true},
+                        {"visibility", true},
+                        {"positionStatus", "defined"}});
+    }
+    markups.push_back({{"type", "ClosedCurve"},
+                       {"name", name},
+                       {"coordinateSystem", "LPS"},
+                       {"coordinateUnits", "mm"},
+                       {"locked", true},
+                       {"fixedNumberOfControlPoints", true},
+                       {"labelFormat", "%N-%d"},
+                       {"lastUsedControlPointNumber", l.vertices.size()},
+                       {"controlPoints", points},
+                       {"measurements", nlohmann::json::array()},
+                       {"display",
+                        {{"visibility", true},
+                         {"opacity", 1.0},
+                         {"color", color},
+                         {"selectedColor", color},
+                         {"activeColor", color},
+                         {"propertiesLabelVisibility", false},
+                         {"pointLabelsVisibility", false},
+                         {"glyphType", "Sphere3D"},
+                         {"glyphScale", 0.5},
+                         {"lineThickness", 0.3}}}});
+  }
+  const nlohmann::json doc = {
+      {"@schema",
+       "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/"
+       "Resources/Schema/markups-schema-v1.0.3.json#"},
+      {"markups", markups}};
+  return doc.dump(1) + "\n";
+}
+
 std::string make_summary(const Surface& s, const LoopSet& set, const RunInfo& info) {
   std::ostringstream out;
   const double diag = bounding_box_diagonal(s);

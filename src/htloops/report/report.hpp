@@ -37,6 +37,14 @@ std::string make_polyline_obj(const Surface& surface, const LoopSet& loops);
 // "loop" (the loop's index in the report's "loops"), PointData "vertex_id" (input ids).
 std::string make_polyline_vtp(const Surface& surface, const LoopSet& loops);
 
+// 3D Slicer markups (.mrk.json, schema markups-schema-v1.0.3): one "ClosedCurve" markup per
+// loop, named handle-N / tunnel-N (N counts per kind, as the OBJ's objects), its control
+// points the loop's vertices in order (id "1", "2", ..., label NAME-k, description the
+// input vertex id), coordinates as in the mesh and declared "LPS" (Slicer's own for
+// models and ITK's for volumes, so the curves lie on the surface as Slicer loads it),
+// locked, coloured: handles in greens, tunnels in reds.
+std::string make_markups_json(const Surface& surface, const LoopSet& loops);
+
 std::string make_summary(const Surface& surface, const LoopSet& loops, const RunInfo& info);
 
 // Writes `content` to `path` atomically (a temporary file in the same folder, then a
