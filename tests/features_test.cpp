@@ -52,9 +52,10 @@ TEST(Features, TorusFeaturesAreBandsAroundTheirLoops) {
 
 TEST(WriteMesh, RoundTripsThroughTheReaders) {
   const TriangleMesh m = testing::make_torus(12, 6);
-  FaceAttributes a;
+  MeshAttributes a;
   a.label.assign(m.triangles.size(), 3);
   a.rgb.assign(m.triangles.size(), {1, 2, 3});
+  a.vertex_rgb.assign(m.vertices.size(), {4, 5, 6});
   for (const char* ext : {"ply", "off", "obj", "stl"}) {
     const TriangleMesh back = read_mesh_from_string(encode_mesh(m, ext, &a), ext, "x");
     ASSERT_EQ(back.triangles.size(), m.triangles.size()) << ext;

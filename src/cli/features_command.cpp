@@ -64,17 +64,27 @@ int run_features(const FeaturesArgs& a) {
   const FeatureSet features = compute_features(surface, loops, fo);
 
   // Faces coloured by feature: handles in greens, tunnels in reds, the rest light grey.
-  FaceAttributes attributes;
+  // Vertices too (many viewers show only those): a vertex takes the colour of the lowest
+  // numbered feature among its faces.
+  auto color_of = [&](Index f) -> std::array<std::uint8_t, 3> {
+    if (f < 0) return {200, 200, 200};
+    const auto shade = static_cast<std::uint8_t>(120 + (37 * f) % 120);
+    if (features.features[f].kind == LoopKind::Handle) return {40, shade, 40};
+    return {shade, 40, 40};
+  };
+  MeshAttributes attributes;
   attributes.label = std::vector<std::int32_t>(features.face_label.begin(), features.face_label.end());
-  attributes.rgb.resize(surface.mesh.triangles.size(), {200, 200, 200});
+  attributes.rgb.resize(surface.mesh.triangles.size());
+  std::vector<Index> vertex_feature(surface.mesh.vertices.size(), -1);
   for (size_t t = 0; t < features.face_label.size(); ++t) {
     const Index f = features.face_label[t];
+    attributes.rgb[t] = color_of(f);
     if (f < 0) continue;
-    const bool handle = features.features[f].kind == LoopKind::Handle;
-    const auto shade = static_cast<std::uint8_t>(120 + (37 * f) % 120);
-    attributes.rgb[t] = handle ? std::array<std::uint8_t, 3>{40, shade, 40}
-                               : std::array<std::uint8_t, 3>{shade, 40, 40};
+    for (Index v : surface.mesh.triangles[t])
+      if (vertex_feature[v] < 0 || f < vertex_feature[v]) vertex_feature[v] = f;
   }
+  attributes.vertex_rgb.reserve(vertex_feature.size());
+  for (Index f : vertex_feature) attributes.vertex_rgb.push_back(color_of(f));
   write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
 
   const std::vector<Loop> all = loops.all_loops();
@@ -100,8 +110,8 @@ Command add_features_command(CLI::App& app) {
       "features", "mark the surface region around each handle and tunnel loop");
   sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
   sub->add_option("-o,--output", args->output,
-                  "the mesh with per-face feature labels: .ply (property 'feature', -1 = none, "
-                  "and colours), .off .obj .stl (geometry only)")
+                  "the mesh with per-face feature labels: .ply (face property 'feature', -1 = "
+                  "none, face and vertex colours), .off .obj .stl (geometry only)")
       ->required();
   sub->add_option("--report", args->report, "use the loops of this `htloops loops --json` report");
   sub->add_option("--json", args->json,

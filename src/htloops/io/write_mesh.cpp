@@ -18,21 +18,27 @@ void put(std::string& out, T value) {
   out.append(bytes, sizeof(T));
 }
 
-std::string encode_ply(const TriangleMesh& m, const FaceAttributes* a) {
+std::string encode_ply(const TriangleMesh& m, const MeshAttributes* a) {
   const bool label = a && a->label.size() == m.triangles.size();
   const bool rgb = a && a->rgb.size() == m.triangles.size();
+  const bool vertex_rgb = a && a->vertex_rgb.size() == m.vertices.size();
   std::ostringstream h;
   h << "ply\nformat binary_little_endian 1.0\ncomment written by htloops\n"
     << "element vertex " << m.vertices.size() << "\nproperty double x\nproperty double y\n"
-    << "property double z\nelement face " << m.triangles.size()
+    << "property double z\n";
+  if (vertex_rgb) h << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  h << "element face " << m.triangles.size()
     << "\nproperty list uchar int vertex_indices\n";
   if (label) h << "property int " << a->label_name << "\n";
   if (rgb) h << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   h << "end_header\n";
   std::string out = h.str();
   out.reserve(out.size() + m.vertices.size() * 24 + m.triangles.size() * 20);
-  for (const Point& p : m.vertices)
-    for (double c : p) put(out, c);
+  for (size_t v = 0; v < m.vertices.size(); ++v) {
+    for (double c : m.vertices[v]) put(out, c);
+    if (vertex_rgb)
+      for (std::uint8_t c : a->vertex_rgb[v]) put(out, c);
+  }
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     put(out, std::uint8_t{3});
     for (Index v : m.triangles[t]) put(out, static_cast<std::int32_t>(v));
@@ -91,7 +97,7 @@ std::string extension_of(const std::string& path) {
 }
 
 std::string encode_mesh(const TriangleMesh& m, const std::string& extension,
-                        const FaceAttributes* a) {
+                        const MeshAttributes* a) {
   std::string ext = extension;
   if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
