@@ -1025,6 +1025,9 @@ def main():
     ap.add_argument("--verbose", action="store_true", help="a line per case")
     a = ap.parse_args()
     binary = os.path.abspath(a.htloops)
+    if not os.access(binary, os.X_OK):
+        print("fuzz.py: %s is not an executable" % binary, file=sys.stderr)
+        return 2
     kinds = a.kinds.split(",")
     seeds = mesh_seeds()
     memory = a.memory_mb << 20
