@@ -368,7 +368,7 @@ void check_metaimage_ndims(const std::string& path) {
   for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
     const size_t eq = line.find('=');
     if (eq == std::string::npos) continue;
-    const std::string key = lower(trim(line.substr(0, eq)));
+    const std::string key = to_lower(trim(line.substr(0, eq)));
     if (key == "elementdatafile") return;  // the header's last field
     if (key != "ndims") continue;
     const std::string value = trim(line.substr(eq + 1));
@@ -379,11 +379,30 @@ void check_metaimage_ndims(const std::string& path) {
   }
 }
 
+// NrrdIO formats its message about a header line it cannot parse into a fixed buffer:
+// a 4.9 KB line (found by the fuzzer: a line of text data inside the header) overflowed it
+// and glibc aborted the process. Error(Malformed) for a header line longer than
+// kMaxNrrdLine bytes that is not a "key:=value" pair (those are stored, not parsed).
+constexpr size_t kMaxNrrdLine = 1000;
+
+void check_nrrd_line_lengths(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < kMaxHeaderLines && std::getline(f, line); ++i) {
+    if (trim(line).empty()) return;  // the end of the header
+    if (line.size() > kMaxNrrdLine && line.find(":=") == std::string::npos)
+      throw Error(ErrorKind::Malformed, path + ":" + std::to_string(i + 1) + ": bad header: a line of " +
+                                            std::to_string(line.size()) + " bytes, more than " +
+                                            std::to_string(kMaxNrrdLine) + " (not a NRRD field)");
+  }
+}
+
 // Before ITK opens the header: NDims (MetaImage), and a detached data file that is a FIFO
 // would block its reader (already when NrrdIO reads the header) or a device that never
 // ends; NIfTI's .img beside a .hdr likewise.
 void check_header_before_itk(const std::string& path, const std::string& ext) {
   if (ext == "mha" || ext == "mhd") check_metaimage_ndims(path);
+  if (ext == "nrrd" || ext == "nhdr") check_nrrd_line_lengths(path);
   std::string data = data_layout(path, ext).file;
   if (ext == "hdr") data = path.substr(0, path.size() - 3) + (path.back() == 'R' ? "IMG" : "img");
   struct stat st{};
@@ -465,8 +484,14 @@ void check_nifti_geometry(const std::string& path) {
   std::memcpy(&size, h, 4);
   unsigned char r[4] = {h[3], h[2], h[1], h[0]};
   std::memcpy(&swapped, r, 4);
-  if (size != 348 && swapped != 348) return;
-  const bool swap = size != 348;
+  // NIfTI's library also takes a header whose sizeof_hdr is wrong when its magic is
+  // right (found by the fuzzer: sizeof_hdr 256 or 768 got past this check, and a NaN in
+  // the sform aborted ITK); the byte order is then dim[0]'s, as that library decides it.
+  const bool magic = std::memcmp(h + 344, "n+1", 4) == 0 || std::memcmp(h + 344, "ni1", 4) == 0;
+  if (size != 348 && swapped != 348 && !magic) return;
+  std::int16_t dim0 = 0;
+  std::memcpy(&dim0, h + 40, 2);
+  const bool swap = size == 348 ? false : swapped == 348 ? true : !(dim0 >= 1 && dim0 <= 7);
   auto number = [&](int at) {
     unsigned char b[4];
     std::memcpy(b, h + at, 4);
