@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The long fuzz run of issue 17: tools/fuzz.py on many more cases than ctest's fuzz.short
-# (700), failing cases saved for regression tests.
+# (300), failing cases saved for regression tests.
 #   bench/fuzz_long.sh [HTLOOPS] [RUNS] [SEED]     defaults: build/htloops 5000 1000
 # Prints the counts per outcome; exits 1 on any crash, hang, exit 16, destroyed file,
 # temporary file left or error that is not one line (saved under build/fuzz-long-failures).

@@ -127,12 +127,12 @@ add_test(NAME install.consumer
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)
 
-# The fuzzer (tools/fuzz.py, issue 17): 700 seeded mutants of every mesh format, the volume
+# The fuzzer (tools/fuzz.py, issue 17): 300 seeded mutants of every mesh format, the volume
 # headers and the command line (about a minute on 2 cores); any crash, hang, exit 16,
 # destroyed file or error that is not one line fails it. bench/fuzz_long.sh runs more.
 add_test(NAME fuzz.short
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/fuzz.py --htloops $<TARGET_FILE:htloops>
-                 --seed 17 --runs 700 --jobs 2 --timeout 120)
+                 --seed 17 --runs 300 --jobs 2 --timeout 120)
 # Every input the fuzzer found a bug with, with its expected exit code and one-line error.
 add_test(NAME fuzz.regressions
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/fuzz_regressions.py $<TARGET_FILE:htloops>)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -207,7 +208,8 @@ Picture picture_from_report(const nlohmann::json& report, const Surface& s,
 }
 
 Picture read_picture_report(const std::string& path, const Surface& s) {
-  require_regular_input(path, "a JSON report");
+  std::error_code exists_error;
+  if (std::filesystem::exists(path, exists_error)) require_regular_input(path, "a JSON report");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw Error(ErrorKind::Unreadable, path + ": cannot read the report");
   std::stringstream buffer;
