@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -31,7 +32,7 @@ double peak_rss_mb() {
 }
 
 struct LoopsArgs {
-  std::string mesh, json, polyline, png, vtp;
+  std::string mesh, json, polyline, png, vtp, mrk_json;
   bool quiet = false;
   // Defaults are the library's (LoopsOptions).
   int threads = htloops::LoopsOptions{}.threads;
@@ -117,11 +118,12 @@ htloops::LoopsOptions loops_options(const LoopsArgs& a,
       }
   o.engine = parse_engine(engine);
   o.progress = progress;
-  o.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
+  o.warning = [](const std::string& w) { cli_messages::warning(w); };
   return o;
 }
 
 int run_loops(const LoopsArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   const auto start = Clock::now();
   const bool volume_input = is_volume_path(a.mesh);
@@ -136,14 +138,18 @@ int run_loops(const LoopsArgs& a) {
   cli_options::require_extension(a.polyline, "--polyline", {"obj"});
   cli_options::require_extension(a.vtp, "--vtp", {"vtp"});
   cli_options::require_extension(a.png, "--png", {"png"});
+  if (!a.mrk_json.empty() && !cli_options::ends_with_lower(a.mrk_json, ".mrk.json"))
+    throw Error(ErrorKind::Output,
+                a.mrk_json + ": --mrk-json writes 3D Slicer markups, .mrk.json files; name it so");
   // Fail on unwritable, non-regular, clashing outputs now, not after the computation.
   check_output_paths({{"MESH", a.mesh}}, {{"--json", a.json},
                                           {"--polyline", a.polyline},
                                           {"--vtp", a.vtp},
+                                          {"--mrk-json", a.mrk_json},
                                           {"--png", a.png},
                                           {"--write-surface", a.write_surface}});
   auto progress = [&](const std::string& s) {
-    if (!a.quiet) std::cerr << "htloops: " << s << '\n';
+    cli_messages::progress(s);
   };
 
   RunInfo info;
@@ -194,8 +200,11 @@ int run_loops(const LoopsArgs& a) {
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
   if (!a.vtp.empty()) write_file_atomically(a.vtp, make_polyline_vtp(surface, loops));
+  if (!a.mrk_json.empty()) write_file_atomically(a.mrk_json, make_markups_json(surface, loops));
   if (!a.png.empty()) write_png(a.png, render_picture(surface, picture_from_loops(surface, loops)));
-  std::cout << make_summary(surface, loops, info);
+  RunInfo shown = info;  // the summary's first line names the input: keep it one line
+  shown.input_path = cli_messages::one_line(info.input_path);
+  std::cout << make_summary(surface, loops, shown);
   return 0;
 }
 
@@ -249,6 +258,10 @@ Command add_loops_command(CLI::App& app) {
                     "write the loops as VTK XML PolyData (.vtp, for ParaView and 3D Slicer): one "
                     "closed polyline per loop, cell data kind (0 handle, 1 tunnel), component "
                     "and loop (its index in the report), point data vertex_id");
+  loops->add_option("--mrk-json", la.mrk_json,
+                    "write the loops as 3D Slicer markups (.mrk.json): one closed curve per "
+                    "loop, named handle-N or tunnel-N, its control points the loop's vertices "
+                    "(coordinates as in the mesh, declared LPS)");
   loops->add_option("--png", la.png,
                     "write a picture of the loops (.png, as `htloops render` with its defaults)");
   loops->add_option("--threads", la.threads, "threads")->check(cli_options::thread_count());
@@ -271,8 +284,11 @@ Command add_loops_command(CLI::App& app) {
       ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
                              "euclidean"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
-                    "seconds per TetGen run before it is abandoned (0 = none)")
-      ->check(cli_options::non_negative());
+                    "seconds per TetGen run before it is abandoned (0 = none; default: 10 s + "
+                    "1 ms per surface triangle of the component)")
+      ->default_str("auto")
+      ->check(cli_options::finite_number(0, cli_options::kMaxTetgenTimeout, false,
+                                         "0.." + cli_options::readable(cli_options::kMaxTetgenTimeout)));
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
   loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,
@@ -301,7 +317,9 @@ Command add_loops_command(CLI::App& app) {
                     "bound (more: exact further out, slower)")
       ->capture_default_str()
       ->check(cli_options::non_negative());
-  loops->add_flag("-q,--quiet", la.quiet, "no progress messages on stderr");
+  loops->add_flag("-q,--quiet", la.quiet,
+                "no progress on stderr; warnings are printed at the end, and only when the run "
+                "succeeds (a failed run prints one line, its error)");
   for (const char* name : {"--volume-complex", "--delaunay", "--tetgen-timeout", "--no-perturb",
                            "--tetgen-delaunay-recovery", "--no-geodesic",
                            "--no-first-surface-loop", "--geodesic-max-radius",

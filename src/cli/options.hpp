@@ -16,6 +16,9 @@
 
 namespace cli_options {
 
+// The longest --tetgen-timeout: a day (a TetGen run of a million faces takes about 20 s).
+constexpr double kMaxTetgenTimeout = 86400;
+
 // The most threads any subcommand starts (each is a TetGen child or a worker thread).
 constexpr int kMaxThreads = 256;
 
@@ -80,6 +83,16 @@ inline void require_extension(const std::string& path, const std::string& option
   }
   throw htloops::Error(htloops::ErrorKind::Output,
                        path + ": " + option + " writes " + names + " files; name it so");
+}
+
+// Whether `path` ends in `suffix` (lower case), ignoring case.
+inline bool ends_with_lower(const std::string& path, const std::string& suffix) {
+  if (path.size() < suffix.size()) return false;
+  for (size_t i = 0; i < suffix.size(); ++i) {
+    const char c = path[path.size() - suffix.size() + i];
+    if ((c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c) != suffix[i]) return false;
+  }
+  return true;
 }
 
 // --engine for a subcommand that finds loops with hantun or linking; `what` begins the help.
