@@ -33,6 +33,10 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 # the linking engine and the DLS engine (src/htloops/dls: 3D Delaunay, AABB trees, exact
 # predicates). Header-only (with GMP).
 find_package(CGAL REQUIRED)
+# Hole filling with fairing (src/htloops/mesh/repair.cpp) solves a sparse system with Eigen
+# (header-only).
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
 
 set(HTLOOPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(HTLOOPS_WERROR)
@@ -76,7 +80,7 @@ target_include_directories(htloops_core SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_include_directories(htloops_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(htloops_core PRIVATE TETLIBRARY $<$<BOOL:${HTLOOPS_WITH_DLS}>:HTLOOPS_WITH_DLS>)
 target_link_libraries(htloops_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE ${TETGEN_LIBRARY} CGAL::CGAL)
+                      PRIVATE ${TETGEN_LIBRARY} CGAL::CGAL CGAL::Eigen3_support)
 set(HTLOOPS_INSTALLED_TARGETS htloops_core)
 
 if(HTLOOPS_WITH_VOLUMES)

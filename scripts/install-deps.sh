@@ -7,7 +7,7 @@
 set -euo pipefail
 packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev
           libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri
-          libcgal-dev libgmp-dev libmpfr-dev libboost-dev libinsighttoolkit5-dev)
+          libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libinsighttoolkit5-dev)
 if [[ "${1:-}" == "--tests" ]]; then
   packages+=(libgtest-dev tetgen python3 python3-numpy python3-phat chromium insighttoolkit5-examples
             python3-vtk9)

@@ -126,3 +126,12 @@ set_tests_properties(vtk.readback PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME install.consumer
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)
+# Repair on request (issue 18, tests/repair_check.sh): each mesh broken six ways (a deleted
+# face, a deleted ring of faces, a seam of split vertices in an OBJ, duplicate faces, a
+# pinched vertex joining two copies, dust triangles); refused with a hint without --repair;
+# with it, the genus and loops of the original and the referee's pass on the repaired surface.
+foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off)
+  add_test(NAME repair.${mesh}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/repair_check.sh $<TARGET_FILE:htloops>
+                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/repair-out)
+endforeach()

@@ -808,3 +808,66 @@ TEST(Cli, ReadmeExampleOutputIsTheProgramsOwn) {
 }
 
 }  // namespace
+
+namespace {
+
+// Repair on request (issue 18): without --repair, what it could fix says so (one line, the
+// same exit code); what it cannot fix does not, with or without it.
+TEST(Cli, RepairableProblemsNameRepair) {
+  for (const auto& [file, code] : {std::pair<const char*, int>{"cfwen__eight.hole.off", 8},
+                                   {"vhacd__crank.off", 12}}) {
+    const CliRun r = run("loops -q " + data(std::string("bad/") + file));
+    EXPECT_EQ(r.code, code) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--repair"), std::string::npos) << r.err;
+  }
+  CliRun r = run("loops -q " + data("bad/gamer__klein.off"));
+  EXPECT_EQ(r.code, 10) << r.err;
+  EXPECT_EQ(r.err.find("--repair"), std::string::npos) << r.err;
+  // crank's duplicate faces go, its edges on more than two faces stay: exit 9.
+  r = run("loops -q --repair " + data("bad/vhacd__crank.off"));
+  EXPECT_EQ(r.code, 9) << r.err;
+  EXPECT_NE(r.err.find("cannot split"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST(Cli, RepairCommandWritesACheckedMesh) {
+  const fs::path d = scratch();
+  const fs::path out = d / "eight.repaired.ply", json = d / "eight.repair.json";
+  fs::remove(out);
+  CliRun r = run("repair " + data("bad/cfwen__eight.hole.off") + " -o " + out.string() +
+                 " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("holes_filled 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["repair"]["holes_filled"], 1);
+  EXPECT_EQ(j["output"]["genus"], 2);
+  EXPECT_TRUE(j["repair"]["changed"].get<bool>());
+  r = run("loops -q " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  // The loops report of --repair says what changed; its surface is the one written.
+  const fs::path surf = d / "eight.surface.off", report = d / "eight.loops.json";
+  r = run("loops -q --repair " + data("bad/cfwen__eight.hole.off") + " --write-surface " +
+          surf.string() + " --json " + report.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto k = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(k["repair"]["hole_faces_added"], j["repair"]["hole_faces_added"]);
+  EXPECT_EQ(k["genus"], 2);
+  EXPECT_TRUE(fs::exists(surf));
+  // --write-surface of a mesh means the repaired one.
+  r = run("loops -q " + data("good/cfwen__eight.off") + " --write-surface " + surf.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  // Every subcommand that reads a mesh takes --repair.
+  for (const std::string sub : {"classify", "features", "simplify", "render", "view"}) {
+    r = run(sub + " --help");
+    EXPECT_NE(r.out.find("--repair"), std::string::npos) << sub;
+    EXPECT_NE(r.out.find("--max-hole-edges"), std::string::npos) << sub;
+  }
+  const fs::path simplified = d / "eight.simplified.off";
+  r = run("simplify -q --repair --genus0 " + data("bad/cfwen__eight.hole.off") + " -o " + simplified.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 2 -> 0"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "cli/dls_classify.hpp"
 #include "htloops/core/errors.hpp"
@@ -27,6 +28,7 @@ struct ClassifyArgs {
   std::string engine = "exact";
   bool quiet = false;
   int threads = htloops::ClassifyOptions{}.threads;
+  cli_options::RepairArgs repair;
 };
 
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
@@ -75,7 +77,8 @@ int run_classify(const ClassifyArgs& a) {
   using namespace htloops;
   check_output_paths({{"MESH", a.mesh}, {"LOOPS", a.loops}}, {{"--json", a.json}});
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
   std::function<void(const std::string&)> progress;
@@ -88,8 +91,9 @@ int run_classify(const ClassifyArgs& a) {
   } catch (const Error& e) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
-  const nlohmann::json out =
+  nlohmann::json out =
       classify_json(a.mesh, a.engine == "exact" ? std::string("hantun") : a.engine, classes, loops);
+  if (loaded.repair) out["repair"] = repair_json(loaded.repair, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < classes.size(); ++i) {
     const LoopClass& c = classes[i];
@@ -125,5 +129,6 @@ Command add_classify_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "linking", "dls"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  cli_options::add_repair_options(sub, args->repair);
   return {sub, [args] { return run_classify(*args); }};
 }

@@ -19,3 +19,4 @@ Command add_features_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_simplify_command(CLI::App& app);
+Command add_repair_command(CLI::App& app);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/features.hpp"
 #include "htloops/core/errors.hpp"
@@ -26,6 +27,7 @@ struct FeaturesArgs {
   std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
   int threads = htloops::LoopsOptions{}.threads;
   bool quiet = false;
+  cli_options::RepairArgs repair;
 };
 
 int run_features(const FeaturesArgs& a) {
@@ -35,7 +37,8 @@ int run_features(const FeaturesArgs& a) {
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}},
                      {{"-o", a.output}, {"--json", a.json}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   LoopSet loops;
   if (!a.report.empty()) {
@@ -76,8 +79,9 @@ int run_features(const FeaturesArgs& a) {
   write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
 
   const std::vector<Loop> all = loops.all_loops();
-  const nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
-                                              a.ratio, features, all);
+  nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
+                                        a.ratio, features, all);
+  if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];
@@ -111,5 +115,6 @@ Command add_features_command(CLI::App& app) {
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  cli_options::add_repair_options(sub, args->repair);
   return {sub, [args] { return run_features(*args); }};
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -56,6 +57,7 @@ struct LoopsArgs {
   std::vector<const CLI::Option*> hantun_only;
   const CLI::Option* engine_option = nullptr;
   std::string dls_collapse = htloops::dls::collapse_order_name(htloops::LoopsOptions{}.dls_collapse);
+  cli_options::RepairArgs repair;
 };
 
 // Reads the volume `a.mesh` (with the .raw options, if given).
@@ -125,9 +127,12 @@ int run_loops(const LoopsArgs& a) {
   using namespace htloops;
   const auto start = Clock::now();
   const bool volume_input = is_volume_path(a.mesh);
-  if (!volume_input && (a.iso || !a.write_surface.empty() || !a.raw_dims.empty()))
-    throw Error(ErrorKind::Usage, a.mesh + ": --iso, --write-surface and --dims need a volume "
+  if (!volume_input && (a.iso || !a.raw_dims.empty()))
+    throw Error(ErrorKind::Usage, a.mesh + ": --iso and --dims need a volume "
                                            "input (.nrrd .nhdr .mha .mhd .nii .nii.gz .vtk .raw)");
+  if (!volume_input && !a.write_surface.empty() && !a.repair.repair)
+    throw Error(ErrorKind::Usage, a.mesh + ": --write-surface writes the iso-surface of a volume "
+                                           "input or the repaired mesh of --repair");
   if (!a.write_surface.empty()) {
     const std::string ext = extension_of(a.write_surface);
     if (ext != "ply" && ext != "off" && ext != "obj")
@@ -150,6 +155,7 @@ int run_loops(const LoopsArgs& a) {
   info.input_path = a.mesh;
   const LoopsOptions options = loops_options(a, progress);
   Diagnostics d;
+  LoadedSurface loaded;
   nlohmann::json iso_report;
   auto t = Clock::now();
   if (volume_input) {
@@ -175,7 +181,13 @@ int run_loops(const LoopsArgs& a) {
     info.seconds["read"] = since(t);
     progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
              std::to_string(mesh.triangles.size()) + " triangles");
-    compute_loops(std::move(mesh), options, &d);
+    // Repaired on request, validated with a hint at --repair, then the facade's loops.
+    t = Clock::now();
+    loaded = repair_and_validate(std::move(mesh), a.mesh, a.repair);
+    const double validate_seconds = since(t);
+    for (const std::string& w : loaded.surface.warnings) options.warning(w);
+    compute_loops(std::move(loaded.surface), options, &d);
+    d.seconds["validate"] = validate_seconds;
   }
   for (const auto& [stage, seconds] : d.seconds) info.seconds[stage] = seconds;
   info.engine = d.engine;
@@ -190,6 +202,7 @@ int run_loops(const LoopsArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json report = make_report(surface, loops, info);
     if (volume_input) report["iso"] = iso_report;
+    if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));
@@ -217,8 +230,9 @@ Command add_loops_command(CLI::App& app) {
                     "volume input: inside is where values are >= iso (above) or < iso (below)")
       ->check(CLI::IsMember({"above", "below"}));
   loops->add_option("--write-surface", la.write_surface,
-                    "volume input: write the iso-surface (.ply .off .obj); the report's vertex "
-                    "ids index into it");
+                    "volume input or --repair: write the iso-surface or the repaired mesh (.ply "
+                    ".off .obj); the report's vertex ids index into it");
+  cli_options::add_repair_options(loops, la.repair);
   loops->add_option("--dims", la.raw_dims, ".raw input: points along x y z")->expected(3);
   loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")
       ->expected(3)

@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
       add_simplify_command(app),
       add_render_command(app),
       add_view_command(app),
+      add_repair_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/io/write_mesh.hpp"
+#include "htloops/mesh/repair.hpp"
 
 namespace cli_options {
 
@@ -90,6 +91,44 @@ inline CLI::Option* add_engine_option(CLI::App* sub, std::string& engine, const 
                           "linking form, no volume complex)")
       ->capture_default_str()
       ->check(CLI::IsMember({"hantun", "linking"}));
+}
+
+// --repair and its settings (issue 18), for every subcommand that reads a mesh; `htloops
+// repair` always repairs (`always`: no --repair flag).
+struct RepairArgs {
+  bool repair = false;
+  double weld_tolerance = 0;
+  int max_hole_edges = htloops::RepairOptions{}.max_hole_edges;
+  int min_faces = 0;
+  htloops::RepairOptions options() const {
+    htloops::RepairOptions o;
+    o.weld_tolerance = weld_tolerance;
+    o.max_hole_edges = max_hole_edges;
+    o.min_faces = min_faces;
+    return o;
+  }
+};
+
+inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false) {
+  const std::string group = always ? "" : "with --repair: ";
+  if (always)
+    r.repair = true;
+  else
+    sub->add_flag("--repair", r.repair,
+                  "repair the mesh first: weld coincident vertices, drop duplicate, "
+                  "repeated-vertex and zero-area faces, orient, split non-manifold vertices, "
+                  "fill small holes, drop small components; every change is counted on stderr "
+                  "and in the report, and vertex ids are those of the repaired mesh");
+  sub->add_option("--weld-tolerance", r.weld_tolerance,
+                  group + "weld vertices at most this far apart (0: identical positions only)")
+      ->check(non_negative());
+  sub->add_option("--max-hole-edges", r.max_hole_edges,
+                  group + "fill holes with at most this many boundary edges (refined and "
+                          "faired; 0: none); larger holes stay and the mesh is refused")
+      ->check(finite_number(0, 1e9, false, "0..1e9"));
+  sub->add_option("--min-faces", r.min_faces,
+                  group + "drop components with fewer faces (0: keep all)")
+      ->check(finite_number(0, 2e9, false, "0..2e9"));
 }
 
 }  // namespace cli_options

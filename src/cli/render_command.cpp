@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -18,6 +19,7 @@ struct RenderArgs {
   std::string size = "1200x900", view = "auto", background = "white", loops = "all";
   double tube_pixels = 0;
   bool no_hidden = false;
+  cli_options::RepairArgs repair;
 };
 
 int run_render(const RenderArgs& a) {
@@ -32,7 +34,8 @@ int run_render(const RenderArgs& a) {
   options.show_hidden = !a.no_hidden;
   cli_options::require_extension(a.output, "render -o", {"png"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
   // Keeping one kind keeps the shades the loops have in the full picture.
@@ -72,5 +75,6 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   render->add_flag("--no-hidden", ra.no_hidden,
                    "do not show the parts of loops hidden behind the surface");
+  cli_options::add_repair_options(render, args->repair);
   return {render, [args] { return run_render(*args); }};
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
 #include "htloops/core/errors.hpp"
@@ -27,6 +28,7 @@ struct SimplifyArgs {
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
   int threads = htloops::LoopsOptions{}.threads;
   double offset = htloops::SimplifyOptions{}.offset;
+  cli_options::RepairArgs repair;
 };
 
 int run_simplify(const SimplifyArgs& a) {
@@ -46,7 +48,8 @@ int run_simplify(const SimplifyArgs& a) {
                 "simplify: --genus0 removes every loop, --count " + std::to_string(a.count) +
                     " only that many; give one of them");
   check_output_paths({{"MESH", a.mesh}}, {{"-o", a.output}, {"--json", a.json}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
 
   SimplifyOptions options;
@@ -90,7 +93,8 @@ int run_simplify(const SimplifyArgs& a) {
 
   if (!a.json.empty()) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
+    nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
+    if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();
@@ -137,5 +141,6 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
+  cli_options::add_repair_options(sub, args->repair);
   return {sub, [args] { return run_simplify(*args); }};
 }

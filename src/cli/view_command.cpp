@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -15,13 +16,15 @@ namespace {
 
 struct ViewArgs {
   std::string mesh, report, output, title;
+  cli_options::RepairArgs repair;
 };
 
 int run_view(const ViewArgs& a) {
   using namespace htloops;
   cli_options::require_extension(a.output, "view -o", {"html", "htm"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
   ViewerOptions options;
@@ -44,5 +47,6 @@ Command add_view_command(CLI::App& app) {
                    "\"features\" if any (docs/pictures.md)");
   view->add_option("-o,--output", va.output, "the HTML file to write (.html)")->required();
   view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
+  cli_options::add_repair_options(view, args->repair);
   return {view, [args] { return run_view(*args); }};
 }

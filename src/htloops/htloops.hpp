@@ -74,6 +74,9 @@ LoopsResult compute_loops(TriangleMesh mesh, const LoopsOptions& options = {},
                           Diagnostics* diagnostics = nullptr);
 LoopsResult compute_loops(std::span<const double> vertices, std::span<const std::int64_t> faces,
                           const LoopsOptions& options = {}, Diagnostics* diagnostics = nullptr);
+// ... of a surface validated already (validate_surface; after repair_mesh, say).
+LoopsResult compute_loops(Surface surface, const LoopsOptions& options = {},
+                          Diagnostics* diagnostics = nullptr);
 // ... of the iso-surface of a scalar volume (grid/iso_surface.hpp); the loops' vertex ids
 // index Diagnostics::surface.mesh.vertices (so ask for diagnostics to use them).
 // Error(Empty) when no voxel is on the other side of iso.

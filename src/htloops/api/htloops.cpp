@@ -106,6 +106,14 @@ LoopsResult compute_loops(TriangleMesh mesh, const LoopsOptions& options, Diagno
   return results_of(d.detail);
 }
 
+LoopsResult compute_loops(Surface surface, const LoopsOptions& options, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = std::move(surface);
+  find_loops(options, nullptr, d);
+  return results_of(d.detail);
+}
+
 LoopsResult compute_loops(std::span<const double> vertices, std::span<const std::int64_t> faces,
                           const LoopsOptions& options, Diagnostics* diagnostics) {
   return compute_loops(make_mesh(vertices, faces, options.name), options, diagnostics);

@@ -20,6 +20,7 @@ std::string where_face(const TriangleMesh& m, Index t) {
     s << "triangle " << t;
     return s.str();
   }
+  if (m.source_face[t] < 0) return "a face added by repair";
   s << "face " << m.source_face[t];
   if (static_cast<size_t>(t) < m.source_line.size() && m.source_line[t] > 0)
     s << " (line " << m.source_line[t] << ")";
@@ -371,18 +372,32 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
         throw Error(ErrorKind::IndexOutOfRange,
                     name + ": face refers to vertex " + std::to_string(v) + " of " +
                         std::to_string(nv));
-  check_repeated_vertices(mesh, name);
-  check_duplicate_faces(mesh, name);
+  // A problem repair_mesh() can fix (not an edge on more than two faces, nor a
+  // non-orientable component) ends in options.repair_hint.
+  // `check`'s errors of kind `fixable` end in options.repair_hint.
+  auto repairable = [&](ErrorKind fixable, auto&& check) {
+    try {
+      return check();
+    } catch (const Error& e) {
+      if (options.repair_hint.empty() || e.kind() != fixable) throw;
+      throw Error(e.kind(), std::string(e.what()) + options.repair_hint);
+    }
+  };
+  repairable(ErrorKind::DegenerateFaces, [&] { check_repeated_vertices(mesh, name); });
+  repairable(ErrorKind::DegenerateFaces, [&] { check_duplicate_faces(mesh, name); });
   std::vector<std::vector<Index>> comp_tris;
   {
-    const std::vector<std::array<Index, 4>> adjacent = build_edges(mesh, name, s);
-    check_fans(mesh, adjacent, name, s);
+    const std::vector<std::array<Index, 4>> adjacent =  // (edges on three faces: not fixable)
+        repairable(ErrorKind::Boundary, [&] { return build_edges(mesh, name, s); });
+    repairable(ErrorKind::NonManifold, [&] { check_fans(mesh, adjacent, name, s); });  // pinched
     comp_tris = orient_components(mesh, adjacent, name, s);
   }
   // Geometry: finite coordinates are the reader's job; here coincident vertices and
   // zero-area faces, which no volume complex can accommodate.
-  if (options.check_coincident_vertices) check_coincident_vertices(mesh, name);
-  if (options.check_zero_area) check_zero_area(mesh, name);
+  if (options.check_coincident_vertices)
+    repairable(ErrorKind::CoincidentVertices, [&] { check_coincident_vertices(mesh, name); });
+  if (options.check_zero_area)
+    repairable(ErrorKind::DegenerateFaces, [&] { check_zero_area(mesh, name); });
   number_components(mesh, comp_tris, name, s);
   s.mesh = std::move(mesh);
   return s;

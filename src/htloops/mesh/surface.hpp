@@ -37,6 +37,10 @@ struct ValidateOptions {
   // Reject vertices at identical positions (the volume complex cannot separate them).
   bool check_coincident_vertices = true;
   bool check_zero_area = true;
+  // Appended to the message of each problem repair_mesh() can fix (boundary, pinched
+  // vertex, coincident vertices, duplicate, repeated-vertex and zero-area faces), e.g.
+  // "; try --repair". Not to non-manifold edges or non-orientable components.
+  std::string repair_hint;
 };
 
 // Checks that `mesh` is a closed, manifold, orientable triangle surface without coincident

@@ -1,0 +1,29 @@
+// Reading a mesh for a subcommand: repair on request (--repair), then validation, with the
+// repair's changes on stderr and a hint at --repair when it was not given and would help.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/options.hpp"
+#include "htloops/mesh/repair.hpp"
+#include "htloops/mesh/surface.hpp"
+
+struct LoadedSurface {
+  htloops::Surface surface;
+  std::optional<htloops::RepairReport> repair;  // when --repair was given
+};
+
+// Repairs `mesh` (read from `name`) if `repair.repair`, printing one line of changes on
+// stderr, and validates it. A problem repair could fix, met without --repair, says so.
+LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string& name,
+                                  const cli_options::RepairArgs& repair);
+
+// read_mesh(path), then repair_and_validate().
+LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair);
+
+// The report's "repair" object: the options and every count (null without --repair).
+nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,
+                           const cli_options::RepairArgs& repair);

@@ -1,0 +1,513 @@
+#include "htloops/mesh/repair.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <unordered_map>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "htloops/core/errors.hpp"
+#include "htloops/core/predicates.hpp"
+#include "htloops/util/union_find.hpp"
+
+namespace htloops {
+
+std::vector<std::pair<std::string, Index>> RepairReport::counts() const {
+  return {{"welded_vertices", welded_vertices},
+          {"repeated_vertex_faces", repeated_vertex_faces},
+          {"duplicate_faces", duplicate_faces},
+          {"small_components", small_components},
+          {"small_component_faces", small_component_faces},
+          {"reoriented_faces", reoriented_faces},
+          {"non_manifold_vertices", non_manifold_vertices},
+          {"split_vertex_copies", split_vertex_copies},
+          {"zero_area_faces", zero_area_faces},
+          {"holes_filled", holes_filled},
+          {"hole_faces_added", hole_faces_added},
+          {"hole_vertices_added", hole_vertices_added},
+          {"holes_left_open", holes_left_open},
+          {"largest_hole_left_open", largest_hole_left_open},
+          {"lone_triangles_left", lone_triangles_left},
+          {"unreferenced_vertices_dropped", unreferenced_vertices_dropped}};
+}
+
+bool RepairReport::changed() const {
+  for (const auto& [what, n] : counts())
+    if (n != 0 && what != "holes_left_open" && what != "largest_hole_left_open" &&
+        what != "lone_triangles_left")
+      return true;
+  return false;
+}
+
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+Index size_of(const std::vector<Triangle>& v) { return static_cast<Index>(v.size()); }
+
+// Keeps the triangles t with keep[t] (and their source records), in order.
+void keep_triangles(TriangleMesh& m, const std::vector<char>& keep) {
+  size_t out = 0;
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    if (keep[t]) {
+      m.triangles[out] = m.triangles[t];
+      m.source_face[out] = m.source_face[t];
+      m.source_line[out] = m.source_line[t];
+      ++out;
+    }
+  m.triangles.resize(out);
+  m.source_face.resize(out);
+  m.source_line.resize(out);
+}
+
+std::vector<Index> referenced_vertices(const TriangleMesh& m) {
+  std::vector<char> used(m.vertices.size(), 0);
+  for (const Triangle& f : m.triangles)
+    for (const Index v : f) used[v] = 1;
+  std::vector<Index> ids;
+  for (Index v = 0; v < static_cast<Index>(used.size()); ++v)
+    if (used[v]) ids.push_back(v);
+  return ids;
+}
+
+// Merges referenced vertices at most `tolerance` apart (identical ones for 0) into the
+// smallest id of their cluster (clusters are transitive: a chain of close vertices is one).
+Index weld_vertices(TriangleMesh& m, double tolerance) {
+  const std::vector<Index> ids = referenced_vertices(m);
+  UnionFind clusters(static_cast<Index>(m.vertices.size()));
+  if (tolerance <= 0) {
+    std::vector<Index> order = ids;
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+      return m.vertices[a] != m.vertices[b] ? m.vertices[a] < m.vertices[b] : a < b;
+    });
+    for (size_t i = 1; i < order.size(); ++i)
+      if (m.vertices[order[i]] == m.vertices[order[i - 1]]) clusters.unite(order[i], order[i - 1]);
+  } else {
+    // Cells of side `tolerance`: close vertices are in the same or a neighbouring cell.
+    // Cell coordinates are clamped, which only puts more vertices in a cell; the distance
+    // test decides.
+    using Key = std::array<std::int64_t, 3>;
+    struct KeyHash {
+      size_t operator()(const Key& k) const {
+        return static_cast<size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      }
+    };
+    auto cell_of = [&](const Point& p) {
+      Key k;
+      for (int d = 0; d < 3; ++d)
+        k[d] = static_cast<std::int64_t>(std::clamp(std::floor(p[d] / tolerance), -1e15, 1e15));
+      return k;
+    };
+    std::unordered_map<Key, std::vector<Index>, KeyHash> cells;
+    const double t2 = tolerance * tolerance;
+    for (const Index v : ids) {
+      const Point& p = m.vertices[v];
+      const Key c = cell_of(p);
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+            if (it == cells.end()) continue;
+            for (const Index u : it->second) {
+              const Point& q = m.vertices[u];
+              const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                (p[2] - q[2]) * (p[2] - q[2]);
+              if (d2 <= t2) clusters.unite(u, v);
+            }
+          }
+      cells[c].push_back(v);
+    }
+  }
+  // ids ascend, so the first of a cluster met is its smallest id.
+  std::unordered_map<Index, Index> smallest;
+  std::vector<Index> target(m.vertices.size());
+  Index welded = 0;
+  for (const Index v : ids) {
+    const auto [it, first] = smallest.emplace(clusters.find(v), v);
+    target[v] = it->second;
+    if (!first) ++welded;
+  }
+  if (welded > 0)
+    for (Triangle& f : m.triangles)
+      for (Index& v : f) v = target[v];
+  return welded;
+}
+
+Index drop_repeated_vertex_faces(TriangleMesh& m) {
+  std::vector<char> keep(m.triangles.size(), 1);
+  Index dropped = 0;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const Triangle& f = m.triangles[t];
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) {
+      keep[t] = 0;
+      ++dropped;
+    }
+  }
+  if (dropped > 0) keep_triangles(m, keep);
+  return dropped;
+}
+
+// Faces on the same three vertices as an earlier face (either winding): the earlier stays.
+Index drop_duplicate_faces(TriangleMesh& m) {
+  const Index n = size_of(m.triangles);
+  std::vector<std::pair<Triangle, Index>> keys(n);
+  for (Index t = 0; t < n; ++t) {
+    Triangle k = m.triangles[t];
+    std::sort(k.begin(), k.end());
+    keys[t] = {k, t};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> keep(n, 1);
+  Index dropped = 0;
+  for (Index i = 1; i < n; ++i)
+    if (keys[i].first == keys[i - 1].first) {
+      keep[keys[i].second] = 0;
+      ++dropped;
+    }
+  if (dropped > 0) keep_triangles(m, keep);
+  return dropped;
+}
+
+// Components through shared vertices with fewer than `min_faces` faces.
+void drop_small_components(TriangleMesh& m, Index min_faces, RepairReport& report) {
+  if (min_faces <= 1) return;
+  UnionFind comps(static_cast<Index>(m.vertices.size()));
+  for (const Triangle& f : m.triangles) {
+    comps.unite(f[0], f[1]);
+    comps.unite(f[1], f[2]);
+  }
+  std::unordered_map<Index, Index> faces_of;
+  for (const Triangle& f : m.triangles) ++faces_of[comps.find(f[0])];
+  std::vector<char> keep(m.triangles.size(), 1);
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    if (faces_of[comps.find(m.triangles[t][0])] < min_faces) {
+      keep[t] = 0;
+      ++report.small_component_faces;
+    }
+  for (const auto& [root, faces] : faces_of)
+    if (faces < min_faces) ++report.small_components;
+  if (report.small_component_faces > 0) keep_triangles(m, keep);
+}
+
+struct HalfEdgeRecord {
+  Index a, b;  // a < b
+  Index tri;
+  int corner;  // the edge is (f[corner], f[corner + 1])
+  bool operator<(const HalfEdgeRecord& o) const {
+    return a != o.a ? a < o.a : (b != o.b ? b < o.b : tri < o.tri);
+  }
+};
+
+// The pairs of triangles across each edge on two faces: (t1, corner1, t2, corner2). Throws
+// for an edge on more than two faces; sets `boundary` when some edge is on one face.
+std::vector<std::array<Index, 4>> adjacent_pairs(const TriangleMesh& m, const std::string& name,
+                                                 bool& boundary) {
+  std::vector<HalfEdgeRecord> rec;
+  rec.reserve(3 * m.triangles.size());
+  for (Index t = 0; t < size_of(m.triangles); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const Index a = m.triangles[t][i], b = m.triangles[t][(i + 1) % 3];
+      rec.push_back({std::min(a, b), std::max(a, b), t, i});
+    }
+  std::sort(rec.begin(), rec.end());
+  std::vector<std::array<Index, 4>> pairs;
+  Index nonmanifold = 0;
+  size_t first = 0;
+  boundary = false;
+  for (size_t i = 0; i < rec.size();) {
+    size_t j = i;
+    while (j < rec.size() && rec[j].a == rec[i].a && rec[j].b == rec[i].b) ++j;
+    if (j - i == 1) boundary = true;
+    else if (j - i == 2) pairs.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
+    else if (nonmanifold++ == 0) first = i;
+    i = j;
+  }
+  if (nonmanifold > 0)
+    throw Error(ErrorKind::NonManifold,
+                name + ": mesh is not manifold: " + std::to_string(nonmanifold) +
+                    " edge(s) on more than two faces, first at vertices " +
+                    std::to_string(rec[first].a) + "-" + std::to_string(rec[first].b) +
+                    " (repair cannot split edges)");
+  return pairs;
+}
+
+// Orients every component (through edges on two faces) consistently, keeping the winding
+// of the majority of its faces. Throws NonOrientable.
+Index orient_components(TriangleMesh& m, const std::vector<std::array<Index, 4>>& pairs,
+                        const std::string& name) {
+  const Index nt = size_of(m.triangles);
+  std::vector<Index> begin(nt + 1, 0);
+  for (const auto& p : pairs) {
+    ++begin[p[0] + 1];
+    ++begin[p[2] + 1];
+  }
+  for (Index t = 0; t < nt; ++t) begin[t + 1] += begin[t];
+  std::vector<std::pair<Index, bool>> next(begin[nt]);  // neighbour, shared edge same way
+  {
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (const auto& p : pairs) {
+      const bool same = m.triangles[p[0]][p[1]] == m.triangles[p[2]][p[3]];
+      next[fill[p[0]]++] = {p[2], same};
+      next[fill[p[2]]++] = {p[0], same};
+    }
+  }
+  std::vector<int8_t> flip(nt, -1);
+  std::vector<Index> queue;
+  Index reoriented = 0;
+  for (Index seed = 0; seed < nt; ++seed) {
+    if (flip[seed] != -1) continue;
+    flip[seed] = 0;
+    queue.assign(1, seed);
+    Index flipped = 0;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const Index t = queue[q];
+      flipped += flip[t];
+      for (Index k = begin[t]; k < begin[t + 1]; ++k) {
+        const auto [u, same] = next[k];
+        const int8_t want = static_cast<int8_t>(flip[t] ^ (same ? 1 : 0));
+        if (flip[u] == -1) {
+          flip[u] = want;
+          queue.push_back(u);
+        } else if (flip[u] != want) {
+          throw Error(ErrorKind::NonOrientable,
+                      name + ": surface is not orientable: no consistent winding exists for "
+                             "the component containing face " +
+                          std::to_string(m.source_face[seed]) + " (repair cannot orient it)");
+        }
+      }
+    }
+    const bool invert = 2 * flipped > static_cast<Index>(queue.size());
+    for (const Index t : queue)
+      if ((flip[t] != 0) != invert) {
+        std::swap(m.triangles[t][1], m.triangles[t][2]);
+        ++reoriented;
+      }
+  }
+  return reoriented;
+}
+
+// Gives each fan of a pinched vertex but the first its own copy of the vertex (what
+// CGAL's duplicate_non_manifold_vertices does on a halfedge mesh, which a soup with
+// pinched vertices cannot be built into). The soup is oriented, so `pairs` still holds.
+void split_pinched_vertices(TriangleMesh& m, const std::vector<std::array<Index, 4>>& pairs,
+                            RepairReport& report) {
+  const Index nt = size_of(m.triangles);
+  UnionFind corners(3 * nt);
+  for (const auto& p : pairs) {
+    const Triangle& f1 = m.triangles[p[0]];
+    const Triangle& f2 = m.triangles[p[2]];
+    for (int k = 0; k < 2; ++k) {
+      const Index v = f1[(p[1] + k) % 3];
+      const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
+      corners.unite(3 * p[0] + (p[1] + k) % 3, 3 * p[2] + c2);
+    }
+  }
+  std::vector<Index> first_fan(m.vertices.size(), -1);
+  std::unordered_map<Index, Index> copy_of_fan;  // fan root -> its new vertex
+  std::vector<char> counted(m.vertices.size(), 0);
+  for (Index t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      Index& v = m.triangles[t][i];
+      const Index fan = corners.find(3 * t + i);
+      if (first_fan[v] == -1) first_fan[v] = fan;
+      if (first_fan[v] == fan) continue;
+      if (!counted[v]) {
+        counted[v] = 1;
+        ++report.non_manifold_vertices;
+      }
+      const auto [it, added] = copy_of_fan.emplace(fan, static_cast<Index>(m.vertices.size()));
+      if (added) {
+        const Point p = m.vertices[v];
+        m.vertices.push_back(p);
+        ++report.split_vertex_copies;
+      }
+      v = it->second;
+    }
+  if (report.non_manifold_vertices == 0) return;
+  // The copies start at one position, which validation (and any volume complex) refuses:
+  // each copy, the original too, moves 1% of the way to the centroid of its fan's other
+  // corners, into its own fan.
+  std::vector<char> affected(m.vertices.size(), 0);
+  for (Index v = 0; v < static_cast<Index>(counted.size()); ++v) affected[v] = counted[v];
+  for (const auto& [fan, copy] : copy_of_fan) affected[copy] = 1;
+  std::vector<Point> sum(m.vertices.size(), Point{0, 0, 0});
+  std::vector<Index> corners_of(m.vertices.size(), 0);
+  for (const Triangle& f : m.triangles)
+    for (int i = 0; i < 3; ++i) {
+      if (!affected[f[i]]) continue;
+      for (int k = 1; k <= 2; ++k)
+        for (int d = 0; d < 3; ++d) sum[f[i]][d] += m.vertices[f[(i + k) % 3]][d];
+      corners_of[f[i]] += 2;
+    }
+  for (Index v = 0; v < static_cast<Index>(m.vertices.size()); ++v)
+    if (affected[v] && corners_of[v] > 0)
+      for (int d = 0; d < 3; ++d)
+        m.vertices[v][d] += 0.01 * (sum[v][d] / corners_of[v] - m.vertices[v][d]);
+}
+
+bool zero_area(const Point& a, const Point& b, const Point& c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                       u[0] * w[1] - u[1] * w[0]};
+  const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  if (nn > 1e-20 * uu * ww) return false;  // clearly not degenerate in floating point
+  return collinear_exact(a, b, c);
+}
+
+// Zero-area faces and holes, on a CGAL halfedge mesh: the soup is oriented and manifold.
+void repair_on_halfedge_mesh(TriangleMesh& m, const RepairOptions& options,
+                             const std::string& name, RepairReport& report) {
+  CgalMesh cm;
+  std::vector<CgalMesh::Vertex_index> vertex(m.vertices.size());
+  for (size_t v = 0; v < m.vertices.size(); ++v)
+    vertex[v] = cm.add_vertex(Kernel::Point_3(m.vertices[v][0], m.vertices[v][1], m.vertices[v][2]));
+  auto [source, created] = cm.add_property_map<CgalMesh::Face_index, Index>("f:source", -1);
+  for (Index t = 0; t < size_of(m.triangles); ++t) {
+    const Triangle& f = m.triangles[t];
+    const CgalMesh::Face_index face = cm.add_face(vertex[f[0]], vertex[f[1]], vertex[f[2]]);
+    if (face == CgalMesh::null_face())
+      throw Error(ErrorKind::NonManifold, name + ": face " + std::to_string(m.source_face[t]) +
+                                              " does not fit a manifold surface after repair");
+    source[face] = t;
+  }
+  for (const CgalMesh::Face_index f : cm.faces())
+    if (PMP::is_degenerate_triangle_face(f, cm)) ++report.zero_area_faces;
+  if (report.zero_area_faces > 0 && !PMP::remove_degenerate_faces(cm))
+    throw Error(ErrorKind::DegenerateFaces,
+                name + ": repair could not remove every zero-area face (" +
+                    std::to_string(report.zero_area_faces) + " found)");
+
+  std::vector<CgalMesh::Halfedge_index> holes;
+  PMP::extract_boundary_cycles(cm, std::back_inserter(holes));
+  for (const CgalMesh::Halfedge_index h : holes) {
+    Index edges = 0;
+    for (const auto he : CGAL::halfedges_around_face(h, cm)) {
+      (void)he;
+      ++edges;
+    }
+    // A lone triangle's boundary: filling it would add the same triangle reversed.
+    const bool lone_triangle =
+        edges == 3 && cm.face(cm.opposite(h)) == cm.face(cm.opposite(cm.next(h))) &&
+        cm.face(cm.opposite(h)) == cm.face(cm.opposite(cm.next(cm.next(h))));
+    if (lone_triangle) {
+      ++report.lone_triangles_left;
+      continue;
+    }
+    if (edges > options.max_hole_edges) {
+      ++report.holes_left_open;
+      report.largest_hole_left_open = std::max(report.largest_hole_left_open, edges);
+      continue;
+    }
+    std::vector<CgalMesh::Face_index> faces;
+    std::vector<CgalMesh::Vertex_index> vertices;
+    PMP::triangulate_refine_and_fair_hole(cm, h, std::back_inserter(faces),
+                                          std::back_inserter(vertices));
+    if (faces.empty()) {
+      ++report.holes_left_open;
+      report.largest_hole_left_open = std::max(report.largest_hole_left_open, edges);
+      continue;
+    }
+    ++report.holes_filled;
+    report.hole_faces_added += static_cast<Index>(faces.size());
+    report.hole_vertices_added += static_cast<Index>(vertices.size());
+  }
+
+  // Back to the soup: surviving vertices in order, then the added ones (Surface_mesh
+  // appends; removed elements are skipped by vertices() and faces()).
+  std::vector<Index> new_id(cm.number_of_vertices() + cm.number_of_removed_vertices(), -1);
+  TriangleMesh out;
+  out.format = m.format;
+  out.welded_corners = m.welded_corners;
+  for (const CgalMesh::Vertex_index v : cm.vertices()) {
+    new_id[v.idx()] = static_cast<Index>(out.vertices.size());
+    const Kernel::Point_3& p = cm.point(v);
+    out.vertices.push_back({p.x(), p.y(), p.z()});
+  }
+  for (const CgalMesh::Face_index f : cm.faces()) {
+    Triangle tri{};
+    int k = 0;
+    for (const CgalMesh::Vertex_index v : CGAL::vertices_around_face(cm.halfedge(f), cm))
+      tri[k++] = new_id[v.idx()];
+    out.triangles.push_back(tri);
+    const Index t = source[f];
+    out.source_face.push_back(t >= 0 ? m.source_face[t] : -1);
+    out.source_line.push_back(t >= 0 ? m.source_line[t] : 0);
+  }
+  m = std::move(out);
+}
+
+void drop_unreferenced_vertices(TriangleMesh& m, RepairReport& report) {
+  const std::vector<Index> ids = referenced_vertices(m);
+  if (ids.size() == m.vertices.size()) return;
+  report.unreferenced_vertices_dropped = static_cast<Index>(m.vertices.size() - ids.size());
+  std::vector<Index> new_id(m.vertices.size(), -1);
+  std::vector<Point> kept;
+  kept.reserve(ids.size());
+  for (const Index v : ids) {
+    new_id[v] = static_cast<Index>(kept.size());
+    kept.push_back(m.vertices[v]);
+  }
+  m.vertices = std::move(kept);
+  for (Triangle& f : m.triangles)
+    for (Index& v : f) v = new_id[v];
+}
+
+}  // namespace
+
+RepairReport repair_mesh(TriangleMesh& m, const RepairOptions& options, const std::string& name) {
+  RepairReport report;
+  const Index nv = static_cast<Index>(m.vertices.size());
+  for (const Triangle& f : m.triangles)
+    for (const Index v : f)
+      if (v < 0 || v >= nv)
+        throw Error(ErrorKind::IndexOutOfRange,
+                    name + ": face refers to vertex " + std::to_string(v) + " of " + std::to_string(nv));
+  if (m.source_face.size() != m.triangles.size() || m.source_line.size() != m.triangles.size()) {
+    m.source_face.resize(m.triangles.size());
+    for (size_t t = 0; t < m.triangles.size(); ++t) m.source_face[t] = static_cast<Index>(t);
+    m.source_line.assign(m.triangles.size(), 0);
+  }
+  report.welded_vertices = weld_vertices(m, options.weld_tolerance);
+  report.repeated_vertex_faces = drop_repeated_vertex_faces(m);
+  report.duplicate_faces = drop_duplicate_faces(m);
+  drop_small_components(m, options.min_faces, report);
+  if (m.triangles.empty())
+    throw Error(ErrorKind::Empty,
+                name + ": no faces left after repair (welding merged " +
+                    std::to_string(report.welded_vertices) + " vertices; dropped " +
+                    std::to_string(report.repeated_vertex_faces) + " faces using a vertex twice, " +
+                    std::to_string(report.duplicate_faces) + " duplicates, " +
+                    std::to_string(report.small_component_faces) + " in small components)");
+  bool boundary = false;
+  std::vector<std::array<Index, 4>> pairs = adjacent_pairs(m, name, boundary);
+  report.reoriented_faces = orient_components(m, pairs, name);
+  pairs = adjacent_pairs(m, name, boundary);  // the corners moved with the re-winding
+  split_pinched_vertices(m, pairs, report);
+  bool degenerate = false;
+  for (const Triangle& f : m.triangles)
+    if (zero_area(m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]])) {
+      degenerate = true;
+      break;
+    }
+  // A closed mesh without zero-area faces needs no halfedge mesh (nor its memory).
+  if (degenerate || boundary)
+    repair_on_halfedge_mesh(m, options, name, report);
+  drop_unreferenced_vertices(m, report);
+  if (m.triangles.empty())
+    throw Error(ErrorKind::Empty, name + ": no faces left after repair");
+  return report;
+}
+
+}  // namespace htloops
