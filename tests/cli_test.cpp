@@ -871,3 +871,36 @@ TEST(Cli, RepairCommandWritesACheckedMesh) {
 }
 
 }  // namespace
+
+namespace {
+
+// Many components (issue 18): genus-0 components in one line, totals first, and filters.
+TEST(Cli, SummaryCollapsesGenusZeroComponentsAndFilters) {
+  CliRun r = run("loops -q " + data("tricky/vhacd__octopus.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\n  4 components of genus 0 (33872 triangles): no loops\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("component 0"), std::string::npos) << r.out;
+  r = run("loops -q " + data("good/cgal551__knot2.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const size_t total = r.out.find("  total: 2 handle + 2 tunnel loops on 2 components");
+  EXPECT_NE(total, std::string::npos) << r.out;
+  EXPECT_LT(total, r.out.find("component 0: genus 1")) << "totals first: " << r.out;
+  // Filters: both components have 5760 triangles.
+  const fs::path json = scratch() / "knot2.filtered.json";
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-faces 5761 --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 components (11520 triangles) not shown: fewer than 5761 triangles"),
+            std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["components"].empty());
+  EXPECT_TRUE(j["loops"].empty());
+  EXPECT_EQ(j["reported"]["components_left_out"], 2);
+  EXPECT_EQ(j["genus"], 2) << "the totals count every component";
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-genus 2");
+  EXPECT_NE(r.out.find("not shown: genus under 2"), std::string::npos) << r.out;
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-genus 1 --min-faces 100");
+  EXPECT_NE(r.out.find("component 1: genus 1"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not shown"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -58,6 +58,7 @@ struct LoopsArgs {
   const CLI::Option* engine_option = nullptr;
   std::string dls_collapse = htloops::dls::collapse_order_name(htloops::LoopsOptions{}.dls_collapse);
   cli_options::RepairArgs repair;
+  int min_genus = 0;
 };
 
 // Reads the volume `a.mesh` (with the .raw options, if given).
@@ -156,6 +157,8 @@ int run_loops(const LoopsArgs& a) {
   const LoopsOptions options = loops_options(a, progress);
   Diagnostics d;
   LoadedSurface loaded;
+  info.report_min_genus = a.min_genus;
+  info.report_min_faces = a.repair.min_faces;
   nlohmann::json iso_report;
   auto t = Clock::now();
   if (volume_input) {
@@ -232,7 +235,13 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--write-surface", la.write_surface,
                     "volume input or --repair: write the iso-surface or the repaired mesh (.ply "
                     ".off .obj); the report's vertex ids index into it");
-  cli_options::add_repair_options(loops, la.repair);
+  cli_options::add_repair_options(loops, la.repair, false,
+                                  "; with or without --repair, they are left out of the summary "
+                                  "and the report");
+  loops->add_option("--min-genus", la.min_genus,
+                    "leave components of lower genus out of the summary and the report (their "
+                    "loops too: the referee then misses them)")
+      ->check(cli_options::finite_number(0, 1e9, false, "0..1e9"));
   loops->add_option("--dims", la.raw_dims, ".raw input: points along x y z")->expected(3);
   loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")
       ->expected(3)

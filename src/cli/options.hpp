@@ -109,7 +109,9 @@ struct RepairArgs {
   }
 };
 
-inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false) {
+// `min_faces_also`: what --min-faces does besides, in this subcommand (help text).
+inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false,
+                               const std::string& min_faces_also = "") {
   const std::string group = always ? "" : "with --repair: ";
   if (always)
     r.repair = true;
@@ -127,7 +129,7 @@ inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false
                           "faired; 0: none); larger holes stay and the mesh is refused")
       ->check(finite_number(0, 1e9, false, "0..1e9"));
   sub->add_option("--min-faces", r.min_faces,
-                  group + "drop components with fewer faces (0: keep all)")
+                  group + "drop components with fewer faces (0: keep all)" + min_faces_also)
       ->check(finite_number(0, 2e9, false, "0..2e9"));
 }
 

@@ -21,6 +21,16 @@ namespace htloops {
 
 double bounding_box_diagonal(const Surface& s) { return bounding_box(s.mesh).diagonal(); }
 
+namespace {
+
+bool reported(const ComponentLoops& c, const RunInfo& info) {
+  return c.genus >= info.report_min_genus && c.triangles >= info.report_min_faces;
+}
+
+bool filtering(const RunInfo& info) { return info.report_min_genus > 0 || info.report_min_faces > 0; }
+
+}  // namespace
+
 nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& info) {
   using nlohmann::json;
   const double diag = bounding_box_diagonal(s);
@@ -43,7 +53,14 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
   json comps = json::array();
   json loops = json::array();
   int genus_total = 0;
+  Index left_out = 0, left_out_triangles = 0;
   for (const ComponentLoops& c : set.components) {
+    if (!reported(c, info)) {
+      genus_total += c.genus;
+      ++left_out;
+      left_out_triangles += c.triangles;
+      continue;
+    }
     double handle_total = 0, tunnel_total = 0;
     int handles = 0, tunnels = 0;
     for (const Loop& l : c.loops) {
@@ -106,6 +123,11 @@ nlohmann::json make_report(const Surface& s, const LoopSet& set, const RunInfo& 
                        {"vertices", l.vertices}});
   }
   report["genus"] = genus_total;
+  if (filtering(info))
+    report["reported"] = {{"min_genus", info.report_min_genus},
+                          {"min_faces", info.report_min_faces},
+                          {"components_left_out", left_out},
+                          {"triangles_left_out", left_out_triangles}};
   report["components"] = comps;
   report["loops"] = loops;
   report["timings"] = info.seconds;
@@ -211,7 +233,37 @@ std::string make_summary(const Surface& s, const LoopSet& set, const RunInfo& in
       << s.mesh.triangles.size() << " triangles, " << set.components.size() << " component"
       << (set.components.size() == 1 ? "" : "s") << ", genus " << genus << '\n';
   out << std::fixed << std::setprecision(4);
+  auto lengths = [&](double h, double t) {
+    out << "total length handles " << h << " (" << h / diag << " x diagonal), tunnels " << t
+        << " (" << t / diag << " x diagonal)\n";
+  };
+  // Totals first, when there is more than one component.
+  Index positive = 0, spheres = 0, sphere_triangles = 0, left_out = 0, left_out_triangles = 0;
+  int loops = 0;
+  double handles = 0, tunnels = 0;
   for (const ComponentLoops& c : set.components) {
+    if (!reported(c, info)) {
+      ++left_out;
+      left_out_triangles += c.triangles;
+      continue;
+    }
+    if (c.genus == 0) {
+      ++spheres;
+      sphere_triangles += c.triangles;
+      continue;
+    }
+    ++positive;
+    loops += 2 * c.genus;
+    for (const Loop& l : c.loops) (l.kind == LoopKind::Handle ? handles : tunnels) += l.length;
+  }
+  const bool single = set.components.size() == 1;
+  if (!single && positive > 0) {
+    out << "  total: " << loops / 2 << " handle + " << loops / 2 << " tunnel loops on " << positive
+        << " component" << (positive == 1 ? "" : "s") << " of positive genus; ";
+    lengths(handles, tunnels);
+  }
+  for (const ComponentLoops& c : set.components) {
+    if (!reported(c, info) || (c.genus == 0 && !single)) continue;
     double h = 0, t = 0;
     for (const Loop& l : c.loops) (l.kind == LoopKind::Handle ? h : t) += l.length;
     out << "  component " << c.component << ": genus " << c.genus;
@@ -219,9 +271,20 @@ std::string make_summary(const Surface& s, const LoopSet& set, const RunInfo& in
       out << ", no loops\n";
       continue;
     }
-    out << ", " << c.genus << " handle + " << c.genus << " tunnel loops; total length handles "
-        << h << " (" << h / diag << " x diagonal), tunnels " << t << " (" << t / diag
-        << " x diagonal)\n";
+    out << ", " << c.genus << " handle + " << c.genus << " tunnel loops; ";
+    lengths(h, t);
+  }
+  // Genus-0 components in one line: a noisy scan or segmentation has hundreds.
+  if (!single && spheres > 0)
+    out << "  " << spheres << " component" << (spheres == 1 ? "" : "s") << " of genus 0 ("
+        << sphere_triangles << " triangles): no loops\n";
+  if (left_out > 0) {
+    out << "  " << left_out << " component" << (left_out == 1 ? "" : "s") << " ("
+        << left_out_triangles << " triangles) not shown:";
+    if (info.report_min_genus > 0) out << " genus under " << info.report_min_genus;
+    if (info.report_min_genus > 0 && info.report_min_faces > 0) out << " or";
+    if (info.report_min_faces > 0) out << " fewer than " << info.report_min_faces << " triangles";
+    out << '\n';
   }
   out << std::setprecision(2) << "  time " << info.seconds.at("total") << " s\n";
   return out.str();
