@@ -904,3 +904,52 @@ TEST(Cli, SummaryCollapsesGenusZeroComponentsAndFilters) {
 }
 
 }  // namespace
+
+namespace {
+
+// simplify's limits and --prefer (issue 18): a run cut short writes the surface of its last
+// completed round and says partial; --prefer fill closes the casting's bolt holes.
+TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
+  const fs::path d = scratch();
+  const fs::path out = d / "fixed_top.partial.off", json = d / "fixed_top.partial.json";
+  CliRun r = run("simplify -q --genus0 --max-rounds 1 " + data("good/trimesh__fixed_top.ply") +
+                 " -o " + out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["partial"].get<bool>());  // its --genus0 takes 2 rounds
+  EXPECT_EQ(j["partial_reason"], "--max-rounds 1 reached");
+  EXPECT_GT(j["output"]["genus"][0].get<int>(), 0);
+  EXPECT_NE(r.out.find("partial: --max-rounds 1 reached"), std::string::npos) << r.out;
+  r = run("loops -q " + out.string());  // what was written is a valid surface
+  EXPECT_EQ(r.code, 0) << r.err;
+
+  r = run("simplify -q --genus0 --time-limit 0.001 " + data("good/trimesh__fixed_top.ply") +
+          " -o " + out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["partial"].get<bool>());
+  EXPECT_NE(j["partial_reason"].get<std::string>().find("--time-limit 0.001 s reached"),
+            std::string::npos) << j["partial_reason"];
+  EXPECT_EQ(run("loops -q " + out.string()).code, 0);
+
+  for (const std::string prefer : {"cheaper", "fill", "cut"}) {
+    r = run("simplify -q --genus0 --prefer " + prefer + " " + data("good/vhacd__casting.off") +
+            " -o " + (d / "casting.off").string() + " --json " + json.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    j = nlohmann::json::parse(slurp(json));
+    int cuts = 0, fills = 0;
+    for (const auto& removal : j["removed"]) (removal["operation"] == "cut" ? cuts : fills)++;
+    EXPECT_EQ(cuts + fills, 9) << prefer;
+    if (prefer == "fill") {
+      EXPECT_EQ(fills, 9) << "the bolt holes are filled";
+    } else if (prefer == "cut") {
+      EXPECT_GE(cuts, 8);
+    } else {
+      EXPECT_GT(cuts, 0) << "the slits beside the bolt holes are shorter";
+    }
+  }
+  EXPECT_EQ(run("simplify -q --genus0 --prefer both " + data("good/vhacd__casting.off") + " -o " +
+                (d / "casting.off").string()).code, 2);
+}
+
+}  // namespace

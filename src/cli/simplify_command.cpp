@@ -28,6 +28,9 @@ struct SimplifyArgs {
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
   int threads = htloops::LoopsOptions{}.threads;
   double offset = htloops::SimplifyOptions{}.offset;
+  int max_rounds = htloops::SimplifyOptions{}.max_rounds;
+  double time_limit = 0;
+  std::string prefer = "cheaper";
   cli_options::RepairArgs repair;
 };
 
@@ -69,6 +72,11 @@ int run_simplify(const SimplifyArgs& a) {
   options.loops.engine = parse_engine(a.engine);
   options.loops.warning = [](const std::string& w) { std::cerr << "htloops: warning: " << w << '\n'; };
   options.offset = a.offset;
+  options.max_rounds = a.max_rounds;
+  options.time_limit = a.time_limit;
+  options.prefer = a.prefer == "cut"    ? SimplifyPrefer::Cut
+                   : a.prefer == "fill" ? SimplifyPrefer::Fill
+                                        : SimplifyPrefer::Cheaper;
   options.surface_loops = a.surface_loops;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
@@ -86,6 +94,7 @@ int run_simplify(const SimplifyArgs& a) {
   summary << a.output << ": genus " << before << " -> " << after << ", removed "
           << result.removed.size() << " loop(s) in " << result.rounds << " round(s)";
   if (!result.refused.empty()) summary << ", refused " << result.refused.size();
+  if (result.partial) summary << "; partial: " << result.partial_reason;
   summary << '\n';
   for (const Refusal& r : result.refused)
     summary << "refused: " << loop_kind_name(r.kind) << " of length " << r.loop_length
@@ -95,6 +104,7 @@ int run_simplify(const SimplifyArgs& a) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
     if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
+    report["prefer"] = a.prefer;
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();
@@ -138,6 +148,20 @@ Command add_simplify_command(CLI::App& app) {
                   "how far the two copies of a loop vertex move apart, times the distance to "
                   "its nearest neighbour (then a quarter of it, if that fails)")
       ->check(cli_options::positive());
+  sub->add_option("--max-rounds", args->max_rounds,
+                  "stop after this many rounds and write the surface so far (the report says "
+                  "partial)")
+      ->check(cli_options::finite_number(1, 1e6, false, "1..1e6"));
+  sub->add_option("--time-limit", args->time_limit,
+                  "seconds (0: none); then no new round starts, the current one stops planning, "
+                  "and the surface of the last completed round is written (the report says "
+                  "partial, and why)")
+      ->check(cli_options::non_negative());
+  sub->add_option("--prefer", args->prefer,
+                  "--genus0 and --count: between a handle and a tunnel, remove the shorter "
+                  "(cheaper), every handle first (cut) or every tunnel first (fill: closes "
+                  "holes, as a CAD user would)")
+      ->check(CLI::IsMember({"cheaper", "cut", "fill"}));
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <queue>
@@ -546,391 +547,541 @@ bool as_expected(const Surface& s, const std::vector<int>& expected) {
   return s.reoriented_triangles == 0 && genus_by_component(s) == expected;
 }
 
-}  // namespace
+// "30", "0.5": a limit as given.
+std::string number_text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return std::string(buffer);
+}
 
-SimplifyResult simplify_topology(const Surface& input, const std::string& name,
-                                 const SimplifyOptions& options) {
-  SimplifyResult result;
-  result.genus_before = genus_by_component(input);
-  // Components keep their ids (their smallest vertex never moves to a new id), so the
-  // input component of a loop is its component id in any round.
-  std::map<Index, size_t> component_index;
-  for (size_t c = 0; c < input.components.size(); ++c) component_index[input.components[c].id] = c;
+// "1.25 s"
+std::string seconds_text(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f s", s);
+  return buffer;
+}
 
-  Surface current = input;
-  std::vector<int> genus = result.genus_before;
-  std::vector<Loop> first_loops;
-  std::unordered_set<Index> touched;  // vertices any surgery moved or re-linked
-  std::vector<Refusal> round_refusals;  // of the last round
-  int removed = 0;
-  auto say = [&](const std::string& s) {
-    if (options.progress) options.progress(s);
-  };
+// The rounds of simplify_topology(): what carries over from round to round, and one
+// method per part of a round.
+class RoundDriver {
+ public:
+  RoundDriver(const Surface& input, const std::string& name, const SimplifyOptions& options)
+      : input_(input), name_(name), options_(options), current_(input),
+        start_(std::chrono::steady_clock::now()) {
+    result_.genus_before = genus_by_component(input);
+    genus_ = result_.genus_before;
+    // Components keep their ids (their smallest vertex never moves to a new id), so the
+    // input component of a loop is its component id in any round.
+    for (size_t c = 0; c < input.components.size(); ++c)
+      component_index_[input.components[c].id] = c;
+    source_ = options.loops.engine == Engine::Linking ? kLinkingSource : kHantunSource;
+  }
 
+  SimplifyResult run();
+
+ private:
   // When no loop of a round could be removed by surgery, the round is tried again with the
   // paper's loops (not shortened), whose different paths often allow a valid cap, and then
   // with the volume method on the shortened loops.
   // When that fails too, or TetGen cannot build the volume complex of a surface made by
   // earlier rounds, the round uses loops found on the surface alone (surface_candidates).
   enum Fallback { kNone, kUnshortened, kVolume, kSurface };
-  static const char* const kHantunSource[] = {"hantun", "hantun-unshortened", "hantun", "surface"};
-  static const char* const kLinkingSource[] = {"linking", "linking-unshortened", "linking",
-                                               "surface"};
-  const char* const* const kSource =
-      options.loops.engine == Engine::Linking ? kLinkingSource : kHantunSource;
-  int fallback = kNone;
-  bool used_volume = false;
-  for (int round = 1; round <= options.max_rounds; ++round) {
-    if (options.count >= 0 && removed >= options.count) break;
-    bool any_genus = false;
-    for (const int g : genus) any_genus = any_genus || g > 0;
-    if (!any_genus) break;
+  static constexpr const char* kHantunSource[] = {"hantun", "hantun-unshortened", "hantun",
+                                                  "surface"};
+  static constexpr const char* kLinkingSource[] = {"linking", "linking-unshortened", "linking",
+                                                   "surface"};
+  // After a round: the next one, the same round again (with the next fallback), or stop.
+  enum class Step { Next, Retry, Stop };
 
-    if (options.surface_loops && options.method == SimplifyMethod::Surgery) fallback = kSurface;
-    auto t0 = std::chrono::steady_clock::now();
-    LoopsOptions round_loops = options.loops;
-    round_loops.name = name;
-    if (fallback == kUnshortened) round_loops.shorten = false;
+  struct RoundLoops {
     LoopSet loops;
-    if (fallback != kSurface) {
-      try {
-        loops = run_engine(current, round_loops, nullptr, &result.notes);
-      } catch (const Error& e) {
-        // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
-        // go on with loops found on the surface alone.
-        if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
-        const bool volume_only = options.method == SimplifyMethod::Volume;
-        result.notes.push_back("round " + std::to_string(round) +
-                               ": the volume complex of the surface so far cannot be built (" +
-                               e.what() + (volume_only ? "); stopped" : "); loops from the surface alone"));
-        if (volume_only) break;  // the volume method needs it
-        fallback = kSurface;
-      }
-    }
     std::vector<Loop> all;
     std::vector<Bits> classes;  // surface loops: their classes, to keep a batch independent
-    if (fallback == kSurface) {
-      // Each loop twice: to be cut (capped inside) or filled (capped outside).
-      for (SurfaceCandidate& sc : surface_candidates(current, kSurfaceBases))
-        for (const LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
-          sc.loop.kind = kind;
-          all.push_back(sc.loop);
-          classes.push_back(sc.coordinates);
-        }
-    } else {
-      all = loops.all_loops();
-    }
-    result.seconds_loops += seconds_since(t0);
-    if (round == 1 && fallback == kNone) first_loops = all;
+    std::vector<size_t> order;  // the eligible ones, in the order they are tried
+  };
 
-    std::vector<size_t> order;
-    for (size_t i = 0; i < all.size(); ++i) {
-      const Loop& l = all[i];
-      const bool kind_ok = options.genus0 || (l.kind == LoopKind::Handle ? options.handles
-                                                                         : options.tunnels);
-      if (kind_ok && (options.genus0 || l.length <= options.max_length)) order.push_back(i);
-    }
-    if (order.empty()) break;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return all[a].length < all[b].length; });
-
-    if (options.method == SimplifyMethod::Volume || fallback == kVolume) {
-      // One loop per round: the shortest whose feature's tets can move.
-      used_volume = true;
-      if (fallback != kVolume) round_refusals.clear();  // else keep surgery's reasons too
-      FeatureOptions fo;
-      fo.ratio = options.feature_ratio;
-      const FeatureSet features = compute_features(current, loops, fo);
-      t0 = std::chrono::steady_clock::now();
-      std::optional<Surface> next;
-      for (const size_t i : order) {
-        const Loop& l = all[i];
-        const size_t c = component_index.at(l.component);
-        std::string reason;
-        std::optional<VolumeRemoval> vr = remove_feature_by_tets(
-            current, static_cast<Index>(c), features.features[i], engine_options(options.loops, nullptr, nullptr).hantun.volume, name, reason);
-        if (vr) {
-          try {
-            Surface s = validate_surface(vr->mesh, name);
-            std::vector<int> expected = genus;
-            --expected[c];
-            if (!as_expected(s, expected))
-              reason = "moving the feature's tetrahedra does not lower the genus by one";
-            else if (!self_intersecting_pairs(s.mesh.vertices, s.mesh.triangles).empty())
-              reason = "moving the feature's tetrahedra gives a self-intersecting surface";
-            else
-              next = std::move(s);
-          } catch (const Error& e) {
-            reason = std::string("moving the feature's tetrahedra leaves no valid surface: ") + e.what();
-          }
-        }
-        if (!next) {
-          round_refusals.push_back({l.kind, l.component, round, l.length, reason});
-          continue;
-        }
-        Removal r;
-        r.method = SimplifyMethod::Volume;
-        r.loop_source = kSource[kNone];
-        r.kind = l.kind;
-        r.component = l.component;
-        r.round = round;
-        r.loop_length = l.length;
-        r.cap_area = vr->new_area;
-        r.loop_vertices = static_cast<Index>(l.vertices.size());
-        r.vertices_added = vr->vertices_added;
-        r.faces_added = vr->faces_added;
-        result.removed.push_back(r);
-        for (const Index f : features.features[i].faces)
-          for (const Index w : current.mesh.triangles[f]) touched.insert(w);
-        --genus[c];
-        ++removed;
-        break;
-      }
-      result.seconds_checks += seconds_since(t0);
-      if (!next) {
-        if (fallback != kVolume) break;  // --method volume
-        fallback = kSurface;
-        --round;
-        continue;
-      }
-      fallback = kNone;
-      say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra");
-      current = std::move(*next);
-      result.rounds = round;
-      continue;
-    }
-
-    // Choose the shortest loops that are apart from each other, operate, check, and drop
-    // the removals that broke something; a dropped one is tried again with its next
-    // variant, then given up for this round, and the loops it kept apart get their chance.
-    const DirectedEdges directed(current.mesh.triangles);
-    std::map<Index, double> outward;  // by component id
-    for (const SurfaceComponent& c : current.components) {
-      double volume = 0;
-      for (const Index t : c.triangles) {
-        const Triangle& tri = current.mesh.triangles[t];
-        volume += dot(current.mesh.vertices[tri[0]],
-                      cross(current.mesh.vertices[tri[1]], current.mesh.vertices[tri[2]]));
-      }
-      outward[c.id] = volume >= 0 ? 1.0 : -1.0;
-    }
-    const int room = options.count >= 0 ? options.count - removed : static_cast<int>(order.size());
-    std::map<size_t, int> variant;  // candidate -> next variant to try; kVariants = given up
-    std::set<size_t> tried;         // candidates a cap was made for
-    // If no surface loop can be removed, the reasons of the loops before stand.
-    const std::vector<Refusal> earlier_refusals = round_refusals;
-    round_refusals.clear();
-    auto give_up = [&](size_t i, const std::string& reason) {
-      variant[i] = kVariants;
-      const Loop& l = all[i];
-      round_refusals.push_back({l.kind, l.component, round, l.length, reason});
-    };
+  // A surgery round's attempts: which variant each candidate is at, and the batch.
+  struct Attempt {
+    int round = 0;
+    const RoundLoops* loops = nullptr;
+    std::map<Index, double> outward;  // by component id: +1 if normals point out of the solid
+    int room = 0;                     // removals still allowed by --count
+    std::map<size_t, int> variant;    // candidate -> next variant to try; kVariants = given up
+    std::set<size_t> tried;           // candidates a cap was made for
     std::vector<Plan> plans;
     std::vector<char> alive;
-    std::vector<size_t> chosen;  // into all, parallel to plans
-    std::optional<Surface> next;
-    while (!next) {
-      t0 = std::chrono::steady_clock::now();
-      plans.clear();
-      chosen.clear();
-      std::unordered_set<Index> blocked;
-      std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
-      for (const size_t i : order) {
-        if (static_cast<int>(chosen.size()) >= room) break;
-        if (variant[i] >= kVariants) continue;
-        const Loop& l = all[i];
-        bool apart = true;
-        for (const Index w : l.vertices) apart = apart && !blocked.count(w);
-        if (!apart) continue;  // a later attempt or round
-        // Surface loops of a batch must have independent classes (so that together they
-        // do not separate); a dependent one waits for a later attempt or round.
-        std::optional<Z2Basis> with_it;
-        if (!classes.empty()) {
-          const auto it = batch_classes.find(l.component);
-          with_it = it != batch_classes.end() ? it->second
-                                              : Z2Basis(static_cast<int>(classes[i].size()));
-          if (!with_it->add(classes[i])) continue;
-        }
-        // The first variant that passes a local check (its own triangles against those
-        // near them); the whole batch is checked again below.
-        std::string reason;
-        std::optional<Plan> plan;
-        tried.insert(i);
-        while (variant[i] < kVariants) {
-          const Variant var = variant_of(variant[i]);
-          plan = make_plan(current.mesh, directed, l, options.offset * var.offset_factor,
-                           var.depth, outward.at(l.component), var.separation, var.shape, reason);
-          if (!plan) {
-            if (var.shape != CapShape::MinimumArea) break;
-            variant[i] = kPerShape;  // too long for it: the next shape
-            continue;
-          }
-          std::vector<Index> trial_owner, focus;
-          const TriangleMesh trial = apply_plans(current.mesh, {&*plan}, trial_owner);
-          for (size_t t = 0; t < trial_owner.size(); ++t)
-            if (trial_owner[t] >= 0) focus.push_back(static_cast<Index>(t));
-          // The rest of the surface is embedded (checked), so one pair settles it.
-          if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus, 1).empty()) break;
-          reason = "every cap tried would intersect the surface or itself";
-          plan.reset();
-          ++variant[i];
-        }
-        if (!plan) {
-          give_up(i, reason);
-          continue;
-        }
-        for (const Index w : plan->touched_vertices) blocked.insert(w);
-        if (with_it) batch_classes.insert_or_assign(l.component, std::move(*with_it));
-        plans.push_back(std::move(*plan));
-        chosen.push_back(i);
-      }
-      result.seconds_surgery += seconds_since(t0);
-      if (chosen.empty()) break;
+    std::vector<size_t> chosen;  // into loops->all, parallel to plans
+  };
 
-      t0 = std::chrono::steady_clock::now();
-      alive.assign(plans.size(), 1);
-      while (true) {
-        std::vector<const Plan*> batch;
-        std::vector<size_t> batch_plan;
-        for (size_t p = 0; p < plans.size(); ++p)
-          if (alive[p]) {
-            batch.push_back(&plans[p]);
-            batch_plan.push_back(p);
-          }
-        if (batch.empty()) break;
-        std::vector<Index> owner;
-        TriangleMesh mesh = apply_plans(current.mesh, batch, owner);
-        std::set<size_t> bad;
-        std::string why = "its caps or moved faces would intersect the surface";
-        for (const auto& [a, b] : self_intersecting_pairs(mesh.vertices, mesh.triangles)) {
-          if (owner[a] >= 0) bad.insert(batch_plan[owner[a]]);
-          if (owner[b] >= 0) bad.insert(batch_plan[owner[b]]);
-          if (owner[a] < 0 && owner[b] < 0)
-            throw Error(ErrorKind::SelfIntersection,
-                        name + ": surface intersects itself at triangles " + std::to_string(a) +
-                            " and " + std::to_string(b));
-        }
-        if (bad.empty()) {
-          auto expected_after = [&](const std::vector<const Plan*>& b) {
-            std::vector<int> expected = genus;
-            for (const Plan* q : b) --expected[component_index.at(q->loop->component)];
-            return expected;
-          };
-          try {
-            Surface s = validate_surface(mesh, name);
-            if (!as_expected(s, expected_after(batch)))
-              throw Error(ErrorKind::Internal, "the genus did not drop by one per removed loop");
-            next = std::move(s);
-            break;
-          } catch (const Error& e) {
-            // Not attributable by the checks above: try the removals one at a time.
-            why = "the result would not be a valid surface: " + std::string(e.what());
-            for (size_t q = 0; q < batch.size(); ++q) {
-              std::vector<Index> single_owner;
-              try {
-                const Surface s =
-                    validate_surface(apply_plans(current.mesh, {batch[q]}, single_owner), name);
-                if (!as_expected(s, expected_after({batch[q]})))
-                  bad.insert(batch_plan[q]);
-              } catch (const Error&) {
-                bad.insert(batch_plan[q]);
-              }
-            }
-            if (bad.empty())  // each is fine alone: keep the first, the rest wait a round
-              for (size_t q = 1; q < batch.size(); ++q) alive[batch_plan[q]] = 0;
-          }
-        }
-        for (const size_t p : bad) {
-          alive[p] = 0;
-          if (++variant[chosen[p]] >= kVariants) give_up(chosen[p], why);
-        }
+  void say(const std::string& s) const {
+    if (options_.progress) options_.progress(s);
+  }
+  double elapsed() const { return seconds_since(start_); }
+  bool over_time() const { return options_.time_limit > 0 && elapsed() >= options_.time_limit; }
+  int genus_left() const {
+    int g = 0;
+    for (const int x : genus_) g += x;
+    return g;
+  }
+  bool work_left() const {
+    return genus_left() > 0 && (options_.count < 0 || removed_ < options_.count);
+  }
+  void stop_early(const std::string& why) {
+    if (result_.partial_reason.empty()) result_.partial_reason = why;
+  }
+
+  Step run_round(int round);
+  bool find_loops(int round, RoundLoops& rl);
+  std::vector<size_t> eligible(const std::vector<Loop>& all) const;
+  Step volume_round(int round, const RoundLoops& rl);
+  Step surgery_round(int round, const RoundLoops& rl);
+  std::optional<Surface> find_valid_batch(Attempt& at);
+  void choose_plans(Attempt& at, const DirectedEdges& directed);
+  std::optional<Surface> check_batch(Attempt& at);
+  void give_up(Attempt& at, size_t i, const std::string& reason);
+  void record_surgery(const Attempt& at, const char* source);
+  void finish();
+
+  const Surface& input_;
+  const std::string& name_;
+  const SimplifyOptions& options_;
+  SimplifyResult result_;
+  std::map<Index, size_t> component_index_;
+  Surface current_;
+  std::vector<int> genus_;
+  std::vector<Loop> first_loops_;
+  std::unordered_set<Index> touched_;     // vertices any surgery moved or re-linked
+  std::vector<Refusal> round_refusals_;   // of the last round
+  int removed_ = 0;
+  int fallback_ = kNone;
+  bool used_volume_ = false;
+  const char* const* source_ = nullptr;
+  std::chrono::steady_clock::time_point start_;
+};
+
+SimplifyResult RoundDriver::run() {
+  int round = 1;
+  for (; round <= options_.max_rounds; ++round) {
+    if (!work_left()) break;
+    if (over_time()) {
+      stop_early(std::string("--time-limit ") + number_text(options_.time_limit) + " s reached after " +
+                 std::to_string(round - 1) + " round(s)");
+      break;
+    }
+    const Step step = run_round(round);
+    if (step == Step::Stop) break;
+    if (step == Step::Retry) --round;
+  }
+  if (round > options_.max_rounds && work_left())
+    stop_early(std::string("--max-rounds ") + number_text(options_.max_rounds) + " reached");
+  finish();
+  return std::move(result_);
+}
+
+// The round's loops: the engine's (or, as a fallback, the surface's), then the eligible
+// ones in order. False: stop (the volume method without a volume complex).
+bool RoundDriver::find_loops(int round, RoundLoops& rl) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoopsOptions round_loops = options_.loops;
+  round_loops.name = name_;
+  if (fallback_ == kUnshortened) round_loops.shorten = false;
+  if (fallback_ != kSurface) {
+    try {
+      rl.loops = run_engine(current_, round_loops, nullptr, &result_.notes);
+    } catch (const Error& e) {
+      // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
+      // go on with loops found on the surface alone.
+      if (e.kind() != ErrorKind::VolumeFailed || round == 1) throw;
+      const bool volume_only = options_.method == SimplifyMethod::Volume;
+      result_.notes.push_back("round " + std::to_string(round) +
+                              ": the volume complex of the surface so far cannot be built (" +
+                              e.what() + (volume_only ? "); stopped" : "); loops from the surface alone"));
+      if (volume_only) {  // the volume method needs it
+        stop_early(result_.notes.back());
+        return false;
       }
-      result.seconds_checks += seconds_since(t0);
+      fallback_ = kSurface;
+    }
+  }
+  if (fallback_ == kSurface) {
+    // Each loop twice: to be cut (capped inside) or filled (capped outside).
+    for (SurfaceCandidate& sc : surface_candidates(current_, kSurfaceBases))
+      for (const LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
+        sc.loop.kind = kind;
+        rl.all.push_back(sc.loop);
+        rl.classes.push_back(sc.coordinates);
+      }
+  } else {
+    rl.all = rl.loops.all_loops();
+  }
+  result_.seconds_loops += seconds_since(t0);
+  if (round == 1 && fallback_ == kNone) first_loops_ = rl.all;
+  rl.order = eligible(rl.all);
+  return true;
+}
+
+// The loops that may be removed, shortest first; with --prefer cut or fill, that kind first
+// (each kind still shortest first).
+std::vector<size_t> RoundDriver::eligible(const std::vector<Loop>& all) const {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Loop& l = all[i];
+    const bool kind_ok = options_.genus0 || (l.kind == LoopKind::Handle ? options_.handles
+                                                                        : options_.tunnels);
+    if (kind_ok && (options_.genus0 || l.length <= options_.max_length)) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return all[a].length < all[b].length; });
+  if (options_.prefer != SimplifyPrefer::Cheaper) {
+    const LoopKind first = options_.prefer == SimplifyPrefer::Cut ? LoopKind::Handle : LoopKind::Tunnel;
+    std::stable_partition(order.begin(), order.end(),
+                          [&](size_t i) { return all[i].kind == first; });
+  }
+  return order;
+}
+
+RoundDriver::Step RoundDriver::run_round(int round) {
+  if (options_.surface_loops && options_.method == SimplifyMethod::Surgery) fallback_ = kSurface;
+  RoundLoops rl;
+  if (!find_loops(round, rl) || rl.order.empty()) return Step::Stop;
+  if (options_.method == SimplifyMethod::Volume || fallback_ == kVolume) return volume_round(round, rl);
+  return surgery_round(round, rl);
+}
+
+// One loop per round: the shortest whose feature's tets can move.
+RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
+  const auto round_start = std::chrono::steady_clock::now();
+  used_volume_ = true;
+  if (fallback_ != kVolume) round_refusals_.clear();  // else keep surgery's reasons too
+  FeatureOptions fo;
+  fo.ratio = options_.feature_ratio;
+  const FeatureSet features = compute_features(current_, rl.loops, fo);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<Surface> next;
+  for (const size_t i : rl.order) {
+    const Loop& l = rl.all[i];
+    const size_t c = component_index_.at(l.component);
+    std::string reason;
+    std::optional<VolumeRemoval> vr = remove_feature_by_tets(
+        current_, static_cast<Index>(c), features.features[i],
+        engine_options(options_.loops, nullptr, nullptr).hantun.volume, name_, reason);
+    if (vr) {
+      try {
+        Surface s = validate_surface(vr->mesh, name_);
+        std::vector<int> expected = genus_;
+        --expected[c];
+        if (!as_expected(s, expected))
+          reason = "moving the feature's tetrahedra does not lower the genus by one";
+        else if (!self_intersecting_pairs(s.mesh.vertices, s.mesh.triangles).empty())
+          reason = "moving the feature's tetrahedra gives a self-intersecting surface";
+        else
+          next = std::move(s);
+      } catch (const Error& e) {
+        reason = std::string("moving the feature's tetrahedra leaves no valid surface: ") + e.what();
+      }
     }
     if (!next) {
-      if (fallback == kNone && options.loops.shorten) {
-        fallback = kUnshortened;
-      } else if (fallback < kVolume && options.volume_fallback) {
-        fallback = kVolume;
-      } else if (fallback != kSurface) {
-        fallback = kSurface;
-      } else {
-        result.notes.push_back("round " + std::to_string(round) + ": none of " +
-                               std::to_string(all.size() / 2) +
-                               " loops found on the surface alone can be cut or filled validly");
-        round_refusals = earlier_refusals;
-        break;
-      }
-      --round;
+      round_refusals_.push_back({l.kind, l.component, round, l.length, reason});
       continue;
     }
-    const char* const source = kSource[fallback];
-    fallback = kNone;
-
-    int done = 0;
-    for (size_t p = 0; p < plans.size(); ++p) {
-      if (!alive[p]) continue;
-      const Plan& plan = plans[p];
-      const Loop& l = *plan.loop;
-      const auto n = static_cast<Index>(l.vertices.size());
-      Removal r;
-      r.kind = l.kind;
-      r.loop_source = source;
-      r.component = l.component;
-      r.round = round;
-      r.loop_length = l.length;
-      r.cap_area = plan.cap_area;
-      r.loop_vertices = n;
-      r.vertices_added = n + 2 * static_cast<Index>(plan.cap_points.size());
-      r.faces_added = 2 * static_cast<Index>(plan.cap.size()) + 4 * n;
-      result.removed.push_back(r);
-      for (const Index w : l.vertices) touched.insert(w);
-      --genus[component_index.at(l.component)];
-      ++done;
+    Removal r;
+    r.method = SimplifyMethod::Volume;
+    r.loop_source = source_[kNone];
+    r.kind = l.kind;
+    r.component = l.component;
+    r.round = round;
+    r.loop_length = l.length;
+    r.cap_area = vr->new_area;
+    r.loop_vertices = static_cast<Index>(l.vertices.size());
+    r.vertices_added = vr->vertices_added;
+    r.faces_added = vr->faces_added;
+    result_.removed.push_back(r);
+    for (const Index f : features.features[i].faces)
+      for (const Index w : current_.mesh.triangles[f]) touched_.insert(w);
+    --genus_[c];
+    ++removed_;
+    break;
+  }
+  result_.seconds_checks += seconds_since(t0);
+  if (!next) {
+    if (fallback_ != kVolume) {  // --method volume
+      stop_early("round " + std::to_string(round) + ": every eligible loop was refused");
+      return Step::Stop;
     }
-    removed += done;
-    say("round " + std::to_string(round) + ": removed " + std::to_string(done) + " loop(s), refused " +
-        std::to_string(round_refusals.size()) +
-        (source == kSource[kSurface] ? " (loops from the surface alone: " + std::to_string(tried.size()) +
-                                    " of " + std::to_string(order.size()) + " tried)"
-                              : std::string()));
-    current = std::move(*next);
-    result.rounds = round;
+    fallback_ = kSurface;
+    return Step::Retry;
   }
+  fallback_ = kNone;
+  say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra, genus left " +
+      std::to_string(genus_left()) + ", " + seconds_text(seconds_since(round_start)));
+  current_ = std::move(*next);
+  result_.rounds = round;
+  return Step::Next;
+}
 
-  result.mesh = current.mesh;
-  result.genus_after = genus;
-  // The last round's refusals are the final word (earlier ones were tried again).
-  for (const Refusal& r : round_refusals)
-    if (genus[component_index.at(r.component)] > 0) result.refused.push_back(r);
-  for (const Loop& l : first_loops) {
-    bool untouched = true;
-    for (const Index w : l.vertices) untouched = untouched && !touched.count(w);
-    if (untouched) result.kept.push_back(l);
+void RoundDriver::give_up(Attempt& at, size_t i, const std::string& reason) {
+  at.variant[i] = kVariants;
+  const Loop& l = at.loops->all[i];
+  round_refusals_.push_back({l.kind, l.component, at.round, l.length, reason});
+}
+
+// Choose the shortest loops that are apart from each other, each with the first variant
+// of its cap that passes a local check.
+void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed) {
+  const RoundLoops& rl = *at.loops;
+  at.plans.clear();
+  at.chosen.clear();
+  std::unordered_set<Index> blocked;
+  std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
+  for (const size_t i : rl.order) {
+    if (static_cast<int>(at.chosen.size()) >= at.room) break;
+    if (over_time()) break;  // what is planned so far is still checked and used
+    if (at.variant[i] >= kVariants) continue;
+    const Loop& l = rl.all[i];
+    bool apart = true;
+    for (const Index w : l.vertices) apart = apart && !blocked.count(w);
+    if (!apart) continue;  // a later attempt or round
+    // Surface loops of a batch must have independent classes (so that together they
+    // do not separate); a dependent one waits for a later attempt or round.
+    std::optional<Z2Basis> with_it;
+    if (!rl.classes.empty()) {
+      const auto it = batch_classes.find(l.component);
+      with_it = it != batch_classes.end() ? it->second
+                                          : Z2Basis(static_cast<int>(rl.classes[i].size()));
+      if (!with_it->add(rl.classes[i])) continue;
+    }
+    // The first variant that passes a local check (its own triangles against those
+    // near them); the whole batch is checked again below.
+    std::string reason;
+    std::optional<Plan> plan;
+    at.tried.insert(i);
+    while (at.variant[i] < kVariants) {
+      const Variant var = variant_of(at.variant[i]);
+      plan = make_plan(current_.mesh, directed, l, options_.offset * var.offset_factor,
+                       var.depth, at.outward.at(l.component), var.separation, var.shape, reason);
+      if (!plan) {
+        if (var.shape != CapShape::MinimumArea) break;
+        at.variant[i] = kPerShape;  // too long for it: the next shape
+        continue;
+      }
+      std::vector<Index> trial_owner, focus;
+      const TriangleMesh trial = apply_plans(current_.mesh, {&*plan}, trial_owner);
+      for (size_t t = 0; t < trial_owner.size(); ++t)
+        if (trial_owner[t] >= 0) focus.push_back(static_cast<Index>(t));
+      // The rest of the surface is embedded (checked), so one pair settles it.
+      if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus, 1).empty()) break;
+      reason = "every cap tried would intersect the surface or itself";
+      plan.reset();
+      ++at.variant[i];
+    }
+    if (!plan) {
+      give_up(at, i, reason);
+      continue;
+    }
+    for (const Index w : plan->touched_vertices) blocked.insert(w);
+    if (with_it) batch_classes.insert_or_assign(l.component, std::move(*with_it));
+    at.plans.push_back(std::move(*plan));
+    at.chosen.push_back(i);
   }
+}
+
+// Operate on the chosen plans at once, check, and drop the removals that broke something;
+// a dropped one goes to its next variant (or is given up for this round).
+std::optional<Surface> RoundDriver::check_batch(Attempt& at) {
+  at.alive.assign(at.plans.size(), 1);
+  while (true) {
+    std::vector<const Plan*> batch;
+    std::vector<size_t> batch_plan;
+    for (size_t p = 0; p < at.plans.size(); ++p)
+      if (at.alive[p]) {
+        batch.push_back(&at.plans[p]);
+        batch_plan.push_back(p);
+      }
+    if (batch.empty()) return std::nullopt;
+    std::vector<Index> owner;
+    TriangleMesh mesh = apply_plans(current_.mesh, batch, owner);
+    std::set<size_t> bad;
+    std::string why = "its caps or moved faces would intersect the surface";
+    for (const auto& [a, b] : self_intersecting_pairs(mesh.vertices, mesh.triangles)) {
+      if (owner[a] >= 0) bad.insert(batch_plan[owner[a]]);
+      if (owner[b] >= 0) bad.insert(batch_plan[owner[b]]);
+      if (owner[a] < 0 && owner[b] < 0)
+        throw Error(ErrorKind::SelfIntersection,
+                    name_ + ": surface intersects itself at triangles " + std::to_string(a) +
+                        " and " + std::to_string(b));
+    }
+    if (bad.empty()) {
+      auto expected_after = [&](const std::vector<const Plan*>& b) {
+        std::vector<int> expected = genus_;
+        for (const Plan* q : b) --expected[component_index_.at(q->loop->component)];
+        return expected;
+      };
+      try {
+        Surface s = validate_surface(mesh, name_);
+        if (!as_expected(s, expected_after(batch)))
+          throw Error(ErrorKind::Internal, "the genus did not drop by one per removed loop");
+        return s;
+      } catch (const Error& e) {
+        // Not attributable by the checks above: try the removals one at a time.
+        why = "the result would not be a valid surface: " + std::string(e.what());
+        for (size_t q = 0; q < batch.size(); ++q) {
+          std::vector<Index> single_owner;
+          try {
+            const Surface s =
+                validate_surface(apply_plans(current_.mesh, {batch[q]}, single_owner), name_);
+            if (!as_expected(s, expected_after({batch[q]}))) bad.insert(batch_plan[q]);
+          } catch (const Error&) {
+            bad.insert(batch_plan[q]);
+          }
+        }
+        if (bad.empty())  // each is fine alone: keep the first, the rest wait a round
+          for (size_t q = 1; q < batch.size(); ++q) at.alive[batch_plan[q]] = 0;
+      }
+    }
+    for (const size_t p : bad) {
+      at.alive[p] = 0;
+      if (++at.variant[at.chosen[p]] >= kVariants) give_up(at, at.chosen[p], why);
+    }
+  }
+}
+
+// Batches until one passes every check, or no candidate is left.
+std::optional<Surface> RoundDriver::find_valid_batch(Attempt& at) {
+  const DirectedEdges directed(current_.mesh.triangles);
+  while (true) {
+    auto t0 = std::chrono::steady_clock::now();
+    choose_plans(at, directed);
+    result_.seconds_surgery += seconds_since(t0);
+    if (at.chosen.empty()) return std::nullopt;
+    t0 = std::chrono::steady_clock::now();
+    std::optional<Surface> next = check_batch(at);
+    result_.seconds_checks += seconds_since(t0);
+    if (next) return next;
+  }
+}
+
+void RoundDriver::record_surgery(const Attempt& at, const char* source) {
+  int done = 0;
+  for (size_t p = 0; p < at.plans.size(); ++p) {
+    if (!at.alive[p]) continue;
+    const Plan& plan = at.plans[p];
+    const Loop& l = *plan.loop;
+    const auto n = static_cast<Index>(l.vertices.size());
+    Removal r;
+    r.kind = l.kind;
+    r.loop_source = source;
+    r.component = l.component;
+    r.round = at.round;
+    r.loop_length = l.length;
+    r.cap_area = plan.cap_area;
+    r.loop_vertices = n;
+    r.vertices_added = n + 2 * static_cast<Index>(plan.cap_points.size());
+    r.faces_added = 2 * static_cast<Index>(plan.cap.size()) + 4 * n;
+    result_.removed.push_back(r);
+    for (const Index w : l.vertices) touched_.insert(w);
+    --genus_[component_index_.at(l.component)];
+    ++done;
+  }
+  removed_ += done;
+}
+
+RoundDriver::Step RoundDriver::surgery_round(int round, const RoundLoops& rl) {
+  const auto round_start = std::chrono::steady_clock::now();
+  Attempt at;
+  at.round = round;
+  at.loops = &rl;
+  for (const SurfaceComponent& c : current_.components) {
+    double volume = 0;
+    for (const Index t : c.triangles) {
+      const Triangle& tri = current_.mesh.triangles[t];
+      volume += dot(current_.mesh.vertices[tri[0]],
+                    cross(current_.mesh.vertices[tri[1]], current_.mesh.vertices[tri[2]]));
+    }
+    at.outward[c.id] = volume >= 0 ? 1.0 : -1.0;
+  }
+  at.room = options_.count >= 0 ? options_.count - removed_ : static_cast<int>(rl.order.size());
+  // If no surface loop can be removed, the reasons of the loops before stand.
+  const std::vector<Refusal> earlier_refusals = round_refusals_;
+  round_refusals_.clear();
+  std::optional<Surface> next = find_valid_batch(at);
+  if (!next) {
+    if (over_time()) {
+      stop_early(std::string("--time-limit ") + number_text(options_.time_limit) + " s reached in round " +
+                 std::to_string(round));
+      round_refusals_ = earlier_refusals;
+      return Step::Stop;
+    }
+    if (fallback_ == kNone && options_.loops.shorten) {
+      fallback_ = kUnshortened;
+    } else if (fallback_ < kVolume && options_.volume_fallback) {
+      fallback_ = kVolume;
+    } else if (fallback_ != kSurface) {
+      fallback_ = kSurface;
+    } else {
+      result_.notes.push_back("round " + std::to_string(round) + ": none of " +
+                              std::to_string(rl.all.size() / 2) +
+                              " loops found on the surface alone can be cut or filled validly");
+      stop_early(result_.notes.back());
+      round_refusals_ = earlier_refusals;
+      return Step::Stop;
+    }
+    return Step::Retry;
+  }
+  const char* const source = source_[fallback_];
+  fallback_ = kNone;
+  const int before = removed_;
+  record_surgery(at, source);
+  say("round " + std::to_string(round) + ": removed " + std::to_string(removed_ - before) +
+      " loop(s), refused " + std::to_string(round_refusals_.size()) + ", genus left " +
+      std::to_string(genus_left()) + ", " + seconds_text(seconds_since(round_start)) +
+      (source == source_[kSurface] ? " (loops from the surface alone: " + std::to_string(at.tried.size()) +
+                                         " of " + std::to_string(rl.order.size()) + " tried)"
+                                   : std::string()));
+  current_ = std::move(*next);
+  result_.rounds = round;
+  return Step::Next;
+}
+
+void RoundDriver::finish() {
+  result_.partial = !result_.partial_reason.empty();
+  result_.mesh = current_.mesh;
+  result_.genus_after = genus_;
+  // The last round's refusals are the final word (earlier ones were tried again).
+  for (const Refusal& r : round_refusals_)
+    if (genus_[component_index_.at(r.component)] > 0) result_.refused.push_back(r);
+  for (const Loop& l : first_loops_) {
+    bool untouched = true;
+    for (const Index w : l.vertices) untouched = untouched && !touched_.count(w);
+    if (untouched) result_.kept.push_back(l);
+  }
+  if (!used_volume_) return;
   // Moving tets can leave surface vertices inside the solid (or outside it), on no face:
   // they are dropped, and the remaining ids renumbered in order (TetGen, for one, refuses
   // files with unused vertices). Vertices the input itself left unused stay.
-  if (used_volume) {
-    std::vector<char> used_before(input.mesh.vertices.size(), 0), used(result.mesh.vertices.size(), 0);
-    for (const Triangle& t : input.mesh.triangles)
-      for (const Index v : t) used_before[v] = 1;
-    for (const Triangle& t : result.mesh.triangles)
-      for (const Index v : t) used[v] = 1;
-    result.vertex_map.assign(result.mesh.vertices.size(), -1);
-    std::vector<Point> kept_points;
-    for (size_t v = 0; v < result.mesh.vertices.size(); ++v)
-      if (used[v] || (v < used_before.size() && !used_before[v])) {
-        result.vertex_map[v] = static_cast<Index>(kept_points.size());
-        kept_points.push_back(result.mesh.vertices[v]);
-      }
-    result.mesh.vertices = std::move(kept_points);
-    for (Triangle& t : result.mesh.triangles)
-      for (Index& v : t) v = result.vertex_map[v];
-    for (Loop& l : result.kept)
-      for (Index& v : l.vertices) v = result.vertex_map[v];
-  }
-  return result;
+  std::vector<char> used_before(input_.mesh.vertices.size(), 0), used(result_.mesh.vertices.size(), 0);
+  for (const Triangle& t : input_.mesh.triangles)
+    for (const Index v : t) used_before[v] = 1;
+  for (const Triangle& t : result_.mesh.triangles)
+    for (const Index v : t) used[v] = 1;
+  result_.vertex_map.assign(result_.mesh.vertices.size(), -1);
+  std::vector<Point> kept_points;
+  for (size_t v = 0; v < result_.mesh.vertices.size(); ++v)
+    if (used[v] || (v < used_before.size() && !used_before[v])) {
+      result_.vertex_map[v] = static_cast<Index>(kept_points.size());
+      kept_points.push_back(result_.mesh.vertices[v]);
+    }
+  result_.mesh.vertices = std::move(kept_points);
+  for (Triangle& t : result_.mesh.triangles)
+    for (Index& v : t) v = result_.vertex_map[v];
+  for (Loop& l : result_.kept)
+    for (Index& v : l.vertices) v = result_.vertex_map[v];
+}
+
+}  // namespace
+
+SimplifyResult simplify_topology(const Surface& input, const std::string& name,
+                                 const SimplifyOptions& options) {
+  return RoundDriver(input, name, options).run();
 }
 
 }  // namespace htloops

@@ -29,6 +29,10 @@ inline LoopsOptions hantun_loops() {
   return o;
 }
 
+// Between a handle and a tunnel that cross, which goes: the shorter (the cheaper of cut and
+// fill), or every handle (cut) or every tunnel (fill) first, each kind shortest first.
+enum class SimplifyPrefer { Cheaper, Cut, Fill };
+
 struct SimplifyOptions {
   SimplifyMethod method = SimplifyMethod::Surgery;
   double feature_ratio = 1.2;  // Volume: the features' sweep ratio (apps/features.hpp)
@@ -51,6 +55,10 @@ struct SimplifyOptions {
   // their side's faces; the two caps are as far apart.
   double offset = 0.2;
   int max_rounds = 200;
+  // Stop after this many seconds (0: no limit): no new round starts, and a round stops
+  // planning removals (what it planned is still checked). The surface so far is the result.
+  double time_limit = 0;
+  SimplifyPrefer prefer = SimplifyPrefer::Cheaper;
   // How the loops are recomputed after each round of removals (pipeline/run_engine.hpp);
   // the engine is HanTun's unless set.
   LoopsOptions loops = hantun_loops();
@@ -96,6 +104,10 @@ struct SimplifyResult {
   std::vector<Loop> kept;
   int rounds = 0;
   std::vector<std::string> notes;  // why it stopped early, if it did
+  // Whether it stopped before removing what was asked (a limit, or every loop refused), and
+  // why; the mesh is still the valid surface of the last completed round.
+  bool partial = false;
+  std::string partial_reason;
   double seconds_loops = 0, seconds_surgery = 0, seconds_checks = 0;
 };
 

@@ -31,6 +31,8 @@ nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
                       {"triangles", result.mesh.triangles.size()},
                       {"genus", result.genus_after}};
   report["rounds"] = result.rounds;
+  report["partial"] = result.partial;
+  report["partial_reason"] = result.partial ? nlohmann::json(result.partial_reason) : nlohmann::json();
   report["notes"] = result.notes;
   report["vertex_ids"] = result.vertex_map.empty()
                              ? "input ids kept; added vertices follow"
