@@ -4,6 +4,7 @@
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -950,6 +951,49 @@ TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
   }
   EXPECT_EQ(run("simplify -q --genus0 --prefer both " + data("good/vhacd__casting.off") + " -o " +
                 (d / "casting.off").string()).code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// Volumes everywhere (issue 18): every subcommand that reads a mesh takes a volume with --iso
+// (the option group of `loops`). A solid torus as headerless raw voxels, genus 1.
+TEST(Cli, EverySubcommandReadsVolumes) {
+  const fs::path d = scratch();
+  const fs::path raw = d / "torus.raw";
+  {
+    std::ofstream f(raw, std::ios::binary);
+    for (int z = 0; z < 12; ++z)
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+          const double r = std::hypot(x - 15.5, y - 15.5), h = z - 5.5;
+          f.put(std::hypot(r - 9, h) < 4 ? char(200) : char(0));
+        }
+  }
+  const std::string vol = raw.string() + " --dims 32 32 12 --type uint8 --iso 100";
+  const fs::path out = d / "torus.genus0.off", json = d / "torus.loops.json";
+  CliRun r = run("simplify -q --genus0 " + vol + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 1 -> 0"), std::string::npos) << r.out;
+  r = run("loops -q " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 0"), std::string::npos) << r.out;
+  r = run("loops -q " + vol + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("classify -q " + vol + " " + json.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("loop 0: handle"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("loop 1: tunnel"), std::string::npos) << r.out;
+  r = run("features -q " + vol + " -o " + (d / "torus.features.ply").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run("view " + vol + " -o " + (d / "torus.html").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  // Volume options with a mesh, and a volume without --iso: usage errors.
+  EXPECT_EQ(run("features -q " + data("good/cfwen__eight.off") + " --iso 1 -o " +
+                (d / "x.ply").string()).code, 2);
+  EXPECT_EQ(run("simplify -q --genus0 " + raw.string() + " --dims 32 32 12 --type uint8 -o " +
+                out.string()).code, 2);
 }
 
 }  // namespace

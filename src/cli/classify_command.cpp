@@ -29,6 +29,7 @@ struct ClassifyArgs {
   bool quiet = false;
   int threads = htloops::ClassifyOptions{}.threads;
   cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
@@ -77,7 +78,7 @@ int run_classify(const ClassifyArgs& a) {
   using namespace htloops;
   check_output_paths({{"MESH", a.mesh}, {"LOOPS", a.loops}}, {{"--json", a.json}});
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
@@ -115,7 +116,7 @@ Command add_classify_command(CLI::App& app) {
   auto args = std::make_shared<ClassifyArgs>();
   CLI::App* sub = app.add_subcommand(
       "classify", "label each given loop handle, tunnel or neither (exact, over Z/2)");
-  sub->add_option("MESH", args->mesh, "the closed triangle mesh the loops lie on")->required();
+  sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
   sub->add_option("LOOPS", args->loops,
                   "JSON with {\"loops\": [{\"vertices\": [...]}, ...]} (input vertex ids)")
       ->required();
@@ -130,5 +131,6 @@ Command add_classify_command(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "linking", "dls"}));
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   cli_options::add_repair_options(sub, args->repair);
+  cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_classify(*args); }};
 }

@@ -28,6 +28,7 @@ struct FeaturesArgs {
   int threads = htloops::LoopsOptions{}.threads;
   bool quiet = false;
   cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_features(const FeaturesArgs& a) {
@@ -37,7 +38,7 @@ int run_features(const FeaturesArgs& a) {
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}},
                      {{"-o", a.output}, {"--json", a.json}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   LoopSet loops;
@@ -100,7 +101,7 @@ Command add_features_command(CLI::App& app) {
   auto args = std::make_shared<FeaturesArgs>();
   CLI::App* sub = app.add_subcommand(
       "features", "mark the surface region around each handle and tunnel loop");
-  sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
+  sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
   sub->add_option("-o,--output", args->output,
                   "the mesh with per-face feature labels: .ply (property 'feature', -1 = none, "
                   "and colours), .off .obj .stl (geometry only)")
@@ -116,5 +117,6 @@ Command add_features_command(CLI::App& app) {
   cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   cli_options::add_repair_options(sub, args->repair);
+  cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_features(*args); }};
 }

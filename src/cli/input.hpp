@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/options.hpp"
+#include "htloops/io/volume.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
 
@@ -21,8 +22,13 @@ struct LoadedSurface {
 LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string& name,
                                   const cli_options::RepairArgs& repair);
 
-// read_mesh(path), then repair_and_validate().
-LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair);
+// The volume `path` with the .raw options, if given (Error(Usage) without --iso).
+htloops::ScalarVolume read_volume_input(const std::string& path, const cli_options::VolumeArgs& volume);
+
+// read_mesh(path), or the iso-surface of the volume `path` (Error(Usage) for volume options
+// with a mesh), then repair_and_validate().
+LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair,
+                           const cli_options::VolumeArgs& volume = {});
 
 // The report's "repair" object: the options and every count (null without --repair).
 nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,

@@ -45,12 +45,10 @@ struct LoopsArgs {
   double max_radius = htloops::LoopsOptions{}.geodesic_max_radius;
   double budget = htloops::LoopsOptions{}.geodesic_budget;
   // Volume inputs (issue 4): the iso-surface is the mesh.
-  std::string write_surface, inside = "above", raw_type, raw_endian = "little";
+  std::string write_surface;
+  cli_options::VolumeArgs volume;
   std::string volume_complex = "auto";
   bool delaunay = false;  // = --volume-complex delaunay
-  std::optional<double> iso;
-  std::vector<std::int64_t> raw_dims;
-  std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
   std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
   int linking_roots = htloops::LoopsOptions{}.linking_roots;
   // Options only HanTun has: given without --engine, they select it.
@@ -61,25 +59,6 @@ struct LoopsArgs {
   int min_genus = 0;
 };
 
-// Reads the volume `a.mesh` (with the .raw options, if given).
-htloops::ScalarVolume read_volume_input(const LoopsArgs& a) {
-  using namespace htloops;
-  if (!a.iso) throw Error(ErrorKind::Usage, a.mesh + ": a volume input needs --iso VALUE");
-  RawVolumeSpec raw;
-  if (!a.raw_dims.empty()) {
-    if (a.raw_dims.size() != 3 || a.raw_spacing.size() != 3 || a.raw_origin.size() != 3)
-      throw Error(ErrorKind::Usage, "--dims, --spacing and --origin take three numbers each");
-    for (int d = 0; d < 3; ++d) {
-      raw.dims[d] = a.raw_dims[d];
-      raw.spacing[d] = a.raw_spacing[d];
-      raw.origin[d] = a.raw_origin[d];
-    }
-    if (a.raw_type.empty()) throw Error(ErrorKind::Usage, a.mesh + ": a .raw volume needs --type");
-    raw.type = parse_voxel_type(a.raw_type);
-    raw.big_endian = a.raw_endian == "big";
-  }
-  return read_volume(a.mesh, a.raw_dims.empty() ? nullptr : &raw);
-}
 
 // The library's options for `a` (their defaults are LoopsOptions's own).
 htloops::LoopsOptions loops_options(const LoopsArgs& a,
@@ -128,7 +107,7 @@ int run_loops(const LoopsArgs& a) {
   using namespace htloops;
   const auto start = Clock::now();
   const bool volume_input = is_volume_path(a.mesh);
-  if (!volume_input && (a.iso || !a.raw_dims.empty()))
+  if (!volume_input && (a.volume.iso || !a.volume.raw_dims.empty()))
     throw Error(ErrorKind::Usage, a.mesh + ": --iso and --dims need a volume "
                                            "input (.nrrd .nhdr .mha .mhd .nii .nii.gz .vtk .raw)");
   if (!volume_input && !a.write_surface.empty() && !a.repair.repair)
@@ -162,14 +141,14 @@ int run_loops(const LoopsArgs& a) {
   nlohmann::json iso_report;
   auto t = Clock::now();
   if (volume_input) {
-    const ScalarVolume volume = read_volume_input(a);
+    const ScalarVolume volume = read_volume_input(a.mesh, a.volume);
     info.seconds["read_volume"] = since(t);
     IsoOptions iso;
-    iso.iso = *a.iso;
-    iso.inside_above = a.inside == "above";
+    iso.iso = *a.volume.iso;
+    iso.inside_above = a.volume.inside == "above";
     compute_loops_iso(volume, iso, options, &d);
     iso_report = {{"iso", iso.iso},
-                  {"inside", a.inside},
+                  {"inside", a.volume.inside},
                   {"format", volume.format},
                   {"voxel_type", voxel_type_name(volume.file_type)},
                   {"dims", volume.dims},
@@ -227,11 +206,7 @@ Command add_loops_command(CLI::App& app) {
                     "closed triangle mesh: .off .obj .ply .stl, or a scalar volume: .nrrd .nhdr "
                     ".mha .mhd .nii .nii.gz .vtk .raw (with --iso)")
       ->required();
-  loops->add_option("--iso", la.iso, "volume input: the iso-value of the surface")
-      ->check(cli_options::finite());
-  loops->add_option("--inside", la.inside,
-                    "volume input: inside is where values are >= iso (above) or < iso (below)")
-      ->check(CLI::IsMember({"above", "below"}));
+  cli_options::add_volume_options(loops, la.volume);
   loops->add_option("--write-surface", la.write_surface,
                     "volume input or --repair: write the iso-surface or the repaired mesh (.ply "
                     ".off .obj); the report's vertex ids index into it");
@@ -242,17 +217,6 @@ Command add_loops_command(CLI::App& app) {
                     "leave components of lower genus out of the summary and the report (their "
                     "loops too: the referee then misses them)")
       ->check(cli_options::finite_number(0, 1e9, false, "0..1e9"));
-  loops->add_option("--dims", la.raw_dims, ".raw input: points along x y z")->expected(3);
-  loops->add_option("--spacing", la.raw_spacing, ".raw input: voxel size along x y z")
-      ->expected(3)
-      ->check(cli_options::positive());
-  loops->add_option("--origin", la.raw_origin, ".raw input: world position of voxel 0 0 0")
-      ->expected(3)
-      ->check(cli_options::finite());
-  loops->add_option("--type", la.raw_type,
-                    ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
-  loops->add_option("--endian", la.raw_endian, ".raw input: byte order")
-      ->check(CLI::IsMember({"little", "big"}));
   loops->add_option("--volume-complex", la.volume_complex,
                     "how the volume complex is built: TetGen's constrained tetrahedralization "
                     "(tetgen); the Delaunay triangulation of the vertices when the surface is "

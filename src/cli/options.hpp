@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -132,5 +135,37 @@ inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false
                   group + "drop components with fewer faces (0: keep all)" + min_faces_also)
       ->check(finite_number(0, 2e9, false, "0..2e9"));
 }
+
+// A scalar volume as input (issue 4; every subcommand that reads a mesh, issue 18): the
+// iso-surface is the mesh. Read by read_volume_input() (cli/input.hpp).
+struct VolumeArgs {
+  std::optional<double> iso;
+  std::string inside = "above", raw_type, raw_endian = "little";
+  std::vector<std::int64_t> raw_dims;
+  std::vector<double> raw_spacing{1, 1, 1}, raw_origin{0, 0, 0};
+};
+
+inline void add_volume_options(CLI::App* sub, VolumeArgs& v) {
+  sub->add_option("--iso", v.iso, "volume input: the iso-value of the surface")->check(finite());
+  sub->add_option("--inside", v.inside,
+                  "volume input: inside is where values are >= iso (above) or < iso (below)")
+      ->check(CLI::IsMember({"above", "below"}));
+  sub->add_option("--dims", v.raw_dims, ".raw input: points along x y z")->expected(3);
+  sub->add_option("--spacing", v.raw_spacing, ".raw input: voxel size along x y z")
+      ->expected(3)
+      ->check(positive());
+  sub->add_option("--origin", v.raw_origin, ".raw input: world position of voxel 0 0 0")
+      ->expected(3)
+      ->check(finite());
+  sub->add_option("--type", v.raw_type,
+                  ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
+  sub->add_option("--endian", v.raw_endian, ".raw input: byte order")
+      ->check(CLI::IsMember({"little", "big"}));
+}
+
+// The MESH positional's help, for subcommands that take volumes too.
+inline const char* kMeshOrVolume =
+    "closed triangle mesh: .off .obj .ply .stl, or a scalar volume: .nrrd .nhdr .mha .mhd .nii "
+    ".nii.gz .vtk .raw (with --iso)";
 
 }  // namespace cli_options

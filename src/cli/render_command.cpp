@@ -20,6 +20,7 @@ struct RenderArgs {
   double tube_pixels = 0;
   bool no_hidden = false;
   cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_render(const RenderArgs& a) {
@@ -34,7 +35,7 @@ int run_render(const RenderArgs& a) {
   options.show_hidden = !a.no_hidden;
   cli_options::require_extension(a.output, "render -o", {"png"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
@@ -54,7 +55,7 @@ Command add_render_command(CLI::App& app) {
   RenderArgs& ra = *args;
   CLI::App* render = app.add_subcommand(
       "render", "draw a PNG picture of the mesh with its handle (green) and tunnel (red) loops");
-  render->add_option("MESH", ra.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  render->add_option("MESH", ra.mesh, cli_options::kMeshOrVolume)->required();
   render->add_option("--report", ra.report,
                      "JSON report of `htloops loops --json` for this mesh: its loops, and its "
                      "\"features\" if any (docs/pictures.md)");
@@ -76,5 +77,6 @@ Command add_render_command(CLI::App& app) {
   render->add_flag("--no-hidden", ra.no_hidden,
                    "do not show the parts of loops hidden behind the surface");
   cli_options::add_repair_options(render, args->repair);
+  cli_options::add_volume_options(render, args->volume);
   return {render, [args] { return run_render(*args); }};
 }

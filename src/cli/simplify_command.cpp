@@ -32,6 +32,7 @@ struct SimplifyArgs {
   double time_limit = 0;
   std::string prefer = "cheaper";
   cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_simplify(const SimplifyArgs& a) {
@@ -51,7 +52,7 @@ int run_simplify(const SimplifyArgs& a) {
                 "simplify: --genus0 removes every loop, --count " + std::to_string(a.count) +
                     " only that many; give one of them");
   check_output_paths({{"MESH", a.mesh}}, {{"-o", a.output}, {"--json", a.json}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
 
@@ -117,7 +118,7 @@ Command add_simplify_command(CLI::App& app) {
   auto args = std::make_shared<SimplifyArgs>();
   CLI::App* sub = app.add_subcommand(
       "simplify", "remove handles (cut) and tunnels (fill) by surgery along their loops");
-  sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
+  sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
   sub->add_option("-o,--output", args->output, "the simplified mesh: .ply .off .obj .stl")
       ->required();
   sub->add_flag("--genus0", args->genus0,
@@ -166,5 +167,6 @@ Command add_simplify_command(CLI::App& app) {
   cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
   sub->add_flag("-q,--quiet", args->quiet, "no progress messages on stderr");
   cli_options::add_repair_options(sub, args->repair);
+  cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_simplify(*args); }};
 }

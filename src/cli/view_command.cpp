@@ -17,13 +17,14 @@ namespace {
 struct ViewArgs {
   std::string mesh, report, output, title;
   cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_view(const ViewArgs& a) {
   using namespace htloops;
   cli_options::require_extension(a.output, "view -o", {"html", "htm"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) std::cerr << "htloops: warning: " << w << '\n';
   const Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
@@ -41,12 +42,13 @@ Command add_view_command(CLI::App& app) {
   CLI::App* view = app.add_subcommand(
       "view", "write one self-contained HTML file (opens offline) to turn the mesh and its "
               "loops in a browser");
-  view->add_option("MESH", va.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  view->add_option("MESH", va.mesh, cli_options::kMeshOrVolume)->required();
   view->add_option("--report", va.report,
                    "JSON report of `htloops loops --json` for this mesh: its loops, and its "
                    "\"features\" if any (docs/pictures.md)");
   view->add_option("-o,--output", va.output, "the HTML file to write (.html)")->required();
   view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
   cli_options::add_repair_options(view, args->repair);
+  cli_options::add_volume_options(view, args->volume);
   return {view, [args] { return run_view(*args); }};
 }
