@@ -4,6 +4,7 @@
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -870,6 +871,194 @@ TEST(Cli, ReadmeExampleOutputIsTheProgramsOwn) {
   std::string line;
   for (int i = 0; i < 2 && std::getline(lines_of, line); ++i)
     EXPECT_NE(readme.find(line), std::string::npos) << "README.md lacks: " << line;
+}
+
+}  // namespace
+
+namespace {
+
+// Repair on request (issue 18): without --repair, what it could fix says so (one line, the
+// same exit code); what it cannot fix does not, with or without it.
+TEST(Cli, RepairableProblemsNameRepair) {
+  for (const auto& [file, code] : {std::pair<const char*, int>{"cfwen__eight.hole.off", 8},
+                                   {"vhacd__crank.off", 12}}) {
+    const CliRun r = run("loops -q " + data(std::string("bad/") + file));
+    EXPECT_EQ(r.code, code) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--repair"), std::string::npos) << r.err;
+  }
+  CliRun r = run("loops -q " + data("bad/gamer__klein.off"));
+  EXPECT_EQ(r.code, 10) << r.err;
+  EXPECT_EQ(r.err.find("--repair"), std::string::npos) << r.err;
+  // crank's duplicate faces go, its edges on more than two faces stay: exit 9.
+  r = run("loops -q --repair " + data("bad/vhacd__crank.off"));
+  EXPECT_EQ(r.code, 9) << r.err;
+  EXPECT_NE(r.err.find("cannot split"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST(Cli, RepairCommandWritesACheckedMesh) {
+  const fs::path d = scratch();
+  const fs::path out = d / "eight.repaired.ply", json = d / "eight.repair.json";
+  fs::remove(out);
+  CliRun r = run("repair " + data("bad/cfwen__eight.hole.off") + " -o " + out.string() +
+                 " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("holes_filled 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("genus 2"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["repair"]["holes_filled"], 1);
+  EXPECT_EQ(j["output"]["genus"], 2);
+  EXPECT_TRUE(j["repair"]["changed"].get<bool>());
+  r = run("loops -q " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  // The loops report of --repair says what changed; its surface is the one written.
+  const fs::path surf = d / "eight.surface.off", report = d / "eight.loops.json";
+  r = run("loops -q --repair " + data("bad/cfwen__eight.hole.off") + " --write-surface " +
+          surf.string() + " --json " + report.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto k = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(k["repair"]["hole_faces_added"], j["repair"]["hole_faces_added"]);
+  EXPECT_EQ(k["genus"], 2);
+  EXPECT_TRUE(fs::exists(surf));
+  // --write-surface of a mesh means the repaired one.
+  r = run("loops -q " + data("good/cfwen__eight.off") + " --write-surface " + surf.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  // Every subcommand that reads a mesh takes --repair.
+  for (const std::string sub : {"classify", "features", "simplify", "render", "view"}) {
+    r = run(sub + " --help");
+    EXPECT_NE(r.out.find("--repair"), std::string::npos) << sub;
+    EXPECT_NE(r.out.find("--max-hole-edges"), std::string::npos) << sub;
+  }
+  const fs::path simplified = d / "eight.simplified.off";
+  r = run("simplify -q --repair --genus0 " + data("bad/cfwen__eight.hole.off") + " -o " + simplified.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 2 -> 0"), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// Many components (issue 18): genus-0 components in one line, totals first, and filters.
+TEST(Cli, SummaryCollapsesGenusZeroComponentsAndFilters) {
+  CliRun r = run("loops -q " + data("tricky/vhacd__octopus.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\n  4 components of genus 0 (33872 triangles): no loops\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("component 0"), std::string::npos) << r.out;
+  r = run("loops -q " + data("good/cgal551__knot2.off"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const size_t total = r.out.find("  total: 2 handle + 2 tunnel loops on 2 components");
+  EXPECT_NE(total, std::string::npos) << r.out;
+  EXPECT_LT(total, r.out.find("component 0: genus 1")) << "totals first: " << r.out;
+  // Filters: both components have 5760 triangles.
+  const fs::path json = scratch() / "knot2.filtered.json";
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-faces 5761 --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 components (11520 triangles) not shown: fewer than 5761 triangles"),
+            std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["components"].empty());
+  EXPECT_TRUE(j["loops"].empty());
+  EXPECT_EQ(j["reported"]["components_left_out"], 2);
+  EXPECT_EQ(j["genus"], 2) << "the totals count every component";
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-genus 2");
+  EXPECT_NE(r.out.find("not shown: genus under 2"), std::string::npos) << r.out;
+  r = run("loops -q " + data("good/cgal551__knot2.off") + " --min-genus 1 --min-faces 100");
+  EXPECT_NE(r.out.find("component 1: genus 1"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not shown"), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// simplify's limits and --prefer (issue 18): a run cut short writes the surface of its last
+// completed round and says partial; --prefer fill closes the casting's bolt holes.
+TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
+  const fs::path d = scratch();
+  const fs::path out = d / "fixed_top.partial.off", json = d / "fixed_top.partial.json";
+  CliRun r = run("simplify -q --genus0 --max-rounds 1 " + data("good/trimesh__fixed_top.ply") +
+                 " -o " + out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["partial"].get<bool>());  // its --genus0 takes 2 rounds
+  EXPECT_EQ(j["partial_reason"], "--max-rounds 1 reached");
+  EXPECT_GT(j["output"]["genus"][0].get<int>(), 0);
+  EXPECT_NE(r.out.find("partial: --max-rounds 1 reached"), std::string::npos) << r.out;
+  r = run("loops -q " + out.string());  // what was written is a valid surface
+  EXPECT_EQ(r.code, 0) << r.err;
+
+  r = run("simplify -q --genus0 --time-limit 0.001 " + data("good/trimesh__fixed_top.ply") +
+          " -o " + out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["partial"].get<bool>());
+  EXPECT_NE(j["partial_reason"].get<std::string>().find("--time-limit 0.001 s reached"),
+            std::string::npos) << j["partial_reason"];
+  EXPECT_EQ(run("loops -q " + out.string()).code, 0);
+
+  for (const std::string prefer : {"cheaper", "fill", "cut"}) {
+    r = run("simplify -q --genus0 --prefer " + prefer + " " + data("good/vhacd__casting.off") +
+            " -o " + (d / "casting.off").string() + " --json " + json.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    j = nlohmann::json::parse(slurp(json));
+    int cuts = 0, fills = 0;
+    for (const auto& removal : j["removed"]) (removal["operation"] == "cut" ? cuts : fills)++;
+    EXPECT_EQ(cuts + fills, 9) << prefer;
+    if (prefer == "fill") {
+      EXPECT_EQ(fills, 9) << "the bolt holes are filled";
+    } else if (prefer == "cut") {
+      EXPECT_GE(cuts, 8);
+    } else {
+      EXPECT_GT(cuts, 0) << "the slits beside the bolt holes are shorter";
+    }
+  }
+  EXPECT_EQ(run("simplify -q --genus0 --prefer both " + data("good/vhacd__casting.off") + " -o " +
+                (d / "casting.off").string()).code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// Volumes everywhere (issue 18): every subcommand that reads a mesh takes a volume with --iso
+// (the option group of `loops`). A solid torus as headerless raw voxels, genus 1.
+TEST(Cli, EverySubcommandReadsVolumes) {
+  const fs::path d = scratch();
+  const fs::path raw = d / "torus.raw";
+  {
+    std::ofstream f(raw, std::ios::binary);
+    for (int z = 0; z < 12; ++z)
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+          const double r = std::hypot(x - 15.5, y - 15.5), h = z - 5.5;
+          f.put(std::hypot(r - 9, h) < 4 ? char(200) : char(0));
+        }
+  }
+  const std::string vol = raw.string() + " --dims 32 32 12 --type uint8 --iso 100";
+  const fs::path out = d / "torus.genus0.off", json = d / "torus.loops.json";
+  CliRun r = run("simplify -q --genus0 " + vol + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 1 -> 0"), std::string::npos) << r.out;
+  r = run("loops -q " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("genus 0"), std::string::npos) << r.out;
+  r = run("loops -q " + vol + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("classify -q " + vol + " " + json.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("loop 0: handle"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("loop 1: tunnel"), std::string::npos) << r.out;
+  r = run("features -q " + vol + " -o " + (d / "torus.features.ply").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run("view " + vol + " -o " + (d / "torus.html").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  // Volume options with a mesh, and a volume without --iso: usage errors.
+  EXPECT_EQ(run("features -q " + data("good/cfwen__eight.off") + " --iso 1 -o " +
+                (d / "x.ply").string()).code, 2);
+  EXPECT_EQ(run("simplify -q --genus0 " + raw.string() + " --dims 32 32 12 --type uint8 -o " +
+                out.string()).code, 2);
 }
 
 }  // namespace

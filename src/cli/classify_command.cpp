@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "cli/dls_classify.hpp"
@@ -29,6 +30,8 @@ struct ClassifyArgs {
   std::string engine = "exact";
   bool quiet = false;
   int threads = htloops::ClassifyOptions{}.threads;
+  cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 std::vector<std::vector<htloops::Index>> read_loops(const std::string& path) {
@@ -76,7 +79,8 @@ int run_classify(const ClassifyArgs& a) {
   using namespace htloops;
   check_output_paths({{"MESH", a.mesh}, {"LOOPS", a.loops}}, {{"--json", a.json}});
   const std::vector<std::vector<Index>> loops = read_loops(a.loops);
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) cli_messages::warning(w);
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
   std::function<void(const std::string&)> progress;
@@ -89,8 +93,9 @@ int run_classify(const ClassifyArgs& a) {
   } catch (const Error& e) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
-  const nlohmann::json out =
+  nlohmann::json out =
       classify_json(a.mesh, a.engine == "exact" ? std::string("hantun") : a.engine, classes, loops);
+  if (loaded.repair) out["repair"] = repair_json(loaded.repair, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < classes.size(); ++i) {
     const LoopClass& c = classes[i];
@@ -112,7 +117,7 @@ Command add_classify_command(CLI::App& app) {
   auto args = std::make_shared<ClassifyArgs>();
   CLI::App* sub = app.add_subcommand(
       "classify", "label each given loop handle, tunnel or neither (exact, over Z/2)");
-  sub->add_option("MESH", args->mesh, "the closed triangle mesh the loops lie on")->required();
+  sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
   sub->add_option("LOOPS", args->loops,
                   "JSON with {\"loops\": [{\"vertices\": [...]}, ...]} (input vertex ids)")
       ->required();
@@ -128,5 +133,7 @@ Command add_classify_command(CLI::App& app) {
   sub->add_flag("-q,--quiet", args->quiet,
                 "no progress on stderr; warnings are printed at the end, and only when the run "
                 "succeeds (a failed run prints one line, its error)");
+  cli_options::add_repair_options(sub, args->repair);
+  cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_classify(*args); }};
 }

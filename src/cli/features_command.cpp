@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/features.hpp"
@@ -27,6 +28,8 @@ struct FeaturesArgs {
   std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
   int threads = htloops::LoopsOptions{}.threads;
   bool quiet = false;
+  cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_features(const FeaturesArgs& a) {
@@ -37,7 +40,8 @@ int run_features(const FeaturesArgs& a) {
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}},
                      {{"-o", a.output}, {"--json", a.json}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) cli_messages::warning(w);
   LoopSet loops;
   if (!a.report.empty()) {
@@ -88,8 +92,9 @@ int run_features(const FeaturesArgs& a) {
   write_file_atomically(a.output, encode_mesh(surface.mesh, ext, &attributes));
 
   const std::vector<Loop> all = loops.all_loops();
-  const nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
-                                              a.ratio, features, all);
+  nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
+                                        a.ratio, features, all);
+  if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];
@@ -108,7 +113,7 @@ Command add_features_command(CLI::App& app) {
   auto args = std::make_shared<FeaturesArgs>();
   CLI::App* sub = app.add_subcommand(
       "features", "mark the surface region around each handle and tunnel loop");
-  sub->add_option("MESH", args->mesh, "closed triangle mesh")->required();
+  sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
   sub->add_option("-o,--output", args->output,
                   "the mesh with per-face feature labels: .ply (face property 'feature', -1 = "
                   "none, face and vertex colours), .off .obj .stl (geometry only)")
@@ -125,5 +130,7 @@ Command add_features_command(CLI::App& app) {
   sub->add_flag("-q,--quiet", args->quiet,
                 "no progress on stderr; warnings are printed at the end, and only when the run "
                 "succeeds (a failed run prints one line, its error)");
+  cli_options::add_repair_options(sub, args->repair);
+  cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_features(*args); }};
 }

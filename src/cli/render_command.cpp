@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/input.hpp"
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/core/errors.hpp"
@@ -19,6 +20,8 @@ struct RenderArgs {
   std::string size = "1200x900", view = "auto", background = "white", loops = "all";
   double tube_pixels = 0;
   bool no_hidden = false;
+  cli_options::RepairArgs repair;
+  cli_options::VolumeArgs volume;
 };
 
 int run_render(const RenderArgs& a) {
@@ -33,7 +36,8 @@ int run_render(const RenderArgs& a) {
   options.show_hidden = !a.no_hidden;
   cli_options::require_extension(a.output, "render -o", {"png"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
-  const Surface surface = validate_surface(read_mesh(a.mesh), a.mesh);
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
+  const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) cli_messages::warning(w);
   Picture picture = a.report.empty() ? Picture{} : read_picture_report(a.report, surface);
   // Keeping one kind keeps the shades the loops have in the full picture.
@@ -52,7 +56,7 @@ Command add_render_command(CLI::App& app) {
   RenderArgs& ra = *args;
   CLI::App* render = app.add_subcommand(
       "render", "draw a PNG picture of the mesh with its handle (green) and tunnel (red) loops");
-  render->add_option("MESH", ra.mesh, "closed triangle mesh: .off .obj .ply .stl")->required();
+  render->add_option("MESH", ra.mesh, cli_options::kMeshOrVolume)->required();
   render->add_option("--report", ra.report,
                      "JSON report of `htloops loops --json` for this mesh: its loops, and its "
                      "\"features\" if any (docs/pictures.md)");
@@ -73,5 +77,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   render->add_flag("--no-hidden", ra.no_hidden,
                    "do not show the parts of loops hidden behind the surface");
+  cli_options::add_repair_options(render, args->repair);
+  cli_options::add_volume_options(render, args->volume);
   return {render, [args] { return run_render(*args); }};
 }
