@@ -342,6 +342,12 @@ DataLayout metaimage_layout(const std::string& path) {
         layout.file = path;
         layout.offset = static_cast<std::uint64_t>(at);
       } else {
+        // MetaIO reads a LIST's or a pattern's file names from the lines that follow and
+        // crashed on blank or binary ones (found by the fuzzer): one data file only.
+        if (to_lower(value).rfind("list", 0) == 0 || value.find('%') != std::string::npos)
+          throw Error(ErrorKind::Malformed,
+                      path + ": bad header: ElementDataFile = " + value +
+                          ": slices in several files are not read; join them into one data file");
         layout.file = data_file_path(path, value);
         if (layout.file.empty()) return {};
         if (header_size == -1) layout.at_end = true;
