@@ -255,7 +255,12 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
     for (const auto& [k, v] : g.seconds) cl.seconds["dls_" + k] = v;
     cl.volume_method = "dls: Voronoi of " + std::to_string(g.samples) + " samples (level " +
                        std::to_string(g.sample_level) + ")";
-    generate_loops_dls(surface, sc, g, cl);
+    try {
+      generate_loops_dls(surface, sc, g, cl);
+    } catch (const Error& e) {  // the linking numbers' refusal, named with its component
+      if (e.kind() != ErrorKind::NotGraphRetractable) throw;
+      throw Error(e.kind(), name + ": component " + std::to_string(sc.id) + ": " + e.what());
+    }
     cl.seconds["dls_total"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.components.push_back(std::move(cl));

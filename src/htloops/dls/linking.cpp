@@ -16,6 +16,13 @@
 namespace htloops::dls {
 namespace {
 
+// A knot lies off the surface in exact arithmetic, but it is built from rounded Voronoi
+// constructions: one that meets a loop (coordinates of very different magnitudes, say; found
+// by the fuzzer with a vertex at 1e300) is the DLS engine's refusal, not a bug.
+constexpr const char* kKnotMeetsLoop =
+    "a core-graph knot meets a loop (its rounded Voronoi constructions reach the surface); "
+    "use --engine linking or hantun";
+
 std::vector<KPoint> clean(const std::vector<Point>& in) {
   std::vector<KPoint> out;
   for (const Point& p : in) {
@@ -71,7 +78,7 @@ Hit crossing(const KPoint& a, const KPoint& b, const KPoint& c, const KPoint& p,
   if (o1 == CGAL::COPLANAR || o2 == CGAL::COPLANAR || o3 == CGAL::COPLANAR) {
     // Through the boundary of the triangle. Through bc means b meets a.
     if (o2 == CGAL::COPLANAR && CGAL::do_intersect(KSegment(b, c), KSegment(p, q)))
-      throw Error(ErrorKind::Internal, "linking number of two polylines that intersect");
+      throw Error(ErrorKind::NotGraphRetractable, kKnotMeetsLoop);
     return Hit::Degenerate;
   }
   return sq == CGAL::POSITIVE ? Hit::Plus : Hit::Minus;
@@ -336,7 +343,7 @@ bool sweep(const std::vector<std::vector<KPoint>>& A, const std::vector<std::vec
         // the projected orientation).
         const CGAL::Orientation o = CGAL::orientation(*segs[r].p, *segs[r].q, *segs[b].p, *segs[b].q);
         if (o == CGAL::COPLANAR)
-          throw Error(ErrorKind::Internal, "linking number of two polylines that intersect");
+          throw Error(ErrorKind::NotGraphRetractable, kKnotMeetsLoop);
         sum[segs[r].poly][segs[b].poly] += o == CGAL::POSITIVE ? 1 : -1;
       }
     }

@@ -515,13 +515,14 @@ void check_nifti_geometry(const std::string& path) {
     return x;
   };
   // A finite but huge entry (3.4e38) overflows the float SVD ITK orients the image with,
-  // which then never ends: entries are bounded by kMaxNiftiGeometry too (Malformed).
-  auto check = [&](const std::string& what, int at, bool in_svd = true) {
+  // which then never ends; a huge offset (the sform's translation) hangs ITK's reader too:
+  // every entry is bounded by kMaxNiftiGeometry (Malformed).
+  auto check = [&](const std::string& what, int at) {
     const double x = number(at);
     if (!std::isfinite(x))
       throw Error(ErrorKind::NonFinite, path + ": bad header: " + what + " is " +
                                             (std::isnan(x) ? "NaN" : "infinite"));
-    if (in_svd && std::abs(x) > kMaxNiftiGeometry) {
+    if (std::abs(x) > kMaxNiftiGeometry) {
       char text[64];
       std::snprintf(text, sizeof text, "%g, more than %g in magnitude", x, kMaxNiftiGeometry);
       throw Error(ErrorKind::Malformed, path + ": bad header: " + what + " is " + text);
@@ -531,10 +532,10 @@ void check_nifti_geometry(const std::string& path) {
     check(i == 0 ? "pixdim[0] (qfac)" : "the spacing", 76 + 4 * i);
   if (code(252) > 0) {
     for (int at = 256; at < 268; at += 4) check("the direction (qform quaternion)", at);
-    for (int at = 268; at < 280; at += 4) check("the origin (qform offset)", at, false);
+    for (int at = 268; at < 280; at += 4) check("the origin (qform offset)", at);
   }
   if (code(254) > 0)
-    for (int at = 280; at < 328; at += 4) check("the sform affine", at, (at - 280) % 16 != 12);
+    for (int at = 280; at < 328; at += 4) check("the sform affine", at);
 }
 
 void check_readable(const std::string& path) {
