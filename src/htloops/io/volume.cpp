@@ -264,6 +264,17 @@ bool parse_int(const std::string& s, long long& out) {
 
 constexpr int kMaxHeaderLines = 10000;
 
+// A header's data in several files (a LIST of names on the lines that follow, or a
+// printf-like pattern): ITK's NRRD and MetaImage readers crashed on malformed lists
+// (found by the fuzzer), and htloops reads one data file: Error(Malformed) naming the field.
+void refuse_data_file_list(const std::string& path, const std::string& field,
+                           const std::string& value) {
+  if (to_lower(value).rfind("list", 0) == 0 || value.find('%') != std::string::npos)
+    throw Error(ErrorKind::Malformed,
+                path + ": bad header: " + field + " " + value +
+                    ": slices in several files are not read; join them into one data file");
+}
+
 DataLayout nrrd_layout(const std::string& path) {
   DataLayout layout;
   std::ifstream f(path, std::ios::binary);
@@ -294,6 +305,7 @@ DataLayout nrrd_layout(const std::string& path) {
       else layout.encoding = DataLayout::Encoding::Other;
     } else if (key == "data file" || key == "datafile") {
       data_file = value;
+      refuse_data_file_list(path, "data file:", value);
       if (data_file_path(path, value).empty()) return {};
     } else if (key == "byte skip" || key == "byteskip") {
       if (!parse_int(value, byte_skip) || byte_skip < -1) return {};
@@ -342,12 +354,7 @@ DataLayout metaimage_layout(const std::string& path) {
         layout.file = path;
         layout.offset = static_cast<std::uint64_t>(at);
       } else {
-        // MetaIO reads a LIST's or a pattern's file names from the lines that follow and
-        // crashed on blank or binary ones (found by the fuzzer): one data file only.
-        if (to_lower(value).rfind("list", 0) == 0 || value.find('%') != std::string::npos)
-          throw Error(ErrorKind::Malformed,
-                      path + ": bad header: ElementDataFile = " + value +
-                          ": slices in several files are not read; join them into one data file");
+        refuse_data_file_list(path, "ElementDataFile =", value);
         layout.file = data_file_path(path, value);
         if (layout.file.empty()) return {};
         if (header_size == -1) layout.at_end = true;
