@@ -86,7 +86,9 @@ def test_bad_rows_carry_the_cli_error(mixed, tmp_path):
         assert row["status"] == "failed"
         assert row["error_kind"] == kind
         assert htloops.ERROR_KINDS[kind] == cli.code
-        assert "htloops: " + row["error_message"] + "\n" == cli.err
+        # the CLI's line, less its hint at the CLI's --repair option
+        assert "htloops: " + row["error_message"] + "\n" == cli.err.replace(
+            "; --repair may fix this\n", "\n")
         assert not (out / "run" / (name + ".json")).exists()
 
 

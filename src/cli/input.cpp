@@ -17,7 +17,9 @@ LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string&
     std::string line;
     for (const auto& [what, n] : report.counts())
       if (n != 0) line += (line.empty() ? "" : ", ") + what + " " + std::to_string(n);
-    cli_messages::progress("repair: " + name + ": " + (line.empty() ? std::string("no changes") : line));
+    // A warning, not progress: the mesh the loops refer to is not the file's (with -q it is
+    // printed when the run succeeds).
+    cli_messages::warning("repair: " + name + ": " + (line.empty() ? std::string("no changes") : line));
     if (report.holes_left_open > 0)
       validate.repair_hint = std::string("; --repair left ") + std::to_string(report.holes_left_open) +
                              " hole(s) open, the largest with " +
