@@ -369,7 +369,19 @@ DataLayout metaimage_layout(const std::string& path) {
 DataLayout data_layout(const std::string& path, const std::string& ext) {
   if (ext == "nrrd" || ext == "nhdr") return nrrd_layout(path);
   if (ext == "mha" || ext == "mhd") return metaimage_layout(path);
-  return {};
+  // NIfTI: a .nii holds its data after the 348-byte header (vox_offset >= 352); a .nii.gz
+  // is one gzip stream of both, so the whole file bounds the data by deflate's ratio (a
+  // header claiming 14 x 14 x 32767 voxels in a few hundred bytes ran out of memory; found
+  // by the fuzzer).
+  DataLayout layout;
+  if (ext == "nii") {
+    layout.file = path;
+    layout.offset = 348;
+  } else if (ext == "nii.gz") {
+    layout.file = path;
+    layout.encoding = DataLayout::Encoding::Deflate;
+  }
+  return layout;
 }
 
 // MetaIO reads NDims numbers for each array field: an NDims it cannot use (-1 is read as
