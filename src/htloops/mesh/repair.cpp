@@ -15,6 +15,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
+#include "htloops/mesh/edge_pairs.hpp"
 #include "htloops/util/union_find.hpp"
 
 namespace htloops {
@@ -198,119 +199,44 @@ void drop_small_components(TriangleMesh& m, Index min_faces, RepairReport& repor
   if (report.small_component_faces > 0) keep_triangles(m, keep);
 }
 
-struct HalfEdgeRecord {
-  Index a, b;  // a < b
-  Index tri;
-  int corner;  // the edge is (f[corner], f[corner + 1])
-  bool operator<(const HalfEdgeRecord& o) const {
-    return a != o.a ? a < o.a : (b != o.b ? b < o.b : tri < o.tri);
-  }
-};
-
 // The pairs of triangles across each edge on two faces: (t1, corner1, t2, corner2). Throws
 // for an edge on more than two faces; sets `boundary` when some edge is on one face.
-std::vector<std::array<Index, 4>> adjacent_pairs(const TriangleMesh& m, const std::string& name,
-                                                 bool& boundary) {
-  std::vector<HalfEdgeRecord> rec;
-  rec.reserve(3 * m.triangles.size());
-  for (Index t = 0; t < size_of(m.triangles); ++t)
-    for (int i = 0; i < 3; ++i) {
-      const Index a = m.triangles[t][i], b = m.triangles[t][(i + 1) % 3];
-      rec.push_back({std::min(a, b), std::max(a, b), t, i});
-    }
-  std::sort(rec.begin(), rec.end());
-  std::vector<std::array<Index, 4>> pairs;
-  Index nonmanifold = 0;
-  size_t first = 0;
-  boundary = false;
-  for (size_t i = 0; i < rec.size();) {
-    size_t j = i;
-    while (j < rec.size() && rec[j].a == rec[i].a && rec[j].b == rec[i].b) ++j;
-    if (j - i == 1) boundary = true;
-    else if (j - i == 2) pairs.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
-    else if (nonmanifold++ == 0) first = i;
-    i = j;
-  }
-  if (nonmanifold > 0)
+std::vector<mesh_detail::AdjacentPair> adjacent_pairs(const TriangleMesh& m,
+                                                      const std::string& name, bool& boundary) {
+  mesh_detail::EdgePairing p = mesh_detail::pair_edges(m.triangles, /*edge_ids=*/false);
+  if (p.nonmanifold_edges > 0)
     throw Error(ErrorKind::NonManifold,
-                name + ": mesh is not manifold: " + std::to_string(nonmanifold) +
+                name + ": mesh is not manifold: " + std::to_string(p.nonmanifold_edges) +
                     " edge(s) on more than two faces, first at vertices " +
-                    std::to_string(rec[first].a) + "-" + std::to_string(rec[first].b) +
-                    " (repair cannot split edges)");
-  return pairs;
+                    std::to_string(p.first_nonmanifold.a) + "-" +
+                    std::to_string(p.first_nonmanifold.b) + " (repair cannot split edges)");
+  boundary = p.boundary_edges > 0;
+  return std::move(p.adjacent);
 }
 
 // Orients every component (through edges on two faces) consistently, keeping the winding
 // of the majority of its faces. Throws NonOrientable.
-Index orient_components(TriangleMesh& m, const std::vector<std::array<Index, 4>>& pairs,
+Index orient_components(TriangleMesh& m, const std::vector<mesh_detail::AdjacentPair>& pairs,
                         const std::string& name) {
-  const Index nt = size_of(m.triangles);
-  std::vector<Index> begin(nt + 1, 0);
-  for (const auto& p : pairs) {
-    ++begin[p[0] + 1];
-    ++begin[p[2] + 1];
-  }
-  for (Index t = 0; t < nt; ++t) begin[t + 1] += begin[t];
-  std::vector<std::pair<Index, bool>> next(begin[nt]);  // neighbour, shared edge same way
-  {
-    std::vector<Index> fill(begin.begin(), begin.end() - 1);
-    for (const auto& p : pairs) {
-      const bool same = m.triangles[p[0]][p[1]] == m.triangles[p[2]][p[3]];
-      next[fill[p[0]]++] = {p[2], same};
-      next[fill[p[2]]++] = {p[0], same};
-    }
-  }
-  std::vector<int8_t> flip(nt, -1);
-  std::vector<Index> queue;
-  Index reoriented = 0;
-  for (Index seed = 0; seed < nt; ++seed) {
-    if (flip[seed] != -1) continue;
-    flip[seed] = 0;
-    queue.assign(1, seed);
-    Index flipped = 0;
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const Index t = queue[q];
-      flipped += flip[t];
-      for (Index k = begin[t]; k < begin[t + 1]; ++k) {
-        const auto [u, same] = next[k];
-        const int8_t want = static_cast<int8_t>(flip[t] ^ (same ? 1 : 0));
-        if (flip[u] == -1) {
-          flip[u] = want;
-          queue.push_back(u);
-        } else if (flip[u] != want) {
-          throw Error(ErrorKind::NonOrientable,
-                      name + ": surface is not orientable: no consistent winding exists for "
-                             "the component containing face " +
-                          std::to_string(m.source_face[seed]) + " (repair cannot orient it)");
-        }
-      }
-    }
-    const bool invert = 2 * flipped > static_cast<Index>(queue.size());
-    for (const Index t : queue)
-      if ((flip[t] != 0) != invert) {
-        std::swap(m.triangles[t][1], m.triangles[t][2]);
-        ++reoriented;
-      }
-  }
-  return reoriented;
+  const mesh_detail::Orientation o = mesh_detail::orient_components(m.triangles, pairs);
+  if (o.conflict_seed >= 0)
+    throw Error(ErrorKind::NonOrientable,
+                name + ": surface is not orientable: no consistent winding exists for "
+                       "the component containing face " +
+                    std::to_string(m.source_face[o.conflict_seed]) +
+                    " (repair cannot orient it)");
+  for (Index t = 0; t < size_of(m.triangles); ++t)
+    if (o.rewind[t]) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  return o.rewound;
 }
 
 // Gives each fan of a pinched vertex but the first its own copy of the vertex (what
 // CGAL's duplicate_non_manifold_vertices does on a halfedge mesh, which a soup with
 // pinched vertices cannot be built into). The soup is oriented, so `pairs` still holds.
-void split_pinched_vertices(TriangleMesh& m, const std::vector<std::array<Index, 4>>& pairs,
+void split_pinched_vertices(TriangleMesh& m, const std::vector<mesh_detail::AdjacentPair>& pairs,
                             RepairReport& report) {
   const Index nt = size_of(m.triangles);
-  UnionFind corners(3 * nt);
-  for (const auto& p : pairs) {
-    const Triangle& f1 = m.triangles[p[0]];
-    const Triangle& f2 = m.triangles[p[2]];
-    for (int k = 0; k < 2; ++k) {
-      const Index v = f1[(p[1] + k) % 3];
-      const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
-      corners.unite(3 * p[0] + (p[1] + k) % 3, 3 * p[2] + c2);
-    }
-  }
+  UnionFind corners = mesh_detail::fan_corners(m.triangles, pairs);
   std::vector<Index> first_fan(m.vertices.size(), -1);
   std::unordered_map<Index, Index> copy_of_fan;  // fan root -> its new vertex
   std::vector<char> counted(m.vertices.size(), 0);
@@ -491,7 +417,7 @@ RepairReport repair_mesh(TriangleMesh& m, const RepairOptions& options, const st
                     std::to_string(report.duplicate_faces) + " duplicates, " +
                     std::to_string(report.small_component_faces) + " in small components)");
   bool boundary = false;
-  std::vector<std::array<Index, 4>> pairs = adjacent_pairs(m, name, boundary);
+  std::vector<mesh_detail::AdjacentPair> pairs = adjacent_pairs(m, name, boundary);
   report.reoriented_faces = orient_components(m, pairs, name);
   pairs = adjacent_pairs(m, name, boundary);  // the corners moved with the re-winding
   split_pinched_vertices(m, pairs, report);

@@ -7,6 +7,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
+#include "htloops/mesh/edge_pairs.hpp"
 #include "htloops/util/union_find.hpp"
 
 namespace htloops {
@@ -67,88 +68,39 @@ void check_duplicate_faces(const TriangleMesh& m, const std::string& name) {
   }
 }
 
-struct HalfEdgeRecord {
-  Index a, b;    // a < b
-  Index tri;
-  int8_t corner;  // the edge is (f[corner], f[corner+1])
-  bool operator<(const HalfEdgeRecord& o) const {
-    return a != o.a ? a < o.a : (b != o.b ? b < o.b : tri < o.tri);
-  }
-};
-
 // The unique edges of `mesh` and the triangles on each into s.edges and s.triangle_edges;
 // Error(NonManifold) for an edge on more than two faces, Error(Boundary) for one on a single
 // face. Returns the pairs of triangles across each edge: (t1, corner1, t2, corner2).
-std::vector<std::array<Index, 4>> build_edges(const TriangleMesh& mesh, const std::string& name,
-                                              Surface& s) {
-  const Index nt = static_cast<Index>(mesh.triangles.size());
-  std::vector<HalfEdgeRecord> rec;
-  rec.reserve(3 * static_cast<size_t>(nt));
-  for (Index t = 0; t < nt; ++t)
-    for (int8_t i = 0; i < 3; ++i) {
-      Index a = mesh.triangles[t][i], b = mesh.triangles[t][(i + 1) % 3];
-      rec.push_back({std::min(a, b), std::max(a, b), t, i});
-    }
-  std::sort(rec.begin(), rec.end());
-  s.triangle_edges.assign(nt, {-1, -1, -1});
-  std::vector<std::array<Index, 4>> adjacent;
-  adjacent.reserve(rec.size() / 2);
-  Index boundary = 0, nonmanifold = 0;
-  size_t first_boundary = 0, first_nonmanifold = 0;
-  for (size_t i = 0; i < rec.size();) {
-    size_t j = i;
-    while (j < rec.size() && rec[j].a == rec[i].a && rec[j].b == rec[i].b) ++j;
-    const Index e = static_cast<Index>(s.edges.size());
-    s.edges.push_back({rec[i].a, rec[i].b});
-    for (size_t k = i; k < j; ++k) s.triangle_edges[rec[k].tri][rec[k].corner] = e;
-    if (j - i == 1) {
-      if (boundary++ == 0) first_boundary = i;
-    } else if (j - i > 2) {
-      if (nonmanifold++ == 0) first_nonmanifold = i;
-    } else {
-      adjacent.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
-    }
-    i = j;
-  }
-  if (nonmanifold > 0) {
-    const HalfEdgeRecord& r = rec[first_nonmanifold];
-    size_t count = 0;
-    while (first_nonmanifold + count < rec.size() && rec[first_nonmanifold + count].a == r.a &&
-           rec[first_nonmanifold + count].b == r.b)
-      ++count;
+std::vector<mesh_detail::AdjacentPair> build_edges(const TriangleMesh& mesh,
+                                                   const std::string& name, Surface& s) {
+  mesh_detail::EdgePairing p = mesh_detail::pair_edges(mesh.triangles, /*edge_ids=*/true);
+  s.edges = std::move(p.edges);
+  s.triangle_edges = std::move(p.triangle_edges);
+  if (p.nonmanifold_edges > 0) {
+    const mesh_detail::HalfEdgeRecord& r = p.first_nonmanifold;
     fail(ErrorKind::NonManifold, name,
-         "mesh is not manifold: " + std::to_string(nonmanifold) +
+         "mesh is not manifold: " + std::to_string(p.nonmanifold_edges) +
              " edge(s) on more than two faces, first at vertices " + std::to_string(r.a) + "-" +
-             std::to_string(r.b) + " (" + std::to_string(count) + " faces, among them " +
-             where_face(mesh, r.tri) + ")");
+             std::to_string(r.b) + " (" + std::to_string(p.first_nonmanifold_faces) +
+             " faces, among them " + where_face(mesh, r.tri) + ")");
   }
-  if (boundary > 0) {
-    const HalfEdgeRecord& r = rec[first_boundary];
+  if (p.boundary_edges > 0) {
+    const mesh_detail::HalfEdgeRecord& r = p.first_boundary;
     fail(ErrorKind::Boundary, name,
-         "mesh is not closed: " + std::to_string(boundary) +
+         "mesh is not closed: " + std::to_string(p.boundary_edges) +
              " boundary edge(s), first at vertices " + std::to_string(r.a) + "-" +
              std::to_string(r.b) + " of " + where_face(mesh, r.tri));
   }
-
-  return adjacent;
+  return std::move(p.adjacent);
 }
 
 // Pinched vertices: the corners around a vertex must form a single fan (Error(NonManifold)).
 // Counts the vertices on no face into s.unreferenced_vertices.
-void check_fans(const TriangleMesh& mesh, const std::vector<std::array<Index, 4>>& adjacent,
+void check_fans(const TriangleMesh& mesh, const std::vector<mesh_detail::AdjacentPair>& adjacent,
                 const std::string& name, Surface& s) {
   const Index nt = static_cast<Index>(mesh.triangles.size());
   const Index nv = static_cast<Index>(mesh.vertices.size());
-  UnionFind corners(3 * nt);
-  for (const auto& adj : adjacent) {
-    const Triangle& f1 = mesh.triangles[adj[0]];
-    const Triangle& f2 = mesh.triangles[adj[2]];
-    for (int k = 0; k < 2; ++k) {  // both endpoints of the shared edge
-      const Index v = f1[(adj[1] + k) % 3];
-      const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
-      corners.unite(3 * adj[0] + (adj[1] + k) % 3, 3 * adj[2] + c2);
-    }
-  }
+  UnionFind corners = mesh_detail::fan_corners(mesh.triangles, adjacent);
   std::vector<Index> fan_of_vertex(nv, -1);
   for (Index t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
@@ -171,86 +123,27 @@ void check_fans(const TriangleMesh& mesh, const std::vector<std::array<Index, 4>
 // majority's in each component, the other faces re-wound (Error(NonOrientable) if none
 // exists). Fills s.component_of_triangle (numbered in the order found) and returns each
 // component's triangles.
-std::vector<std::vector<Index>> orient_components(TriangleMesh& mesh,
-                                                  const std::vector<std::array<Index, 4>>& adjacent,
-                                                  const std::string& name, Surface& s) {
-  const Index nt = static_cast<Index>(mesh.triangles.size());
-  std::vector<Index> adj_begin(nt + 1, 0);
-  for (const auto& adj : adjacent) {
-    ++adj_begin[adj[0] + 1];
-    ++adj_begin[adj[2] + 1];
-  }
-  for (Index t = 0; t < nt; ++t) adj_begin[t + 1] += adj_begin[t];
-  // neighbour triangle and whether the shared edge runs the same way in both (=> flip).
-  std::vector<std::pair<Index, bool>> adj_list(adj_begin[nt]);
-  Index inconsistent_edges = 0;
-  {
-    std::vector<Index> fill(adj_begin.begin(), adj_begin.end() - 1);
-    for (const auto& adj : adjacent) {
-      const Triangle& f1 = mesh.triangles[adj[0]];
-      const Triangle& f2 = mesh.triangles[adj[2]];
-      const bool same_direction = f1[adj[1]] == f2[adj[3]];
-      inconsistent_edges += same_direction ? 1 : 0;
-      adj_list[fill[adj[0]]++] = {adj[2], same_direction};
-      adj_list[fill[adj[2]]++] = {adj[0], same_direction};
-    }
-  }
-
-  s.component_of_triangle.assign(nt, -1);
-  std::vector<int8_t> flip(nt, 0);
-  std::vector<Index> queue;
-  std::vector<std::vector<Index>> comp_tris;
-  for (Index seed = 0; seed < nt; ++seed) {
-    if (s.component_of_triangle[seed] != -1) continue;
-    const Index c = static_cast<Index>(comp_tris.size());
-    comp_tris.emplace_back();
-    queue.assign(1, seed);
-    s.component_of_triangle[seed] = c;
-    for (size_t qi = 0; qi < queue.size(); ++qi) {
-      const Index t = queue[qi];
-      comp_tris[c].push_back(t);
-      for (Index k = adj_begin[t]; k < adj_begin[t + 1]; ++k) {
-        const auto [u, same] = adj_list[k];
-        const int8_t want = static_cast<int8_t>(flip[t] ^ (same ? 1 : 0));
-        if (s.component_of_triangle[u] == -1) {
-          s.component_of_triangle[u] = c;
-          flip[u] = want;
-          queue.push_back(u);
-        } else if (flip[u] != want) {
-          fail(ErrorKind::NonOrientable, name,
-               "surface is not orientable: no consistent winding exists for the component "
-               "containing " + where_face(mesh, seed) + " (conflict between " +
-                   where_face(mesh, t) + " and " + where_face(mesh, u) + ")");
-        }
-      }
-    }
-  }
-
-  // Keep the winding of the majority of each component; re-wind the others.
-  for (auto& tris : comp_tris) {
-    Index flipped = 0;
-    for (Index t : tris) flipped += flip[t];
-    const bool invert = 2 * flipped > static_cast<Index>(tris.size());
-    Index changed = 0;
-    for (Index t : tris) {
-      if ((flip[t] != 0) != invert) {
-        reverse_winding(mesh.triangles[t], s.triangle_edges[t]);
-        ++changed;
-      }
-    }
-    if (changed > 0) {
-      s.reoriented_triangles += changed;
-    }
-  }
+std::vector<std::vector<Index>> orient_components(
+    TriangleMesh& mesh, const std::vector<mesh_detail::AdjacentPair>& adjacent,
+    const std::string& name, Surface& s) {
+  mesh_detail::Orientation o = mesh_detail::orient_components(mesh.triangles, adjacent);
+  if (o.conflict_seed >= 0)
+    fail(ErrorKind::NonOrientable, name,
+         "surface is not orientable: no consistent winding exists for the component "
+         "containing " + where_face(mesh, o.conflict_seed) + " (conflict between " +
+             where_face(mesh, o.conflict_a) + " and " + where_face(mesh, o.conflict_b) + ")");
+  s.component_of_triangle = std::move(o.component_of_triangle);
+  for (Index t = 0; t < static_cast<Index>(mesh.triangles.size()); ++t)
+    if (o.rewind[t]) reverse_winding(mesh.triangles[t], s.triangle_edges[t]);
+  s.reoriented_triangles += o.rewound;
   if (s.reoriented_triangles > 0) {
     s.warnings.push_back(name + ": faces are wound inconsistently (" +
-                         std::to_string(inconsistent_edges) +
+                         std::to_string(o.inconsistent_edges) +
                          " edges join faces of opposite winding); re-wound " +
                          std::to_string(s.reoriented_triangles) +
                          " face(s) to orient every component consistently");
   }
-
-  return comp_tris;
+  return std::move(o.components);
 }
 
 // Vertices at identical positions (Error(CoincidentVertices)), which no volume complex can
@@ -387,7 +280,7 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
   repairable(ErrorKind::DegenerateFaces, [&] { check_duplicate_faces(mesh, name); });
   std::vector<std::vector<Index>> comp_tris;
   {
-    const std::vector<std::array<Index, 4>> adjacent =  // (edges on three faces: not fixable)
+    const std::vector<mesh_detail::AdjacentPair> adjacent =  // (edges on three faces: not fixable)
         repairable(ErrorKind::Boundary, [&] { return build_edges(mesh, name, s); });
     repairable(ErrorKind::NonManifold, [&] { check_fans(mesh, adjacent, name, s); });  // pinched
     comp_tris = orient_components(mesh, adjacent, name, s);

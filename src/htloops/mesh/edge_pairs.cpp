@@ -1,0 +1,123 @@
+#include "htloops/mesh/edge_pairs.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace htloops::mesh_detail {
+
+EdgePairing pair_edges(const std::vector<Triangle>& triangles, bool edge_ids) {
+  const Index nt = static_cast<Index>(triangles.size());
+  std::vector<HalfEdgeRecord> rec;
+  rec.reserve(3 * static_cast<size_t>(nt));
+  for (Index t = 0; t < nt; ++t)
+    for (std::int8_t i = 0; i < 3; ++i) {
+      const Index a = triangles[t][i], b = triangles[t][(i + 1) % 3];
+      rec.push_back({std::min(a, b), std::max(a, b), t, i});
+    }
+  std::sort(rec.begin(), rec.end());
+  EdgePairing p;
+  if (edge_ids) p.triangle_edges.assign(nt, {-1, -1, -1});
+  p.adjacent.reserve(rec.size() / 2);
+  for (size_t i = 0; i < rec.size();) {
+    size_t j = i;
+    while (j < rec.size() && rec[j].a == rec[i].a && rec[j].b == rec[i].b) ++j;
+    if (edge_ids) {
+      const Index e = static_cast<Index>(p.edges.size());
+      p.edges.push_back({rec[i].a, rec[i].b});
+      for (size_t k = i; k < j; ++k) p.triangle_edges[rec[k].tri][rec[k].corner] = e;
+    }
+    if (j - i == 1) {
+      if (p.boundary_edges++ == 0) p.first_boundary = rec[i];
+    } else if (j - i > 2) {
+      if (p.nonmanifold_edges++ == 0) {
+        p.first_nonmanifold = rec[i];
+        p.first_nonmanifold_faces = static_cast<Index>(j - i);
+      }
+    } else {
+      p.adjacent.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
+    }
+    i = j;
+  }
+  return p;
+}
+
+UnionFind fan_corners(const std::vector<Triangle>& triangles,
+                      const std::vector<AdjacentPair>& adjacent) {
+  UnionFind corners(3 * static_cast<Index>(triangles.size()));
+  for (const AdjacentPair& p : adjacent) {
+    const Triangle& f1 = triangles[p[0]];
+    const Triangle& f2 = triangles[p[2]];
+    for (int k = 0; k < 2; ++k) {  // both endpoints of the shared edge
+      const Index v = f1[(p[1] + k) % 3];
+      const int c2 = f2[0] == v ? 0 : (f2[1] == v ? 1 : 2);
+      corners.unite(3 * p[0] + (p[1] + k) % 3, 3 * p[2] + c2);
+    }
+  }
+  return corners;
+}
+
+Orientation orient_components(const std::vector<Triangle>& triangles,
+                              const std::vector<AdjacentPair>& adjacent) {
+  const Index nt = static_cast<Index>(triangles.size());
+  Orientation o;
+  std::vector<Index> begin(nt + 1, 0);
+  for (const AdjacentPair& p : adjacent) {
+    ++begin[p[0] + 1];
+    ++begin[p[2] + 1];
+  }
+  for (Index t = 0; t < nt; ++t) begin[t + 1] += begin[t];
+  // Neighbour triangle and whether the shared edge runs the same way in both (=> flip).
+  std::vector<std::pair<Index, bool>> next(begin[nt]);
+  {
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (const AdjacentPair& p : adjacent) {
+      const bool same = triangles[p[0]][p[1]] == triangles[p[2]][p[3]];
+      o.inconsistent_edges += same ? 1 : 0;
+      next[fill[p[0]]++] = {p[2], same};
+      next[fill[p[2]]++] = {p[0], same};
+    }
+  }
+
+  o.component_of_triangle.assign(nt, -1);
+  std::vector<std::int8_t> flip(nt, 0);
+  for (Index seed = 0; seed < nt; ++seed) {
+    if (o.component_of_triangle[seed] != -1) continue;
+    const Index c = static_cast<Index>(o.components.size());
+    o.components.emplace_back(1, seed);
+    std::vector<Index>& queue = o.components.back();
+    o.component_of_triangle[seed] = c;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const Index t = queue[q];
+      for (Index k = begin[t]; k < begin[t + 1]; ++k) {
+        const auto [u, same] = next[k];
+        const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (same ? 1 : 0));
+        if (o.component_of_triangle[u] == -1) {
+          o.component_of_triangle[u] = c;
+          flip[u] = want;
+          queue.push_back(u);
+        } else if (flip[u] != want) {
+          o.conflict_seed = seed;
+          o.conflict_a = t;
+          o.conflict_b = u;
+          return o;
+        }
+      }
+    }
+  }
+
+  // Keep the winding of the majority of each component; re-wind the others.
+  o.rewind.assign(nt, 0);
+  for (const std::vector<Index>& tris : o.components) {
+    Index flipped = 0;
+    for (const Index t : tris) flipped += flip[t];
+    const bool invert = 2 * flipped > static_cast<Index>(tris.size());
+    for (const Index t : tris)
+      if ((flip[t] != 0) != invert) {
+        o.rewind[t] = 1;
+        ++o.rewound;
+      }
+  }
+  return o;
+}
+
+}  // namespace htloops::mesh_detail
