@@ -70,31 +70,41 @@ def is_disk(faces, region):
     return len(vs) - len(es) + len(region) == 1
 
 
+def disk_centre(faces):
+    """The first vertex, from the middle of the face list on, whose 2-ring is a disk."""
+    for i in list(range(len(faces) // 2, len(faces))) + list(range(len(faces) // 2)):
+        if is_disk(faces, ring_faces(faces, faces[i][0], 2)):
+            return faces[i][0]
+    return faces[len(faces) // 2][0]
+
+
+def split_seam(verts, faces, centre):
+    """Gives the faces on the 2-ring of `centre` their own copies of the vertices on its rim
+    (in place); returns the indices of those faces."""
+    inner = set(ring_faces(faces, centre, 2))
+    inner_vertices = {v for i in inner for v in faces[i]}
+    outer_vertices = {v for i, t in enumerate(faces) if i not in inner for v in t}
+    rim = sorted(inner_vertices & outer_vertices)
+    copy = {}
+    for v in rim:
+        copy[v] = len(verts)
+        verts.append(list(verts[v]))
+    for i in inner:
+        faces[i] = [copy.get(v, v) for v in faces[i]]
+    return inner
+
+
 def main():
     case, src, dst = sys.argv[1:4]
     verts, faces = read_off(src)
-    # The first centre from the middle of the face list whose 2-ring is a disk.
-    centre = faces[len(faces) // 2][0]
-    for i in list(range(len(faces) // 2, len(faces))) + list(range(len(faces) // 2)):
-        if is_disk(faces, ring_faces(faces, faces[i][0], 2)):
-            centre = faces[i][0]
-            break
+    centre = disk_centre(faces)
     if case == 'deleted-face':
         del faces[len(faces) // 2]
     elif case == 'deleted-ring':
         gone = set(ring_faces(faces, centre, 2))
         faces = [t for i, t in enumerate(faces) if i not in gone]
     elif case == 'seam':
-        inner = set(ring_faces(faces, centre, 2))
-        inner_vertices = {v for i in inner for v in faces[i]}
-        outer_vertices = {v for i, t in enumerate(faces) if i not in inner for v in t}
-        rim = sorted(inner_vertices & outer_vertices)
-        copy = {}
-        for v in rim:
-            copy[v] = len(verts)
-            verts.append(list(verts[v]))
-        for i in inner:
-            faces[i] = [copy.get(v, v) for v in faces[i]]
+        split_seam(verts, faces, centre)
         write_obj(dst, verts, faces)
         return
     elif case == 'duplicate-faces':
@@ -126,4 +136,5 @@ def main():
     write_off(dst, verts, faces)
 
 
-main()
+if __name__ == '__main__':
+    main()
