@@ -7,16 +7,39 @@ namespace htloops::mesh_detail {
 
 EdgePairing pair_edges(const std::vector<Triangle>& triangles, bool edge_ids) {
   const Index nt = static_cast<Index>(triangles.size());
-  std::vector<HalfEdgeRecord> rec;
-  rec.reserve(3 * static_cast<size_t>(nt));
-  for (Index t = 0; t < nt; ++t)
-    for (std::int8_t i = 0; i < 3; ++i) {
-      const Index a = triangles[t][i], b = triangles[t][(i + 1) % 3];
-      rec.push_back({std::min(a, b), std::max(a, b), t, i});
+  // The order of std::sort on (a, b, tri), in linear time but for high-valence vertices: a
+  // counting sort on a, then each a's few records by b (records are placed in tri order,
+  // and a stable sort keeps it).
+  Index nv = 0;
+  for (const Triangle& f : triangles)
+    for (const Index v : f) nv = std::max(nv, v + 1);
+  std::vector<Index> bucket(static_cast<size_t>(nv) + 1, 0);
+  for (const Triangle& f : triangles)
+    for (int i = 0; i < 3; ++i) ++bucket[std::min(f[i], f[(i + 1) % 3]) + 1];
+  for (Index v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<HalfEdgeRecord> rec(3 * static_cast<size_t>(nt));
+  {
+    std::vector<Index> fill(bucket.begin(), bucket.end() - 1);
+    for (Index t = 0; t < nt; ++t)
+      for (std::int8_t i = 0; i < 3; ++i) {
+        const Index a = triangles[t][i], b = triangles[t][(i + 1) % 3];
+        rec[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), t, i};
+      }
+  }
+  for (Index v = 0; v < nv; ++v) {
+    const auto first = rec.begin() + bucket[v], last = rec.begin() + bucket[v + 1];
+    if (last - first > 32) {
+      std::sort(first, last);
+      continue;
     }
-  std::sort(rec.begin(), rec.end());
+    for (auto it = first + (first != last ? 1 : 0); it < last; ++it)  // insertion sort on b
+      for (auto j = it; j > first && j->b < (j - 1)->b; --j) std::iter_swap(j, j - 1);
+  }
   EdgePairing p;
-  if (edge_ids) p.triangle_edges.assign(nt, {-1, -1, -1});
+  if (edge_ids) {
+    p.triangle_edges.assign(nt, {-1, -1, -1});
+    p.edges.reserve(rec.size() / 2);
+  }
   p.adjacent.reserve(rec.size() / 2);
   for (size_t i = 0; i < rec.size();) {
     size_t j = i;

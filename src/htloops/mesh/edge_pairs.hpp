@@ -39,7 +39,8 @@ struct EdgePairing {
   std::vector<std::array<Index, 3>> triangle_edges;
 };
 
-// Sorts the half-edge records of `triangles` and groups them by edge.
+// Sorts the half-edge records of `triangles` by (a, b, tri) and groups them by edge. Each
+// triangle's three vertices are distinct (both callers drop or refuse the others first).
 EdgePairing pair_edges(const std::vector<Triangle>& triangles, bool edge_ids);
 
 // Corners 3 t + i (vertex triangles[t][i]) joined across the edges of `adjacent`: a vertex

@@ -215,8 +215,9 @@ std::vector<mesh_detail::AdjacentPair> adjacent_pairs(const TriangleMesh& m,
 }
 
 // Orients every component (through edges on two faces) consistently, keeping the winding
-// of the majority of its faces. Throws NonOrientable.
-Index orient_components(TriangleMesh& m, const std::vector<mesh_detail::AdjacentPair>& pairs,
+// of the majority of its faces, and moves the corners of `pairs` with the re-winding (so
+// that they are what adjacent_pairs() would give now). Throws NonOrientable.
+Index orient_components(TriangleMesh& m, std::vector<mesh_detail::AdjacentPair>& pairs,
                         const std::string& name) {
   const mesh_detail::Orientation o = mesh_detail::orient_components(m.triangles, pairs);
   if (o.conflict_seed >= 0)
@@ -225,8 +226,14 @@ Index orient_components(TriangleMesh& m, const std::vector<mesh_detail::Adjacent
                        "the component containing face " +
                     std::to_string(m.source_face[o.conflict_seed]) +
                     " (repair cannot orient it)");
+  if (o.rewound == 0) return 0;
+  // (v0, v1, v2) becomes (v0, v2, v1): side 0 (v0v1) is now side 2, side 2 is side 0.
   for (Index t = 0; t < size_of(m.triangles); ++t)
     if (o.rewind[t]) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  for (mesh_detail::AdjacentPair& p : pairs) {
+    if (o.rewind[p[0]]) p[1] = 2 - p[1];
+    if (o.rewind[p[2]]) p[3] = 2 - p[3];
+  }
   return o.rewound;
 }
 
@@ -296,6 +303,9 @@ bool zero_area(const Point& a, const Point& b, const Point& c) {
 void repair_on_halfedge_mesh(TriangleMesh& m, const RepairOptions& options,
                              const std::string& name, RepairReport& report) {
   CgalMesh cm;
+  cm.reserve(static_cast<CgalMesh::size_type>(m.vertices.size()),
+             static_cast<CgalMesh::size_type>(3 * m.triangles.size() / 2 + 3),
+             static_cast<CgalMesh::size_type>(m.triangles.size()));
   std::vector<CgalMesh::Vertex_index> vertex(m.vertices.size());
   for (size_t v = 0; v < m.vertices.size(); ++v)
     vertex[v] = cm.add_vertex(Kernel::Point_3(m.vertices[v][0], m.vertices[v][1], m.vertices[v][2]));
@@ -356,6 +366,10 @@ void repair_on_halfedge_mesh(TriangleMesh& m, const RepairOptions& options,
   TriangleMesh out;
   out.format = m.format;
   out.welded_corners = m.welded_corners;
+  out.vertices.reserve(cm.number_of_vertices());
+  out.triangles.reserve(cm.number_of_faces());
+  out.source_face.reserve(cm.number_of_faces());
+  out.source_line.reserve(cm.number_of_faces());
   for (const CgalMesh::Vertex_index v : cm.vertices()) {
     new_id[v.idx()] = static_cast<Index>(out.vertices.size());
     const Kernel::Point_3& p = cm.point(v);
@@ -419,7 +433,6 @@ RepairReport repair_mesh(TriangleMesh& m, const RepairOptions& options, const st
   bool boundary = false;
   std::vector<mesh_detail::AdjacentPair> pairs = adjacent_pairs(m, name, boundary);
   report.reoriented_faces = orient_components(m, pairs, name);
-  pairs = adjacent_pairs(m, name, boundary);  // the corners moved with the re-winding
   split_pinched_vertices(m, pairs, report);
   bool degenerate = false;
   for (const Triangle& f : m.triangles)
