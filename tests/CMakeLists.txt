@@ -34,8 +34,8 @@ add_test(NAME referee.synthetic
 
 # Topology simplification, judged by the referee and by `tetgen -d` (tests/simplify_check.sh):
 # every mesh of data/good up to 100k faces (the skull has 100,002), --genus0 and --count 1.
-# Cheese (genus 133) needs loops from the surface alone in its last round (TetGen fails on
-# the surface made by the rounds before; see docs/design.md).
+# Cheese (genus 133) may need loops from the surface alone in its last rounds (see
+# docs/design.md, "Simplification at scale").
 set(SIMPLIFY_MESHES
   igltests__TinyTorus.obj cfwen__eight.off avax__Kitten.off trimesh__1002_tray_bottom.STL
   trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off cgal551__knot2.off
@@ -45,13 +45,13 @@ foreach(mesh ${SIMPLIFY_MESHES})
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
 endforeach()
-# The same with the linking engine's loops in every round.
+# The same with HanTun's loops in every round (the default is the linking engine's).
 foreach(mesh cfwen__eight.off trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off
              cgal551__turbine.off cgal551__cheese.off)
-  add_test(NAME simplify_linking.${mesh}
+  add_test(NAME simplify_hantun.${mesh}
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
-                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-linking-out both)
-  set_tests_properties(simplify_linking.${mesh} PROPERTIES ENVIRONMENT HTLOOPS_ENGINE=linking)
+                   ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-hantun-out both)
+  set_tests_properties(simplify_hantun.${mesh} PROPERTIES ENVIRONMENT HTLOOPS_ENGINE=hantun)
 endforeach()
 # --surface-loops: loops from the surface alone in every round (no TetGen), same checks.
 foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off

@@ -208,7 +208,7 @@ TEST(Api, ClassifyAndFeaturesAndSimplify) {
   EXPECT_EQ(s.genus_before[0], 2);
   EXPECT_EQ(s.genus_after[0], 0);
   EXPECT_EQ(compute_loops(s.mesh).loops.size(), 0u);
-  EXPECT_EQ(d.engine, "hantun");
+  EXPECT_EQ(d.engine, "linking");  // simplify's default, as loops'
 }
 
 }  // namespace

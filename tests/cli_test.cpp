@@ -978,11 +978,12 @@ namespace {
 TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
   const fs::path d = scratch();
   const fs::path out = d / "fixed_top.partial.off", json = d / "fixed_top.partial.json";
-  CliRun r = run("simplify -q --genus0 --max-rounds 1 " + data("good/trimesh__fixed_top.ply") +
-                 " -o " + out.string() + " --json " + json.string());
+  CliRun r = run("simplify -q --genus0 --engine hantun --max-rounds 1 " +
+                 data("good/trimesh__fixed_top.ply") + " -o " + out.string() + " --json " +
+                 json.string());
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(slurp(json));
-  EXPECT_TRUE(j["partial"].get<bool>());  // its --genus0 takes 2 rounds
+  EXPECT_TRUE(j["partial"].get<bool>());  // its --genus0 takes 2 rounds with HanTun's loops
   EXPECT_EQ(j["partial_reason"], "--max-rounds 1 reached");
   EXPECT_GT(j["output"]["genus"][0].get<int>(), 0);
   EXPECT_NE(r.out.find("partial: --max-rounds 1 reached"), std::string::npos) << r.out;

@@ -111,6 +111,7 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   const Surface s = validate_surface(
       testing::disjoint_union(testing::make_tetrahedron({-0.3, -0.3, -0.3}, 0.6), torus), "t");
   SimplifyOptions o;
+  o.loops.engine = Engine::Hantun;  // its tunnel loop runs along the inner equator
   o.handles = false;
   o.tunnels = true;
   const SimplifyResult res = simplify_topology(s, "t", o);
@@ -121,7 +122,8 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
   EXPECT_NE(res.refused[1].reason.find("tetrahedra"), std::string::npos) << res.refused[1].reason;
   EXPECT_EQ(res.genus_after, (std::vector<int>{0, 1}));
-  // Loops from the surface alone were tried last, and none could be filled either.
+  // Loops from the surface alone were tried too (before the volume method), and none could
+  // be filled either.
   ASSERT_EQ(res.notes.size(), 1u);
   EXPECT_NE(res.notes[0].find("surface alone"), std::string::npos) << res.notes[0];
   EXPECT_EQ(res.mesh.vertices, s.mesh.vertices);
@@ -174,6 +176,7 @@ TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
   // Here the handle's band leaves edges on four faces and the tunnel's works.
   const Surface s = validate_surface(testing::make_torus(64, 16, 2.0, 0.3), "torus");
   SimplifyOptions o;
+  o.loops.engine = Engine::Hantun;  // the bands below are those of HanTun's loops
   o.method = SimplifyMethod::Volume;
   o.genus0 = true;
   const SimplifyResult res = simplify_topology(s, "torus", o);

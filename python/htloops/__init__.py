@@ -157,7 +157,7 @@ def features(V, F, ratio=1.2, **options):
     return _lib.features(V, F, dict(options, ratio=ratio))
 
 
-def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="hantun", **options):
+def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="linking", **options):
     """Removes handles (cut) and tunnels (fill) by surgery along their loops.
 
     genus0: remove every one until each component is a sphere (the shorter loop of a
@@ -165,7 +165,7 @@ def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="hant
     loops up to this length (max_relative_length: as a fraction of the bounding-box
     diagonal). Also handles= / tunnels= (which kinds may go; both by default),
     method="surgery"|"volume", offset, surface_loops, volume_fallback, feature_ratio,
-    max_rounds, and the loops' options (engine: "hantun" by default, as the CLI's).
+    max_rounds, and the loops' options (engine: "linking" by default, as the CLI's).
     Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids and adds
     new ones after them) and the CLI's `simplify --json` report as a dict.
     """

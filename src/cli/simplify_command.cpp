@@ -23,7 +23,7 @@
 namespace {
 
 struct SimplifyArgs {
-  std::string mesh, output, json, method = "surgery", engine = "hantun";
+  std::string mesh, output, json, method = "surgery", engine = "linking";
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
@@ -145,8 +145,8 @@ Command add_simplify_command(CLI::App& app) {
       ->check(CLI::IsMember({"surgery", "volume"}));
   sub->add_flag("--surface-loops", args->surface_loops,
                 "surgery along simple non-separating cycles found on the surface alone (no "
-                "volume complex, no TetGen) instead of HanTun's loops; otherwise they are the "
-                "last resort when every loop of a round is refused or TetGen fails");
+                "volume complex, no TetGen) instead of the engine's loops; otherwise they are the "
+                "fallback when every loop of a round is refused (before the volume method)");
   sub->add_option("--offset", args->offset,
                   "how far the two copies of a loop vertex move apart, times the distance to "
                   "its nearest neighbour (then a quarter of it, if that fails)")

@@ -13,6 +13,7 @@
 
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify_volume.hpp"
+#include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/topology/surface_graph.hpp"
@@ -20,6 +21,7 @@
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
+#include "htloops/mesh/triangle_index.hpp"
 
 namespace htloops {
 namespace {
@@ -431,6 +433,60 @@ TriangleMesh apply_plans(const TriangleMesh& base, const std::vector<const Plan*
   return out;
 }
 
+// Whether `plan`, applied alone to `base`, makes one of its triangles meet another triangle
+// of the result (other than in a shared edge or vertex). Only the triangles of `base` that
+// meet the box of the plan's triangles are tested (`index` is base's): a triangle outside
+// the box cannot meet one inside it, so the answer is the whole result's, at the cost of
+// the plan's neighbourhood instead of the whole mesh.
+bool plan_intersects(const TriangleMesh& base, const TriangleIndex& index, const Plan& plan) {
+  Box box;
+  for (const std::vector<Point>* points :
+       {&plan.left_position, &plan.right_position, &plan.left_cap, &plan.right_cap})
+    for (const Point& p : *points) box.add(p);
+  auto add_face = [&](Index f) {
+    for (const Index w : base.triangles[f]) box.add(base.vertices[w]);
+  };
+  for (const Index f : plan.left_faces) add_face(f);
+  for (const std::vector<Index>& fan_faces : plan.right_fan)
+    for (const Index f : fan_faces) add_face(f);
+  TriangleMesh local;
+  std::unordered_map<Index, Index> local_vertex, local_face;
+  auto vertex = [&](Index v) {
+    const auto [it, added] = local_vertex.emplace(v, static_cast<Index>(local.vertices.size()));
+    if (added) local.vertices.push_back(base.vertices[v]);
+    return it->second;
+  };
+  for (const Index f : index.meeting(box)) {
+    local_face.emplace(f, static_cast<Index>(local.triangles.size()));
+    const Triangle& t = base.triangles[f];
+    local.triangles.push_back({vertex(t[0]), vertex(t[1]), vertex(t[2])});
+  }
+  Loop loop = *plan.loop;
+  for (Index& v : loop.vertices) v = vertex(v);
+  Plan moved = plan;
+  moved.loop = &loop;
+  for (Index& f : moved.left_faces) f = local_face.at(f);  // each meets the box
+  for (std::vector<Index>& fan_faces : moved.right_fan)
+    for (Index& f : fan_faces) f = local_face.at(f);
+  std::vector<Index> owner, focus;
+  const TriangleMesh trial = apply_plans(local, {&moved}, owner);
+  for (size_t t = 0; t < owner.size(); ++t)
+    if (owner[t] >= 0) focus.push_back(static_cast<Index>(t));
+  // The rest of the surface is embedded (checked), so one pair settles it.
+  try {
+    return !self_intersecting_pairs_near(trial.vertices, trial.triangles, focus, 1).empty();
+  } catch (const Error&) {
+    // The neighbourhood is no surface CGAL can hold (fans of one vertex that share no edge
+    // within the box): test the plan on the whole mesh.
+  }
+  owner.clear();
+  focus.clear();
+  const TriangleMesh whole = apply_plans(base, {&plan}, owner);
+  for (size_t t = 0; t < owner.size(); ++t)
+    if (owner[t] >= 0) focus.push_back(static_cast<Index>(t));
+  return !self_intersecting_pairs_near(whole.vertices, whole.triangles, focus, 1).empty();
+}
+
 // Loops found on the surface alone, without a volume complex (for when TetGen fails on a
 // surface made by earlier rounds, or every loop of a round was refused): simple cycles whose
 // Z/2 class is not zero, which therefore do not separate their component. A removal along
@@ -575,16 +631,18 @@ class RoundDriver {
     for (size_t c = 0; c < input.components.size(); ++c)
       component_index_[input.components[c].id] = c;
     source_ = options.loops.engine == Engine::Linking ? kLinkingSource : kHantunSource;
+    version_.assign(input.components.size(), 0);
   }
 
   SimplifyResult run();
 
  private:
   // When no loop of a round could be removed by surgery, the round is tried again with the
-  // paper's loops (not shortened), whose different paths often allow a valid cap, and then
-  // with the volume method on the shortened loops.
-  // When that fails too, or TetGen cannot build the volume complex of a surface made by
-  // earlier rounds, the round uses loops found on the surface alone (surface_candidates).
+  // paper's loops (not shortened), whose different paths often allow a valid cap; then with
+  // loops found on the surface alone (surface_candidates: many more simple cycles, each to
+  // be cut or filled); then with the volume method on the shortened loops, which builds a
+  // volume complex per loop and is the slowest. When TetGen cannot build the volume complex
+  // of a surface made by earlier rounds, the round uses the surface's loops at once.
   enum Fallback { kNone, kUnshortened, kVolume, kSurface };
   static constexpr const char* kHantunSource[] = {"hantun", "hantun-unshortened", "hantun",
                                                   "surface"};
@@ -611,10 +669,32 @@ class RoundDriver {
     std::vector<Plan> plans;
     std::vector<char> alive;
     std::vector<size_t> chosen;  // into loops->all, parallel to plans
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point last_heartbeat = start;
   };
+  static constexpr double kHeartbeatSeconds = 5;
 
   void say(const std::string& s) const {
     if (options_.progress) options_.progress(s);
+  }
+  // A progress line within a round, at most every kHeartbeatSeconds: what it is doing.
+  template <typename Text>
+  void heartbeat(Attempt& at, const Text& text) {
+    if (!options_.progress) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - at.last_heartbeat).count() < kHeartbeatSeconds) return;
+    at.last_heartbeat = now;
+    say("round " + std::to_string(at.round) + ": " + text() + ", " +
+        seconds_text(seconds_since(at.start)));
+  }
+  // "; about 40 s left at this round's pace": the genus left times this round's seconds per
+  // removal (rounds with fewer loops to try are usually quicker, so this errs long).
+  std::string estimate(double round_seconds, int removed_in_round) const {
+    if (removed_in_round <= 0 || genus_left() == 0) return "";
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "; about %.0f s left at this round's pace",
+                  round_seconds / removed_in_round * genus_left());
+    return buffer;
   }
   double elapsed() const { return seconds_since(start_); }
   bool over_time() const { return options_.time_limit > 0 && elapsed() >= options_.time_limit; }
@@ -632,11 +712,13 @@ class RoundDriver {
 
   Step run_round(int round);
   bool find_loops(int round, RoundLoops& rl);
+  LoopSet engine_loops(const LoopsOptions& round_loops);
+  void changed(size_t component) { ++version_[component]; }
   std::vector<size_t> eligible(const std::vector<Loop>& all) const;
   Step volume_round(int round, const RoundLoops& rl);
   Step surgery_round(int round, const RoundLoops& rl);
   std::optional<Surface> find_valid_batch(Attempt& at);
-  void choose_plans(Attempt& at, const DirectedEdges& directed);
+  void choose_plans(Attempt& at, const DirectedEdges& directed, const TriangleIndex& index);
   std::optional<Surface> check_batch(Attempt& at);
   void give_up(Attempt& at, size_t i, const std::string& reason);
   void record_surgery(const Attempt& at, const char* source);
@@ -651,6 +733,15 @@ class RoundDriver {
   std::vector<int> genus_;
   std::vector<Loop> first_loops_;
   std::unordered_set<Index> touched_;     // vertices any surgery moved or re-linked
+  // Per component: how many removals changed it; the engine's loops of a component are
+  // kept with the version they were computed at (and whether they were shortened), and
+  // reused while it is unchanged, since each component's loops depend on it alone.
+  std::vector<int> version_;
+  struct CachedLoops {
+    int version = -1;
+    ComponentLoops loops;
+  };
+  std::map<std::pair<bool, size_t>, CachedLoops> cache_;
   std::vector<Refusal> round_refusals_;   // of the last round
   int removed_ = 0;
   int fallback_ = kNone;
@@ -685,9 +776,16 @@ bool RoundDriver::find_loops(int round, RoundLoops& rl) {
   LoopsOptions round_loops = options_.loops;
   round_loops.name = name_;
   if (fallback_ == kUnshortened) round_loops.shorten = false;
+  if (round > 1) {
+    // The surface was checked to be embedded when the last round made it, and any basis
+    // of short loops will do for what is left: the linking engine skips its own test and
+    // its refinement.
+    round_loops.assume_embedded = true;
+    round_loops.linking_refine = false;
+  }
   if (fallback_ != kSurface) {
     try {
-      rl.loops = run_engine(current_, round_loops, nullptr, &result_.notes);
+      rl.loops = engine_loops(round_loops);
     } catch (const Error& e) {
       // A surface made by earlier rounds is valid (checked) but TetGen may fail on it:
       // go on with loops found on the surface alone.
@@ -720,6 +818,35 @@ bool RoundDriver::find_loops(int round, RoundLoops& rl) {
   return true;
 }
 
+// The engine's loops of the surface so far: recomputed on the components that changed since
+// they were last computed (with the same shortening), kept on the others. DLS computes
+// every component at once.
+LoopSet RoundDriver::engine_loops(const LoopsOptions& round_loops) {
+  if (round_loops.engine == Engine::Dls) return run_engine(current_, round_loops, nullptr, &result_.notes);
+  const bool shortened = round_loops.shorten;
+  auto cached = [&](Index c) -> CachedLoops* {
+    const auto it = cache_.find({shortened, static_cast<size_t>(c)});
+    return it != cache_.end() && it->second.version == version_[c] ? &it->second : nullptr;
+  };
+  LoopSet set = run_engine_on(current_, round_loops, nullptr, &result_.notes,
+                              [&](Index c) { return cached(c) == nullptr; });
+  int reused = 0, computed = 0;
+  for (ComponentLoops& cl : set.components) {
+    const auto c = static_cast<size_t>(cl.component);
+    if (CachedLoops* kept = cached(cl.component)) {
+      cl = kept->loops;
+      ++reused;
+    } else if (cl.genus > 0) {
+      cache_[{shortened, c}] = {version_[c], cl};
+      ++computed;
+    }
+  }
+  if (reused > 0)
+    say("loops recomputed on " + std::to_string(computed) + " changed component(s), kept on " +
+        std::to_string(reused) + " unchanged");
+  return set;
+}
+
 // The loops that may be removed, shortest first; with --prefer cut or fill, that kind first
 // (each kind still shortest first).
 std::vector<size_t> RoundDriver::eligible(const std::vector<Loop>& all) const {
@@ -741,7 +868,8 @@ std::vector<size_t> RoundDriver::eligible(const std::vector<Loop>& all) const {
 }
 
 RoundDriver::Step RoundDriver::run_round(int round) {
-  if (options_.surface_loops && options_.method == SimplifyMethod::Surgery) fallback_ = kSurface;
+  if (options_.surface_loops && options_.method == SimplifyMethod::Surgery && fallback_ == kNone)
+    fallback_ = kSurface;
   RoundLoops rl;
   if (!find_loops(round, rl) || rl.order.empty()) return Step::Stop;
   if (options_.method == SimplifyMethod::Volume || fallback_ == kVolume) return volume_round(round, rl);
@@ -758,13 +886,27 @@ RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
   const FeatureSet features = compute_features(current_, rl.loops, fo);
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<Surface> next;
+  std::map<size_t, std::string> no_complex;  // components whose volume complex failed: why
   for (const size_t i : rl.order) {
+    if (over_time()) break;
     const Loop& l = rl.all[i];
     const size_t c = component_index_.at(l.component);
     std::string reason;
-    std::optional<VolumeRemoval> vr = remove_feature_by_tets(
-        current_, static_cast<Index>(c), features.features[i],
-        engine_options(options_.loops, nullptr, nullptr).hantun.volume, name_, reason);
+    std::optional<VolumeRemoval> vr;
+    if (const auto failed = no_complex.find(c); failed != no_complex.end()) {
+      reason = failed->second;
+    } else {
+      try {
+        vr = remove_feature_by_tets(current_, static_cast<Index>(c), features.features[i],
+                                    engine_options(options_.loops, nullptr, nullptr).hantun.volume,
+                                    name_, reason);
+      } catch (const Error& e) {
+        // The surface so far is valid (checked), but TetGen may fail on it: a refusal of
+        // every loop of the component, not the end of the run.
+        if (e.kind() != ErrorKind::VolumeFailed) throw;
+        reason = no_complex[c] = std::string("no volume complex: ") + e.what();
+      }
+    }
     if (vr) {
       try {
         Surface s = validate_surface(vr->mesh, name_);
@@ -799,17 +941,19 @@ RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
     for (const Index f : features.features[i].faces)
       for (const Index w : current_.mesh.triangles[f]) touched_.insert(w);
     --genus_[c];
+    changed(c);
     ++removed_;
     break;
   }
   result_.seconds_checks += seconds_since(t0);
   if (!next) {
-    if (fallback_ != kVolume) {  // --method volume
+    // --method volume, or the last fallback: no surgery and no tet move of the round works.
+    if (over_time())
+      stop_early(std::string("--time-limit ") + number_text(options_.time_limit) +
+                 " s reached in round " + std::to_string(round));
+    else
       stop_early("round " + std::to_string(round) + ": every eligible loop was refused");
-      return Step::Stop;
-    }
-    fallback_ = kSurface;
-    return Step::Retry;
+    return Step::Stop;
   }
   fallback_ = kNone;
   say("round " + std::to_string(round) + ": removed 1 loop by moving tetrahedra, genus left " +
@@ -827,15 +971,22 @@ void RoundDriver::give_up(Attempt& at, size_t i, const std::string& reason) {
 
 // Choose the shortest loops that are apart from each other, each with the first variant
 // of its cap that passes a local check.
-void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed) {
+void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const TriangleIndex& index) {
   const RoundLoops& rl = *at.loops;
   at.plans.clear();
   at.chosen.clear();
   std::unordered_set<Index> blocked;
   std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
+  size_t looked_at = 0;
   for (const size_t i : rl.order) {
     if (static_cast<int>(at.chosen.size()) >= at.room) break;
     if (over_time()) break;  // what is planned so far is still checked and used
+    ++looked_at;
+    heartbeat(at, [&] {
+      return "planning, " + std::to_string(looked_at) + " of " + std::to_string(rl.order.size()) +
+             " loops looked at, " + std::to_string(at.plans.size()) + " planned, " +
+             std::to_string(round_refusals_.size()) + " refused";
+    });
     if (at.variant[i] >= kVariants) continue;
     const Loop& l = rl.all[i];
     bool apart = true;
@@ -864,12 +1015,7 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed) {
         at.variant[i] = kPerShape;  // too long for it: the next shape
         continue;
       }
-      std::vector<Index> trial_owner, focus;
-      const TriangleMesh trial = apply_plans(current_.mesh, {&*plan}, trial_owner);
-      for (size_t t = 0; t < trial_owner.size(); ++t)
-        if (trial_owner[t] >= 0) focus.push_back(static_cast<Index>(t));
-      // The rest of the surface is embedded (checked), so one pair settles it.
-      if (self_intersecting_pairs_near(trial.vertices, trial.triangles, focus, 1).empty()) break;
+      if (!plan_intersects(current_.mesh, index, *plan)) break;
       reason = "every cap tried would intersect the surface or itself";
       plan.reset();
       ++at.variant[i];
@@ -898,6 +1044,9 @@ std::optional<Surface> RoundDriver::check_batch(Attempt& at) {
         batch_plan.push_back(p);
       }
     if (batch.empty()) return std::nullopt;
+    heartbeat(at, [&] {
+      return "checking " + std::to_string(batch.size()) + " removal(s) together";
+    });
     std::vector<Index> owner;
     TriangleMesh mesh = apply_plans(current_.mesh, batch, owner);
     std::set<size_t> bad;
@@ -947,10 +1096,13 @@ std::optional<Surface> RoundDriver::check_batch(Attempt& at) {
 
 // Batches until one passes every check, or no candidate is left.
 std::optional<Surface> RoundDriver::find_valid_batch(Attempt& at) {
+  auto t0 = std::chrono::steady_clock::now();
   const DirectedEdges directed(current_.mesh.triangles);
+  const TriangleIndex index(current_.mesh.vertices, current_.mesh.triangles);
+  result_.seconds_surgery += seconds_since(t0);
   while (true) {
-    auto t0 = std::chrono::steady_clock::now();
-    choose_plans(at, directed);
+    t0 = std::chrono::steady_clock::now();
+    choose_plans(at, directed, index);
     result_.seconds_surgery += seconds_since(t0);
     if (at.chosen.empty()) return std::nullopt;
     t0 = std::chrono::steady_clock::now();
@@ -980,6 +1132,7 @@ void RoundDriver::record_surgery(const Attempt& at, const char* source) {
     result_.removed.push_back(r);
     for (const Index w : l.vertices) touched_.insert(w);
     --genus_[component_index_.at(l.component)];
+    changed(component_index_.at(l.component));
     ++done;
   }
   removed_ += done;
@@ -1013,17 +1166,19 @@ RoundDriver::Step RoundDriver::surgery_round(int round, const RoundLoops& rl) {
     }
     if (fallback_ == kNone && options_.loops.shorten) {
       fallback_ = kUnshortened;
-    } else if (fallback_ < kVolume && options_.volume_fallback) {
-      fallback_ = kVolume;
     } else if (fallback_ != kSurface) {
       fallback_ = kSurface;
     } else {
       result_.notes.push_back("round " + std::to_string(round) + ": none of " +
                               std::to_string(rl.all.size() / 2) +
                               " loops found on the surface alone can be cut or filled validly");
-      stop_early(result_.notes.back());
-      round_refusals_ = earlier_refusals;
-      return Step::Stop;
+      if (!options_.volume_fallback) {
+        stop_early(result_.notes.back());
+        round_refusals_ = earlier_refusals;
+        return Step::Stop;
+      }
+      fallback_ = kVolume;
+      round_refusals_ = earlier_refusals;  // the engine's loops' reasons, for the volume round
     }
     return Step::Retry;
   }
@@ -1034,6 +1189,7 @@ RoundDriver::Step RoundDriver::surgery_round(int round, const RoundLoops& rl) {
   say("round " + std::to_string(round) + ": removed " + std::to_string(removed_ - before) +
       " loop(s), refused " + std::to_string(round_refusals_.size()) + ", genus left " +
       std::to_string(genus_left()) + ", " + seconds_text(seconds_since(round_start)) +
+      estimate(seconds_since(round_start), removed_ - before) +
       (source == source_[kSurface] ? " (loops from the surface alone: " + std::to_string(at.tried.size()) +
                                          " of " + std::to_string(rl.order.size()) + " tried)"
                                    : std::string()));

@@ -23,12 +23,6 @@ enum class SimplifyMethod {
   Volume,   // the papers' method: move the feature's tetrahedra to the other side
 };
 
-inline LoopsOptions hantun_loops() {
-  LoopsOptions o;
-  o.engine = Engine::Hantun;
-  return o;
-}
-
 // Between a handle and a tunnel that cross, which goes: the shorter (the cheaper of cut and
 // fill), or every handle (cut) or every tunnel (fill) first, each kind shortest first.
 enum class SimplifyPrefer { Cheaper, Cut, Fill };
@@ -59,19 +53,21 @@ struct SimplifyOptions {
   // planning removals (what it planned is still checked). The surface so far is the result.
   double time_limit = 0;
   SimplifyPrefer prefer = SimplifyPrefer::Cheaper;
-  // How the loops are recomputed after each round of removals (pipeline/run_engine.hpp);
-  // the engine is HanTun's unless set.
-  LoopsOptions loops = hantun_loops();
+  // How the loops are found in each round (pipeline/run_engine.hpp): by default the linking
+  // engine, as for `htloops loops` (no volume complex, so no TetGen run per round); only the
+  // components a round changed are recomputed.
+  LoopsOptions loops;
   std::function<void(const std::string&)> progress;
 };
 
 struct Removal {
   SimplifyMethod method = SimplifyMethod::Surgery;
   LoopKind kind = LoopKind::Handle;
-  // Where the loop came from: "hantun" (the engine's loops, shortened), "hantun-unshortened"
-  // (the paper's loops), or "surface" (a simple non-separating cycle of the surface found
-  // without a volume complex; its kind is the side its valid cap lies on).
-  std::string loop_source = "hantun";
+  // Where the loop came from: "linking" or "hantun" (the engine's loops, shortened),
+  // "linking-unshortened" or "hantun-unshortened" (not shortened), or "surface" (a simple
+  // non-separating cycle of the surface found without a volume complex; its kind is the
+  // side its valid cap lies on).
+  std::string loop_source = "linking";
   Index component = 0;        // component of the input surface
   int round = 0;
   double loop_length = 0;

@@ -526,10 +526,12 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     check_seconds = since(tc);
   };
   std::thread checker;
-  if (options.threads > 1)
-    checker = std::thread(check_embedded);
-  else
-    check_embedded();
+  if (!options.assume_embedded) {
+    if (options.threads > 1)
+      checker = std::thread(check_embedded);
+    else
+      check_embedded();
+  }
   struct Joiner {
     std::thread& t;
     ~Joiner() {
@@ -538,7 +540,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   } joiner{checker};
   auto refuse_if_not_embedded = [&] {
     if (checker.joinable()) checker.join();
-    out.seconds["self-intersection-test"] = check_seconds;
+    if (!options.assume_embedded) out.seconds["self-intersection-test"] = check_seconds;
     refuse_if_crossing(crossing, mesh.triangles, mesh.global_vertex, cname);
   };
   ComponentSolver solver(mesh, options, cname);
@@ -652,14 +654,23 @@ Engine parse_engine(const std::string& name) {
   throw Error(ErrorKind::Usage, "unknown engine '" + name + "' (hantun, linking or dls)");
 }
 
-LoopSet compute_loops(const Surface& surface, const std::string& name,
-                      const EngineOptions& options) {
-  if (options.engine == Engine::Hantun) return compute_loops_hantun(surface, name, options.hantun);
+ComponentLoops compute_component(const Surface& surface, Index component, const std::string& name,
+                                 const EngineOptions& options) {
+  if (options.engine == Engine::Hantun)
+    return compute_component_hantun(surface, component, name, options.hantun);
   if (options.engine == Engine::Dls)
     throw Error(ErrorKind::Usage, name + ": the dls engine is not available here");
   LinkingOptions lo = options.linking;
   lo.hantun = options.hantun;
-  return compute_loops_linking(surface, name, lo);
+  return run_component(surface, component, name, lo);
+}
+
+LoopSet compute_loops(const Surface& surface, const std::string& name,
+                      const EngineOptions& options) {
+  if (options.engine == Engine::Dls)
+    throw Error(ErrorKind::Usage, name + ": the dls engine is not available here");
+  return each_component(static_cast<Index>(surface.components.size()),
+                        [&](Index c) { return compute_component(surface, c, name, options); });
 }
 
 LoopSet compute_loops_linking(const Surface& surface, const std::string& name,

@@ -27,6 +27,9 @@ struct LinkingOptions {
   // Roots on and near the loops found, then select again (off: any basis will do, as for
   // classification).
   bool refine = true;
+  // Skip the exact self-intersection test of each component: for callers that checked the
+  // surface themselves (the linking form is only meaningful for an embedded surface).
+  bool assume_embedded = false;
   // For tests of the fallback only: treat every certificate as failed.
   bool fail_certificates = false;
   // For a component whose certificate fails (and --engine linking's fallback).
@@ -56,5 +59,9 @@ struct EngineOptions {
 // Hantun or Linking (Error(Usage) for Dls, which is not below this layer).
 LoopSet compute_loops(const Surface& surface, const std::string& name,
                       const EngineOptions& options);
+// The same for one component (an index into surface.components): what compute_loops gives
+// for it, since every engine treats each component on its own.
+ComponentLoops compute_component(const Surface& surface, Index component, const std::string& name,
+                                 const EngineOptions& options);
 
 }  // namespace htloops

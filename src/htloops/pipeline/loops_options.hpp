@@ -33,6 +33,11 @@ struct LoopsOptions {
 
   // The linking engine: roots of candidate loops per component (0: as a work budget allows).
   int linking_roots = 0;
+  // The linking engine: roots on and near the loops found, then select again (shorter loops).
+  bool linking_refine = true;
+  // The caller has checked that the surface does not intersect itself (simplify, on the
+  // surfaces its rounds made): the linking engine skips its own test.
+  bool assume_embedded = false;
 
   // The HanTun engine (and the linking engine's fallback).
   VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;

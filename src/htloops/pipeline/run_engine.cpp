@@ -94,6 +94,8 @@ EngineOptions engine_options(const LoopsOptions& options, const IsoGrid* grid,
   l.threads = options.threads;
   l.shorten = options.shorten;
   l.roots = options.linking_roots;
+  l.refine = options.linking_refine;
+  l.assume_embedded = options.assume_embedded;
   l.progress = options.progress;
   return eo;
 }
@@ -108,6 +110,18 @@ LoopSet run_engine(const Surface& surface, const LoopsOptions& options, const Is
 #endif
   }
   return compute_loops(surface, options.name, engine_options(options, grid, warnings));
+}
+
+LoopSet run_engine_on(const Surface& surface, const LoopsOptions& options, const IsoGrid* grid,
+                      std::vector<std::string>* warnings,
+                      const std::function<bool(Index)>& wanted) {
+  if (options.engine == Engine::Dls)
+    throw Error(ErrorKind::Usage, options.name + ": the dls engine computes every component at once");
+  const EngineOptions eo = engine_options(options, grid, warnings);
+  return each_component(static_cast<Index>(surface.components.size()), [&](Index c) {
+    return wanted(c) ? compute_component(surface, c, options.name, eo)
+                     : component_counts(surface.components[c], c);
+  });
 }
 
 LoopSet reference_loops(const Surface& surface, const std::string& name, Engine engine,

@@ -5,6 +5,7 @@
 // `htloops loops` does.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,14 @@ EngineOptions engine_options(const LoopsOptions& options, const IsoGrid* grid,
 // that cannot apply (the grid complex without a grid; DLS in a build without it).
 LoopSet run_engine(const Surface& surface, const LoopsOptions& options, const IsoGrid* grid,
                    std::vector<std::string>* warnings);
+
+// As run_engine, but only the components c with wanted(c) get loops; the others get their
+// counts and no loops (for callers that keep the loops of components that did not change,
+// as simplify's rounds do). Not for Dls, which computes every component at once
+// (Error(Usage)).
+LoopSet run_engine_on(const Surface& surface, const LoopsOptions& options, const IsoGrid* grid,
+                      std::vector<std::string>* warnings,
+                      const std::function<bool(Index)>& wanted);
 
 // Loops that span the handle and the tunnel spaces of every component, by `engine`
 // (Hantun or Linking) with its fastest settings: any basis will do for classification.

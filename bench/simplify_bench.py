@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Topology simplification at scale: `htloops simplify ... --genus0` on the cases of issue #18.
+
+usage: bench/simplify_bench.py [--htloops build/htloops] [--cases cheese mri casting]
+                               [--engine ENGINE] [--repeat 1] [-- extra simplify options]
+
+Cases:
+  cheese   ../shared/data/good/derived__cheese_subdiv2.ply (genus 133)
+  mri      the ITK example MRI KmeansTest_T1UCharRaw.nii.gz (Debian package
+           insighttoolkit5-examples) at --iso 100: 627k triangles, 733 components,
+           total genus 1400
+  casting  ../shared/data/good/vhacd__casting.off (genus 9), --prefer fill
+
+Each run goes under /usr/bin/time -v; the row is the run of median wall time. Columns:
+wall seconds, the report's seconds in loops / surgery / checks, peak RSS, rounds, loops
+removed (cuts + fills) and refused, genus before -> after, and whether the result is
+partial (and why). Then the output is checked independently: `htloops loops` on the
+written mesh must report the genus the simplify report claims. Not a test: nothing here
+asserts.
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SHARED = os.path.join(ROOT, "..", "shared", "data", "good")
+MRI = "/usr/share/doc/insighttoolkit5-examples/examples/Data/KmeansTest_T1UCharRaw.nii.gz"
+
+CASES = {
+    "cheese": (os.path.join(SHARED, "derived__cheese_subdiv2.ply"), []),
+    "mri": (MRI, ["--iso", "100"]),
+    "casting": (os.path.join(SHARED, "vhacd__casting.off"), ["--prefer", "fill"]),
+}
+
+
+def timed(cmd):
+    """Runs cmd under /usr/bin/time -v: (exit code, wall s, peak RSS MB, stderr)."""
+    t0 = time.time()
+    r = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True)
+    wall = time.time() - t0
+    m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", r.stderr)
+    return r.returncode, wall, (int(m.group(1)) / 1024.0 if m else float("nan")), r.stderr
+
+
+def check_output(htloops, out, report_dir):
+    """Total genus of the written mesh, by `htloops loops` (the default engine)."""
+    rep = os.path.join(report_dir, "check.json")
+    r = subprocess.run([htloops, "loops", out, "--json", rep, "-q"], capture_output=True, text=True)
+    if r.returncode != 0:
+        return "loops failed: exit %d" % r.returncode
+    j = json.load(open(rep))
+    return str(sum(c["genus"] for c in j["components"]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
+    ap.add_argument("--cases", nargs="+", default=["cheese", "mri"], choices=sorted(CASES))
+    ap.add_argument("--engine", default=None, help="simplify's --engine (default: its own)")
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("extra", nargs="*", help="more simplify options (after --)")
+    a = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for name in a.cases:
+            path, options = CASES[name]
+            if not os.path.exists(path):
+                rows.append((name, "missing: " + path))
+                continue
+            runs = []
+            for k in range(a.repeat):
+                out = os.path.join(d, "%s_%d.ply" % (name, k))
+                rep = os.path.join(d, "%s_%d.json" % (name, k))
+                cmd = [a.htloops, "simplify", path, "--genus0", "-o", out, "--json", rep] + options
+                if a.engine:
+                    cmd += ["--engine", a.engine]
+                cmd += a.extra
+                code, wall, rss, err = timed(cmd)
+                if code != 0:
+                    last = [l for l in err.splitlines() if not l.startswith("\t")]
+                    runs.append((wall, None, rss, "exit %d: %s" % (code, last[-1] if last else "")))
+                    continue
+                runs.append((wall, json.load(open(rep)), rss, check_output(a.htloops, out, d)))
+            runs.sort(key=lambda r: r[0])
+            wall, j, rss, check = runs[len(runs) // 2]
+            every = " ".join("%.1f" % r[0] for r in runs)
+            if j is None:
+                rows.append((name, "%.1f s, %s" % (wall, check)))
+                continue
+            cuts = sum(1 for r in j["removed"] if r["operation"] == "cut")
+            fills = len(j["removed"]) - cuts
+            s = j["seconds"]
+            rows.append((name, j["input"]["triangles"], wall, s["loops"], s["surgery"], s["checks"],
+                         rss, j["rounds"], "%d + %d" % (cuts, fills), len(j["refused"]),
+                         "%d -> %d" % (sum(j["input"]["genus"]), sum(j["output"]["genus"])), check,
+                         ("partial: " + j["partial_reason"]) if j["partial"] else "complete", every))
+    head = ("case", "triangles", "wall s", "loops s", "surgery s", "checks s", "peak MB", "rounds",
+            "cut + fill", "refused", "genus", "recheck", "result", "every run s")
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for r in rows:
+        if len(r) == 2:
+            print("| %s | %s |" % r)
+            continue
+        print("| %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %d | %s | %d | %s | %s | %s | %s |" % r)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
