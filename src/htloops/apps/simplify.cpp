@@ -776,13 +776,9 @@ bool RoundDriver::find_loops(int round, RoundLoops& rl) {
   LoopsOptions round_loops = options_.loops;
   round_loops.name = name_;
   if (fallback_ == kUnshortened) round_loops.shorten = false;
-  if (round > 1) {
-    // The surface was checked to be embedded when the last round made it, and any basis
-    // of short loops will do for what is left: the linking engine skips its own test and
-    // its refinement.
-    round_loops.assume_embedded = true;
-    round_loops.linking_refine = false;
-  }
+  // The surface was checked to be embedded when the last round made it: the linking engine
+  // skips its own test.
+  if (round > 1) round_loops.assume_embedded = true;
   if (fallback_ != kSurface) {
     try {
       rl.loops = engine_loops(round_loops);
