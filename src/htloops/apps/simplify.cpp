@@ -535,6 +535,40 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
   return out;
 }
 
+// The surface midway between a plan's two caps, in `mesh`'s coordinates before the plan
+// moves anything: the strip from each loop vertex to the ring, then the cap inside the ring.
+std::vector<std::array<Point, 3>> middle_cap(const TriangleMesh& mesh, const Plan& plan) {
+  const std::vector<Index>& v = plan.loop->vertices;
+  const size_t n = v.size();
+  const std::vector<Point>& q = plan.cap_points;
+  std::vector<std::array<Point, 3>> out;
+  out.reserve(2 * n + plan.cap.size());
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    out.push_back({mesh.vertices[v[i]], mesh.vertices[v[j]], q[j]});
+    out.push_back({mesh.vertices[v[i]], q[j], q[i]});
+  }
+  for (const auto& [a, b, c] : plan.cap) out.push_back({q[a], q[b], q[c]});
+  return out;
+}
+
+// The faces of `after` that are not faces of `before` (same vertex ids), as triangles.
+std::vector<std::array<Point, 3>> new_faces(const TriangleMesh& before, const TriangleMesh& after) {
+  std::set<std::array<Index, 3>> old;
+  for (Triangle t : before.triangles) {
+    std::sort(t.begin(), t.end());
+    old.insert(t);
+  }
+  std::vector<std::array<Point, 3>> out;
+  for (const Triangle& t : after.triangles) {
+    Triangle k = t;
+    std::sort(k.begin(), k.end());
+    if (!old.count(k))
+      out.push_back({after.vertices[t[0]], after.vertices[t[1]], after.vertices[t[2]]});
+  }
+  return out;
+}
+
 std::vector<int> genus_by_component(const Surface& s) {
   std::vector<int> g;
   for (const SurfaceComponent& c : s.components) g.push_back(c.genus);
@@ -795,6 +829,7 @@ RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
     r.loop_vertices = static_cast<Index>(l.vertices.size());
     r.vertices_added = vr->vertices_added;
     r.faces_added = vr->faces_added;
+    r.cap = new_faces(current_.mesh, vr->mesh);
     result_.removed.push_back(r);
     for (const Index f : features.features[i].faces)
       for (const Index w : current_.mesh.triangles[f]) touched_.insert(w);
@@ -977,6 +1012,7 @@ void RoundDriver::record_surgery(const Attempt& at, const char* source) {
     r.loop_vertices = n;
     r.vertices_added = n + 2 * static_cast<Index>(plan.cap_points.size());
     r.faces_added = 2 * static_cast<Index>(plan.cap.size()) + 4 * n;
+    r.cap = middle_cap(current_.mesh, plan);
     result_.removed.push_back(r);
     for (const Index w : l.vertices) touched_.insert(w);
     --genus_[component_index_.at(l.component)];

@@ -7,6 +7,7 @@
 // is accepted. A removal that cannot be done validly is refused and named, never written.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <string>
@@ -79,6 +80,10 @@ struct Removal {
   Index loop_vertices = 0;
   Index vertices_added = 0;
   Index faces_added = 0;
+  // The cap's geometry in the input's coordinates, for `simplify --write-volume`
+  // (grid/label_repair.hpp): surgery, the surface between its two caps (the strip from the
+  // loop on the surface to the ring, then the disk); the volume method, the new faces.
+  std::vector<std::array<Point, 3>> cap;
 };
 
 struct Refusal {
