@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -28,6 +29,7 @@
 #include "htloops/io/parse_util.hpp"
 
 namespace htloops {
+namespace fs = std::filesystem;
 using io_detail::to_lower;
 namespace {
 
@@ -725,6 +727,47 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
   return v;
 }
 
+namespace {
+
+// A new folder beside `target` in which ITK writes the file under its final name (ITK picks
+// the writer by extension, and a detached header (.nhdr, .mhd) names its data file by
+// name), then each file moves into `target`'s folder, the header last: a failed write
+// leaves no partial file and keeps an older one.
+class StagingFolder {
+ public:
+  StagingFolder(const fs::path& target, const std::string& path) {
+    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string pattern = (parent / ".htloops.volume.XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw Error(ErrorKind::Output, path + ": cannot write: cannot create a folder in " +
+                                         parent.string() + ": " + std::strerror(errno));
+    folder = pattern;
+  }
+  ~StagingFolder() {
+    std::error_code ec;
+    fs::remove_all(folder, ec);
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+
+  void publish(const fs::path& target, const std::string& path) const {
+    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder))
+      if (entry.path().filename() != target.filename()) files.push_back(entry.path());
+    files.push_back(folder / target.filename());
+    for (const fs::path& f : files) {
+      std::error_code ec;
+      fs::rename(f, parent / f.filename(), ec);
+      if (ec) throw Error(ErrorKind::Output, path + ": cannot write: " + ec.message());
+    }
+  }
+
+  fs::path folder;
+};
+
+}  // namespace
+
 void write_volume(const ScalarVolume& volume, const std::string& path, VoxelType type,
                   bool compress) {
   const std::string ext = volume_extension(path);
@@ -751,6 +794,8 @@ void write_volume(const ScalarVolume& volume, const std::string& path, VoxelType
       case VoxelType::Float32: put(i, float{}); break;
       case VoxelType::Float64: put(i, double{}); break;
     }
+  const fs::path target(path);
+  StagingFolder staging(target, path);
   try {
     io->SetNumberOfDimensions(3);
     itk::ImageIORegion region(3);
@@ -769,12 +814,13 @@ void write_volume(const ScalarVolume& volume, const std::string& path, VoxelType
     io->SetPixelType(itk::IOPixelEnum::SCALAR);
     io->SetComponentType(to_itk(type));
     io->SetUseCompression(compress);
-    io->SetFileName(path);
+    io->SetFileName((staging.folder / target.filename()).string());
     io->WriteImageInformation();
     io->Write(buffer.data());
   } catch (const itk::ExceptionObject& e) {
     throw Error(ErrorKind::Output, path + ": " + one_line(e.GetDescription()));
   }
+  staging.publish(target, path);
 }
 
 }  // namespace htloops

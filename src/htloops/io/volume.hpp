@@ -68,8 +68,9 @@ std::string volume_extension(const std::string& path);
 ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw = nullptr);
 
 // Writes `volume` with ITK's writer chosen by the extension (.nrrd .nhdr .mha .mhd .nii
-// .nii.gz .vtk), values converted to `type` (rounded, for integer types). For tests and
-// tools. Throws Error(Output).
+// .nii.gz .vtk), values converted to `type` (rounded, for integer types). Atomic: the file
+// (and a detached header's data file) is written in a new folder beside `path` and then
+// renamed into place, so a failed write leaves no partial file. Throws Error(Output).
 void write_volume(const ScalarVolume& volume, const std::string& path, VoxelType type,
                   bool compress = false);
 
