@@ -58,7 +58,7 @@ htloops::ScalarVolume read_volume_input(const std::string& path, const cli_optio
 }
 
 LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair,
-                           const cli_options::VolumeArgs& volume) {
+                           const cli_options::VolumeArgs& volume, bool keep_volume) {
   using namespace htloops;
   if (!is_volume_path(path)) {
     if (volume.iso || !volume.raw_dims.empty())
@@ -66,7 +66,7 @@ LoadedSurface load_surface(const std::string& path, const cli_options::RepairArg
                                            ".mha .mhd .nii .nii.gz .vtk .raw)");
     return repair_and_validate(read_mesh(path), path, repair);
   }
-  const ScalarVolume v = read_volume_input(path, volume);
+  ScalarVolume v = read_volume_input(path, volume);
   IsoOptions iso;
   iso.iso = *volume.iso;
   iso.inside_above = volume.inside == "above";
@@ -74,7 +74,10 @@ LoadedSurface load_surface(const std::string& path, const cli_options::RepairArg
   if (mesh.triangles.empty())
     throw Error(ErrorKind::Empty, path + ": no iso-surface at " + std::to_string(iso.iso) +
                                       " (every voxel is on the same side)");
-  return repair_and_validate(std::move(mesh), path, repair);
+  LoadedSurface loaded = repair_and_validate(std::move(mesh), path, repair);
+  loaded.iso = iso;
+  if (keep_volume) loaded.volume = std::move(v);
+  return loaded;
 }
 
 nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,

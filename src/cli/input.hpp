@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/options.hpp"
+#include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/volume.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -15,6 +16,9 @@
 struct LoadedSurface {
   htloops::Surface surface;
   std::optional<htloops::RepairReport> repair;  // when --repair was given
+  // A volume input and its rule, when load_surface was asked to keep them.
+  std::optional<htloops::ScalarVolume> volume;
+  htloops::IsoOptions iso;
 };
 
 // Repairs `mesh` (read from `name`) if `repair.repair`, printing one line of changes on
@@ -26,9 +30,10 @@ LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string&
 htloops::ScalarVolume read_volume_input(const std::string& path, const cli_options::VolumeArgs& volume);
 
 // read_mesh(path), or the iso-surface of the volume `path` (Error(Usage) for volume options
-// with a mesh), then repair_and_validate().
+// with a mesh), then repair_and_validate(). With `keep_volume`, a volume input stays in the
+// result (for simplify --write-volume).
 LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair,
-                           const cli_options::VolumeArgs& volume = {});
+                           const cli_options::VolumeArgs& volume = {}, bool keep_volume = false);
 
 // The report's "repair" object: the options and every count (null without --repair).
 nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,

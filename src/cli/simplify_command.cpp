@@ -3,6 +3,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,9 @@
 #include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/label_repair.hpp"
 #include "htloops/io/read_mesh.hpp"
+#include "htloops/io/volume.hpp"
 #include "htloops/io/write_mesh.hpp"
 #include "htloops/loops/hantun.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -23,7 +26,7 @@
 namespace {
 
 struct SimplifyArgs {
-  std::string mesh, output, json, method = "surgery", engine = "hantun";
+  std::string mesh, output, json, method = "surgery", engine = "hantun", write_volume;
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
@@ -43,6 +46,12 @@ int run_simplify(const SimplifyArgs& a) {
   const std::string ext = extension_of(a.output);
   if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
+  const std::string volume_ext = volume_extension(a.write_volume);
+  if (!a.write_volume.empty() && volume_ext != "nii.gz" && volume_ext != "nii" &&
+      volume_ext != "nrrd" && volume_ext != "nhdr" && volume_ext != "mha" && volume_ext != "mhd")
+    throw Error(ErrorKind::Output, a.write_volume +
+                                       ": unknown volume format for --write-volume (use .nii.gz "
+                                       ".nii .nrrd .nhdr .mha .mhd)");
   if (!a.genus0 && a.count < 0 && a.max_length < 0 && a.max_relative_length < 0)
     throw Error(ErrorKind::Usage,
                 "simplify: say what to remove: --genus0, --count K, --max-length L or "
@@ -53,8 +62,16 @@ int run_simplify(const SimplifyArgs& a) {
     throw Error(ErrorKind::Usage,
                 "simplify: --genus0 removes every loop, --count " + std::to_string(a.count) +
                     " only that many; give one of them");
-  check_output_paths({{"MESH", a.mesh}}, {{"-o", a.output}, {"--json", a.json}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume);
+  if (!a.write_volume.empty() && !is_volume_path(a.mesh))
+    throw Error(ErrorKind::Usage, "simplify: --write-volume needs a volume input (with --iso); " +
+                                      a.mesh + " is a mesh");
+  if (!a.write_volume.empty() && a.repair.repair)
+    throw Error(ErrorKind::Usage,
+                "simplify: --write-volume flips the voxels of the volume's own iso-surface, "
+                "which is always closed and manifold; drop --repair");
+  check_output_paths({{"MESH", a.mesh}},
+                     {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
+  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, !a.write_volume.empty());
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) cli_messages::warning(w);
 
@@ -88,6 +105,23 @@ int run_simplify(const SimplifyArgs& a) {
   }
   const SimplifyResult result = simplify_topology(surface, a.mesh, options);
   for (const std::string& n : result.notes) cli_messages::warning(n);
+  // The volume first: if it cannot be made right, nothing is written.
+  std::optional<LabelRepairResult> repaired;
+  if (loaded.volume) {
+    std::vector<LabelCap> caps;
+    for (const Removal& r : result.removed) caps.push_back({r.kind == LoopKind::Handle, &r.cap});
+    repaired = repair_labels(*loaded.volume, loaded.iso, caps, result.genus_after, a.mesh);
+    const std::string ve = volume_extension(a.write_volume);
+    write_volume(repaired->volume, a.write_volume, loaded.volume->file_type, ve != "nii");
+    int genus = 0;
+    for (const int g : repaired->genus) genus += g;
+    cli_messages::progress("--write-volume " + a.write_volume + ": flipped " +
+                           std::to_string(repaired->flipped_to_outside) + " point(s) to outside, " +
+                           std::to_string(repaired->flipped_to_inside) + " to inside along " +
+                           std::to_string(caps.size()) + " removal(s); its iso-surface: " +
+                           std::to_string(repaired->genus.size()) + " component(s), genus " +
+                           std::to_string(genus));
+  }
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 
   int before = 0, after = 0;
@@ -108,6 +142,7 @@ int run_simplify(const SimplifyArgs& a) {
     nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
     if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     report["prefer"] = a.prefer;
+    report["volume"] = repaired ? label_repair_json(*repaired, a.write_volume) : nlohmann::json();
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();
@@ -170,6 +205,11 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_flag("-q,--quiet", args->quiet,
                 "no progress on stderr; warnings are printed at the end, and only when the run "
                 "succeeds (a failed run prints one line, its error)");
+  sub->add_option("--write-volume", args->write_volume,
+                  "volume input: also write the volume (.nii.gz .nii .nrrd .nhdr .mha .mhd; the "
+                  "input's grid, header and voxel type) with the grid points along each removal "
+                  "flipped across --iso (a cut handle's to outside, a filled tunnel's to inside), "
+                  "so that its iso-surface has the simplified topology (checked before writing)");
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_simplify(*args); }};

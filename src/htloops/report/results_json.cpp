@@ -71,6 +71,24 @@ nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
   return report;
 }
 
+nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::string& path) {
+  int total = 0;
+  for (const int g : repair.genus) total += g;
+  nlohmann::json removals = nlohmann::json::array();
+  for (const LabelCapResult& c : repair.caps)
+    removals.push_back({{"flipped", c.flipped}, {"layers", c.layers}});
+  return {{"path", path},
+          {"voxel_type", voxel_type_name(repair.volume.file_type)},
+          {"dims", repair.volume.dims},
+          {"outside_value", repair.outside_value},
+          {"inside_value", repair.inside_value},
+          {"flipped_to_outside", repair.flipped_to_outside},
+          {"flipped_to_inside", repair.flipped_to_inside},
+          {"removals", removals},
+          {"genus", repair.genus},
+          {"total_genus", total}};
+}
+
 nlohmann::json classify_json(const std::string& mesh_path, const std::string& engine,
                              const std::vector<LoopClass>& classes,
                              const std::vector<std::vector<Index>>& loops) {

@@ -10,6 +10,7 @@
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify.hpp"
 #include "htloops/dls/detect.hpp"
+#include "htloops/grid/label_repair.hpp"
 #include "htloops/loops/classify.hpp"
 #include "htloops/mesh/surface.hpp"
 
@@ -20,6 +21,11 @@ namespace htloops {
 nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
                              const std::string& input_path, const std::string& output_path,
                              const std::string& engine, double total_seconds);
+
+// The simplify report's "volume" object (--write-volume): the path, the voxel type, the
+// values given to flipped points, how many points flipped each way and per removal (same
+// order as "removed"), and the written volume's iso-surface genus per component.
+nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::string& path);
 
 // `htloops classify --json`: per given loop (same order) its kind, component, whether it is
 // null-homologous and its parts in the reference's basis.
