@@ -7,6 +7,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
+#include <CGAL/squared_distance_3.h>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -246,6 +247,40 @@ std::vector<std::int64_t> cubes_at(const Labels& labels, const std::vector<std::
   return out;
 }
 
+// How far from a cap (half-width of the cube, in index space) a single point may be flipped
+// instead of the cap's own voxels.
+constexpr double kNearby = 1.5;
+
+// Squared distance in index space from grid point p to the nearest cap triangle.
+double distance_to(const std::array<std::int64_t, 3>& p, const std::vector<std::array<Point, 3>>& triangles,
+                   const ToIndex& to_index) {
+  const Kernel::Point_3 q(static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]));
+  double best = kInfinity;
+  for (const auto& tri : triangles) {
+    std::array<Kernel::Point_3, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const Point x = to_index(tri[k]);
+      c[k] = Kernel::Point_3(x[0], x[1], x[2]);
+    }
+    const Kernel::Triangle_3 t(c[0], c[1], c[2]);
+    if (!t.is_degenerate()) best = std::min(best, CGAL::to_double(CGAL::squared_distance(q, t)));
+  }
+  return best;
+}
+
+// Whether a Kuhn neighbour of p (along +-(dx, dy, dz), d in {0, 1}^3 not 0) is on the other
+// side; the padding is outside.
+bool touches_other_side(const Labels& labels, std::int64_t p) {
+  const auto [i, j, k] = labels.point(p);
+  const bool side = labels.inside(p);
+  for (int m = 1; m < 8; ++m)
+    for (const int s : {1, -1}) {
+      const std::int64_t di = s * (m & 1), dj = s * ((m >> 1) & 1), dk = s * ((m >> 2) & 1);
+      if (labels.inside(i + di, j + dj, k + dk) != side) return true;
+    }
+  return false;
+}
+
 std::string genus_text(std::vector<int> g) {
   std::sort(g.begin(), g.end());
   int total = 0;
@@ -291,12 +326,41 @@ LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& is
         for (const std::int64_t p : points) labels.flip(p);
       }
     }
+    if (!clean) {
+      // A single grid point can carry two handles (its inside neighbours in three pieces)
+      // or none of the cap's: then one point near the cap, nearest first, that cuts or
+      // fills exactly one (a rise of one, and a neighbour on the other side, so not a
+      // cavity nor a new component).
+      ++mark;
+      std::vector<std::int64_t> near =
+          points_along(*cap.triangles, to_index, labels, cap.cut, kNearby, point_stamp, mark);
+      std::vector<std::pair<double, std::int64_t>> order;
+      for (const std::int64_t p : near) order.push_back({distance_to(labels.point(p), *cap.triangles, to_index), p});
+      std::sort(order.begin(), order.end());
+      for (const auto& [unused, p] : order) {
+        if (!touches_other_side(labels, p)) continue;
+        ++mark;
+        const std::vector<std::int64_t> cubes = cubes_at(labels, {p}, cube_stamp, mark);
+        const int before = local_chi(labels, cubes, table);
+        labels.flip(p);
+        if (local_chi(labels, cubes, table) - before == 1) {
+          clean = true;
+          cr.nearby_point = true;
+          cr.layers = options.max_layers;
+          cr.flipped = 1;
+          flipped[static_cast<size_t>(p)] = cap.cut ? -1 : 1;
+          break;
+        }
+        labels.flip(p);
+      }
+    }
     if (!clean)
       throw Error(ErrorKind::Output,
                   name + ": --write-volume: the grid points along removal " + std::to_string(c) +
                       " (a " + (cap.cut ? "cut handle" : "filled tunnel") +
                       ") do not make a clean slab, even grown by " +
-                      std::to_string(options.max_layers) + " layer(s)");
+                      std::to_string(options.max_layers) +
+                      " layer(s), nor does a single point near it");
     (cap.cut ? result.flipped_to_outside : result.flipped_to_inside) += cr.flipped;
     result.caps.push_back(cr);
   }

@@ -10,8 +10,10 @@
 // side across it. Whether the digital slab is a clean disk is checked, not assumed: the
 // Euler characteristic of the inside subcomplex (computed in the cap's box, so exactly
 // what the flips change) must rise by one per cap, else the voxel is grown by one layer
-// and the cap tried again; at the end the iso-surface is extracted again and must have the
-// expected genus per component. A volume that fails either check is never returned.
+// and the cap tried again, and then single points near the cap (one voxel can carry two
+// handles, or none while its neighbour carries the cap's); at the end the iso-surface is
+// extracted again and must have the expected genera. A volume that fails either check is
+// never returned.
 #pragma once
 
 #include <array>
@@ -41,6 +43,10 @@ struct LabelRepairOptions {
 struct LabelCapResult {
   std::int64_t flipped = 0;  // grid points this cap flipped (none flipped twice)
   int layers = 0;            // how many layers its voxels grew by
+  // When its voxels never gave a clean slab: one grid point within 1.5 voxels of the cap
+  // that lowers the genus by one was flipped instead (a point can carry two handles, or a
+  // thin cap pass between grid points beside the one that does).
+  bool nearby_point = false;
 };
 
 struct LabelRepairResult {

@@ -76,7 +76,7 @@ nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::str
   for (const int g : repair.genus) total += g;
   nlohmann::json removals = nlohmann::json::array();
   for (const LabelCapResult& c : repair.caps)
-    removals.push_back({{"flipped", c.flipped}, {"layers", c.layers}});
+    removals.push_back({{"flipped", c.flipped}, {"layers", c.layers}, {"nearby_point", c.nearby_point}});
   return {{"path", path},
           {"voxel_type", voxel_type_name(repair.volume.file_type)},
           {"dims", repair.volume.dims},
