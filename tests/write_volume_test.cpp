@@ -302,19 +302,19 @@ TEST(LabelRepair, AMeridianDiskCutsTheTorus) {
   const IsoOptions iso;
   ASSERT_EQ(extracted_genus(in, iso), 1);
   const auto disk = meridian_disk(in, 3.5);
-  const LabelRepairResult r = repair_labels(in, iso, {{true, &disk}}, {0}, "t");
+  const LabelRepairResult r = repair_labels(in, iso, {{true, &disk, 0}}, {1}, "t");
   EXPECT_EQ(r.genus, std::vector<int>{0});
   EXPECT_GT(r.flipped_to_outside, 0);
   EXPECT_EQ(r.flipped_to_inside, 0);
   EXPECT_EQ(extracted_genus(r.volume, iso), 0);
 }
 
-TEST(LabelRepair, RefusesWhatItCannotMakeRight) {
+TEST(LabelRepair, RetriesOrRefusesWhatItCannotMakeRight) {
   const ScalarVolume in = solid_torus();
   const IsoOptions iso;
-  auto error_of = [&](const std::vector<std::array<Point, 3>>& cap, bool cut, int expected) {
+  auto error_of = [&](const std::vector<std::array<Point, 3>>& cap, bool cut, int before) {
     try {
-      repair_labels(in, iso, {{cut, &cap}}, {expected}, "t.nrrd");
+      repair_labels(in, iso, {{cut, &cap, 0}}, {before}, "t.nrrd");
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::Output);
       return std::string(e.what());
@@ -324,19 +324,20 @@ TEST(LabelRepair, RefusesWhatItCannotMakeRight) {
   // A cut across no inside point: no slab at all.
   const std::vector<std::array<Point, 3>> away = {
       {world_of(in, -20, -20, -20), world_of(in, -16, -20, -20), world_of(in, -20, -16, -20)}};
-  EXPECT_NE(error_of(away, true, 0).find("t.nrrd: --write-volume: the grid points along removal 0 (a cut "
+  EXPECT_NE(error_of(away, true, 1).find("t.nrrd: --write-volume: the grid points along removal 0 (a cut "
                                          "handle) do not make a clean slab"),
             std::string::npos);
-  // A small disk inside the tube cuts nothing but hollows a cavity: the Euler
-  // characteristic rises by one as for a cut, and the check after re-extraction refuses it.
-  EXPECT_NE(error_of(meridian_disk(in, 0.7), true, 0)
-                .find("has 2 component(s) of total genus 1, the simplified surface 1 component(s) "
-                      "of total genus 0"),
-            std::string::npos);
-  // The right flips, the wrong expectation.
-  EXPECT_NE(error_of(meridian_disk(in, 3.5), true, 1)
-                .find("has 1 component(s) of total genus 0, the simplified surface 1 component(s) "
-                      "of total genus 1"),
+  // A small disk inside the tube: its own voxels hollow a cavity (the Euler characteristic
+  // rises by one as for a cut), the check after re-extraction refuses that, and the next
+  // clean choice, grown layers, cuts the tube.
+  const auto small = meridian_disk(in, 0.7);
+  const LabelRepairResult r = repair_labels(in, iso, {{true, &small, 0}}, {1}, "t.nrrd");
+  EXPECT_EQ(r.genus, std::vector<int>{0});
+  ASSERT_EQ(r.caps.size(), 1u);
+  EXPECT_TRUE(r.caps[0].layers > 0 || r.caps[0].nearby_point);
+  EXPECT_EQ(extracted_genus(r.volume, iso), 0);
+  // A genus that is not the volume's.
+  EXPECT_NE(error_of(meridian_disk(in, 3.5), true, 2).find("the volume's own iso-surface does not have"),
             std::string::npos);
 }
 

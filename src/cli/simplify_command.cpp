@@ -2,6 +2,7 @@
 #include <chrono>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -108,9 +109,13 @@ int run_simplify(const SimplifyArgs& a) {
   // The volume first: if it cannot be made right, nothing is written.
   std::optional<LabelRepairResult> repaired;
   if (loaded.volume) {
+    std::map<Index, Index> component_index;  // removals name components by id
+    for (size_t c = 0; c < surface.components.size(); ++c)
+      component_index[surface.components[c].id] = static_cast<Index>(c);
     std::vector<LabelCap> caps;
-    for (const Removal& r : result.removed) caps.push_back({r.kind == LoopKind::Handle, &r.cap});
-    repaired = repair_labels(*loaded.volume, loaded.iso, caps, result.genus_after, a.mesh);
+    for (const Removal& r : result.removed)
+      caps.push_back({r.kind == LoopKind::Handle, &r.cap, component_index.at(r.component)});
+    repaired = repair_labels(*loaded.volume, loaded.iso, caps, result.genus_before, a.mesh);
     const std::string ve = volume_extension(a.write_volume);
     write_volume(repaired->volume, a.write_volume, loaded.volume->file_type, ve != "nii");
     int genus = 0;

@@ -288,102 +288,157 @@ std::string genus_text(std::vector<int> g) {
   return std::to_string(g.size()) + " component(s) of total genus " + std::to_string(total);
 }
 
+
+// The caps' flips, one cap after the other on the labels the caps before it left: for cap
+// c its skip[c]-th clean choice (its voxels grown by 0, 1, ... layers, then single points
+// near it). A cap without one waits until the others are done and is tried once more.
+struct Pass {
+  std::vector<std::vector<std::int64_t>> flips;  // per cap
+  std::vector<LabelCapResult> caps;
+  std::vector<size_t> order;  // the order the caps were flipped in
+  std::int64_t failed = -1;   // a cap with no clean choice left
+};
+
+Pass flip_caps(const Labels& start, const ToIndex& to_index, const std::vector<LabelCap>& caps,
+               const std::vector<int>& skip, const LabelRepairOptions& options) {
+  static const std::array<int, 256> table = make_chi_table();
+  Labels labels = start;
+  std::vector<int> point_stamp(labels.size(), -1), cube_stamp(labels.size(), -1);
+  int mark = 0;
+  Pass pass;
+  pass.flips.resize(caps.size());
+  pass.caps.resize(caps.size());
+  // Flips `points` if that raises the inside's Euler characteristic by exactly one (cutting
+  // along a disk or filling across one; anything else leaks, severs or encloses), and it is
+  // the wanted choice; else leaves the labels as they were.
+  auto try_flip = [&](const std::vector<std::int64_t>& points, int& valid, int wanted) {
+    ++mark;
+    const std::vector<std::int64_t> cubes = cubes_at(labels, points, cube_stamp, mark);
+    const int before = local_chi(labels, cubes, table);
+    for (const std::int64_t p : points) labels.flip(p);
+    if (local_chi(labels, cubes, table) - before == 1 && valid++ == wanted) return true;
+    for (const std::int64_t p : points) labels.flip(p);
+    return false;
+  };
+  auto try_cap = [&](size_t c) {
+    const LabelCap& cap = caps[c];
+    int valid = 0;
+    for (int layer = 0; layer <= options.max_layers; ++layer) {
+      ++mark;
+      std::vector<std::int64_t> points =
+          points_along(*cap.triangles, to_index, labels, cap.cut, 0.5 + layer, point_stamp, mark);
+      if (points.empty() || !try_flip(points, valid, skip[c])) continue;
+      pass.caps[c] = {static_cast<std::int64_t>(points.size()), layer, false};
+      pass.flips[c] = std::move(points);
+      return true;
+    }
+    // A single grid point can carry two handles (its inside neighbours in three pieces) or
+    // none of the cap's while its neighbour does: then one point near the cap, nearest
+    // first, with a neighbour on the other side (so no cavity nor new component).
+    ++mark;
+    const std::vector<std::int64_t> near =
+        points_along(*cap.triangles, to_index, labels, cap.cut, kNearby, point_stamp, mark);
+    std::vector<std::pair<double, std::int64_t>> by_distance;
+    for (const std::int64_t p : near)
+      by_distance.push_back({distance_to(labels.point(p), *cap.triangles, to_index), p});
+    std::sort(by_distance.begin(), by_distance.end());
+    for (const auto& [unused, p] : by_distance) {
+      if (!touches_other_side(labels, p) || !try_flip({p}, valid, skip[c])) continue;
+      pass.caps[c] = {1, options.max_layers, true};
+      pass.flips[c] = {p};
+      return true;
+    }
+    return false;
+  };
+  std::vector<size_t> deferred;
+  for (size_t c = 0; c < caps.size(); ++c) (try_cap(c) ? pass.order : deferred).push_back(c);
+  for (const size_t c : deferred) {
+    if (!try_cap(c)) {
+      pass.failed = static_cast<std::int64_t>(c);
+      return pass;
+    }
+    pass.order.push_back(c);
+  }
+  return pass;
+}
+
 }  // namespace
 
 LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& iso,
                                 const std::vector<LabelCap>& caps,
-                                const std::vector<int>& expected_genus, const std::string& name,
+                                const std::vector<int>& genus_before, const std::string& name,
                                 const LabelRepairOptions& options) {
-  static const std::array<int, 256> table = make_chi_table();
   LabelRepairResult result;
   result.outside_value = flip_value(volume, iso, false, name);
   result.inside_value = flip_value(volume, iso, true, name);
-  Labels labels(volume, iso);
+  const Labels start(volume, iso);
   const ToIndex to_index(volume);
-  std::vector<int> point_stamp(labels.size(), -1), cube_stamp(labels.size(), -1);
-  std::vector<std::int8_t> flipped(labels.size(), 0);  // -1 to outside, +1 to inside
-  int mark = 0;
-  for (size_t c = 0; c < caps.size(); ++c) {
-    const LabelCap& cap = caps[c];
-    LabelCapResult cr;
-    bool clean = false;
-    for (int layer = 0; layer <= options.max_layers && !clean; ++layer) {
-      ++mark;
-      const std::vector<std::int64_t> points =
-          points_along(*cap.triangles, to_index, labels, cap.cut, 0.5 + layer, point_stamp, mark);
-      if (points.empty()) continue;
-      const std::vector<std::int64_t> cubes = cubes_at(labels, points, cube_stamp, mark);
-      const int before = local_chi(labels, cubes, table);
-      for (const std::int64_t p : points) labels.flip(p);
-      // Cutting along a disk or filling across one adds one to the Euler characteristic of
-      // the inside; anything else means the slab leaks, or severs or encloses something.
-      if (local_chi(labels, cubes, table) - before == 1) {
-        clean = true;
-        cr.layers = layer;
-        cr.flipped = static_cast<std::int64_t>(points.size());
-        for (const std::int64_t p : points) flipped[static_cast<size_t>(p)] = cap.cut ? -1 : 1;
-      } else {
-        for (const std::int64_t p : points) labels.flip(p);
-      }
+  auto kind = [&](size_t c) {
+    return std::string(" (a ") + (caps[c].cut ? "cut handle" : "filled tunnel") + ")";
+  };
+  // The volume with the flips of the first `k` caps of `pass`, as written, and whether its
+  // iso-surface has the genera of the input less those caps' removals.
+  auto check = [&](const Pass& pass, size_t k, ScalarVolume& out, std::vector<int>& genus) {
+    out = volume;
+    std::vector<int> want = genus_before;
+    for (size_t n = 0; n < k; ++n) {
+      const size_t c = pass.order[n];
+      --want.at(static_cast<size_t>(caps[c].component));
+      for (const std::int64_t p : pass.flips[c])
+        out.values[static_cast<size_t>(p)] = caps[c].cut ? result.outside_value : result.inside_value;
     }
-    if (!clean) {
-      // A single grid point can carry two handles (its inside neighbours in three pieces)
-      // or none of the cap's: then one point near the cap, nearest first, that cuts or
-      // fills exactly one (a rise of one, and a neighbour on the other side, so not a
-      // cavity nor a new component).
-      ++mark;
-      std::vector<std::int64_t> near =
-          points_along(*cap.triangles, to_index, labels, cap.cut, kNearby, point_stamp, mark);
-      std::vector<std::pair<double, std::int64_t>> order;
-      for (const std::int64_t p : near) order.push_back({distance_to(labels.point(p), *cap.triangles, to_index), p});
-      std::sort(order.begin(), order.end());
-      for (const auto& [unused, p] : order) {
-        if (!touches_other_side(labels, p)) continue;
-        ++mark;
-        const std::vector<std::int64_t> cubes = cubes_at(labels, {p}, cube_stamp, mark);
-        const int before = local_chi(labels, cubes, table);
-        labels.flip(p);
-        if (local_chi(labels, cubes, table) - before == 1) {
-          clean = true;
-          cr.nearby_point = true;
-          cr.layers = options.max_layers;
-          cr.flipped = 1;
-          flipped[static_cast<size_t>(p)] = cap.cut ? -1 : 1;
-          break;
-        }
-        labels.flip(p);
-      }
-    }
-    if (!clean)
+    for (double& x : out.values) x = through_type(x, volume.file_type);
+    const TriangleMesh mesh = extract_iso_surface(out, iso);
+    genus.clear();
+    if (!mesh.triangles.empty())
+      for (const SurfaceComponent& sc : validate_surface(mesh, name + " (flipped volume)").components)
+        genus.push_back(sc.genus);
+    std::vector<int> got = genus;
+    std::sort(got.begin(), got.end());
+    std::sort(want.begin(), want.end());
+    if (got != want && k == pass.order.size())
+      result.genus_text = std::string("has ") + genus_text(got) + ", the simplified surface " + genus_text(want);
+    return got == want;
+  };
+  std::vector<int> skip(caps.size(), 0);
+  for (int attempt = 0;; ++attempt) {
+    const Pass pass = flip_caps(start, to_index, caps, skip, options);
+    if (pass.failed >= 0) {
+      const auto c = static_cast<size_t>(pass.failed);
       throw Error(ErrorKind::Output,
                   name + ": --write-volume: the grid points along removal " + std::to_string(c) +
-                      " (a " + (cap.cut ? "cut handle" : "filled tunnel") +
-                      ") do not make a clean slab, even grown by " +
-                      std::to_string(options.max_layers) +
-                      " layer(s), nor does a single point near it");
-    (cap.cut ? result.flipped_to_outside : result.flipped_to_inside) += cr.flipped;
-    result.caps.push_back(cr);
+                      kind(c) + " do not make a clean slab, even grown by " +
+                      std::to_string(options.max_layers) + " layer(s), nor does a single point near it" +
+                      (skip[c] > 0 ? " other than those that changed the topology elsewhere" : ""));
+    }
+    ScalarVolume out;
+    std::vector<int> genus;
+    if (check(pass, pass.order.size(), out, genus)) {
+      result.volume = std::move(out);
+      result.genus = std::move(genus);
+      result.caps = pass.caps;
+      for (size_t c = 0; c < caps.size(); ++c)
+        (caps[c].cut ? result.flipped_to_outside : result.flipped_to_inside) += pass.caps[c].flipped;
+      return result;
+    }
+    const std::string mismatch = result.genus_text;
+    // The first cap whose flips break it: prefixes of the pass's order, the empty one
+    // (the input) right.
+    if (!check(pass, 0, out, genus))
+      throw Error(ErrorKind::Output, name + ": --write-volume: the volume's own iso-surface does not "
+                                            "have the genera of the surface simplified");
+    size_t good = 0, bad = pass.order.size();
+    while (bad - good > 1) {
+      const size_t mid = (good + bad) / 2;
+      (check(pass, mid, out, genus) ? good : bad) = mid;
+    }
+    const size_t culprit = pass.order[bad - 1];
+    if (attempt + 1 >= options.max_retries)
+      throw Error(ErrorKind::Output, name + ": --write-volume: the flipped volume's iso-surface " +
+                                         mismatch + "; removal " + std::to_string(culprit) +
+                                         kind(culprit) + " is the first whose flips change it otherwise");
+    ++skip[culprit];
   }
-
-  result.volume = volume;
-  for (size_t p = 0; p < flipped.size(); ++p) {
-    double& x = result.volume.values[p];
-    if (flipped[p] != 0) x = flipped[p] < 0 ? result.outside_value : result.inside_value;
-    x = through_type(x, volume.file_type);
-  }
-  const TriangleMesh mesh = extract_iso_surface(result.volume, iso);
-  if (mesh.triangles.empty())
-    throw Error(ErrorKind::Output, name + ": --write-volume: the flipped volume has no iso-surface");
-  const Surface surface = validate_surface(mesh, name + " (flipped volume)");
-  for (const SurfaceComponent& sc : surface.components) result.genus.push_back(sc.genus);
-  std::vector<int> got = result.genus, want = expected_genus;
-  std::sort(got.begin(), got.end());
-  std::sort(want.begin(), want.end());
-  if (got != want)
-    throw Error(ErrorKind::Output, name + ": --write-volume: the flipped volume's iso-surface has " +
-                                       genus_text(got) + ", the simplified surface " +
-                                       genus_text(want));
-  return result;
 }
 
 }  // namespace htloops

@@ -32,12 +32,16 @@ namespace htloops {
 struct LabelCap {
   bool cut = true;  // a handle: inside points become outside; else a tunnel: outside -> inside
   const std::vector<std::array<Point, 3>>* triangles = nullptr;
+  Index component = 0;  // whose genus it lowers: an index into genus_before
 };
 
 struct LabelRepairOptions {
   // How many times a cap's voxels may grow by one layer (a half-width of 0.5, 1.5, ... in
   // index space) before the repair gives up.
   int max_layers = 3;
+  // How many times the flips are redone after the check of the new iso-surface fails, each
+  // time with another clean choice for the first removal whose flips made it fail.
+  int max_retries = 8;
 };
 
 struct LabelCapResult {
@@ -59,17 +63,20 @@ struct LabelRepairResult {
   std::int64_t flipped_to_outside = 0, flipped_to_inside = 0;
   std::vector<LabelCapResult> caps;  // parallel to the caps given
   std::vector<int> genus;            // of the new iso-surface, per component (its order)
+  std::string genus_text;            // internal: the last mismatch, for the message
 };
 
-// Flips the points of `volume` along `caps` so that its iso-surface under `iso` has the
-// components and genera `expected_genus` (any order). Values are rounded to the volume's
-// file_type as written. Throws Error(Output) `<name>: --write-volume: <what>` (one line)
-// when a cap's voxels cannot be made a clean slab within max_layers, when no value of the
-// voxel type lies on the needed side of the iso-value, or when the new iso-surface's
-// components or genera differ from the expected ones.
+// Flips the points of `volume` along `caps` so that its iso-surface under `iso`, whose
+// components have the genera `genus_before`, has those less one per cap of the component
+// (compared in any order). When the new iso-surface's genera differ, prefixes of the caps
+// find the first cap whose flips break them, and the flips are redone with its next clean
+// choice (up to max_retries times). Values are rounded to the volume's file_type as
+// written. Throws Error(Output) `<name>: --write-volume: <what>` (one line) when a cap has
+// no clean choice left, when no value of the voxel type lies on the needed side of the
+// iso-value, or when the genera still differ after max_retries (naming the first cap).
 LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& iso,
                                 const std::vector<LabelCap>& caps,
-                                const std::vector<int>& expected_genus, const std::string& name,
+                                const std::vector<int>& genus_before, const std::string& name,
                                 const LabelRepairOptions& options = {});
 
 }  // namespace htloops
