@@ -296,7 +296,6 @@ struct Pass {
   std::vector<std::vector<std::int64_t>> flips;  // per cap
   std::vector<LabelCapResult> caps;
   std::vector<size_t> order;  // the order the caps were flipped in
-  std::int64_t failed = -1;   // a cap with no clean choice left
 };
 
 Pass flip_caps(const Labels& start, const ToIndex& to_index, const std::vector<LabelCap>& caps,
@@ -350,13 +349,13 @@ Pass flip_caps(const Labels& start, const ToIndex& to_index, const std::vector<L
     }
     return false;
   };
+  // A cap without a clean choice even then flips nothing: the flips of caps beside it may
+  // have cut its handle too (one voxel can carry two), which the check of the whole
+  // iso-surface tells; if they did not, that check names it.
   std::vector<size_t> deferred;
   for (size_t c = 0; c < caps.size(); ++c) (try_cap(c) ? pass.order : deferred).push_back(c);
   for (const size_t c : deferred) {
-    if (!try_cap(c)) {
-      pass.failed = static_cast<std::int64_t>(c);
-      return pass;
-    }
+    if (!try_cap(c)) pass.caps[c] = {0, options.max_layers, false};
     pass.order.push_back(c);
   }
   return pass;
@@ -403,14 +402,6 @@ LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& is
   std::vector<int> skip(caps.size(), 0);
   for (int attempt = 0;; ++attempt) {
     const Pass pass = flip_caps(start, to_index, caps, skip, options);
-    if (pass.failed >= 0) {
-      const auto c = static_cast<size_t>(pass.failed);
-      throw Error(ErrorKind::Output,
-                  name + ": --write-volume: the grid points along removal " + std::to_string(c) +
-                      kind(c) + " do not make a clean slab, even grown by " +
-                      std::to_string(options.max_layers) + " layer(s), nor does a single point near it" +
-                      (skip[c] > 0 ? " other than those that changed the topology elsewhere" : ""));
-    }
     ScalarVolume out;
     std::vector<int> genus;
     if (check(pass, pass.order.size(), out, genus)) {
@@ -433,6 +424,12 @@ LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& is
       (check(pass, mid, out, genus) ? good : bad) = mid;
     }
     const size_t culprit = pass.order[bad - 1];
+    if (pass.flips[culprit].empty())
+      throw Error(ErrorKind::Output,
+                  name + ": --write-volume: the grid points along removal " + std::to_string(culprit) +
+                      kind(culprit) + " do not make a clean slab, even grown by " +
+                      std::to_string(options.max_layers) + " layer(s), nor does a single point near it" +
+                      (skip[culprit] > 0 ? " other than those that changed the topology elsewhere" : ""));
     if (attempt + 1 >= options.max_retries)
       throw Error(ErrorKind::Output, name + ": --write-volume: the flipped volume's iso-surface " +
                                          mismatch + "; removal " + std::to_string(culprit) +
