@@ -14,6 +14,7 @@
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
+#include "htloops/apps/voxel_pass.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/label_repair.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -31,6 +32,7 @@ struct SimplifyArgs {
   double max_length = -1, max_relative_length = -1;
   int count = -1;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
+  bool no_voxel_pass = false;
   int threads = htloops::LoopsOptions{}.threads;
   double offset = htloops::SimplifyOptions{}.offset;
   int max_rounds = htloops::SimplifyOptions{}.max_rounds;
@@ -72,7 +74,8 @@ int run_simplify(const SimplifyArgs& a) {
                 "which is always closed and manifold; drop --repair");
   check_output_paths({{"MESH", a.mesh}},
                      {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
-  const LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, !a.write_volume.empty());
+  // A volume stays loaded for the voxel pass and --write-volume.
+  LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, is_volume_path(a.mesh));
   const Surface& surface = loaded.surface;
   for (const std::string& w : surface.warnings) cli_messages::warning(w);
 
@@ -104,11 +107,22 @@ int run_simplify(const SimplifyArgs& a) {
     options.progress = [](const std::string& s) { cli_messages::progress(s); };
     options.loops.progress = options.progress;
   }
+  // Volumes: small handles and tunnels go by flipping grid points first; surgery takes the
+  // iso-surface of what that leaves.
+  std::optional<VoxelPassResult> pass;
+  if (loaded.volume && !a.no_voxel_pass && !a.repair.repair &&
+      options.method == SimplifyMethod::Surgery) {
+    pass = voxel_pass(*loaded.volume, loaded.iso, options, a.mesh);
+    loaded.volume = pass->volume;
+    loaded.surface = validate_surface(extract_iso_surface(*loaded.volume, loaded.iso), a.mesh);
+    if (options.count >= 0) options.count = std::max(0, options.count - pass->cuts - pass->fills);
+    if (options.time_limit > 0) options.time_limit = std::max(1e-3, options.time_limit - pass->seconds);
+  }
   const SimplifyResult result = simplify_topology(surface, a.mesh, options);
   for (const std::string& n : result.notes) cli_messages::warning(n);
   // The volume first: if it cannot be made right, nothing is written.
   std::optional<LabelRepairResult> repaired;
-  if (loaded.volume) {
+  if (!a.write_volume.empty()) {
     std::map<Index, Index> component_index;  // removals name components by id
     for (size_t c = 0; c < surface.components.size(); ++c)
       component_index[surface.components[c].id] = static_cast<Index>(c);
@@ -120,21 +134,29 @@ int run_simplify(const SimplifyArgs& a) {
     write_volume(repaired->volume, a.write_volume, loaded.volume->file_type, ve != "nii");
     int genus = 0;
     for (const int g : repaired->genus) genus += g;
-    cli_messages::progress("--write-volume " + a.write_volume + ": flipped " +
+    const std::string by_pass =
+        pass ? std::to_string(pass->flipped_to_outside) + " point(s) to outside and " +
+                   std::to_string(pass->flipped_to_inside) + " to inside by the voxel pass, "
+             : std::string();
+    cli_messages::progress("--write-volume " + a.write_volume + ": flipped " + by_pass +
                            std::to_string(repaired->flipped_to_outside) + " point(s) to outside, " +
                            std::to_string(repaired->flipped_to_inside) + " to inside along " +
-                           std::to_string(caps.size()) + " removal(s); its iso-surface: " +
+                           std::to_string(caps.size()) + " surgery cap(s); its iso-surface: " +
                            std::to_string(repaired->genus.size()) + " component(s), genus " +
                            std::to_string(genus));
   }
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 
   int before = 0, after = 0;
-  for (const int g : result.genus_before) before += g;
+  for (const int g : pass ? pass->genus_before : result.genus_before) before += g;
   for (const int g : result.genus_after) after += g;
   std::ostringstream summary;
   summary << a.output << ": genus " << before << " -> " << after << ", removed "
           << result.removed.size() << " loop(s) in " << result.rounds << " round(s)";
+  if (pass)
+    summary << " after " << pass->cuts + pass->fills << " by flipping "
+            << pass->flipped_to_outside + pass->flipped_to_inside << " grid point(s) in "
+            << pass->rounds << " round(s)";
   if (!result.refused.empty()) summary << ", refused " << result.refused.size();
   if (result.partial) summary << "; partial: " << result.partial_reason;
   summary << '\n';
@@ -148,6 +170,7 @@ int run_simplify(const SimplifyArgs& a) {
     if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     report["prefer"] = a.prefer;
     report["volume"] = repaired ? label_repair_json(*repaired, a.write_volume) : nlohmann::json();
+    report["voxel_pass"] = pass ? voxel_pass_json(*pass) : nlohmann::json();
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();
@@ -210,6 +233,9 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_flag("-q,--quiet", args->quiet,
                 "no progress on stderr; warnings are printed at the end, and only when the run "
                 "succeeds (a failed run prints one line, its error)");
+  sub->add_flag("--no-voxel-pass", args->no_voxel_pass,
+                "volume input: no voxel pass (by default small handles and tunnels are removed "
+                "first by flipping grid points, then surgery removes the rest)");
   sub->add_option("--write-volume", args->write_volume,
                   "volume input: also write the volume (.nii.gz .nii .nrrd .nhdr .mha .mhd; the "
                   "input's grid, header and voxel type) with the grid points along each removal "

@@ -880,21 +880,7 @@ LoopSet RoundDriver::engine_loops(const LoopsOptions& round_loops) {
 // The loops that may be removed, shortest first; with --prefer cut or fill, that kind first
 // (each kind still shortest first).
 std::vector<size_t> RoundDriver::eligible(const std::vector<Loop>& all) const {
-  std::vector<size_t> order;
-  for (size_t i = 0; i < all.size(); ++i) {
-    const Loop& l = all[i];
-    const bool kind_ok = options_.genus0 || (l.kind == LoopKind::Handle ? options_.handles
-                                                                        : options_.tunnels);
-    if (kind_ok && (options_.genus0 || l.length <= options_.max_length)) order.push_back(i);
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return all[a].length < all[b].length; });
-  if (options_.prefer != SimplifyPrefer::Cheaper) {
-    const LoopKind first = options_.prefer == SimplifyPrefer::Cut ? LoopKind::Handle : LoopKind::Tunnel;
-    std::stable_partition(order.begin(), order.end(),
-                          [&](size_t i) { return all[i].kind == first; });
-  }
-  return order;
+  return eligible_loops(all, options_);
 }
 
 RoundDriver::Step RoundDriver::run_round(int round) {
@@ -1266,6 +1252,24 @@ void RoundDriver::finish() {
 }
 
 }  // namespace
+
+std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyOptions& options) {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Loop& l = all[i];
+    const bool kind_ok = options.genus0 || (l.kind == LoopKind::Handle ? options.handles
+                                                                       : options.tunnels);
+    if (kind_ok && (options.genus0 || l.length <= options.max_length)) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return all[a].length < all[b].length; });
+  if (options.prefer != SimplifyPrefer::Cheaper) {
+    const LoopKind first = options.prefer == SimplifyPrefer::Cut ? LoopKind::Handle : LoopKind::Tunnel;
+    std::stable_partition(order.begin(), order.end(),
+                          [&](size_t i) { return all[i].kind == first; });
+  }
+  return order;
+}
 
 SimplifyResult simplify_topology(const Surface& input, const std::string& name,
                                  const SimplifyOptions& options) {

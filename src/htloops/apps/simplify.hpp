@@ -119,4 +119,8 @@ struct SimplifyResult {
 SimplifyResult simplify_topology(const Surface& surface, const std::string& name,
                                  const SimplifyOptions& options = {});
 
+// The loops of `all` that `options` allows to be removed (kind, length; every one with
+// genus0), shortest first; with prefer cut or fill, that kind first (each shortest first).
+std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyOptions& options);
+
 }  // namespace htloops

@@ -10,75 +10,16 @@
 #include <CGAL/squared_distance_3.h>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/kuhn_labels.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops {
 namespace {
 
+using namespace kuhn;
+
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// For each set of inside corners of a grid cube (bit dx + 2 dy + 4 dz for corner
-// (dx, dy, dz) of the cube whose lowest corner is b), the Euler characteristic of the Kuhn
-// simplices whose lowest vertex is b and whose vertices are all inside. A Kuhn simplex is a
-// chain of corners 0 = A0 < A1 < ... < Ak (as sets of axes), so each simplex of the grid is
-// counted at exactly one cube; summed over cubes this is the Euler characteristic of the
-// inside subcomplex.
-std::array<int, 256> make_chi_table() {
-  std::array<int, 256> table{};
-  // Chains as (corner set, last corner, length), grown by any strict superset of the last.
-  struct Chain {
-    unsigned corners;
-    unsigned last;
-    int length;
-  };
-  std::vector<Chain> chains = {{1u, 0u, 1}}, all;
-  while (!chains.empty()) {
-    const Chain c = chains.back();
-    chains.pop_back();
-    all.push_back(c);
-    for (unsigned next = 0; next < 8; ++next)
-      if (next != c.last && (next & c.last) == c.last)
-        chains.push_back({c.corners | (1u << next), next, c.length + 1});
-  }
-  for (unsigned mask = 0; mask < 256; ++mask)
-    for (const Chain& c : all)
-      if ((c.corners & ~mask) == 0) table[mask] += c.length % 2 == 1 ? 1 : -1;
-  return table;
-}
-
-// Inside (1) or outside (0) per grid point; points beyond the grid are the padding, outside.
-class Labels {
- public:
-  Labels(const ScalarVolume& v, const IsoOptions& iso) : dims_(v.dims), inside_(v.values.size()) {
-    for (size_t p = 0; p < v.values.size(); ++p)
-      inside_[p] = static_cast<std::uint8_t>(iso.inside_above ? v.values[p] >= iso.iso
-                                                               : v.values[p] < iso.iso);
-  }
-  bool in_grid(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return i >= 0 && j >= 0 && k >= 0 && i < dims_[0] && j < dims_[1] && k < dims_[2];
-  }
-  std::int64_t id(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return i + dims_[0] * (j + dims_[1] * k);
-  }
-  bool inside(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return in_grid(i, j, k) && inside_[static_cast<size_t>(id(i, j, k))];
-  }
-  bool inside(std::int64_t p) const { return inside_[static_cast<size_t>(p)]; }
-  void flip(std::int64_t p) {
-    std::uint8_t& x = inside_[static_cast<size_t>(p)];
-    x = static_cast<std::uint8_t>(1 - x);
-  }
-  std::array<std::int64_t, 3> point(std::int64_t p) const {
-    return {p % dims_[0], (p / dims_[0]) % dims_[1], p / (dims_[0] * dims_[1])};
-  }
-  const std::array<std::int64_t, 3>& dims() const { return dims_; }
-  size_t size() const { return inside_.size(); }
-
- private:
-  std::array<std::int64_t, 3> dims_;
-  std::vector<std::uint8_t> inside_;
-};
 
 // World to index space: the inverse of world = origin + direction * (index .* spacing).
 class ToIndex {
@@ -109,74 +50,6 @@ class ToIndex {
   Point origin_;
   std::array<double, 9> inverse_{};
 };
-
-// `x` as the file stores it: clamped to the type's range, rounded for integer types.
-double through_type(double x, VoxelType type) {
-  auto as = [x](auto tag) {
-    using T = decltype(tag);
-    const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
-    const double hi = static_cast<double>(std::numeric_limits<T>::max());
-    double y = std::clamp(x, lo, hi);
-    // The largest 64-bit integers are not doubles (2^64 - 1 rounds up to 2^64, beyond the
-    // type): the nearest double below it converts.
-    if constexpr (std::is_integral_v<T>) y = std::round(std::min(y, std::nextafter(hi, 0.0)));
-    return static_cast<double>(static_cast<T>(y));
-  };
-  switch (type) {
-    case VoxelType::UInt8: return as(std::uint8_t{});
-    case VoxelType::Int8: return as(std::int8_t{});
-    case VoxelType::UInt16: return as(std::uint16_t{});
-    case VoxelType::Int16: return as(std::int16_t{});
-    case VoxelType::UInt32: return as(std::uint32_t{});
-    case VoxelType::Int32: return as(std::int32_t{});
-    case VoxelType::UInt64: return as(std::uint64_t{});
-    case VoxelType::Int64: return as(std::int64_t{});
-    case VoxelType::Float32: return as(float{});
-    case VoxelType::Float64: return x;
-  }
-  return x;
-}
-
-bool is_inside(double x, const IsoOptions& iso) {
-  return iso.inside_above ? x >= iso.iso : x < iso.iso;
-}
-
-// The value flipped points get on side `inside`: the volume's value farthest from the
-// iso-value on that side (a label map's own labels), else the voxel type's value nearest
-// to the iso-value on that side.
-double flip_value(const ScalarVolume& v, const IsoOptions& iso, bool inside, const std::string& name) {
-  const bool above = inside == iso.inside_above;  // the wanted side is value >= iso
-  bool found = false;
-  double best = 0;
-  for (const double x : v.values)
-    if (is_inside(x, iso) == inside && (!found || (above ? x > best : x < best))) {
-      best = x;
-      found = true;
-    }
-  if (!found) {
-    const bool integer = v.file_type != VoxelType::Float32 && v.file_type != VoxelType::Float64;
-    if (integer) {
-      best = above ? std::ceil(iso.iso) : std::ceil(iso.iso) - 1;
-    } else {
-      // The float (of the file's precision) nearest to the iso-value on the wanted side.
-      const double towards = above ? kInfinity : -kInfinity;
-      if (v.file_type == VoxelType::Float32) {
-        const auto f = static_cast<float>(iso.iso);
-        best = static_cast<double>(f);
-        if (above ? best < iso.iso : best >= iso.iso)
-          best = static_cast<double>(std::nextafter(f, static_cast<float>(towards)));
-      } else {
-        best = above ? iso.iso : std::nextafter(iso.iso, towards);
-      }
-    }
-  }
-  best = through_type(best, v.file_type);
-  if (is_inside(best, iso) != inside)
-    throw Error(ErrorKind::Output, name + ": --write-volume: no " + voxel_type_name(v.file_type) +
-                                       " value lies " + (inside ? "inside" : "outside") +
-                                       " the iso-surface at " + std::to_string(iso.iso));
-  return best;
-}
 
 // The cap's grid points on side `from_inside` whose cube of half-width `h` around them (in
 // index space) meets one of the triangles; each once (stamp marks them).
@@ -214,39 +87,6 @@ std::vector<std::int64_t> points_along(const std::vector<std::array<Point, 3>>& 
   return out;
 }
 
-// The Euler characteristic of the inside Kuhn simplices with a vertex in `points`, summed
-// at their lowest vertices (the cubes `bases` whose corners include a point).
-int local_chi(const Labels& labels, const std::vector<std::int64_t>& bases,
-              const std::array<int, 256>& table) {
-  int chi = 0;
-  for (const std::int64_t b : bases) {
-    const auto [i, j, k] = labels.point(b);
-    unsigned mask = 0;
-    for (int c = 0; c < 8; ++c)
-      if (labels.inside(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))) mask |= 1u << c;
-    chi += table[mask];
-  }
-  return chi;
-}
-
-// The cubes (by lowest corner, inside the grid) that have a corner in `points`.
-std::vector<std::int64_t> cubes_at(const Labels& labels, const std::vector<std::int64_t>& points,
-                                   std::vector<int>& stamp, int mark) {
-  std::vector<std::int64_t> out;
-  for (const std::int64_t p : points) {
-    const auto [i, j, k] = labels.point(p);
-    for (int c = 0; c < 8; ++c) {
-      const std::int64_t a = i - (c & 1), b = j - ((c >> 1) & 1), d = k - ((c >> 2) & 1);
-      if (!labels.in_grid(a, b, d)) continue;  // a cube based in the padding has an outside corner there
-      const std::int64_t q = labels.id(a, b, d);
-      if (stamp[static_cast<size_t>(q)] == mark) continue;
-      stamp[static_cast<size_t>(q)] = mark;
-      out.push_back(q);
-    }
-  }
-  return out;
-}
-
 // How far from a cap (half-width of the cube, in index space) a single point may be flipped
 // instead of the cap's own voxels.
 constexpr double kNearby = 1.5;
@@ -268,19 +108,6 @@ double distance_to(const std::array<std::int64_t, 3>& p, const std::vector<std::
   return best;
 }
 
-// Whether a Kuhn neighbour of p (along +-(dx, dy, dz), d in {0, 1}^3 not 0) is on the other
-// side; the padding is outside.
-bool touches_other_side(const Labels& labels, std::int64_t p) {
-  const auto [i, j, k] = labels.point(p);
-  const bool side = labels.inside(p);
-  for (int m = 1; m < 8; ++m)
-    for (const int s : {1, -1}) {
-      const std::int64_t di = s * (m & 1), dj = s * ((m >> 1) & 1), dk = s * ((m >> 2) & 1);
-      if (labels.inside(i + di, j + dj, k + dk) != side) return true;
-    }
-  return false;
-}
-
 std::string genus_text(std::vector<int> g) {
   std::sort(g.begin(), g.end());
   int total = 0;
@@ -300,7 +127,7 @@ struct Pass {
 
 Pass flip_caps(const Labels& start, const ToIndex& to_index, const std::vector<LabelCap>& caps,
                const std::vector<int>& skip, const LabelRepairOptions& options) {
-  static const std::array<int, 256> table = make_chi_table();
+  const std::array<int, 256>& table = chi_table();
   Labels labels = start;
   std::vector<int> point_stamp(labels.size(), -1), cube_stamp(labels.size(), -1);
   int mark = 0;
@@ -368,8 +195,8 @@ LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& is
                                 const std::vector<int>& genus_before, const std::string& name,
                                 const LabelRepairOptions& options) {
   LabelRepairResult result;
-  result.outside_value = flip_value(volume, iso, false, name);
-  result.inside_value = flip_value(volume, iso, true, name);
+  result.outside_value = flip_value(volume, iso, false, name + ": --write-volume");
+  result.inside_value = flip_value(volume, iso, true, name + ": --write-volume");
   const Labels start(volume, iso);
   const ToIndex to_index(volume);
   auto kind = [&](size_t c) {

@@ -71,6 +71,21 @@ nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
   return report;
 }
 
+nlohmann::json voxel_pass_json(const VoxelPassResult& pass) {
+  return {{"rounds", pass.rounds},
+          {"cuts", pass.cuts},
+          {"fills", pass.fills},
+          {"flipped_to_outside", pass.flipped_to_outside},
+          {"flipped_to_inside", pass.flipped_to_inside},
+          {"outside_value", pass.outside_value},
+          {"inside_value", pass.inside_value},
+          {"left_to_surgery", pass.refused},
+          {"rolled_back", pass.rolled_back},
+          {"genus_before", pass.genus_before},
+          {"genus_after", pass.genus_after},
+          {"seconds", pass.seconds}};
+}
+
 nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::string& path) {
   int total = 0;
   for (const int g : repair.genus) total += g;

@@ -9,6 +9,7 @@
 
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify.hpp"
+#include "htloops/apps/voxel_pass.hpp"
 #include "htloops/dls/detect.hpp"
 #include "htloops/grid/label_repair.hpp"
 #include "htloops/loops/classify.hpp"
@@ -26,6 +27,10 @@ nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
 // values given to flipped points, how many points flipped each way and per removal (same
 // order as "removed"), and the written volume's iso-surface genus per component.
 nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::string& path);
+
+// simplify's "voxel_pass" object: what the pass on a volume input removed before surgery
+// (the report's "input" is then the iso-surface the pass left).
+nlohmann::json voxel_pass_json(const VoxelPassResult& pass);
 
 // `htloops classify --json`: per given loop (same order) its kind, component, whether it is
 // null-homologous and its parts in the reference's basis.

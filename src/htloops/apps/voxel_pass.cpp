@@ -1,0 +1,229 @@
+#include "htloops/apps/voxel_pass.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <numeric>
+
+#include "htloops/grid/kuhn_labels.hpp"
+#include "htloops/mesh/surface.hpp"
+#include "htloops/pipeline/run_engine.hpp"
+
+namespace htloops {
+namespace {
+
+// How many layers of neighbours a loop's points may grow by before it is left to surgery.
+constexpr int kGrowLayers = 2;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One loop's flips: its grid points and their values before.
+struct Flip {
+  LoopKind kind = LoopKind::Handle;
+  std::vector<std::int64_t> points;
+  std::vector<double> before;
+};
+
+struct Topology {
+  int genus = 0;
+  size_t components = 0;
+  std::vector<int> per_component;
+};
+
+Topology topology_of(const ScalarVolume& v, const IsoOptions& iso, const std::string& name,
+                     std::vector<std::int64_t>* edges, Surface* surface) {
+  Surface s = validate_surface(extract_iso_surface(v, iso, nullptr, edges), name);
+  Topology t;
+  t.components = s.components.size();
+  for (const SurfaceComponent& c : s.components) {
+    t.genus += c.genus;
+    t.per_component.push_back(c.genus);
+  }
+  if (surface) *surface = std::move(s);
+  return t;
+}
+
+}  // namespace
+
+VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
+                           const SimplifyOptions& options, const std::string& name) {
+  const auto start = std::chrono::steady_clock::now();
+  VoxelPassResult out;
+  out.volume = volume;
+  ScalarVolume& v = out.volume;
+  out.outside_value = kuhn::flip_value(v, iso, false, name + ": the voxel pass");
+  out.inside_value = kuhn::flip_value(v, iso, true, name + ": the voxel pass");
+  kuhn::Labels labels(v, iso);
+  const std::array<int, 256>& table = kuhn::chi_table();
+  std::vector<int> stamp(labels.size(), 0);
+  int mark = 0;
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+  auto over_time = [&] { return options.time_limit > 0 && seconds_since(start) >= options.time_limit; };
+  const auto& dims = labels.dims();
+  const std::int64_t px = dims[0] + 2, py = dims[1] + 2;
+  // Grid points (unpadded ids) flipped loops may not reuse in a later round: those of a
+  // loop whose flips failed the check of the new surface.
+  std::vector<char> never(labels.size(), 0);
+  int removed = 0;
+
+  for (int round = 1; round <= options.max_rounds; ++round) {
+    if (over_time()) break;
+    if (options.count >= 0 && removed >= options.count) break;
+    const auto round_start = std::chrono::steady_clock::now();
+    std::vector<std::int64_t> edges;
+    Surface surface;
+    const Topology top = topology_of(v, iso, name, &edges, &surface);
+    if (round == 1) out.genus_before = top.per_component;
+    out.genus_after = top.per_component;
+    if (top.genus == 0) break;
+    LoopsOptions lo = options.loops;
+    lo.name = name;
+    lo.assume_embedded = true;  // an iso-surface is embedded by construction
+    const std::vector<Loop> loops = run_engine(surface, lo, nullptr, nullptr).all_loops();
+    const std::vector<size_t> order = eligible_loops(loops, options);
+
+    std::vector<char> blocked(labels.size(), 0);
+    std::vector<Flip> flips;
+    int refused = 0;
+    for (const size_t i : order) {
+      if (options.count >= 0 && removed + static_cast<int>(flips.size()) >= options.count) break;
+      const Loop& l = loops[i];
+      const bool cut = l.kind == LoopKind::Handle;
+      Flip f;
+      f.kind = l.kind;
+      bool usable = true;
+      for (const Index w : l.vertices) {
+        const std::int64_t code = edges[static_cast<size_t>(w)];
+        const std::int64_t padded = code / 7, dir = code % 7 + 1;
+        const std::int64_t a[3] = {padded % px - 1, (padded / px) % py - 1, padded / (px * py) - 1};
+        const std::int64_t b[3] = {a[0] + (dir & 1), a[1] + ((dir >> 1) & 1), a[2] + ((dir >> 2) & 1)};
+        // The end on the removed side (the edge crosses the surface, so exactly one is).
+        const std::int64_t* end = labels.inside(a[0], a[1], a[2]) == cut ? a : b;
+        if (!labels.in_grid(end[0], end[1], end[2])) {  // the padding cannot flip
+          usable = false;
+          break;
+        }
+        const std::int64_t p = labels.id(end[0], end[1], end[2]);
+        if (blocked[static_cast<size_t>(p)] || never[static_cast<size_t>(p)]) {
+          usable = false;
+          break;
+        }
+        f.points.push_back(p);
+      }
+      if (!usable) continue;
+      std::sort(f.points.begin(), f.points.end());
+      f.points.erase(std::unique(f.points.begin(), f.points.end()), f.points.end());
+      // The loop's own points, then grown by kGrowLayers layers of Kuhn neighbours on the
+      // removed side (a handle two or three points thick): the first set whose flip raises
+      // the characteristic by one.
+      bool clean = false;
+      for (int layer = 0; layer <= kGrowLayers && usable; ++layer) {
+        if (layer > 0) {
+          std::vector<std::int64_t> grown = f.points;
+          for (const std::int64_t p : f.points) {
+            const auto [x, y, z] = labels.point(p);
+            for (int m = 1; m < 8; ++m)
+              for (const int sign : {1, -1}) {
+                const std::int64_t q[3] = {x + sign * (m & 1), y + sign * ((m >> 1) & 1), z + sign * ((m >> 2) & 1)};
+                if (!labels.in_grid(q[0], q[1], q[2]) || labels.inside(q[0], q[1], q[2]) != cut) continue;
+                const std::int64_t id = labels.id(q[0], q[1], q[2]);
+                if (blocked[static_cast<size_t>(id)] || never[static_cast<size_t>(id)]) continue;
+                grown.push_back(id);
+              }
+          }
+          std::sort(grown.begin(), grown.end());
+          grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+          if (grown.size() == f.points.size()) break;
+          f.points = std::move(grown);
+        }
+        const std::vector<std::int64_t> cubes = kuhn::cubes_at(labels, f.points, stamp, ++mark);
+        const int chi_before = kuhn::local_chi(labels, cubes, table);
+        for (const std::int64_t p : f.points) labels.flip(p);
+        if (kuhn::local_chi(labels, cubes, table) - chi_before == 1) {
+          clean = true;
+          break;
+        }
+        for (const std::int64_t p : f.points) labels.flip(p);
+      }
+      if (!clean) {
+        ++refused;
+        continue;
+      }
+      // Later loops of the round keep away (their cubes then share no point with these), so
+      // the local characteristics add up.
+      for (const std::int64_t p : f.points) {
+        const auto [x, y, z] = labels.point(p);
+        for (std::int64_t dz = -1; dz <= 1; ++dz)
+          for (std::int64_t dy = -1; dy <= 1; ++dy)
+            for (std::int64_t dx = -1; dx <= 1; ++dx)
+              if (labels.in_grid(x + dx, y + dy, z + dz))
+                blocked[static_cast<size_t>(labels.id(x + dx, y + dy, z + dz))] = 1;
+      }
+      for (const std::int64_t p : f.points) {
+        f.before.push_back(v.values[static_cast<size_t>(p)]);
+        v.values[static_cast<size_t>(p)] = cut ? out.outside_value : out.inside_value;
+      }
+      flips.push_back(std::move(f));
+    }
+    out.refused = refused;
+    if (flips.empty()) break;
+    // The check of the new surface; if it fails, keep the longest prefix that passes.
+    auto undo_from = [&](size_t k) {
+      for (size_t j = flips.size(); j-- > k;)
+        for (size_t q = 0; q < flips[j].points.size(); ++q) {
+          v.values[static_cast<size_t>(flips[j].points[q])] = flips[j].before[q];
+          labels.flip(flips[j].points[q]);
+        }
+    };
+    auto redo_to = [&](size_t from, size_t k) {
+      for (size_t j = from; j < k; ++j)
+        for (const std::int64_t p : flips[j].points) {
+          v.values[static_cast<size_t>(p)] = flips[j].kind == LoopKind::Handle ? out.outside_value : out.inside_value;
+          labels.flip(p);
+        }
+    };
+    auto passes = [&](size_t k) {
+      const Topology t = topology_of(v, iso, name, nullptr, nullptr);
+      return t.components == top.components && t.genus == top.genus - static_cast<int>(k);
+    };
+    size_t kept = flips.size();
+    if (!passes(kept)) {
+      // Invariant: prefix lo passes, prefix hi fails; the volume holds prefix `at`.
+      size_t lo_k = 0, hi_k = flips.size(), at = flips.size();
+      while (hi_k - lo_k > 1) {
+        const size_t mid = (lo_k + hi_k) / 2;
+        if (mid < at) undo_from(mid); else redo_to(at, mid);
+        at = mid;
+        (passes(mid) ? lo_k : hi_k) = mid;
+      }
+      if (lo_k < at) undo_from(lo_k); else redo_to(at, lo_k);
+      kept = lo_k;
+      for (const std::int64_t p : flips[kept].points) never[static_cast<size_t>(p)] = 1;
+      out.rolled_back += static_cast<int>(flips.size() - kept);
+      flips.resize(kept);
+    }
+    for (const Flip& f : flips) {
+      (f.kind == LoopKind::Handle ? out.cuts : out.fills)++;
+      (f.kind == LoopKind::Handle ? out.flipped_to_outside : out.flipped_to_inside) +=
+          static_cast<std::int64_t>(f.points.size());
+    }
+    removed += static_cast<int>(kept);
+    out.rounds = round;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "voxel pass round %d: removed %zu loop(s) by flipping grid points, %d left to "
+                  "surgery, genus left %d, %.2f s",
+                  round, kept, refused, top.genus - static_cast<int>(kept), seconds_since(round_start));
+    say(line);
+    if (kept == 0 && flips.empty() && refused == 0) break;
+  }
+  out.genus_after = topology_of(v, iso, name, nullptr, nullptr).per_component;
+  out.seconds = seconds_since(start);
+  return out;
+}
+
+}  // namespace htloops
