@@ -139,7 +139,8 @@ nlohmann::json simplify_to_volume(const ScalarVolume& in, const std::string& ste
   const fs::path vol = d / (stem + ".nrrd"), out = d / (stem + ".out." + out_ext),
                  json = d / (stem + ".json");
   write_volume(in, vol.string(), in.file_type);
-  const CliRun r = run("simplify " + vol.string() + " " + options + " -o " +
+  // Surgery's caps (the voxel pass, tested below, would remove these handles first).
+  const CliRun r = run("simplify --no-voxel-pass " + vol.string() + " " + options + " -o " +
                        (d / (stem + ".ply")).string() + " --write-volume " + out.string() +
                        " --json " + json.string());
   EXPECT_EQ(r.code, 0) << r.err;
@@ -235,6 +236,61 @@ TEST(WriteVolume, InsideBelowFlipsTheOtherWay) {
   EXPECT_EQ(report["volume"]["inside_value"], 0);
   EXPECT_GT(report["volume"]["flipped_to_outside"].get<int>(), 0);
   EXPECT_EQ(loops_genera(scratch() / "below.out.nrrd", "--iso 0.5 --inside below"), std::vector<int>{0});
+}
+
+// The voxel pass (apps/voxel_pass.hpp, on by default for volumes): the handles and tunnels
+// of these label maps are thin enough to go by flipping grid points alone; surgery then has
+// nothing left, and the written volume holds exactly the pass's flips.
+nlohmann::json voxel_pass_run(const ScalarVolume& in, const std::string& stem, const std::string& options) {
+  const fs::path d = scratch();
+  const fs::path vol = d / (stem + ".nrrd"), out = d / (stem + ".out.nrrd"), json = d / (stem + ".json"),
+                 mesh = d / (stem + ".ply");
+  write_volume(in, vol.string(), in.file_type);
+  const CliRun r = run("simplify " + vol.string() + " " + options + " -o " + mesh.string() +
+                       " --write-volume " + out.string() + " --json " + json.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  if (r.code != 0) return {};
+  EXPECT_NE(r.err.find("voxel pass round 1: removed"), std::string::npos) << r.err;
+  const nlohmann::json report = read_json(json);
+  const nlohmann::json& p = report["voxel_pass"];
+  EXPECT_FALSE(p.is_null());
+  const auto flipped = p["flipped_to_outside"].get<std::int64_t>() + p["flipped_to_inside"].get<std::int64_t>();
+  EXPECT_GT(flipped, 0);
+  EXPECT_LT(flipped, static_cast<std::int64_t>(in.values.size()) / 20);  // as for surgery's caps
+  // The written volume differs from the input in exactly the pass's flips (and surgery's).
+  EXPECT_EQ(expect_same_grid(in, out),
+            flipped + report["volume"]["flipped_to_outside"].get<std::int64_t>() +
+                report["volume"]["flipped_to_inside"].get<std::int64_t>());
+  // The mesh written is the written volume's iso-surface (same genera), as htloops reads both.
+  EXPECT_EQ(loops_genera(out), loops_genera(mesh, ""));
+  return report;
+}
+
+TEST(WriteVolume, TheVoxelPassRemovesThinHandlesByFlippingGridPoints) {
+  const ScalarVolume in = double_torus_and_ball();
+  const nlohmann::json all = voxel_pass_run(in, "vp0", "--iso 0.5 --genus0");
+  ASSERT_FALSE(all.empty());
+  const nlohmann::json& p = all["voxel_pass"];
+  EXPECT_EQ(p["cuts"].get<int>() + p["fills"].get<int>() + static_cast<int>(all["removed"].size()), 2);
+  EXPECT_EQ(sum(p["genus_before"].get<std::vector<int>>()), 2);
+  EXPECT_EQ(loops_genera(scratch() / "vp0.out.nrrd"), (std::vector<int>{0, 0}));
+
+  const nlohmann::json one = voxel_pass_run(in, "vp1", "--iso 0.5 --count 1");
+  ASSERT_FALSE(one.empty());
+  EXPECT_EQ(one["voxel_pass"]["cuts"].get<int>() + one["voxel_pass"]["fills"].get<int>(), 1);
+  EXPECT_TRUE(one["removed"].empty());  // --count 1 was used up by the pass
+  EXPECT_EQ(loops_genera(scratch() / "vp1.out.nrrd"), (std::vector<int>{0, 1}));
+
+  const nlohmann::json cut = voxel_pass_run(solid_torus(), "vpcut", "--iso 0.5 --genus0 --prefer cut");
+  ASSERT_FALSE(cut.empty());
+  EXPECT_EQ(cut["voxel_pass"]["cuts"], 1);
+  EXPECT_EQ(cut["voxel_pass"]["fills"], 0);
+  EXPECT_EQ(cut["voxel_pass"]["flipped_to_inside"], 0);
+  const nlohmann::json fill = voxel_pass_run(solid_torus(), "vpfill", "--iso 0.5 --genus0 --prefer fill");
+  ASSERT_FALSE(fill.empty());
+  EXPECT_EQ(fill["voxel_pass"]["fills"], 1);
+  EXPECT_EQ(fill["voxel_pass"]["flipped_to_outside"], 0);
+  EXPECT_EQ(loops_genera(scratch() / "vpfill.out.nrrd"), std::vector<int>{0});
 }
 
 TEST(WriteVolume, BadExtensionIsAnOutputErrorAndWritesNothing) {
