@@ -12,9 +12,10 @@ Cases:
   casting  ../shared/data/good/vhacd__casting.off (genus 9), --prefer fill
 
 Each run goes under /usr/bin/time -v; the row is the run of median wall time. Columns:
-wall seconds, the report's seconds in loops / surgery / checks, peak RSS, rounds, loops
-removed (cuts + fills) and refused, genus before -> after, and whether the result is
-partial (and why). Then the output is checked independently: `htloops loops` on the
+wall seconds, what the voxel pass did (volume inputs: loops cut + filled by flipping grid
+points, how many points, its rounds and seconds), the report's seconds of surgery in
+loops / planning / checks, peak RSS, surgery rounds, loops removed by surgery (cuts +
+fills) and refused, genus before -> after, and whether the result is partial (and why). Then the output is checked independently: `htloops loops` on the
 written mesh must report the genus the simplify report claims. Not a test: nothing here
 asserts.
 """
@@ -97,19 +98,25 @@ def main():
             cuts = sum(1 for r in j["removed"] if r["operation"] == "cut")
             fills = len(j["removed"]) - cuts
             s = j["seconds"]
-            rows.append((name, j["input"]["triangles"], wall, s["loops"], s["surgery"], s["checks"],
-                         rss, j["rounds"], "%d + %d" % (cuts, fills), len(j["refused"]),
-                         "%d -> %d" % (sum(j["input"]["genus"]), sum(j["output"]["genus"])), check,
+            vp = j.get("voxel_pass")
+            genus_in = sum(vp["genus_before"]) if vp else sum(j["input"]["genus"])
+            pass_cell = ("%d + %d, %d points, %d rounds, %.1f s" %
+                         (vp["cuts"], vp["fills"], vp["flipped_to_outside"] + vp["flipped_to_inside"],
+                          vp["rounds"], vp["seconds"])) if vp else "-"
+            rows.append((name, j["input"]["triangles"], wall, pass_cell, s["loops"], s["surgery"],
+                         s["checks"], rss, j["rounds"], "%d + %d" % (cuts, fills), len(j["refused"]),
+                         "%d -> %d" % (genus_in, sum(j["output"]["genus"])), check,
                          ("partial: " + j["partial_reason"]) if j["partial"] else "complete", every))
-    head = ("case", "triangles", "wall s", "loops s", "surgery s", "checks s", "peak MB", "rounds",
-            "cut + fill", "refused", "genus", "recheck", "result", "every run s")
+    head = ("case", "triangles", "wall s", "voxel pass: cut + fill", "loops s", "surgery s",
+            "checks s", "peak MB", "rounds", "cut + fill", "refused", "genus", "recheck", "result",
+            "every run s")
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for r in rows:
         if len(r) == 2:
             print("| %s | %s |" % r)
             continue
-        print("| %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %d | %s | %d | %s | %s | %s | %s |" % r)
+        print("| %s | %d | %.1f | %s | %.1f | %.1f | %.1f | %.0f | %d | %s | %d | %s | %s | %s | %s |" % r)
     return 0
 
 
