@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli_run.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/grid_volume.hpp"
 #include "htloops/grid/iso_surface.hpp"
@@ -333,23 +334,8 @@ TEST(VolumeIo, RawNeedsTheRightSize) {
 
 // ---- CLI ---------------------------------------------------------------------------
 
-struct CliRun {
-  int code = -1;
-  std::string err;
-};
-
-CliRun run(const std::string& args) {
-  const fs::path d = scratch();
-  const std::string cmd = std::string(HTLOOPS_BINARY) + " " + args + " >/dev/null 2>" + (d / "err").string();
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream f(d / "err");
-  std::stringstream s;
-  s << f.rdbuf();
-  r.err = s.str();
-  return r;
-}
+using testing_cli::CliRun;
+CliRun run(const std::string& args) { return testing_cli::run_htloops(args, scratch()); }
 
 int referee(const std::string& surface, const std::string& report) {
   const std::string cmd = "/usr/bin/python3 " + std::string(HTLOOPS_SHARED_DIR) +

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_run.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/grid/label_repair.hpp"
@@ -69,23 +70,8 @@ ScalarVolume double_torus_and_ball() {
   });
 }
 
-struct CliRun {
-  int code = -1;
-  std::string err;
-};
-
-CliRun run(const std::string& args) {
-  const fs::path d = scratch();
-  const std::string cmd = std::string(HTLOOPS_BINARY) + " " + args + " >/dev/null 2>" + (d / "err").string();
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream f(d / "err");
-  std::stringstream s;
-  s << f.rdbuf();
-  r.err = s.str();
-  return r;
-}
+using testing_cli::CliRun;
+CliRun run(const std::string& args) { return testing_cli::run_htloops(args, scratch()); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream f(p);
