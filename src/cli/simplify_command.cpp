@@ -151,12 +151,15 @@ int run_simplify(const SimplifyArgs& a) {
   for (const int g : pass ? pass->genus_before : result.genus_before) before += g;
   for (const int g : result.genus_after) after += g;
   std::ostringstream summary;
-  summary << a.output << ": genus " << before << " -> " << after << ", removed "
-          << result.removed.size() << " loop(s) in " << result.rounds << " round(s)";
+  summary << a.output << ": genus " << before << " -> " << after << ", removed ";
   if (pass)
-    summary << " after " << pass->cuts + pass->fills << " by flipping "
+    summary << pass->cuts + pass->fills + result.removed.size() << " loop(s): "
+            << pass->cuts + pass->fills << " by flipping "
             << pass->flipped_to_outside + pass->flipped_to_inside << " grid point(s) in "
-            << pass->rounds << " round(s)";
+            << pass->rounds << " round(s), " << result.removed.size() << " by surgery in "
+            << result.rounds << " round(s)";
+  else
+    summary << result.removed.size() << " loop(s) in " << result.rounds << " round(s)";
   if (!result.refused.empty()) summary << ", refused " << result.refused.size();
   if (result.partial) summary << "; partial: " << result.partial_reason;
   summary << '\n';
