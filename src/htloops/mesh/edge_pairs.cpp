@@ -143,4 +143,15 @@ Orientation orient_components(const std::vector<Triangle>& triangles,
   return o;
 }
 
+std::vector<std::pair<Triangle, Index>> sorted_face_keys(const std::vector<Triangle>& triangles) {
+  std::vector<std::pair<Triangle, Index>> keys(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    Triangle k = triangles[t];
+    std::sort(k.begin(), k.end());
+    keys[t] = {k, static_cast<Index>(t)};
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
 }  // namespace htloops::mesh_detail

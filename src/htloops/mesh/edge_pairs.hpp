@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "htloops/core/types.hpp"
@@ -67,5 +68,9 @@ struct Orientation {
 // re-winding that orients each consistently. `triangles` is not changed.
 Orientation orient_components(const std::vector<Triangle>& triangles,
                               const std::vector<AdjacentPair>& adjacent);
+
+// Each triangle's vertices in increasing order, with its index, sorted: faces on the same
+// three vertices (either winding) are adjacent, the earlier face first.
+std::vector<std::pair<Triangle, Index>> sorted_face_keys(const std::vector<Triangle>& triangles);
 
 }  // namespace htloops::mesh_detail

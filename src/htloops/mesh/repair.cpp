@@ -160,13 +160,7 @@ Index drop_repeated_vertex_faces(TriangleMesh& m) {
 // Faces on the same three vertices as an earlier face (either winding): the earlier stays.
 Index drop_duplicate_faces(TriangleMesh& m) {
   const Index n = size_of(m.triangles);
-  std::vector<std::pair<Triangle, Index>> keys(n);
-  for (Index t = 0; t < n; ++t) {
-    Triangle k = m.triangles[t];
-    std::sort(k.begin(), k.end());
-    keys[t] = {k, t};
-  }
-  std::sort(keys.begin(), keys.end());
+  const std::vector<std::pair<Triangle, Index>> keys = mesh_detail::sorted_face_keys(m.triangles);
   std::vector<char> keep(n, 1);
   Index dropped = 0;
   for (Index i = 1; i < n; ++i)

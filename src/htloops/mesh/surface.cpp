@@ -45,13 +45,7 @@ void check_repeated_vertices(const TriangleMesh& m, const std::string& name) {
 
 void check_duplicate_faces(const TriangleMesh& m, const std::string& name) {
   const Index n = static_cast<Index>(m.triangles.size());
-  std::vector<std::pair<Triangle, Index>> keys(n);
-  for (Index t = 0; t < n; ++t) {
-    Triangle k = m.triangles[t];
-    std::sort(k.begin(), k.end());
-    keys[t] = {k, t};
-  }
-  std::sort(keys.begin(), keys.end());
+  const std::vector<std::pair<Triangle, Index>> keys = mesh_detail::sorted_face_keys(m.triangles);
   Index duplicates = 0, first = -1;
   for (Index i = 1; i < n; ++i) {
     if (keys[i].first == keys[i - 1].first) {
