@@ -114,7 +114,7 @@ int run_simplify(const SimplifyArgs& a) {
       options.method == SimplifyMethod::Surgery) {
     pass = voxel_pass(*loaded.volume, loaded.iso, options, a.mesh);
     loaded.volume = pass->volume;
-    loaded.surface = validate_surface(extract_iso_surface(*loaded.volume, loaded.iso), a.mesh);
+    loaded.surface = std::move(pass->surface);
     if (options.count >= 0) options.count = std::max(0, options.count - pass->cuts - pass->fills);
     if (options.time_limit > 0) options.time_limit = std::max(1e-3, options.time_limit - pass->seconds);
   }

@@ -78,7 +78,6 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     Surface surface;
     const Topology top = topology_of(v, iso, name, &edges, &surface);
     if (round == 1) out.genus_before = top.per_component;
-    out.genus_after = top.per_component;
     if (top.genus == 0) break;
     LoopsOptions lo = options.loops;
     lo.name = name;
@@ -221,7 +220,8 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     say(line);
     if (kept == 0 && flips.empty() && refused == 0) break;
   }
-  out.genus_after = topology_of(v, iso, name, nullptr, nullptr).per_component;
+  out.genus_after = topology_of(v, iso, name, nullptr, &out.surface).per_component;
+  if (out.genus_before.empty()) out.genus_before = out.genus_after;  // no round ran
   out.seconds = seconds_since(start);
   return out;
 }

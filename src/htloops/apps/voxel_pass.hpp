@@ -28,6 +28,7 @@
 #include "htloops/apps/simplify.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/volume.hpp"
+#include "htloops/mesh/surface.hpp"
 
 namespace htloops {
 
@@ -41,6 +42,7 @@ struct VoxelPassResult {
   int refused = 0;  // loops of the last round whose flips did not raise the characteristic by one
   int rolled_back = 0;  // loops whose flips passed locally but not the check of the new surface
   std::vector<int> genus_before, genus_after;  // per component of the first and last iso-surfaces
+  Surface surface;  // the last iso-surface, validated: what surgery goes on with
   double seconds = 0;
 };
 
