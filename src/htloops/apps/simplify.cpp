@@ -204,12 +204,19 @@ Variant variant_of(int v) {
           kDepths[(v / (2 * kSeparations)) % kNumDepths], static_cast<CapShape>(v / kPerShape)};
 }
 
-// `outward` is +1 if the winding of the loop's component makes normals point out of the
-// solid, -1 if into it.
-std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& directed,
-                              const Loop& loop, double offset, double depth_factor,
-                              double outward, Separation separation, CapShape cap,
-                              std::string& reason) {
+// What every cap of a loop shares, whatever its variant: the faces on each side at each loop
+// vertex, the directions across the loop and off the surface there, and the room (the
+// smallest distance from a loop vertex to a neighbour).
+struct LoopFrame {
+  std::vector<std::vector<Index>> right_fan;  // per loop vertex: faces that take the new copy
+  std::vector<Index> left_faces;              // faces that keep the (moved) loop vertices
+  std::vector<Point> unit_across, unit_normal;
+  double room = std::numeric_limits<double>::infinity();
+  std::vector<Index> touched_vertices;        // loop vertices and their neighbours
+};
+
+std::optional<LoopFrame> loop_frame(const TriangleMesh& mesh, const DirectedEdges& directed,
+                                    const Loop& loop, std::string& reason) {
   const std::vector<Index>& v = loop.vertices;
   const size_t n = v.size();
   if (n < 3) {
@@ -220,15 +227,11 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
     reason = "the loop is not simple (it visits a vertex twice)";
     return std::nullopt;
   }
-  Plan plan;
-  plan.loop = &loop;
-  plan.right_fan.resize(n);
-  plan.left_position.resize(n);
-  plan.ring.resize(n);
-  plan.right_position.resize(n);
+  LoopFrame frame;
+  frame.right_fan.resize(n);
+  frame.unit_across.resize(n);
+  frame.unit_normal.resize(n);
   std::set<Index> touched;
-  std::vector<Point> unit_across(n), unit_normal(n);
-  double room = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < n; ++i) {
     const Index prev = v[(i + n - 1) % n], cur = v[i], next = v[(i + 1) % n];
     const std::vector<Index> left = fan(mesh.triangles, directed, cur, next, prev);
@@ -274,56 +277,68 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
       reason = "the surface has no normal at vertex " + std::to_string(cur);
       return std::nullopt;
     }
-    unit_across[i] = {across[0] / length, across[1] / length, across[2] / length};
-    unit_normal[i] = {normal[0] / normal_length, normal[1] / normal_length, normal[2] / normal_length};
-    room = std::min(room, nearest);
-    plan.right_fan[i] = right;
-    plan.left_faces.insert(plan.left_faces.end(), left.begin(), left.end());
+    frame.unit_across[i] = {across[0] / length, across[1] / length, across[2] / length};
+    frame.unit_normal[i] = {normal[0] / normal_length, normal[1] / normal_length, normal[2] / normal_length};
+    frame.room = std::min(frame.room, nearest);
+    frame.right_fan[i] = right;
+    frame.left_faces.insert(frame.left_faces.end(), left.begin(), left.end());
   }
-  plan.touched_vertices.assign(touched.begin(), touched.end());
-  // One step and one depth for the whole loop, so that the two caps are parallel copies.
-  const double step = offset * room;
-  const double depth = (loop.kind == LoopKind::Tunnel ? 1.0 : -1.0) * depth_factor * outward * room;
-  for (size_t i = 0; i < n; ++i) {
-    const Point& p = mesh.vertices[v[i]];
-    for (int k = 0; k < 3; ++k) {
-      plan.left_position[i][k] = p[k] + step * unit_across[i][k];
-      plan.right_position[i][k] = p[k] - step * unit_across[i][k];
-      plan.ring[i][k] = p[k] + depth * unit_normal[i][k];
-    }
-  }
+  frame.touched_vertices.assign(touched.begin(), touched.end());
+  return frame;
+}
 
-  plan.cap_area = 0;
+// One cap of a loop, of one depth and shape, before its two copies move apart: the ring
+// just off the surface on the cap's side (inside for a handle, outside for a tunnel), the
+// disk inside it, its normals, and the side the left copy goes to.
+struct CapDisk {
+  std::vector<Point> ring;
+  std::vector<Point> points;  // the ring [0, n), then interior points
+  std::vector<std::array<Index, 3>> triangles;  // into points, as the right copy runs
+  double area = 0;            // strip from the loop to the ring, and the disk
+  std::vector<Point> vertex_normal;  // per point, in the right copy's orientation
+  Point d = {0, 0, 0};        // their sum
+  double sign = 1;            // +1: the left copy lies on the +D side
+};
+
+// `outward` is +1 if the winding of the loop's component makes normals point out of the
+// solid, -1 if into it.
+std::optional<CapDisk> cap_disk(const TriangleMesh& mesh, const LoopFrame& frame, const Loop& loop,
+                                double depth_factor, double outward, CapShape shape,
+                                std::string& reason) {
+  const std::vector<Index>& v = loop.vertices;
+  const size_t n = v.size();
+  CapDisk disk;
+  disk.ring.resize(n);
+  const double depth = (loop.kind == LoopKind::Tunnel ? 1.0 : -1.0) * depth_factor * outward * frame.room;
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      disk.ring[i][k] = mesh.vertices[v[i]][k] + depth * frame.unit_normal[i][k];
   for (size_t i = 0; i < n; ++i) {
     const Point& pa = mesh.vertices[v[i]];
     const Point& pb = mesh.vertices[v[(i + 1) % n]];
-    plan.cap_area += triangle_area(pa, pb, plan.ring[i]) +
-                     triangle_area(pb, plan.ring[(i + 1) % n], plan.ring[i]);
+    disk.area += triangle_area(pa, pb, disk.ring[i]) +
+                 triangle_area(pb, disk.ring[(i + 1) % n], disk.ring[i]);
   }
-  // The cap inside the ring: points [0, n) are the ring, then interior points.
-  std::vector<Point>& q = plan.cap_points;
-  q = plan.ring;
-  plan.cap.clear();
-  if (cap == CapShape::MinimumArea) {
+  std::vector<Point>& q = disk.points;
+  q = disk.ring;
+  if (shape == CapShape::MinimumArea) {
     double area = 0;
-    if (n > kMaxDynamicProgramVertices || !triangulate_min_area(plan.ring, area, plan.cap)) {
+    if (n > kMaxDynamicProgramVertices || !triangulate_min_area(disk.ring, area, disk.triangles)) {
       reason = "no minimum-area cap";
       return std::nullopt;
     }
   } else {
-    harmonic_disk(plan.ring, cap == CapShape::Cone ? 1 : kHarmonicRings, q, plan.cap);
+    harmonic_disk(disk.ring, shape == CapShape::Cone ? 1 : kHarmonicRings, q, disk.triangles);
   }
-  for (const auto& t : plan.cap) plan.cap_area += triangle_area(q[t[0]], q[t[1]], q[t[2]]);
+  for (const auto& t : disk.triangles) disk.area += triangle_area(q[t[0]], q[t[1]], q[t[2]]);
 
-  // Normals of the cap in the right cap's orientation: per point, and their sum D.
-  std::vector<Point> vertex_normal(q.size(), Point{0, 0, 0});
-  Point d = {0, 0, 0};
-  for (const auto& t : plan.cap) {
+  disk.vertex_normal.assign(q.size(), Point{0, 0, 0});
+  for (const auto& t : disk.triangles) {
     const Point fn = triangle_normal(q[t[0]], q[t[1]], q[t[2]]);
-    d = add(d, fn);
-    for (const Index c : t) vertex_normal[c] = add(vertex_normal[c], fn);
+    disk.d = add(disk.d, fn);
+    for (const Index c : t) disk.vertex_normal[c] = add(disk.vertex_normal[c], fn);
   }
-  const double d_length = norm(d);
+  const double d_length = norm(disk.d);
   if (!(d_length > 0)) {
     reason = "the loop spans no area";
     return std::nullopt;
@@ -332,26 +347,56 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
   // +D side; a tunnel's caps face away from the added slab, so it lies on the -D side
   // (for outward winding). Where the surface's `across` directions say clearly otherwise,
   // they decide, so that the strips do not cross.
-  double sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
+  disk.sign = (loop.kind == LoopKind::Handle ? 1.0 : -1.0) * outward;
   double agreement = 0;
-  for (size_t i = 0; i < n; ++i)
-    agreement += dot(unit_across[i], d) / d_length;
+  for (size_t i = 0; i < n; ++i) agreement += dot(frame.unit_across[i], disk.d) / d_length;
   agreement /= static_cast<double>(n);
-  if (std::abs(agreement) > 0.3) sign = agreement > 0 ? 1.0 : -1.0;
+  if (std::abs(agreement) > 0.3) disk.sign = agreement > 0 ? 1.0 : -1.0;
+  return disk;
+}
 
+// The removal of `loop` with the cap `disk`, its two copies `offset` times the frame's room
+// apart.
+Plan make_plan(const TriangleMesh& mesh, const LoopFrame& frame, const CapDisk& disk,
+               const Loop& loop, double offset, Separation separation) {
+  const std::vector<Index>& v = loop.vertices;
+  const size_t n = v.size();
+  Plan plan;
+  plan.loop = &loop;
+  plan.right_fan = frame.right_fan;
+  plan.left_faces = frame.left_faces;
+  plan.touched_vertices = frame.touched_vertices;
+  plan.ring = disk.ring;
+  plan.cap_points = disk.points;
+  plan.cap = disk.triangles;
+  plan.cap_area = disk.area;
+  plan.left_position.resize(n);
+  plan.right_position.resize(n);
+  // One step for the whole loop, so that the two caps are parallel copies.
+  const double step = offset * frame.room;
+  for (size_t i = 0; i < n; ++i) {
+    const Point& p = mesh.vertices[v[i]];
+    for (int k = 0; k < 3; ++k) {
+      plan.left_position[i][k] = p[k] + step * frame.unit_across[i][k];
+      plan.right_position[i][k] = p[k] - step * frame.unit_across[i][k];
+    }
+  }
   // The two copies of the cap move apart by `step`: along D (parallel copies; but a strip
   // may cross the other side's where `across` opposes D), along the cap's own normals (an
   // offset surface), across the surface (parallel strips; but caps tangent to the surface
   // would overlap), or a blend. The checks after the operation decide which one works.
+  const std::vector<Point>& q = disk.points;
+  const double d_length = norm(disk.d);
+  const double sign = disk.sign;
   plan.left_cap.resize(q.size());
   plan.right_cap.resize(q.size());
   for (size_t i = 0; i < q.size(); ++i) {
-    const double vn = norm(vertex_normal[i]);
-    const Point& lateral = i < n ? unit_across[i] : Point{0, 0, 0};
+    const double vn = norm(disk.vertex_normal[i]);
+    const Point& lateral = i < n ? frame.unit_across[i] : Point{0, 0, 0};
     Point b = {0, 0, 0};
     for (int k = 0; k < 3; ++k) {
-      const double mean_normal = sign * d[k] / d_length;
-      const double own_normal = vn > 0 ? sign * vertex_normal[i][k] / vn : mean_normal;
+      const double mean_normal = sign * disk.d[k] / d_length;
+      const double own_normal = vn > 0 ? sign * disk.vertex_normal[i][k] / vn : mean_normal;
       switch (separation) {
         case Separation::CapNormal: b[k] = mean_normal; break;
         case Separation::CapVertexNormal: b[k] = own_normal; break;
@@ -361,7 +406,7 @@ std::optional<Plan> make_plan(const TriangleMesh& mesh, const DirectedEdges& dir
     }
     double b_length = norm(b);
     if (!(b_length > 0)) {
-      b = {sign * d[0] / d_length, sign * d[1] / d_length, sign * d[2] / d_length};
+      b = {sign * disk.d[0] / d_length, sign * disk.d[1] / d_length, sign * disk.d[2] / d_length};
       b_length = 1;
     }
     for (int k = 0; k < 3; ++k) {
@@ -1023,15 +1068,23 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
     std::string reason;
     std::optional<Plan> plan;
     at.tried.insert(i);
-    while (at.variant[i] < kVariants) {
+    // Variants of one depth and shape share their cap disk (the minimum-area one costs
+    // O(n^3)): it is made once for them.
+    const std::optional<LoopFrame> frame = loop_frame(current_.mesh, directed, l, reason);
+    std::optional<CapDisk> disk;
+    int disk_of = -1;  // the variant / (2 kSeparations) that `disk` was made for
+    while (frame && at.variant[i] < kVariants) {
       const Variant var = variant_of(at.variant[i]);
-      plan = make_plan(current_.mesh, directed, l, options_.offset * var.offset_factor,
-                       var.depth, at.outward.at(l.component), var.separation, var.shape, reason);
-      if (!plan) {
+      if (const int depth_and_shape = at.variant[i] / (2 * kSeparations); depth_and_shape != disk_of) {
+        disk = cap_disk(current_.mesh, *frame, l, var.depth, at.outward.at(l.component), var.shape, reason);
+        disk_of = depth_and_shape;
+      }
+      if (!disk) {
         if (var.shape != CapShape::MinimumArea) break;
         at.variant[i] = kPerShape;  // too long for it: the next shape
         continue;
       }
+      plan = make_plan(current_.mesh, *frame, *disk, l, options_.offset * var.offset_factor, var.separation);
       if (!plan_intersects(current_.mesh, index, *plan)) break;
       reason = "every cap tried would intersect the surface or itself";
       plan.reset();
