@@ -227,7 +227,8 @@ TEST(WriteVolume, InsideBelowFlipsTheOtherWay) {
 // The voxel pass (apps/voxel_pass.hpp, on by default for volumes): the handles and tunnels
 // of these label maps are thin enough to go by flipping grid points alone; surgery then has
 // nothing left, and the written volume holds exactly the pass's flips.
-nlohmann::json voxel_pass_run(const ScalarVolume& in, const std::string& stem, const std::string& options) {
+nlohmann::json voxel_pass_run(const ScalarVolume& in, const std::string& stem, const std::string& options,
+                              std::string* err = nullptr) {
   const fs::path d = scratch();
   const fs::path vol = d / (stem + ".nrrd"), out = d / (stem + ".out.nrrd"), json = d / (stem + ".json"),
                  mesh = d / (stem + ".ply");
@@ -235,6 +236,7 @@ nlohmann::json voxel_pass_run(const ScalarVolume& in, const std::string& stem, c
   const CliRun r = run("simplify " + vol.string() + " " + options + " -o " + mesh.string() +
                        " --write-volume " + out.string() + " --json " + json.string());
   EXPECT_EQ(r.code, 0) << r.err;
+  if (err) *err = r.err;
   if (r.code != 0) return {};
   EXPECT_NE(r.err.find("voxel pass round 1: removed"), std::string::npos) << r.err;
   const nlohmann::json report = read_json(json);
@@ -277,6 +279,27 @@ TEST(WriteVolume, TheVoxelPassRemovesThinHandlesByFlippingGridPoints) {
   EXPECT_EQ(fill["voxel_pass"]["fills"], 1);
   EXPECT_EQ(fill["voxel_pass"]["flipped_to_outside"], 0);
   EXPECT_EQ(loops_genera(scratch() / "vpfill.out.nrrd"), std::vector<int>{0});
+}
+
+// A thin torus, which the pass cuts in round 1, beside a thick one, which it leaves to
+// surgery (its flips would carve grooves): in round 2 the thick torus is the same component
+// as in round 1, and its loops are kept, not computed again.
+TEST(WriteVolume, TheVoxelPassKeepsTheLoopsOfComponentsNoFlipTouched) {
+  const Field thin = torus(5.5, 2.3, {9, 20, 7.5}), thick = torus(13, 6.2, {38.5, 20, 7.5});
+  const ScalarVolume in = label_map({59, 41, 16}, [=](double x, double y, double z) {
+    return std::max(thin(x, y, z), thick(x, y, z));
+  });
+  std::string err;
+  const nlohmann::json report = voxel_pass_run(in, "vpkeep", "--iso 0.5 --genus0", &err);
+  ASSERT_FALSE(report.empty());
+  EXPECT_NE(err.find("loops recomputed on 0 changed component(s), kept on 1 unchanged"), std::string::npos)
+      << err;
+  const nlohmann::json& p = report["voxel_pass"];
+  EXPECT_EQ(p["genus_before"].get<std::vector<int>>(), (std::vector<int>{1, 1}));
+  EXPECT_EQ(p["cuts"].get<int>() + p["fills"].get<int>(), 1);
+  EXPECT_EQ(p["rounds"].get<int>(), 1);  // round 2 flips nothing
+  EXPECT_EQ(report["removed"].size(), 1u);  // surgery removes the thick torus's loop
+  EXPECT_EQ(loops_genera(scratch() / "vpkeep.out.nrrd"), (std::vector<int>{0, 0}));
 }
 
 TEST(WriteVolume, BadExtensionIsAnOutputErrorAndWritesNothing) {

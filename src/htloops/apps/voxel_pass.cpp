@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <numeric>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "htloops/grid/kuhn_labels.hpp"
 #include "htloops/mesh/surface.hpp"
@@ -45,6 +48,109 @@ Topology topology_of(const ScalarVolume& v, const IsoOptions& iso, const std::st
   return t;
 }
 
+// The loops of each round's iso-surface, kept from the round before on the components no
+// flip touched. A flip changes the surface only in the Kuhn simplices at the flipped point,
+// and the surface in such a simplex, if any, has a vertex on an edge at the point: so a
+// component none of whose vertices lies on an edge at a flipped point is made of simplices
+// whose labels and values did not change, and is the same component as in the round before
+// (same positions; its vertices renumbered, found again by their Kuhn edges). Its loops
+// depend on it alone, so they are the engine's answer again.
+class LoopReuse {
+ public:
+  // Grid points the round flipped (and kept).
+  void flipped(const std::vector<std::int64_t>& points) { flipped_.insert(points.begin(), points.end()); }
+
+  std::vector<Loop> loops(const Surface& surface, const std::vector<std::int64_t>& edges,
+                          const kuhn::Labels& labels, const LoopsOptions& lo,
+                          const std::function<void(const std::string&)>& say) {
+    auto at_flip = [&](const std::array<std::int64_t, 3>& p) {
+      return labels.in_grid(p[0], p[1], p[2]) && flipped_.count(labels.id(p[0], p[1], p[2])) > 0;
+    };
+    // Per component: the one of the round before it is, or -1 (changed or new).
+    const auto components = static_cast<Index>(surface.components.size());
+    std::vector<Index> before(components, -1);
+    for (Index c = 0; c < components; ++c) {
+      const SurfaceComponent& sc = surface.components[c];
+      if (sc.genus == 0) continue;
+      const auto found = component_of_edge_.find(edges[static_cast<size_t>(sc.vertices[0])]);
+      if (found == component_of_edge_.end()) continue;
+      bool same = true;
+      for (const Index w : sc.vertices) {
+        const auto [a, b] = kuhn::edge_ends(labels, edges[static_cast<size_t>(w)]);
+        if (at_flip(a) || at_flip(b)) {
+          same = false;
+          break;
+        }
+      }
+      const Kept& k = kept_[static_cast<size_t>(found->second)];
+      if (same && k.genus == sc.genus && k.vertices == sc.vertices.size()) before[c] = found->second;
+    }
+    const LoopSet set = run_engine_on(surface, lo, nullptr, nullptr, [&](Index c) { return before[c] < 0; });
+    // The loops by component, kept ones renumbered; then what the next round reuses.
+    std::unordered_map<std::int64_t, Index> vertex_of_edge;
+    for (Index c = 0; c < components; ++c)
+      if (before[c] >= 0)
+        for (const Index w : surface.components[c].vertices) vertex_of_edge.emplace(edges[static_cast<size_t>(w)], w);
+    std::vector<Loop> out;
+    std::vector<Kept> kept;
+    std::unordered_map<std::int64_t, Index> component_of_edge;
+    int reused = 0;
+    for (Index c = 0; c < components; ++c) {
+      const SurfaceComponent& sc = surface.components[c];
+      if (sc.genus == 0) continue;
+      Kept k;
+      k.genus = sc.genus;
+      k.vertices = sc.vertices.size();
+      if (before[c] >= 0) {
+        ++reused;
+        k.loops = std::move(kept_[static_cast<size_t>(before[c])].loops);
+        for (const auto& [kind, codes, length, unshortened, death] : k.loops) {
+          Loop l;
+          l.kind = kind;
+          l.component = c;
+          for (const std::int64_t code : codes) l.vertices.push_back(vertex_of_edge.at(code));
+          l.length = length;
+          l.unshortened_length = unshortened;
+          l.death = death;
+          out.push_back(std::move(l));
+        }
+      } else {
+        for (const Loop& l : set.components[static_cast<size_t>(c)].loops) {
+          out.push_back(l);
+          std::vector<std::int64_t> codes;
+          for (const Index w : l.vertices) codes.push_back(edges[static_cast<size_t>(w)]);
+          k.loops.push_back({l.kind, std::move(codes), l.length, l.unshortened_length, l.death});
+        }
+      }
+      component_of_edge.emplace(edges[static_cast<size_t>(sc.vertices[0])], static_cast<Index>(kept.size()));
+      kept.push_back(std::move(k));
+    }
+    kept_ = std::move(kept);
+    component_of_edge_ = std::move(component_of_edge);
+    flipped_.clear();
+    if (reused > 0)
+      say("loops recomputed on " + std::to_string(kept_.size() - static_cast<size_t>(reused)) +
+          " changed component(s), kept on " + std::to_string(reused) + " unchanged");
+    return out;
+  }
+
+ private:
+  // A loop by the Kuhn edges of its vertices, which name them across rounds.
+  struct KeptLoop {
+    LoopKind kind;
+    std::vector<std::int64_t> codes;
+    double length, unshortened_length, death;
+  };
+  struct Kept {
+    int genus = 0;
+    size_t vertices = 0;
+    std::vector<KeptLoop> loops;
+  };
+  std::vector<Kept> kept_;  // the last round's components of positive genus
+  std::unordered_map<std::int64_t, Index> component_of_edge_;  // first vertex's edge -> kept_
+  std::unordered_set<std::int64_t> flipped_;
+};
+
 }  // namespace
 
 VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
@@ -63,8 +169,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     if (options.progress) options.progress(s);
   };
   auto over_time = [&] { return options.time_limit > 0 && seconds_since(start) >= options.time_limit; };
-  const auto& dims = labels.dims();
-  const std::int64_t px = dims[0] + 2, py = dims[1] + 2;
+  LoopReuse reuse;
   // Grid points (unpadded ids) flipped loops may not reuse in a later round: those of a
   // loop whose flips failed the check of the new surface.
   std::vector<char> never(labels.size(), 0);
@@ -82,7 +187,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     LoopsOptions lo = options.loops;
     lo.name = name;
     lo.assume_embedded = true;  // an iso-surface is embedded by construction
-    const std::vector<Loop> loops = run_engine(surface, lo, nullptr, nullptr).all_loops();
+    const std::vector<Loop> loops = reuse.loops(surface, edges, labels, lo, say);
     const std::vector<size_t> order = eligible_loops(loops, options);
 
     std::vector<char> blocked(labels.size(), 0);
@@ -96,12 +201,9 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
       f.kind = l.kind;
       bool usable = true;
       for (const Index w : l.vertices) {
-        const std::int64_t code = edges[static_cast<size_t>(w)];
-        const std::int64_t padded = code / 7, dir = code % 7 + 1;
-        const std::int64_t a[3] = {padded % px - 1, (padded / px) % py - 1, padded / (px * py) - 1};
-        const std::int64_t b[3] = {a[0] + (dir & 1), a[1] + ((dir >> 1) & 1), a[2] + ((dir >> 2) & 1)};
+        const auto [a, b] = kuhn::edge_ends(labels, edges[static_cast<size_t>(w)]);
         // The end on the removed side (the edge crosses the surface, so exactly one is).
-        const std::int64_t* end = labels.inside(a[0], a[1], a[2]) == cut ? a : b;
+        const std::array<std::int64_t, 3>& end = labels.inside(a[0], a[1], a[2]) == cut ? a : b;
         if (!labels.in_grid(end[0], end[1], end[2])) {  // the padding cannot flip
           usable = false;
           break;
@@ -206,6 +308,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
       flips.resize(kept);
     }
     for (const Flip& f : flips) {
+      reuse.flipped(f.points);
       (f.kind == LoopKind::Handle ? out.cuts : out.fills)++;
       (f.kind == LoopKind::Handle ? out.flipped_to_outside : out.flipped_to_inside) +=
           static_cast<std::int64_t>(f.points.size());
