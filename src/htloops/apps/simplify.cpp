@@ -22,6 +22,7 @@
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/mesh/triangle_index.hpp"
+#include "htloops/util/parallel_for.hpp"
 
 namespace htloops {
 namespace {
@@ -532,6 +533,48 @@ bool plan_intersects(const TriangleMesh& base, const TriangleIndex& index, const
   return !self_intersecting_pairs_near(whole.vertices, whole.triangles, focus, 1).empty();
 }
 
+// The first variant of `loop`'s cap, from variant `from` on, that passes the local check
+// (plan_intersects): its index and plan, or no plan and why none does. Variants of one
+// depth and shape share their cap disk (the minimum-area one costs O(n^3)), made once for
+// them. Reads only its arguments, so that loops can be searched in parallel.
+struct VariantSearch {
+  int from = -1;
+  int found = kVariants;
+  std::optional<Plan> plan;
+  std::string reason;
+};
+
+VariantSearch search_variants(const TriangleMesh& mesh, const DirectedEdges& directed,
+                              const TriangleIndex& index, const Loop& loop, int from,
+                              double outward, double offset) {
+  VariantSearch out;
+  out.from = from;
+  const std::optional<LoopFrame> frame = loop_frame(mesh, directed, loop, out.reason);
+  std::optional<CapDisk> disk;
+  int disk_of = -1;  // the variant / (2 kSeparations) that `disk` was made for
+  for (int v = from; frame && v < kVariants;) {
+    const Variant var = variant_of(v);
+    if (const int depth_and_shape = v / (2 * kSeparations); depth_and_shape != disk_of) {
+      disk = cap_disk(mesh, *frame, loop, var.depth, outward, var.shape, out.reason);
+      disk_of = depth_and_shape;
+    }
+    if (!disk) {
+      if (var.shape != CapShape::MinimumArea) break;
+      v = kPerShape;  // too long for it: the next shape
+      continue;
+    }
+    Plan plan = make_plan(mesh, *frame, *disk, loop, offset * var.offset_factor, var.separation);
+    if (!plan_intersects(mesh, index, plan)) {
+      out.found = v;
+      out.plan = std::move(plan);
+      return out;
+    }
+    out.reason = "every cap tried would intersect the surface or itself";
+    ++v;
+  }
+  return out;
+}
+
 // Loops found on the surface alone, without a volume complex (for when TetGen fails on a
 // surface made by earlier rounds, or every loop of a round was refused): simple cycles whose
 // Z/2 class is not zero, which therefore do not separate their component. A removal along
@@ -745,6 +788,7 @@ class RoundDriver {
     int room = 0;                     // removals still allowed by --count
     std::map<size_t, int> variant;    // candidate -> next variant to try; kVariants = given up
     std::set<size_t> tried;           // candidates a cap was made for
+    std::map<size_t, VariantSearch> searched;  // candidate -> its last variant search
     std::vector<Plan> plans;
     std::vector<char> alive;
     std::vector<size_t> chosen;  // into loops->all, parallel to plans
@@ -1039,8 +1083,15 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
   at.chosen.clear();
   std::unordered_set<Index> blocked;
   std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
+  auto apart = [&](size_t j) {
+    for (const Index w : rl.all[j].vertices)
+      if (blocked.count(w)) return false;
+    return true;
+  };
+  const int threads = std::max(1, options_.loops.threads);
   size_t looked_at = 0;
-  for (const size_t i : rl.order) {
+  for (size_t k = 0; k < rl.order.size(); ++k) {
+    const size_t i = rl.order[k];
     if (static_cast<int>(at.chosen.size()) >= at.room) break;
     if (over_time()) break;  // what is planned so far is still checked and used
     ++looked_at;
@@ -1051,9 +1102,7 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
     });
     if (at.variant[i] >= kVariants) continue;
     const Loop& l = rl.all[i];
-    bool apart = true;
-    for (const Index w : l.vertices) apart = apart && !blocked.count(w);
-    if (!apart) continue;  // a later attempt or round
+    if (!apart(i)) continue;  // a later attempt or round
     // Surface loops of a batch must have independent classes (so that together they
     // do not separate); a dependent one waits for a later attempt or round.
     std::optional<Z2Basis> with_it;
@@ -1063,40 +1112,39 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
                                           : Z2Basis(static_cast<int>(rl.classes[i].size()));
       if (!with_it->add(rl.classes[i])) continue;
     }
-    // The first variant that passes a local check (its own triangles against those
-    // near them); the whole batch is checked again below.
-    std::string reason;
-    std::optional<Plan> plan;
+    // The first variant that passes a local check; the whole batch is checked again below.
+    // Searched in parallel with the next candidates (a search reads only the round's
+    // surface); their results wait in at.searched for their turn, in this attempt or a later
+    // one of the round.
     at.tried.insert(i);
-    // Variants of one depth and shape share their cap disk (the minimum-area one costs
-    // O(n^3)): it is made once for them.
-    const std::optional<LoopFrame> frame = loop_frame(current_.mesh, directed, l, reason);
-    std::optional<CapDisk> disk;
-    int disk_of = -1;  // the variant / (2 kSeparations) that `disk` was made for
-    while (frame && at.variant[i] < kVariants) {
-      const Variant var = variant_of(at.variant[i]);
-      if (const int depth_and_shape = at.variant[i] / (2 * kSeparations); depth_and_shape != disk_of) {
-        disk = cap_disk(current_.mesh, *frame, l, var.depth, at.outward.at(l.component), var.shape, reason);
-        disk_of = depth_and_shape;
+    auto cached = [&](size_t j) {
+      const auto it = at.searched.find(j);
+      return it != at.searched.end() && it->second.from == at.variant[j];
+    };
+    if (!cached(i)) {
+      std::vector<size_t> batch = {i};
+      for (size_t m = k + 1; m < rl.order.size() && static_cast<int>(batch.size()) < threads; ++m) {
+        const size_t j = rl.order[m];
+        if (at.variant[j] < kVariants && !cached(j) && apart(j)) batch.push_back(j);
       }
-      if (!disk) {
-        if (var.shape != CapShape::MinimumArea) break;
-        at.variant[i] = kPerShape;  // too long for it: the next shape
-        continue;
-      }
-      plan = make_plan(current_.mesh, *frame, *disk, l, options_.offset * var.offset_factor, var.separation);
-      if (!plan_intersects(current_.mesh, index, *plan)) break;
-      reason = "every cap tried would intersect the surface or itself";
-      plan.reset();
-      ++at.variant[i];
+      std::vector<VariantSearch> found(batch.size());
+      parallel_for(threads, batch.size(), [&](size_t b, int) {
+        const Loop& lb = rl.all[batch[b]];
+        found[b] = search_variants(current_.mesh, directed, index, lb, at.variant[batch[b]],
+                                   at.outward.at(lb.component), options_.offset);
+      });
+      for (size_t b = 0; b < batch.size(); ++b) at.searched[batch[b]] = std::move(found[b]);
     }
-    if (!plan) {
-      give_up(at, i, reason);
+    const VariantSearch& search = at.searched.at(i);
+    if (!search.plan) {
+      give_up(at, i, search.reason);
       continue;
     }
+    at.variant[i] = search.found;
+    const std::optional<Plan>& plan = search.plan;
     for (const Index w : plan->touched_vertices) blocked.insert(w);
     if (with_it) batch_classes.insert_or_assign(l.component, std::move(*with_it));
-    at.plans.push_back(std::move(*plan));
+    at.plans.push_back(*plan);
     at.chosen.push_back(i);
   }
 }
