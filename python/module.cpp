@@ -371,35 +371,45 @@ py::tuple read_mesh_arrays(const std::string& path) {
 }
 
 // `values` holds volume[i, j, k] with i fastest (Fortran order, as ScalarVolume stores it).
-py::dict loops_iso(const py::array_t<double, py::array::f_style>& values, double iso,
-                   const std::string& inside, const std::array<double, 3>& spacing,
-                   const std::array<double, 3>& origin, py::dict kwargs) {
-  const auto start = Clock::now();
-  Callbacks callbacks;
-  Kwargs kw(std::move(kwargs), "loops_iso");
-  const LoopsOptions options = take_loops_options(kw, callbacks);
-  kw.finish();
-  if (values.ndim() != 3) throw Error(ErrorKind::Malformed, options.name + ": the volume must be a 3D array");
-  if (!std::isfinite(iso)) usage("loops_iso(): iso must be finite");
-  if (inside != "above" && inside != "below") usage("loops_iso(): inside must be 'above' or 'below'");
+using VolumeArray = py::array_t<double, py::array::f_style>;
+
+// The volume and iso options that loops_iso's and simplify_iso's arguments stand for.
+ScalarVolume volume_of(const VolumeArray& values, double iso, const std::string& inside,
+                       const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                       const std::string& function, const std::string& name, IsoOptions& io) {
+  if (values.ndim() != 3) throw Error(ErrorKind::Malformed, name + ": the volume must be a 3D array");
+  if (!std::isfinite(iso)) usage(function + "(): iso must be finite");
+  if (inside != "above" && inside != "below") usage(function + "(): inside must be 'above' or 'below'");
   ScalarVolume volume;
   for (int a = 0; a < 3; ++a) {
     volume.dims[a] = values.shape(a);
     if (!(spacing[a] > 0) || !std::isfinite(spacing[a]))
-      usage("loops_iso(): spacing must be three finite numbers > 0");
-    if (!std::isfinite(origin[a])) usage("loops_iso(): origin must be three finite numbers");
+      usage(function + "(): spacing must be three finite numbers > 0");
+    if (!std::isfinite(origin[a])) usage(function + "(): origin must be three finite numbers");
     volume.spacing[a] = spacing[a];
     volume.origin[a] = origin[a];
   }
   volume.values.assign(values.data(), values.data() + values.size());
   for (std::size_t i = 0; i < volume.values.size(); ++i)
     if (!std::isfinite(volume.values[i]))
-      throw Error(ErrorKind::NonFinite, options.name + ": voxel " + std::to_string(i) + " is not finite");
+      throw Error(ErrorKind::NonFinite, name + ": voxel " + std::to_string(i) + " is not finite");
   volume.format = "array";
   volume.file_type = VoxelType::Float64;
-  IsoOptions io;
   io.iso = iso;
   io.inside_above = inside == "above";
+  return volume;
+}
+
+py::dict loops_iso(const VolumeArray& values, double iso, const std::string& inside,
+                   const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                   py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "loops_iso");
+  const LoopsOptions options = take_loops_options(kw, callbacks);
+  kw.finish();
+  IsoOptions io;
+  const ScalarVolume volume = volume_of(values, iso, inside, spacing, origin, "loops_iso", options.name, io);
   Diagnostics d;
   LoopsResult r;
   RunInfo info;
@@ -498,55 +508,53 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   return out;
 }
 
-struct SimplifyArgs {
-  SimplifyOptions options;
-  double max_relative_length = -1;  // a fraction of the bounding-box diagonal; -1: none
-};
-
-SimplifyArgs take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
-  SimplifyArgs a;
-  SimplifyOptions& o = a.options;
+SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
+  const std::string& f = kw.function();
+  SimplifyOptions o;
   kw.flag("genus0", o.genus0);
   kw.integer("count", o.count, -1, std::numeric_limits<int>::max());
   kw.number("max_length", o.max_length, 0, false, true);
-  kw.number("max_relative_length", a.max_relative_length, 0, false);
+  kw.number("max_relative_length", o.max_relative_length, 0, false);
   kw.flag("handles", o.handles);
   kw.flag("tunnels", o.tunnels);
   if (auto m = kw.text("method")) {
     if (*m == "volume") o.method = SimplifyMethod::Volume;
-    else if (*m != "surgery") usage("simplify(): method must be 'surgery' or 'volume', not " + *m);
+    else if (*m != "surgery") usage(f + "(): method must be 'surgery' or 'volume', not " + *m);
+  }
+  if (auto p = kw.text("prefer")) {
+    if (*p == "cut") o.prefer = SimplifyPrefer::Cut;
+    else if (*p == "fill") o.prefer = SimplifyPrefer::Fill;
+    else if (*p != "cheaper") usage(f + "(): prefer must be 'cut', 'fill' or 'cheaper', not " + *p);
   }
   kw.number("offset", o.offset, 0, true);
-  if (!(o.offset < 0.5)) usage("simplify(): offset must be below 0.5");
+  if (!(o.offset < 0.5)) usage(f + "(): offset must be below 0.5");
   kw.flag("surface_loops", o.surface_loops);
   kw.flag("volume_fallback", o.volume_fallback);
   kw.number("feature_ratio", o.feature_ratio, 0, true);
   kw.integer("max_rounds", o.max_rounds, 1, std::numeric_limits<int>::max());
+  kw.number("time_limit", o.time_limit, 0, false);
   o.loops = take_loops_options(kw, callbacks, o.loops);
   o.progress = o.loops.progress;
-  if (!o.handles && !o.tunnels) usage("simplify(): handles=False and tunnels=False leave nothing to remove");
+  if (!o.handles && !o.tunnels) usage(f + "(): handles=False and tunnels=False leave nothing to remove");
   if (o.genus0 && !(o.handles && o.tunnels))
-    usage("simplify(): genus0 removes both kinds; drop handles=/tunnels=");
+    usage(f + "(): genus0 removes both kinds; drop handles=/tunnels=");
   if (o.genus0 && o.count >= 0)
-    usage("simplify(): genus0 removes every loop, count=" + std::to_string(o.count) +
+    usage(f + "(): genus0 removes every loop, count=" + std::to_string(o.count) +
           " only that many; give one of them");
-  return a;
+  return o;
 }
 
 py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "simplify");
-  SimplifyArgs a = take_simplify_options(kw, callbacks);
-  SimplifyOptions& o = a.options;
+  const SimplifyOptions o = take_simplify_options(kw, callbacks);
   kw.finish();
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
   SimplifyResult r;
   Diagnostics d;
   {
     py::gil_scoped_release release;
-    if (a.max_relative_length >= 0)  // as the CLI's --max-relative-length
-      o.max_length = std::min(o.max_length, a.max_relative_length * bounding_box(mesh).diagonal());
     r = simplify_topology(std::move(mesh), o, &d);
   }
   callbacks.raise_if_failed();
@@ -555,6 +563,41 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
                                               engine_name(o.loops.engine), since(start)));
   if (!r.vertex_map.empty()) report["vertex_map"] = ids_array(r.vertex_map);
   return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), report);
+}
+
+// `values` as in loops_iso. Returns the simplified mesh, the CLI's `simplify VOLUME --iso T
+// --json` report and, with label_map=True (the default), the volume whose iso-surface has the
+// simplified topology (`--write-volume`), Fortran-ordered like `values`; else None.
+py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::string& inside,
+                       const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                       py::dict kwargs) {
+  const auto start = Clock::now();
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "simplify_iso");
+  const SimplifyOptions o = take_simplify_options(kw, callbacks);
+  IsoSimplifyOptions what;
+  what.label_map = true;
+  kw.flag("voxel_pass", what.voxel_pass);
+  kw.flag("label_map", what.label_map);
+  kw.finish();
+  IsoOptions io;
+  const ScalarVolume volume = volume_of(values, iso, inside, spacing, origin, "simplify_iso", o.loops.name, io);
+  IsoSimplifyResult r;
+  {
+    py::gil_scoped_release release;
+    r = simplify_topology_iso(volume, io, o, what);
+  }
+  callbacks.raise_if_failed();
+  py::dict report = python_json(simplify_iso_json(r, o.loops.name, "", "", engine_name(o.loops.engine), since(start)));
+  py::object label_map = py::none();
+  if (r.label_map) {
+    const auto& dims = r.label_map->volume.dims;
+    VolumeArray out({dims[0], dims[1], dims[2]});
+    std::copy(r.label_map->volume.values.begin(), r.label_map->volume.values.end(), out.mutable_data());
+    label_map = std::move(out);
+  }
+  return py::make_tuple(vertices_array(r.surgery.mesh.vertices), faces_array(r.surgery.mesh.triangles),
+                        report, label_map);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -645,5 +688,6 @@ PYBIND11_MODULE(_htloops, m) {
   m.def("classify", &classify);
   m.def("features", &features);
   m.def("simplify", &simplify);
+  m.def("simplify_iso", &simplify_iso_arrays);
   m.def("render", &render);
 }

@@ -36,7 +36,7 @@ __version__ = _lib.version()
 ERROR_KINDS = dict(_lib.error_kinds())
 
 __all__ = ["Error", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
-           "features", "simplify", "render", "__version__"]
+           "features", "simplify", "simplify_iso", "render", "__version__"]
 
 
 def _malformed(message):
@@ -99,6 +99,12 @@ def loops_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), insi
     volume[i, j, k] is the value at origin + (i, j, k) * spacing. The result has also
     "surface": (V, F), the surface whose vertex ids the loops use.
     """
+    a, spacing, origin = _volume_args(volume, spacing, origin)
+    return _lib.loops_iso(a, float(iso), inside, spacing, origin, options)
+
+
+def _volume_args(volume, spacing, origin):
+    """The volume as float64 in Fortran order, spacing and origin as 3-tuples, or Error."""
     a = _np.asarray(volume)
     if a.ndim != 3:
         raise _malformed(f"the volume must be a 3D array, not of shape {a.shape}")
@@ -108,8 +114,7 @@ def loops_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), insi
     origin = tuple(float(o) for o in origin)
     if len(spacing) != 3 or len(origin) != 3:
         raise Error("spacing and origin take three numbers each", "usage", ERROR_KINDS["usage"])
-    return _lib.loops_iso(_np.asfortranarray(a, dtype=_np.float64), float(iso), inside, spacing,
-                          origin, options)
+    return _np.asfortranarray(a, dtype=_np.float64), spacing, origin
 
 
 def _loop_list(loops, what):
@@ -164,14 +169,37 @@ def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="link
     crossing handle and tunnel first); count: the K shortest (-1: no limit); max_length:
     loops up to this length (max_relative_length: as a fraction of the bounding-box
     diagonal). Also handles= / tunnels= (which kinds may go; both by default),
-    method="surgery"|"volume", offset, surface_loops, volume_fallback, feature_ratio,
-    max_rounds, and the loops' options (engine: "linking" by default, as the CLI's).
+    prefer="cheaper"|"cut"|"fill" (which kind goes first), method="surgery"|"volume",
+    offset, surface_loops, volume_fallback, feature_ratio, max_rounds, time_limit (seconds;
+    then the surface so far, and the report says it is partial), and the loops' options
+    (engine: "linking" by default, as the CLI's).
     Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids and adds
     new ones after them) and the CLI's `simplify --json` report as a dict.
     """
     V, F = _mesh_arrays(V, F)
     return _lib.simplify(V, F, dict(options, genus0=genus0, count=count,
                                     max_length=max_length, engine=engine))
+
+
+def simplify_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), inside="above",
+                 genus0=False, count=-1, max_length=float("inf"), engine="linking",
+                 voxel_pass=True, label_map=True, **options):
+    """simplify() of the iso-surface of a scalar volume (volume, iso, spacing, origin and
+    inside as for loops_iso), as `htloops simplify VOLUME --iso T` does: first the voxel
+    pass (small handles and tunnels go by flipping grid points; voxel_pass=False skips it),
+    then surgery on what it leaves.
+
+    Returns (V2, F2, report, fixed): the simplified mesh, the CLI's `simplify --json` report
+    (with "voxel_pass" and "volume") and, with label_map=True, the volume (float64, the
+    shape of `volume`) whose iso-surface has the simplified topology, as `--write-volume`
+    writes it: the input's values but for the flipped grid points, which take the values
+    of the volume farthest from iso on their new side (0 and 1 on a 0/1 mask); else None.
+    Error (kind "output") when the volume cannot carry a removal.
+    """
+    a, spacing, origin = _volume_args(volume, spacing, origin)
+    return _lib.simplify_iso(a, float(iso), inside, spacing, origin,
+                             dict(options, genus0=genus0, count=count, max_length=max_length,
+                                  engine=engine, voxel_pass=voxel_pass, label_map=label_map))
 
 
 def _plain(x):

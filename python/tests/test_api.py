@@ -1,6 +1,9 @@
 """The Python module against the CLI, meshio, the shared bad files, and itself."""
 
+import json
 import struct
+import subprocess
+from pathlib import Path
 import sys
 import threading
 
@@ -8,7 +11,7 @@ import numpy as np
 import pytest
 
 import htloops
-from conftest import BAD, BAD_KINDS, GOOD, loop_tuples
+from conftest import BAD, BAD_KINDS, BINARY, GOOD, loop_tuples
 
 
 def without_run_facts(report):
@@ -269,6 +272,83 @@ def test_loops_iso_of_a_voxel_torus():
     with pytest.raises(htloops.Error) as e:
         htloops.loops_iso(np.zeros((4, 4, 4)), 0.5)
     assert e.value.kind == "empty"
+
+
+def two_tori_and_a_ball():
+    """A 0/1 mask: a thin torus and a thick one (the voxel pass cuts the thin one and leaves
+    the thick one to surgery) and a ball; i fastest, as the files store it."""
+    x, y, z = np.meshgrid(np.arange(62), np.arange(41), np.arange(16), indexing="ij")
+    thin = (np.hypot(x - 9, y - 20) - 5.5) ** 2 + (z - 7.5) ** 2 < 2.3 ** 2
+    thick = (np.hypot(x - 38.5, y - 20) - 13) ** 2 + (z - 7.5) ** 2 < 6.2 ** 2
+    ball = (x - 57) ** 2 + (y - 5) ** 2 + (z - 7.5) ** 2 < 3 ** 2
+    return (thin | thick | ball).astype(np.uint8)
+
+
+def write_nrrd(path, volume, spacing, origin):
+    """A raw little-endian float64 NRRD of `volume` (i fastest)."""
+    header = ("NRRD0004\ntype: double\ndimension: 3\nsizes: %d %d %d\nencoding: raw\n"
+              "endian: little\nspace: left-posterior-superior\n"
+              "space directions: (%r,0,0) (0,%r,0) (0,0,%r)\nspace origin: (%r,%r,%r)\n\n"
+              % (volume.shape + tuple(spacing) + tuple(origin)))
+    data = np.asarray(volume, dtype="<f8").tobytes(order="F")
+    Path(path).write_bytes(header.encode() + data)
+
+
+def test_simplify_iso_gives_the_cli_mesh_report_and_label_map(tmp_path):
+    mask = two_tori_and_a_ball()
+    spacing, origin = (0.5, 0.75, 1.25), (10.0, -3.0, 2.0)
+    V, F, report, fixed = htloops.simplify_iso(mask, 0.5, spacing=spacing, origin=origin, genus0=True)
+    # The pass cut the thin torus, surgery the thick one.
+    vp = report["voxel_pass"]
+    assert sorted(vp["genus_before"]) == [0, 1, 1] and vp["cuts"] + vp["fills"] == 1
+    assert len(report["removed"]) == 1 and report["output"]["genus"] == [0, 0, 0]
+    assert htloops.loops(V, F)["genus"] == 0
+    # The label map: the mask's grid, 0/1, changed in exactly the reported points, and its
+    # iso-surface has the simplified topology.
+    assert fixed.shape == mask.shape and set(np.unique(fixed)) <= {0.0, 1.0}
+    flipped = (vp["flipped_to_outside"] + vp["flipped_to_inside"] +
+               report["volume"]["flipped_to_outside"] + report["volume"]["flipped_to_inside"])
+    assert 0 < (fixed != mask).sum() == flipped < mask.size // 20
+    again = htloops.loops_iso(fixed, 0.5, spacing=spacing, origin=origin)
+    assert again["genus"] == 0 and len(again["components"]) == 3
+    # The CLI on the same volume: the same mesh and the same removals.
+    if not BINARY.exists():
+        pytest.skip(f"no htloops binary at {BINARY} (set HTLOOPS_BINARY)")
+    write_nrrd(tmp_path / "mask.nrrd", mask, spacing, origin)
+    p = subprocess.run([str(BINARY), "simplify", "-q", str(tmp_path / "mask.nrrd"), "--iso", "0.5",
+                        "--genus0", "-o", str(tmp_path / "out.ply"), "--json", str(tmp_path / "r.json")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    cli = json.loads((tmp_path / "r.json").read_text())
+    V2, F2 = htloops.read_mesh(tmp_path / "out.ply")
+    assert np.array_equal(F, F2) and np.allclose(V, V2, rtol=0, atol=1e-6)
+    assert cli["voxel_pass"]["flipped_to_outside"] == vp["flipped_to_outside"]
+    assert cli["voxel_pass"]["flipped_to_inside"] == vp["flipped_to_inside"]
+    assert [r["loop_length"] for r in cli["removed"]] == [r["loop_length"] for r in report["removed"]]
+
+
+def test_simplify_iso_options():
+    mask = two_tori_and_a_ball()
+    V, F, report, fixed = htloops.simplify_iso(mask, 0.5, genus0=True, voxel_pass=False, label_map=False)
+    assert fixed is None and report["voxel_pass"] is None and report["volume"] is None
+    assert len(report["removed"]) == 2 and report["output"]["genus"] == [0, 0, 0]
+    _, _, one, fixed = htloops.simplify_iso(mask, 0.5, count=1)
+    assert one["voxel_pass"]["cuts"] + one["voxel_pass"]["fills"] == 1 and one["removed"] == []
+    assert htloops.loops_iso(fixed, 0.5)["genus"] == 1
+    with pytest.raises(htloops.Error) as e:
+        htloops.simplify_iso(mask, 0.5, genus0=True, prefer="smaller")
+    assert e.value.kind == "usage" and "simplify_iso(): prefer" in str(e.value)
+    with pytest.raises(TypeError):
+        htloops.simplify_iso(mask, 0.5, genus0=True, write_volume="x.nii.gz")
+    with pytest.raises(htloops.Error) as e:
+        htloops.simplify_iso(np.zeros((4, 4, 4)), 0.5, genus0=True)
+    assert e.value.kind == "empty"
+
+
+def test_simplify_prefer_fill_closes_the_casting_holes(shared):
+    V, F = htloops.read_mesh(GOOD / "vhacd__casting.off")
+    _, _, report = htloops.simplify(V, F, genus0=True, prefer="fill", time_limit=600)
+    assert len(report["removed"]) == 9 and {r["kind"] for r in report["removed"]} == {"tunnel"}
 
 
 def test_the_gil_is_released_while_computing(shared):

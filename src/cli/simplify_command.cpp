@@ -2,7 +2,6 @@
 #include <chrono>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -14,9 +13,8 @@
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
 #include "htloops/apps/simplify.hpp"
-#include "htloops/apps/voxel_pass.hpp"
+#include "htloops/apps/simplify_iso.hpp"
 #include "htloops/core/errors.hpp"
-#include "htloops/grid/label_repair.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/volume.hpp"
 #include "htloops/io/write_mesh.hpp"
@@ -76,8 +74,7 @@ int run_simplify(const SimplifyArgs& a) {
                      {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
   // A volume stays loaded for the voxel pass and --write-volume.
   LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, is_volume_path(a.mesh));
-  const Surface& surface = loaded.surface;
-  for (const std::string& w : surface.warnings) cli_messages::warning(w);
+  for (const std::string& w : loaded.surface.warnings) cli_messages::warning(w);
 
   SimplifyOptions options;
   options.genus0 = a.genus0;
@@ -86,11 +83,8 @@ int run_simplify(const SimplifyArgs& a) {
     options.handles = a.handles;
     options.tunnels = a.tunnels;
   }
-  const double diagonal = bounding_box_diagonal(surface);
-  options.max_length = std::numeric_limits<double>::infinity();
   if (a.max_length >= 0) options.max_length = a.max_length;
-  if (a.max_relative_length >= 0)
-    options.max_length = std::min(options.max_length, a.max_relative_length * diagonal);
+  options.max_relative_length = a.max_relative_length;
   options.loops.name = a.mesh;
   options.loops.threads = a.threads;
   options.loops.engine = parse_engine(a.engine);
@@ -108,52 +102,43 @@ int run_simplify(const SimplifyArgs& a) {
     options.loops.progress = options.progress;
   }
   // Volumes: small handles and tunnels go by flipping grid points first; surgery takes the
-  // iso-surface of what that leaves.
-  std::optional<VoxelPassResult> pass;
-  if (loaded.volume && !a.no_voxel_pass && !a.repair.repair &&
-      options.method == SimplifyMethod::Surgery) {
-    pass = voxel_pass(*loaded.volume, loaded.iso, options, a.mesh);
-    loaded.volume = pass->volume;
-    loaded.surface = std::move(pass->surface);
-    if (options.count >= 0) options.count = std::max(0, options.count - pass->cuts - pass->fills);
-    if (options.time_limit > 0) options.time_limit = std::max(1e-3, options.time_limit - pass->seconds);
+  // iso-surface of what that leaves. The label map is made before anything is written: if
+  // it cannot be made right, nothing is.
+  IsoSimplifyResult run;
+  if (loaded.volume && !a.repair.repair) {
+    IsoSimplifyOptions what;
+    what.voxel_pass = !a.no_voxel_pass;
+    what.label_map = !a.write_volume.empty();
+    run = simplify_iso(*loaded.volume, loaded.iso, std::move(loaded.surface), options, what, a.mesh);
+  } else {
+    run.surgery = simplify_topology(loaded.surface, a.mesh, options);
+    run.surface = std::move(loaded.surface);
   }
-  const SimplifyResult result = simplify_topology(surface, a.mesh, options);
+  const SimplifyResult& result = run.surgery;
+  const std::optional<VoxelPassResult>& pass = run.pass;
   for (const std::string& n : result.notes) cli_messages::warning(n);
-  // The volume first: if it cannot be made right, nothing is written.
-  std::optional<LabelRepairResult> repaired;
-  if (!a.write_volume.empty()) {
-    std::map<Index, Index> component_index;  // removals name components by id
-    for (size_t c = 0; c < surface.components.size(); ++c)
-      component_index[surface.components[c].id] = static_cast<Index>(c);
-    std::vector<LabelCap> caps;
-    for (const Removal& r : result.removed)
-      caps.push_back({r.kind == LoopKind::Handle, &r.cap, component_index.at(r.component)});
-    repaired = repair_labels(*loaded.volume, loaded.iso, caps, result.genus_before, a.mesh);
+  if (const std::optional<LabelRepairResult>& repaired = run.label_map) {
     const std::string ve = volume_extension(a.write_volume);
     write_volume(repaired->volume, a.write_volume, loaded.volume->file_type, ve != "nii");
-    int genus = 0;
-    for (const int g : repaired->genus) genus += g;
     const std::string by_pass =
         pass ? std::to_string(pass->flipped_to_outside) + " point(s) to outside and " +
                    std::to_string(pass->flipped_to_inside) + " to inside by the voxel pass, "
              : std::string();
+    int genus = 0;
+    for (const int g : repaired->genus) genus += g;
     cli_messages::progress("--write-volume " + a.write_volume + ": flipped " + by_pass +
                            std::to_string(repaired->flipped_to_outside) + " point(s) to outside, " +
                            std::to_string(repaired->flipped_to_inside) + " to inside along " +
-                           std::to_string(caps.size()) + " surgery cap(s); its iso-surface: " +
+                           std::to_string(result.removed.size()) + " surgery cap(s); its iso-surface: " +
                            std::to_string(repaired->genus.size()) + " component(s), genus " +
                            std::to_string(genus));
   }
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 
-  int before = 0, after = 0;
-  for (const int g : pass ? pass->genus_before : result.genus_before) before += g;
-  for (const int g : result.genus_after) after += g;
   std::ostringstream summary;
-  summary << a.output << ": genus " << before << " -> " << after << ", removed ";
+  summary << a.output << ": genus " << run.genus_before() << " -> " << run.genus_after() << ", removed ";
   if (pass)
-    summary << pass->cuts + pass->fills + result.removed.size() << " loop(s): "
+    summary << run.removed() << " loop(s): "
             << pass->cuts + pass->fills << " by flipping "
             << pass->flipped_to_outside + pass->flipped_to_inside << " grid point(s) in "
             << pass->rounds << " round(s), " << result.removed.size() << " by surgery in "
@@ -169,11 +154,9 @@ int run_simplify(const SimplifyArgs& a) {
 
   if (!a.json.empty()) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    nlohmann::json report = simplify_json(surface, result, a.mesh, a.output, a.engine, total);
+    nlohmann::json report = simplify_iso_json(run, a.mesh, a.output, a.write_volume, a.engine, total);
     if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     report["prefer"] = a.prefer;
-    report["volume"] = repaired ? label_repair_json(*repaired, a.write_volume) : nlohmann::json();
-    report["voxel_pass"] = pass ? voxel_pass_json(*pass) : nlohmann::json();
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << summary.str();

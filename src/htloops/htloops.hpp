@@ -26,6 +26,7 @@
 
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify.hpp"
+#include "htloops/apps/simplify_iso.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/types.hpp"
 #include "htloops/grid/iso_surface.hpp"
@@ -111,5 +112,15 @@ FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& feature
 // holds the new mesh.
 SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& options = {},
                                  Diagnostics* diagnostics = nullptr);
+
+// ... of the iso-surface of a scalar volume, as `htloops simplify VOLUME --iso T` does: the
+// voxel pass first, then surgery on what it leaves, and with what.label_map the volume whose
+// iso-surface has the simplified topology (apps/simplify_iso.hpp). IsoSimplifyResult::surface
+// is the surface surgery started from (Diagnostics::surface stays empty). Error(Empty) when
+// no voxel is on the other side of iso.
+IsoSimplifyResult simplify_topology_iso(const ScalarVolume& volume, const IsoOptions& iso,
+                                        const SimplifyOptions& options = {},
+                                        const IsoSimplifyOptions& what = {},
+                                        Diagnostics* diagnostics = nullptr);
 
 }  // namespace htloops

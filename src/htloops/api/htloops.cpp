@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "htloops/grid/grid_volume.hpp"
@@ -119,20 +120,30 @@ LoopsResult compute_loops(std::span<const double> vertices, std::span<const std:
   return compute_loops(make_mesh(vertices, faces, options.name), options, diagnostics);
 }
 
+namespace {
+// The iso-surface of `volume`, validated, into `d`; `vertex_edges` (may be null) gets each
+// vertex's Kuhn edge.
+Surface validated_iso_surface(const ScalarVolume& volume, const IsoOptions& iso, const std::string& name,
+                              const std::function<void(const std::string&)>& warning, Diagnostics& d,
+                              std::vector<std::int64_t>* vertex_edges) {
+  const auto t = Clock::now();
+  TriangleMesh mesh = extract_iso_surface(volume, iso, &d.iso, vertex_edges);
+  d.seconds["iso_surface"] = since(t);
+  if (mesh.triangles.empty())
+    throw Error(ErrorKind::Empty, name + ": no iso-surface at " + std::to_string(iso.iso) +
+                                      " (every voxel is on the same side)");
+  return validated(std::move(mesh), name, d, warning);
+}
+}  // namespace
+
 LoopsResult compute_loops_iso(const ScalarVolume& volume, const IsoOptions& iso,
                               const LoopsOptions& options, Diagnostics* diagnostics) {
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
-  auto t = Clock::now();
   IsoGrid grid;
-  TriangleMesh mesh = extract_iso_surface(volume, iso, &d.iso, &grid.vertex_edges);
+  d.surface = validated_iso_surface(volume, iso, options.name, options.warning, d, &grid.vertex_edges);
   grid.volume = &volume;
   grid.options = iso;
-  d.seconds["iso_surface"] = since(t);
-  if (mesh.triangles.empty())
-    throw Error(ErrorKind::Empty, options.name + ": no iso-surface at " + std::to_string(iso.iso) +
-                                      " (every voxel is on the same side)");
-  d.surface = validated(std::move(mesh), options.name, d, options.warning);
   find_loops(options, &grid, d);
   return results_of(d.detail);
 }
@@ -174,6 +185,20 @@ SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& optio
   d.seconds["simplify"] = since(t);
   d.engine = engine_name(options.loops.engine);
   for (const std::string& n : r.notes) d.warnings.push_back(n);
+  return r;
+}
+
+IsoSimplifyResult simplify_topology_iso(const ScalarVolume& volume, const IsoOptions& iso,
+                                        const SimplifyOptions& options, const IsoSimplifyOptions& what,
+                                        Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  Surface surface = validated_iso_surface(volume, iso, options.loops.name, options.loops.warning, d, nullptr);
+  const auto t = Clock::now();
+  IsoSimplifyResult r = simplify_iso(volume, iso, std::move(surface), options, what, options.loops.name);
+  d.seconds["simplify"] = since(t);
+  d.engine = engine_name(options.loops.engine);
+  for (const std::string& n : r.surgery.notes) d.warnings.push_back(n);
   return r;
 }
 

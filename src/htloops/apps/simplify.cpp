@@ -1372,9 +1372,17 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
   return order;
 }
 
+SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions options) {
+  if (options.max_relative_length >= 0)
+    options.max_length = std::min(options.max_length,
+                                  options.max_relative_length * bounding_box(input.mesh).diagonal());
+  options.max_relative_length = -1;
+  return options;
+}
+
 SimplifyResult simplify_topology(const Surface& input, const std::string& name,
                                  const SimplifyOptions& options) {
-  return RoundDriver(input, name, options).run();
+  return RoundDriver(input, name, with_absolute_lengths(input, options)).run();
 }
 
 }  // namespace htloops

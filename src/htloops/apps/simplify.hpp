@@ -41,6 +41,8 @@ struct SimplifyOptions {
   bool tunnels = true;
   // Remove loops up to this length (absolute units of the mesh).
   double max_length = std::numeric_limits<double>::infinity();
+  // And up to this fraction of the input surface's bounding-box diagonal (-1: no such limit).
+  double max_relative_length = -1;
   // Remove at most this many loops, the shortest first (-1: no limit).
   int count = -1;
   // Remove until every component has genus 0; between a handle and a tunnel that cross,
@@ -118,6 +120,9 @@ struct SimplifyResult {
 // eligible loop was refused.
 SimplifyResult simplify_topology(const Surface& surface, const std::string& name,
                                  const SimplifyOptions& options = {});
+
+// `options` with max_relative_length turned into max_length on `input` (and then -1).
+SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions options);
 
 // The loops of `all` that `options` allows to be removed (kind, length; every one with
 // genus0), shortest first; with prefer cut or fill, that kind first (each shortest first).

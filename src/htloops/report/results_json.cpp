@@ -104,6 +104,15 @@ nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::str
           {"total_genus", total}};
 }
 
+nlohmann::json simplify_iso_json(const IsoSimplifyResult& run, const std::string& input_path,
+                                 const std::string& output_path, const std::string& label_map_path,
+                                 const std::string& engine, double total_seconds) {
+  nlohmann::json report = simplify_json(run.surface, run.surgery, input_path, output_path, engine, total_seconds);
+  report["volume"] = run.label_map ? label_repair_json(*run.label_map, label_map_path) : nlohmann::json();
+  report["voxel_pass"] = run.pass ? voxel_pass_json(*run.pass) : nlohmann::json();
+  return report;
+}
+
 nlohmann::json classify_json(const std::string& mesh_path, const std::string& engine,
                              const std::vector<LoopClass>& classes,
                              const std::vector<std::vector<Index>>& loops) {

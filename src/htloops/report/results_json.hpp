@@ -9,6 +9,7 @@
 
 #include "htloops/apps/features.hpp"
 #include "htloops/apps/simplify.hpp"
+#include "htloops/apps/simplify_iso.hpp"
 #include "htloops/apps/voxel_pass.hpp"
 #include "htloops/dls/detect.hpp"
 #include "htloops/grid/label_repair.hpp"
@@ -31,6 +32,13 @@ nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::str
 // simplify's "voxel_pass" object: what the pass on a volume input removed before surgery
 // (the report's "input" is then the iso-surface the pass left).
 nlohmann::json voxel_pass_json(const VoxelPassResult& pass);
+
+// `htloops simplify VOLUME --iso T --json`: simplify_json of the surface surgery started
+// from, with "voxel_pass" and, when a label map was made, "volume" (at `label_map_path`,
+// empty when it is not written to a file); each null when absent.
+nlohmann::json simplify_iso_json(const IsoSimplifyResult& run, const std::string& input_path,
+                                 const std::string& output_path, const std::string& label_map_path,
+                                 const std::string& engine, double total_seconds);
 
 // `htloops classify --json`: per given loop (same order) its kind, component, whether it is
 // null-homologous and its parts in the reference's basis.

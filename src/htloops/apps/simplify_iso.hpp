@@ -1,0 +1,47 @@
+// Topology simplification of a volume's iso-surface (`htloops simplify VOLUME --iso T`,
+// the facade's simplify_topology_iso, Python's simplify_iso): the voxel pass first
+// (apps/voxel_pass.hpp), surgery on the iso-surface it leaves (apps/simplify.hpp), and, when
+// asked, the label map whose iso-surface has the simplified topology (grid/label_repair.hpp).
+// One sequence for every caller, so that the CLI and the APIs remove the same loops.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "htloops/apps/simplify.hpp"
+#include "htloops/apps/voxel_pass.hpp"
+#include "htloops/grid/iso_surface.hpp"
+#include "htloops/grid/label_repair.hpp"
+#include "htloops/io/volume.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops {
+
+struct IsoSimplifyOptions {
+  // Flip grid points first (only with SimplifyMethod::Surgery; the volume method moves tets
+  // of the surface's own volume complex).
+  bool voxel_pass = true;
+  // Also return the volume with the pass's flips and voxels flipped along surgery's caps.
+  bool label_map = false;
+};
+
+struct IsoSimplifyResult {
+  std::optional<VoxelPassResult> pass;  // when it ran; pass->surface is moved to `surface`
+  Surface surface;          // what surgery started from: the pass's last iso-surface, or the input's
+  SimplifyResult surgery;   // its removals, refusals and the simplified mesh
+  std::optional<LabelRepairResult> label_map;  // when asked
+  // Totals over the components: before the pass (or surgery), and after surgery.
+  int genus_before() const;
+  int genus_after() const;
+  int removed() const;      // by the pass and by surgery
+};
+
+// `surface` is `volume`'s iso-surface under `iso`, validated (validate_surface). The pass's
+// removals count against options.count and its seconds against options.time_limit. Throws
+// what simplify_topology and repair_labels throw (Error(Output) when the label map cannot
+// carry a removal: then nothing is returned).
+IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso, Surface surface,
+                               SimplifyOptions options, const IsoSimplifyOptions& what,
+                               const std::string& name);
+
+}  // namespace htloops
