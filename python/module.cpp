@@ -569,8 +569,8 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
 // --json` report and, with label_map=True (the default), the volume whose iso-surface has the
 // simplified topology (`--write-volume`), Fortran-ordered like `values`; else None.
 py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::string& inside,
-                       const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
-                       py::dict kwargs) {
+                              const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                              py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "simplify_iso");

@@ -7,16 +7,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "htloops/core/errors.hpp"
+#include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/volume.hpp"
+#include "htloops/mesh/surface.hpp"
 
 namespace {
 
@@ -183,6 +189,59 @@ TEST(VolumeHeader, NonFiniteGeometryIsExitSix) {
     write_volume(v, p.string(), VoxelType::UInt8);
     expect_refused(p, 6, phrase);
   }
+}
+
+// A NIfTI-1 file of int16 values `raw` (i fastest) scaled by slope and intercept, as
+// scanners write them: a value is raw * slope + intercept.
+std::string scaled_nifti(const std::array<std::int16_t, 3>& dims, const std::vector<std::int16_t>& raw,
+                         float slope, float intercept) {
+  std::string h(352, '\0');
+  auto put = [&h](size_t at, const auto& x) { std::memcpy(h.data() + at, &x, sizeof x); };
+  put(0, std::int32_t{348});
+  const std::int16_t dim[8] = {3, dims[0], dims[1], dims[2], 1, 1, 1, 1};
+  for (int i = 0; i < 8; ++i) put(40 + 2 * i, dim[i]);
+  put(70, std::int16_t{4});   // DT_INT16
+  put(72, std::int16_t{16});  // bitpix
+  for (int i = 0; i < 8; ++i) put(76 + 4 * i, 1.0f);  // qfac, spacing
+  put(108, 352.0f);           // vox_offset
+  put(112, slope);
+  put(116, intercept);
+  put(254, std::int16_t{1});  // sform: the identity
+  put(280, 1.0f);
+  put(300, 1.0f);
+  put(320, 1.0f);
+  std::memcpy(h.data() + 344, "n+1", 4);
+  h.append(reinterpret_cast<const char*>(raw.data()), raw.size() * sizeof(std::int16_t));
+  return h;
+}
+
+// A scale turns ITK's type into float32 (it scales as it reads); the data in the file are
+// still int16 and their size is checked as such.
+TEST(VolumeHeader, ScaledNiftiIsReadScaledAndItsDataSizeIsTheStoredOne) {
+  const std::array<std::int16_t, 3> dims = {24, 24, 11};
+  std::vector<std::int16_t> raw(24 * 24 * 11, 0);
+  for (int k = 0; k < 11; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 24; ++i) {
+        const double q = std::hypot(i - 11.5, j - 11.5) - 6.5;
+        if (q * q + (k - 5) * (k - 5) < 2.6 * 2.6) raw[static_cast<size_t>(i + 24 * (j + 24 * k))] = 50;
+      }
+  const fs::path p = write("scaled.nii", scaled_nifti(dims, raw, 2.0f, -1.0f));
+  const ScalarVolume v = read_volume(p.string());
+  EXPECT_EQ(v.file_type, VoxelType::Float32);
+  std::set<double> values(v.values.begin(), v.values.end());
+  EXPECT_EQ(values, (std::set<double>{-1.0, 99.0}));
+  IsoOptions iso;
+  iso.iso = 0.5;
+  const Surface s = validate_surface(extract_iso_surface(v, iso), "scaled.nii");
+  ASSERT_EQ(s.components.size(), 1u);
+  EXPECT_EQ(s.components[0].genus, 1);
+  const Measured m = loops_on(p);
+  EXPECT_EQ(m.code, 0) << m.err;
+  // Half its int16 data: refused, and the message names what the file stores.
+  std::string cut = scaled_nifti(dims, raw, 2.0f, -1.0f);
+  cut.resize(352 + raw.size());
+  expect_refused(write("scaled_short.nii", cut), 4, "voxels of 16 bits (read as float32, scaled) need");
 }
 
 }  // namespace

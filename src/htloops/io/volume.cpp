@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <sys/stat.h>
 #include <zlib.h>
@@ -440,7 +441,8 @@ void check_header_before_itk(const std::string& path, const std::string& ext) {
 // Error(Malformed) when the data file is too short for `n` voxels of `bytes` bytes in all,
 // before anything that size is allocated.
 void check_data_size(const std::string& path, const std::string& ext, std::uint64_t n,
-                     std::uint64_t bytes, const std::array<std::int64_t, 3>& dims, VoxelType type) {
+                     std::uint64_t bytes, const std::array<std::int64_t, 3>& dims,
+                     const std::string& type) {
   const DataLayout layout = data_layout(path, ext);
   // NrrdIO says so only after touching the whole buffer.
   if (layout.encoding == DataLayout::Encoding::Bzip2)
@@ -474,8 +476,7 @@ void check_data_size(const std::string& path, const std::string& ext, std::uint6
   }
   if (available >= needed) return;
   throw Error(ErrorKind::Malformed,
-              path + ": bad header: " + dims_text(dims) + " voxels of " + voxel_type_name(type) +
-                  " need " + std::to_string(needed) + (layout.encoding == DataLayout::Encoding::Deflate ? " or more" : "") +
+              path + ": bad header: " + dims_text(dims) + " voxels of " + type + " need " + std::to_string(needed) + (layout.encoding == DataLayout::Encoding::Deflate ? " or more" : "") +
                   " bytes" + how + ", but " + (layout.file == path ? "the file" : layout.file) +
                   " holds " + std::to_string(available) + " bytes of data");
 }
@@ -500,13 +501,37 @@ void check_geometry(const ScalarVolume& v, const std::string& path) {
 // are not NIfTI-1 are left to ITK.
 constexpr double kMaxNiftiGeometry = 1e15;
 
-void check_nifti_geometry(const std::string& path) {
+// The first 348 bytes of a NIfTI-1 file (through zlib for .nii.gz) and its byte order.
+struct Nifti1Header {
   unsigned char h[348];
+  bool swap = false;
+  double number(int at) const {
+    unsigned char b[4];
+    std::memcpy(b, h + at, 4);
+    if (swap) std::reverse(b, b + 4);
+    float x;
+    std::memcpy(&x, b, 4);
+    return static_cast<double>(x);
+  }
+  std::int16_t code(int at) const {
+    unsigned char b[2];
+    std::memcpy(b, h + at, 2);
+    if (swap) std::swap(b[0], b[1]);
+    std::int16_t x;
+    std::memcpy(&x, b, 2);
+    return x;
+  }
+};
+
+// Nothing when the file does not start with a NIfTI-1 header.
+std::optional<Nifti1Header> read_nifti1_header(const std::string& path) {
+  Nifti1Header n;
+  unsigned char* h = n.h;
   gzFile f = gzopen(path.c_str(), "rb");  // reads plain files as they are
-  if (!f) return;
-  const int got = gzread(f, h, sizeof h);
+  if (!f) return std::nullopt;
+  const int got = gzread(f, h, sizeof n.h);
   gzclose(f);
-  if (got != static_cast<int>(sizeof h)) return;
+  if (got != static_cast<int>(sizeof n.h)) return std::nullopt;
   std::int32_t size = 0, swapped = 0;
   std::memcpy(&size, h, 4);
   unsigned char r[4] = {h[3], h[2], h[1], h[0]};
@@ -515,26 +540,28 @@ void check_nifti_geometry(const std::string& path) {
   // right (found by the fuzzer: sizeof_hdr 256 or 768 got past this check, and a NaN in
   // the sform aborted ITK); the byte order is then dim[0]'s, as that library decides it.
   const bool magic = std::memcmp(h + 344, "n+1", 4) == 0 || std::memcmp(h + 344, "ni1", 4) == 0;
-  if (size != 348 && swapped != 348 && !magic) return;
+  if (size != 348 && swapped != 348 && !magic) return std::nullopt;
   std::int16_t dim0 = 0;
   std::memcpy(&dim0, h + 40, 2);
-  const bool swap = size == 348 ? false : swapped == 348 ? true : !(dim0 >= 1 && dim0 <= 7);
-  auto number = [&](int at) {
-    unsigned char b[4];
-    std::memcpy(b, h + at, 4);
-    if (swap) std::reverse(b, b + 4);
-    float x;
-    std::memcpy(&x, b, 4);
-    return static_cast<double>(x);
-  };
-  auto code = [&](int at) {
-    unsigned char b[2];
-    std::memcpy(b, h + at, 2);
-    if (swap) std::swap(b[0], b[1]);
-    std::int16_t x;
-    std::memcpy(&x, b, 2);
-    return x;
-  };
+  n.swap = size == 348 ? false : swapped == 348 ? true : !(dim0 >= 1 && dim0 <= 7);
+  return n;
+}
+
+// Bytes per voxel as a NIfTI-1 file stores them (bitpix / 8), or 0 if unknown. ITK reports
+// the type it returns, which is float for integer data with a scale (scl_slope not 0 or 1,
+// or scl_inter not 0): it applies the scale as it reads.
+std::uint64_t nifti_stored_voxel_bytes(const std::string& path) {
+  const std::optional<Nifti1Header> n = read_nifti1_header(path);
+  if (!n) return 0;
+  const std::int16_t bitpix = n->code(72);
+  return bitpix >= 8 && bitpix % 8 == 0 ? static_cast<std::uint64_t>(bitpix / 8) : 0;
+}
+
+void check_nifti_geometry(const std::string& path) {
+  const std::optional<Nifti1Header> header = read_nifti1_header(path);
+  if (!header) return;
+  auto number = [&](int at) { return header->number(at); };
+  auto code = [&](int at) { return header->code(at); };
   // A finite but huge entry (3.4e38) overflows the float SVD ITK orients the image with,
   // which then never ends; a huge offset (the sform's translation) hangs ITK's reader too:
   // every entry is bounded by kMaxNiftiGeometry (Malformed).
@@ -678,7 +705,14 @@ ScalarVolume read_volume(const std::string& path, const RawVolumeSpec* raw) {
     // Before allocating: the header's size against the limit and against the file.
     const std::size_t n = checked_voxels(v.dims, path);
     const std::size_t bytes = n * type_size(v.file_type);
-    check_data_size(path, ext, n, bytes, v.dims, v.file_type);
+    std::uint64_t stored = bytes;  // in the file (NIfTI: before ITK applies the scale)
+    std::string stored_type = voxel_type_name(v.file_type);
+    if (ext == "nii" || ext == "nii.gz")
+      if (const std::uint64_t b = nifti_stored_voxel_bytes(path); b > 0 && n * b != bytes) {
+        stored = n * b;
+        stored_type = std::to_string(8 * b) + " bits (read as " + stored_type + ", scaled)";
+      }
+    check_data_size(path, ext, n, stored, v.dims, stored_type);
     if (static_cast<std::size_t>(io->GetImageSizeInBytes()) != bytes)
       throw Error(ErrorKind::Malformed, path + ": bad header: inconsistent image size");
     // The file's buffer and the values as doubles must fit in memory: NrrdIO touches the
