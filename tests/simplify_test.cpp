@@ -105,8 +105,8 @@ TEST(Simplify, Genus0OnTwoTorusComponentsAndMaxLengthSelects) {
 
 TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   // A tetrahedron floats in the torus's hole, across the plane of the inner equator: every
-  // cap tried for the tunnel runs through it, so the fill is refused and the output is the
-  // input, valid.
+  // cap tried for the tunnel runs through it, and the volume method's fill would enclose it,
+  // so the fill is refused and the output is the input, valid.
   const TriangleMesh torus = testing::make_torus(48, 16, 2.0, 0.5);
   const Surface s = validate_surface(
       testing::disjoint_union(testing::make_tetrahedron({-0.3, -0.3, -0.3}, 0.6), torus), "t");
@@ -120,7 +120,11 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   ASSERT_EQ(res.refused.size(), 2u);
   for (const Refusal& r : res.refused) EXPECT_EQ(r.kind, LoopKind::Tunnel);
   EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
-  EXPECT_NE(res.refused[1].reason.find("tetrahedra"), std::string::npos) << res.refused[1].reason;
+  // The volume method's fill would run around the tetrahedron and swallow it (its tets
+  // around the hole made regular, apps/simplify_volume.cpp): embedded, but a component
+  // enclosed that was not, which mesh/nesting finds.
+  EXPECT_NE(res.refused[1].reason.find("tetrahedra would enclose another component"), std::string::npos)
+      << res.refused[1].reason;
   EXPECT_EQ(res.genus_after, (std::vector<int>{0, 1}));
   // Loops from the surface alone were tried too (before the volume method), and none could
   // be filled either.
@@ -200,15 +204,14 @@ TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
     EXPECT_LT(volume / 6, 0.99 * torus);
   EXPECT_EQ(out.unreferenced_vertices, 0);
 
-  // On a coarser torus both loops' moved tets leave edges on four faces: refused, mesh
-  // unchanged, while surgery removes one.
+  // On a coarser torus both loops' moved tets leave edges on four faces; the tets of the
+  // moved side around them move too (regularize in apps/simplify_volume.cpp), and the torus
+  // becomes a sphere as surgery makes it.
   const Surface coarse = validate_surface(testing::make_torus(48, 16, 2.0, 0.5), "coarse");
-  const SimplifyResult refused = simplify_topology(coarse, "coarse", o);
-  EXPECT_TRUE(refused.removed.empty());
-  ASSERT_FALSE(refused.refused.empty());
-  EXPECT_NE(refused.refused[0].reason.find("not manifold"), std::string::npos)
-      << refused.refused[0].reason;
-  EXPECT_EQ(refused.mesh.triangles, coarse.mesh.triangles);
+  const SimplifyResult regular = simplify_topology(coarse, "coarse", o);
+  ASSERT_EQ(regular.removed.size(), 1u) << (regular.refused.empty() ? "" : regular.refused[0].reason);
+  EXPECT_EQ(regular.genus_after, std::vector<int>{0});
+  EXPECT_EQ(check_valid(regular).components.size(), 1u);
   o.method = SimplifyMethod::Surgery;
   EXPECT_EQ(simplify_topology(coarse, "coarse", o).genus_after, std::vector<int>{0});
 }

@@ -20,6 +20,7 @@
 #include "htloops/pipeline/run_engine.hpp"
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/mesh/nesting.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/mesh/triangle_index.hpp"
 #include "htloops/util/parallel_for.hpp"
@@ -725,6 +726,22 @@ bool as_expected(const Surface& s, const std::vector<int>& expected) {
   return s.reoriented_triangles == 0 && genus_by_component(s) == expected;
 }
 
+// Whether component c of `before`, changed into `after` (the other components as they
+// were, so with the same ids), holds other components inside it that it did not, or no
+// longer holds some that it did.
+bool encloses_differently(const Surface& before, Index c, const Surface& after) {
+  if (before.components.size() < 2) return false;
+  std::set<Index> kept;
+  for (size_t d = 0; d < before.components.size(); ++d)
+    if (static_cast<Index>(d) != c) kept.insert(before.components[d].id);
+  Index changed = -1;
+  for (size_t d = 0; d < after.components.size(); ++d)
+    if (!kept.count(after.components[d].id)) changed = static_cast<Index>(d);
+  if (changed < 0) return true;  // not the surface this was asked about
+  const std::vector<Point> others = witnesses_except(before, c);
+  return inside_component(before, c, others) != inside_component(after, changed, others);
+}
+
 // "30", "0.5": a limit as given.
 std::string number_text(double x) {
   char buffer[32];
@@ -1021,6 +1038,8 @@ RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
           reason = "moving the feature's tetrahedra does not lower the genus by one";
         else if (!self_intersecting_pairs(s.mesh.vertices, s.mesh.triangles).empty())
           reason = "moving the feature's tetrahedra gives a self-intersecting surface";
+        else if (encloses_differently(current_, static_cast<Index>(c), s))
+          reason = "moving the feature's tetrahedra would enclose another component or free one";
         else
           next = std::move(s);
       } catch (const Error& e) {

@@ -1,6 +1,11 @@
 #include "htloops/apps/simplify_volume.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
@@ -9,6 +14,94 @@
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops {
+
+namespace {
+
+std::uint64_t edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// The faces between inside tets and the rest (the new surface), as vertex triples.
+std::vector<std::array<Index, 3>> boundary_faces(const VolumeComplex& k) {
+  std::vector<std::array<Index, 3>> out;
+  for (size_t t = 0; t < k.tets.size(); ++t) {
+    if (k.inside[t] != 1) continue;
+    for (int i = 0; i < 4; ++i) {
+      const Index u = k.neighbors[t][i];
+      if (u >= 0 && k.inside[u] == 1) continue;
+      out.push_back({k.tets[t][(i + 1) % 4], k.tets[t][(i + 2) % 4], k.tets[t][(i + 3) % 4]});
+    }
+  }
+  return out;
+}
+
+Index find_root(std::unordered_map<Index, Index>& parent, Index x) {
+  while (true) {
+    auto it = parent.find(x);
+    if (it == parent.end()) return parent[x] = x;
+    if (it->second == x) return x;
+    const auto up = parent.find(it->second);
+    if (up != parent.end()) it->second = up->second;  // halve the path
+    x = it->second;
+  }
+}
+
+constexpr int kRegularizeRounds = 64;
+
+// Moving a feature's tets can leave the new surface singular: an edge with four or more
+// faces around it (the sides alternate more than twice around the edge), or a vertex where
+// two fans of faces meet (two cones touching). Each such place is made regular by moving the
+// tets of the `from` side around it as well, so the moved region only grows; after a few
+// rounds the caller's checks (manifold, one genus less, embedded) decide. Returns how many
+// tets moved.
+Index regularize(VolumeComplex& k, std::int8_t from) {
+  std::unordered_map<std::uint64_t, std::vector<Index>> tets_at_edge;
+  std::vector<std::vector<Index>> tets_at_vertex(k.points.size());
+  for (size_t t = 0; t < k.tets.size(); ++t) {
+    const Tet& q = k.tets[t];
+    for (int a = 0; a < 4; ++a) {
+      tets_at_vertex[q[a]].push_back(static_cast<Index>(t));
+      for (int b = a + 1; b < 4; ++b) tets_at_edge[edge_key(q[a], q[b])].push_back(static_cast<Index>(t));
+    }
+  }
+  Index moved = 0;
+  for (int round = 0; round < kRegularizeRounds; ++round) {
+    const std::vector<std::array<Index, 3>> faces = boundary_faces(k);
+    std::unordered_map<std::uint64_t, int> faces_at_edge;
+    // Per vertex the edges of its link (the opposite edge of each face at it): one cycle
+    // where the surface is regular, several where fans meet.
+    std::unordered_map<Index, std::vector<std::pair<Index, Index>>> link;
+    for (const auto& f : faces)
+      for (int i = 0; i < 3; ++i) {
+        ++faces_at_edge[edge_key(f[i], f[(i + 1) % 3])];
+        link[f[i]].push_back({f[(i + 1) % 3], f[(i + 2) % 3]});
+      }
+    std::vector<Index> to_move;
+    for (const auto& [e, count] : faces_at_edge)
+      if (count > 2)
+        for (const Index t : tets_at_edge.at(e))
+          if (k.inside[t] == from) to_move.push_back(t);
+    for (const auto& [v, edges] : link) {
+      std::unordered_map<Index, Index> parent;
+      for (const auto& [x, y] : edges) parent[find_root(parent, x)] = find_root(parent, y);
+      Index fans = 0;
+      for (const auto& [x, unused] : parent) fans += find_root(parent, x) == x ? 1 : 0;
+      if (fans > 1)
+        for (const Index t : tets_at_vertex[v])
+          if (k.inside[t] == from) to_move.push_back(t);
+    }
+    if (to_move.empty()) break;
+    for (const Index t : to_move)
+      if (k.inside[t] == from) {
+        k.inside[t] = static_cast<std::int8_t>(1 - from);
+        ++moved;
+      }
+  }
+  return moved;
+}
+
+}  // namespace
 
 std::optional<VolumeRemoval> remove_feature_by_tets(const Surface& surface, Index component,
                                                     const Feature& feature,
@@ -42,6 +135,7 @@ std::optional<VolumeRemoval> remove_feature_by_tets(const Surface& surface, Inde
     reason = "no tetrahedron has its four vertices on the feature";
     return std::nullopt;
   }
+  result.tets_moved += regularize(complex, from);
 
   // The new surface: faces of inside tets whose neighbour is outside, turned so that the
   // inside tet's fourth vertex lies behind them (exact orientation).
