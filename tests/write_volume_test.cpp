@@ -302,6 +302,29 @@ TEST(WriteVolume, TheVoxelPassKeepsTheLoopsOfComponentsNoFlipTouched) {
   EXPECT_EQ(loops_genera(scratch() / "vpkeep.out.nrrd"), (std::vector<int>{0, 0}));
 }
 
+// The papers' volume method (`--method volume`, which the voxel pass does not precede):
+// HanTun's tunnel loop of the torus, filled by moving the tets of its feature and those
+// around them; the written volume carries the fill.
+TEST(WriteVolume, TheVolumeMethodsRemovalIsWrittenToo) {
+  const ScalarVolume in = solid_torus();
+  const fs::path d = scratch();
+  const fs::path vol = d / "vm.nrrd", out = d / "vm.out.nrrd", json = d / "vm.json";
+  write_volume(in, vol.string(), in.file_type);
+  const CliRun r = run("simplify " + vol.string() + " --iso 0.5 --genus0 --method volume --engine hantun -o " +
+                       (d / "vm.ply").string() + " --write-volume " + out.string() + " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json report = read_json(json);
+  EXPECT_TRUE(report["voxel_pass"].is_null());
+  ASSERT_EQ(report["removed"].size(), 1u);
+  EXPECT_EQ(report["removed"][0]["method"], "volume");
+  const nlohmann::json& v = report["volume"];
+  const auto flipped = v["flipped_to_outside"].get<std::int64_t>() + v["flipped_to_inside"].get<std::int64_t>();
+  EXPECT_GT(flipped, 0);
+  EXPECT_EQ(expect_same_grid(in, out), flipped);
+  EXPECT_EQ(loops_genera(out), std::vector<int>{0});
+  EXPECT_EQ(loops_genera(d / "vm.ply", ""), std::vector<int>{0});
+}
+
 TEST(WriteVolume, BadExtensionIsAnOutputErrorAndWritesNothing) {
   const ScalarVolume in = solid_torus();
   const fs::path d = scratch();

@@ -129,7 +129,7 @@ int run_simplify(const SimplifyArgs& a) {
     cli_messages::progress("--write-volume " + a.write_volume + ": flipped " + by_pass +
                            std::to_string(repaired->flipped_to_outside) + " point(s) to outside, " +
                            std::to_string(repaired->flipped_to_inside) + " to inside along " +
-                           std::to_string(result.removed.size()) + " surgery cap(s); its iso-surface: " +
+                           std::to_string(result.removed.size()) + " removal(s) of the surface; its iso-surface: " +
                            std::to_string(repaired->genus.size()) + " component(s), genus " +
                            std::to_string(genus));
   }
