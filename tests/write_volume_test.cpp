@@ -20,6 +20,7 @@
 #include "htloops/grid/label_repair.hpp"
 #include "htloops/io/volume.hpp"
 #include "htloops/mesh/surface.hpp"
+#include "htloops/util/keep_passing.hpp"
 
 namespace {
 
@@ -279,6 +280,42 @@ TEST(WriteVolume, TheVoxelPassRemovesThinHandlesByFlippingGridPoints) {
   EXPECT_EQ(fill["voxel_pass"]["fills"], 1);
   EXPECT_EQ(fill["voxel_pass"]["flipped_to_outside"], 0);
   EXPECT_EQ(loops_genera(scratch() / "vpfill.out.nrrd"), std::vector<int>{0});
+}
+
+// The voxel pass's rollback (util/keep_passing.hpp) on changes of which some fail the
+// check: it keeps all the others, toggles a change only when its state changes (one that
+// undid changes it did not hold once left the pass's labels wrong), and stops rolling back
+// after max_rollbacks, undoing what is left unchecked.
+TEST(KeepPassing, RollsBackEachFailingChangeAndKeepsTheOthers) {
+  for (const std::vector<size_t>& bad : std::vector<std::vector<size_t>>{{}, {0}, {5}, {9}, {1, 2, 8}, {0, 3, 4, 9}}) {
+    SCOPED_TRACE(testing::PrintToString(bad));
+    std::vector<char> held(10, 1);
+    int checks = 0;
+    auto set = [&](size_t j, bool on) {
+      EXPECT_NE(static_cast<bool>(held[j]), on) << "change " << j << " set to the state it has";
+      held[j] = on ? 1 : 0;
+    };
+    auto passes = [&] {
+      ++checks;
+      for (const size_t j : bad)
+        if (held[j]) return false;
+      return true;
+    };
+    std::vector<size_t> rolled_back;
+    const std::vector<char> kept = keep_passing(10, 8, set, passes, &rolled_back);
+    EXPECT_EQ(kept, held);
+    EXPECT_EQ(rolled_back, bad);
+    for (size_t j = 0; j < 10; ++j)
+      EXPECT_EQ(kept[j], std::find(bad.begin(), bad.end(), j) == bad.end() ? 1 : 0) << j;
+    EXPECT_LE(checks, 1 + static_cast<int>(bad.size()) * 5);  // a bisection of 10 per rollback
+  }
+  // With room for one rollback, the second failing change and everything after the first
+  // are undone unchecked.
+  std::vector<char> held(6, 1);
+  const std::vector<char> kept = keep_passing(
+      6, 1, [&](size_t j, bool on) { held[j] = on ? 1 : 0; }, [&] { return !held[2] && !held[4]; });
+  EXPECT_EQ(kept, (std::vector<char>{1, 1, 0, 0, 0, 0}));
+  EXPECT_EQ(held, kept);
 }
 
 // A thin torus, which the pass cuts in round 1, beside a thick one, which it leaves to

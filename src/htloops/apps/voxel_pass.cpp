@@ -8,15 +8,20 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "htloops/core/errors.hpp"
 #include "htloops/grid/kuhn_labels.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/run_engine.hpp"
+#include "htloops/util/keep_passing.hpp"
 
 namespace htloops {
 namespace {
 
 // How many layers of neighbours a loop's points may grow by before it is left to surgery.
 constexpr int kGrowLayers = 2;
+// How many flips a round rolls back, each found by a bisection of the round's flips, before
+// it leaves the rest to the next round.
+constexpr int kMaxRollbacks = 8;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -272,41 +277,34 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     }
     out.refused = refused;
     if (flips.empty()) break;
-    // The check of the new surface; if it fails, keep the longest prefix that passes.
-    auto undo_from = [&](size_t k) {
-      for (size_t j = flips.size(); j-- > k;)
-        for (size_t q = 0; q < flips[j].points.size(); ++q) {
-          v.values[static_cast<size_t>(flips[j].points[q])] = flips[j].before[q];
-          labels.flip(flips[j].points[q]);
-        }
-    };
-    auto redo_to = [&](size_t from, size_t k) {
-      for (size_t j = from; j < k; ++j)
-        for (const std::int64_t p : flips[j].points) {
-          v.values[static_cast<size_t>(p)] = flips[j].kind == LoopKind::Handle ? out.outside_value : out.inside_value;
-          labels.flip(p);
-        }
-    };
-    auto passes = [&](size_t k) {
-      const Topology t = topology_of(v, iso, name, nullptr, nullptr);
-      return t.components == top.components && t.genus == top.genus - static_cast<int>(k);
-    };
-    size_t kept = flips.size();
-    if (!passes(kept)) {
-      // Invariant: prefix lo passes, prefix hi fails; the volume holds prefix `at`.
-      size_t lo_k = 0, hi_k = flips.size(), at = flips.size();
-      while (hi_k - lo_k > 1) {
-        const size_t mid = (lo_k + hi_k) / 2;
-        if (mid < at) undo_from(mid); else redo_to(at, mid);
-        at = mid;
-        (passes(mid) ? lo_k : hi_k) = mid;
+    // The check of the new surface. If it fails, bisection finds the first flip whose
+    // prefix fails; that flip is rolled back (its points barred from later rounds), the
+    // ones before it are kept, and the ones after it are checked again the same way, up to
+    // kMaxRollbacks times a round (then the rest waits for the next round).
+    size_t held_count = flips.size();  // flips the volume holds
+    auto set = [&](size_t j, bool want) {
+      for (size_t q = 0; q < flips[j].points.size(); ++q) {
+        const std::int64_t p = flips[j].points[q];
+        v.values[static_cast<size_t>(p)] =
+            !want ? flips[j].before[q] : flips[j].kind == LoopKind::Handle ? out.outside_value : out.inside_value;
+        labels.flip(p);
       }
-      if (lo_k < at) undo_from(lo_k); else redo_to(at, lo_k);
-      kept = lo_k;
-      for (const std::int64_t p : flips[kept].points) never[static_cast<size_t>(p)] = 1;
-      out.rolled_back += static_cast<int>(flips.size() - kept);
-      flips.resize(kept);
-    }
+      held_count = want ? held_count + 1 : held_count - 1;
+    };
+    auto passes = [&] {
+      const Topology t = topology_of(v, iso, name, nullptr, nullptr);
+      return t.components == top.components && t.genus == top.genus - static_cast<int>(held_count);
+    };
+    std::vector<size_t> failed;
+    const std::vector<char> on = keep_passing(flips.size(), kMaxRollbacks, set, passes, &failed);
+    for (const size_t j : failed)
+      for (const std::int64_t p : flips[j].points) never[static_cast<size_t>(p)] = 1;
+    std::vector<Flip> held;
+    for (size_t j = 0; j < flips.size(); ++j)
+      if (on[j]) held.push_back(std::move(flips[j]));
+    out.rolled_back += static_cast<int>(flips.size() - held.size());
+    flips = std::move(held);
+    const size_t kept = flips.size();
     for (const Flip& f : flips) {
       reuse.flipped(f.points);
       (f.kind == LoopKind::Handle ? out.cuts : out.fills)++;
@@ -323,6 +321,10 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     say(line);
     if (kept == 0 && flips.empty() && refused == 0) break;
   }
+  // The labels the local checks read must be the volume's, flip for flip (a rollback that
+  // toggled flips it did not hold once made every later local check wrong).
+  if (kuhn::Labels(v, iso).differs_from(labels))
+    throw Error(ErrorKind::Internal, name + ": the voxel pass's labels no longer match its volume");
   out.genus_after = topology_of(v, iso, name, nullptr, &out.surface).per_component;
   if (out.genus_before.empty()) out.genus_before = out.genus_after;  // no round ran
   out.seconds = seconds_since(start);

@@ -50,6 +50,7 @@ class Labels {
   }
   const std::array<std::int64_t, 3>& dims() const { return dims_; }
   size_t size() const { return inside_.size(); }
+  bool differs_from(const Labels& other) const { return dims_ != other.dims_ || inside_ != other.inside_; }
 
  private:
   std::array<std::int64_t, 3> dims_;
