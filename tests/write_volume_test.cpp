@@ -464,6 +464,21 @@ TEST(LabelRepair, RetriesOrRefusesWhatItCannotMakeRight) {
   // A genus that is not the volume's.
   EXPECT_NE(error_of(meridian_disk(in, 3.5), true, 2).find("the volume's own iso-surface does not have"),
             std::string::npos);
+  // With drop_failing (what simplify uses) the cap without a slab is left out and the other
+  // carried (the genus given is the volume's; the two caps claim one handle each).
+  LabelRepairOptions drop;
+  drop.drop_failing = true;
+  const auto disk = meridian_disk(in, 3.5);
+  const LabelRepairResult partial =
+      repair_labels(in, iso, {{true, &away, 0}, {true, &disk, 0}}, {1}, "t.nrrd", drop);
+  EXPECT_EQ(partial.dropped, std::vector<size_t>{0});
+  EXPECT_NE(partial.dropped_reason.find("removal 0 (a cut handle) do not make a clean slab"), std::string::npos)
+      << partial.dropped_reason;
+  ASSERT_EQ(partial.caps.size(), 2u);
+  EXPECT_EQ(partial.caps[0].flipped, 0);
+  EXPECT_GT(partial.caps[1].flipped, 0);
+  EXPECT_EQ(partial.genus, std::vector<int>{0});  // the torus, cut by the disk
+  EXPECT_EQ(extracted_genus(partial.volume, iso), 0);
 }
 
 }  // namespace

@@ -132,6 +132,11 @@ int run_simplify(const SimplifyArgs& a) {
                            std::to_string(result.removed.size()) + " removal(s) of the surface; its iso-surface: " +
                            std::to_string(repaired->genus.size()) + " component(s), genus " +
                            std::to_string(genus));
+    if (!repaired->dropped.empty())
+      cli_messages::warning("--write-volume " + a.write_volume + ": " + std::to_string(repaired->dropped.size()) +
+                            " removal(s) could not be carried into the grid, so its genus is " +
+                            std::to_string(genus) + " where the mesh's is " + std::to_string(run.genus_after()) +
+                            " (first: " + repaired->dropped_reason + ")");
   }
   write_file_atomically(a.output, encode_mesh(result.mesh, ext, nullptr));
 

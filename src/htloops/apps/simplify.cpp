@@ -762,7 +762,7 @@ class RoundDriver {
  public:
   RoundDriver(const Surface& input, const std::string& name, const SimplifyOptions& options)
       : input_(input), name_(name), options_(options), current_(input),
-        start_(std::chrono::steady_clock::now()) {
+        start_(options.started.value_or(std::chrono::steady_clock::now())) {
     result_.genus_before = genus_by_component(input);
     genus_ = result_.genus_before;
     // Components keep their ids (their smallest vertex never moves to a new id), so the

@@ -8,8 +8,10 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,9 @@ struct SimplifyOptions {
   // Stop after this many seconds (0: no limit): no new round starts, and a round stops
   // planning removals (what it planned is still checked). The surface so far is the result.
   double time_limit = 0;
+  // When time_limit counts from (unset: when simplify starts); a volume's simplify sets it
+  // to the voxel pass's start, so that the limit is the whole run's.
+  std::optional<std::chrono::steady_clock::time_point> started;
   SimplifyPrefer prefer = SimplifyPrefer::Cheaper;
   // How the loops are found in each round (pipeline/run_engine.hpp): by default the linking
   // engine, as for `htloops loops` (no volume complex, so no TetGen run per round); only the

@@ -1,6 +1,7 @@
 #include "htloops/apps/simplify_iso.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <vector>
 
@@ -28,12 +29,12 @@ IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso
   IsoSimplifyResult out;
   options = with_absolute_lengths(surface, options);  // on the input's iso-surface
   const ScalarVolume* grid = &volume;  // the volume surgery's surface is the iso-surface of
+  if (!options.started) options.started = std::chrono::steady_clock::now();
   if (what.voxel_pass && options.method == SimplifyMethod::Surgery) {
     out.pass = voxel_pass(volume, iso, options, name);
     surface = std::move(out.pass->surface);
     grid = &out.pass->volume;
     if (options.count >= 0) options.count = std::max(0, options.count - out.pass->cuts - out.pass->fills);
-    if (options.time_limit > 0) options.time_limit = std::max(1e-3, options.time_limit - out.pass->seconds);
   }
   out.surface = std::move(surface);
   out.surgery = simplify_topology(out.surface, name, options);
@@ -44,7 +45,11 @@ IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso
     std::vector<LabelCap> caps;
     for (const Removal& r : out.surgery.removed)
       caps.push_back({r.kind == LoopKind::Handle, &r.cap, component_index.at(r.component)});
-    out.label_map = repair_labels(*grid, iso, caps, out.surgery.genus_before, name);
+    // A removal the grid cannot carry is left out of the label map (which keeps that
+    // handle or tunnel, and says so), rather than losing the whole run's result.
+    LabelRepairOptions lo;
+    lo.drop_failing = true;
+    out.label_map = repair_labels(*grid, iso, caps, out.surgery.genus_before, name, lo);
   }
   return out;
 }

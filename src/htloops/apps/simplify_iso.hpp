@@ -22,6 +22,8 @@ struct IsoSimplifyOptions {
   // of the surface's own volume complex).
   bool voxel_pass = true;
   // Also return the volume with the pass's flips and voxels flipped along surgery's caps.
+  // A removal whose voxels cannot be made right is left out of it (LabelRepairResult::
+  // dropped): the label map then keeps that handle or tunnel, the mesh does not.
   bool label_map = false;
 };
 
@@ -37,9 +39,10 @@ struct IsoSimplifyResult {
 };
 
 // `surface` is `volume`'s iso-surface under `iso`, validated (validate_surface). The pass's
-// removals count against options.count and its seconds against options.time_limit. Throws
-// what simplify_topology and repair_labels throw (Error(Output) when the label map cannot
-// carry a removal: then nothing is returned).
+// removals count against options.count, and options.time_limit is the whole run's
+// (options.started: the pass's start unless set). Throws what simplify_topology and
+// repair_labels throw (Error(Output) when the volume's own iso-surface does not have the
+// genera of `surface`, or no value of its voxel type lies on a needed side).
 IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso, Surface surface,
                                SimplifyOptions options, const IsoSimplifyOptions& what,
                                const std::string& name);

@@ -161,6 +161,7 @@ class LoopReuse {
 VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
                            const SimplifyOptions& options, const std::string& name) {
   const auto start = std::chrono::steady_clock::now();
+  const auto limit_start = options.started.value_or(start);  // what time_limit counts from
   VoxelPassResult out;
   out.volume = volume;
   ScalarVolume& v = out.volume;
@@ -173,7 +174,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
-  auto over_time = [&] { return options.time_limit > 0 && seconds_since(start) >= options.time_limit; };
+  auto over_time = [&] { return options.time_limit > 0 && seconds_since(limit_start) >= options.time_limit; };
   LoopReuse reuse;
   // Grid points (unpadded ids) flipped loops may not reuse in a later round: those of a
   // loop whose flips failed the check of the new surface.

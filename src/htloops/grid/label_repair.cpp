@@ -180,7 +180,8 @@ Pass flip_caps(const Labels& start, const ToIndex& to_index, const std::vector<L
   // have cut its handle too (one voxel can carry two), which the check of the whole
   // iso-surface tells; if they did not, that check names it.
   std::vector<size_t> deferred;
-  for (size_t c = 0; c < caps.size(); ++c) (try_cap(c) ? pass.order : deferred).push_back(c);
+  for (size_t c = 0; c < caps.size(); ++c)
+    if (skip[c] >= 0) (try_cap(c) ? pass.order : deferred).push_back(c);  // < 0: dropped
   for (const size_t c : deferred) {
     if (!try_cap(c)) pass.caps[c] = {0, options.max_layers, false};
     pass.order.push_back(c);
@@ -251,17 +252,23 @@ LabelRepairResult repair_labels(const ScalarVolume& volume, const IsoOptions& is
       (check(pass, mid, out, genus) ? good : bad) = mid;
     }
     const size_t culprit = pass.order[bad - 1];
+    // Fails, or with drop_failing leaves the cap out and goes on with the others.
+    auto give_up = [&](const std::string& why) {
+      if (!options.drop_failing) throw Error(ErrorKind::Output, name + ": --write-volume: " + why);
+      skip[culprit] = -1;
+      result.dropped.push_back(culprit);
+      if (result.dropped_reason.empty()) result.dropped_reason = why;
+    };
     if (pass.flips[culprit].empty())
-      throw Error(ErrorKind::Output,
-                  name + ": --write-volume: the grid points along removal " + std::to_string(culprit) +
-                      kind(culprit) + " do not make a clean slab, even grown by " +
-                      std::to_string(options.max_layers) + " layer(s), nor does a single point near it" +
-                      (skip[culprit] > 0 ? " other than those that changed the topology elsewhere" : ""));
-    if (attempt + 1 >= options.max_retries)
-      throw Error(ErrorKind::Output, name + ": --write-volume: the flipped volume's iso-surface " +
-                                         mismatch + "; removal " + std::to_string(culprit) +
-                                         kind(culprit) + " is the first whose flips change it otherwise");
-    ++skip[culprit];
+      give_up("the grid points along removal " + std::to_string(culprit) + kind(culprit) +
+              " do not make a clean slab, even grown by " + std::to_string(options.max_layers) +
+              " layer(s), nor does a single point near it" +
+              (skip[culprit] > 0 ? " other than those that changed the topology elsewhere" : ""));
+    else if (attempt + 1 >= options.max_retries)
+      give_up("the flipped volume's iso-surface " + mismatch + "; removal " + std::to_string(culprit) +
+              kind(culprit) + " is the first whose flips change it otherwise");
+    else
+      ++skip[culprit];
   }
 }
 

@@ -42,6 +42,9 @@ struct LabelRepairOptions {
   // How many times the flips are redone after the check of the new iso-surface fails, each
   // time with another clean choice for the first removal whose flips made it fail.
   int max_retries = 8;
+  // A cap it cannot make right is dropped (listed in LabelRepairResult::dropped, the volume
+  // keeps that handle or tunnel) instead of failing the whole repair.
+  bool drop_failing = false;
 };
 
 struct LabelCapResult {
@@ -63,6 +66,9 @@ struct LabelRepairResult {
   std::int64_t flipped_to_outside = 0, flipped_to_inside = 0;
   std::vector<LabelCapResult> caps;  // parallel to the caps given
   std::vector<int> genus;            // of the new iso-surface, per component (its order)
+  // With drop_failing: the caps not carried (into `caps`), and why the first was not.
+  std::vector<size_t> dropped;
+  std::string dropped_reason;
   std::string genus_text;            // internal: the last mismatch, for the message
 };
 

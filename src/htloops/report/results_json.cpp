@@ -101,7 +101,10 @@ nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::str
           {"flipped_to_inside", repair.flipped_to_inside},
           {"removals", removals},
           {"genus", repair.genus},
-          {"total_genus", total}};
+          {"total_genus", total},
+          {"partial", !repair.dropped.empty()},
+          {"dropped_removals", repair.dropped},
+          {"dropped_reason", repair.dropped_reason}};
 }
 
 nlohmann::json simplify_iso_json(const IsoSimplifyResult& run, const std::string& input_path,

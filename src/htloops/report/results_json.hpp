@@ -26,7 +26,9 @@ nlohmann::json simplify_json(const Surface& input, const SimplifyResult& result,
 
 // The simplify report's "volume" object (--write-volume): the path, the voxel type, the
 // values given to flipped points, how many points flipped each way and per removal (same
-// order as "removed"), and the written volume's iso-surface genus per component.
+// order as "removed"), and the written volume's iso-surface genus per component; "partial"
+// when some removals could not be carried into the grid ("dropped_removals", their indices
+// in "removed", and "dropped_reason", why the first was not).
 nlohmann::json label_repair_json(const LabelRepairResult& repair, const std::string& path);
 
 // simplify's "voxel_pass" object: what the pass on a volume input removed before surgery
