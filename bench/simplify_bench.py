@@ -9,6 +9,8 @@ Cases:
   mri      the ITK example MRI KmeansTest_T1UCharRaw.nii.gz (Debian package
            insighttoolkit5-examples) at --iso 100: 627k triangles, 733 components,
            total genus 1400
+  mri50    the same at --iso 50 (860 components, total genus 1492), --time-limit 180:
+           what surgery is left after the voxel pass is voxel staircase, slow to refuse
   casting  ../shared/data/good/vhacd__casting.off (genus 9), --prefer fill
 
 Each run goes under /usr/bin/time -v; the row is the run of median wall time. Columns:
@@ -16,8 +18,9 @@ wall seconds, what the voxel pass did (volume inputs: loops cut + filled by flip
 points, how many points, its rounds and seconds), the report's seconds of surgery in
 loops / planning / checks, peak RSS, surgery rounds, loops removed by surgery (cuts +
 fills) and refused, genus before -> after, and whether the result is partial (and why). Then the output is checked independently: `htloops loops` on the
-written mesh must report the genus the simplify report claims. Not a test: nothing here
-asserts.
+written mesh must report the genus the simplify report claims. Volume cases also write the
+label map (--write-volume), whose genus is the last column but one (with the removals it
+could not carry). Not a test: nothing here asserts.
 """
 import argparse
 import json
@@ -37,6 +40,7 @@ MRI = "/usr/share/doc/insighttoolkit5-examples/examples/Data/KmeansTest_T1UCharR
 CASES = {
     "cheese": (os.path.join(SHARED, "derived__cheese_subdiv2.ply"), []),
     "mri": (MRI, ["--iso", "100"]),
+    "mri50": (MRI, ["--iso", "50", "--time-limit", "180"]),
     "casting": (os.path.join(SHARED, "vhacd__casting.off"), ["--prefer", "fill"]),
 }
 
@@ -60,6 +64,14 @@ def check_output(htloops, out, report_dir):
     return str(sum(c["genus"] for c in j["components"]))
 
 
+def label_map_cell(v):
+    """The written label map's genus, and the removals it could not carry."""
+    if not v:
+        return "-"
+    dropped = len(v.get("dropped_removals", []))
+    return "%d%s" % (v["total_genus"], " (%d not carried)" % dropped if dropped else "")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--htloops", default=os.path.join(ROOT, "build", "htloops"))
@@ -80,6 +92,8 @@ def main():
                 out = os.path.join(d, "%s_%d.ply" % (name, k))
                 rep = os.path.join(d, "%s_%d.json" % (name, k))
                 cmd = [a.htloops, "simplify", path, "--genus0", "-o", out, "--json", rep] + options
+                if "--iso" in options:
+                    cmd += ["--write-volume", os.path.join(d, "%s_%d.nii.gz" % (name, k))]
                 if a.engine:
                     cmd += ["--engine", a.engine]
                 cmd += a.extra
@@ -106,17 +120,18 @@ def main():
             rows.append((name, j["input"]["triangles"], wall, pass_cell, s["loops"], s["surgery"],
                          s["checks"], rss, j["rounds"], "%d + %d" % (cuts, fills), len(j["refused"]),
                          "%d -> %d" % (genus_in, sum(j["output"]["genus"])), check,
-                         ("partial: " + j["partial_reason"]) if j["partial"] else "complete", every))
+                         ("partial: " + j["partial_reason"]) if j["partial"] else "complete",
+                         label_map_cell(j.get("volume")), every))
     head = ("case", "triangles", "wall s", "voxel pass: cut + fill", "loops s", "surgery s",
             "checks s", "peak MB", "rounds", "cut + fill", "refused", "genus", "recheck", "result",
-            "every run s")
+            "label map genus", "every run s")
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for r in rows:
         if len(r) == 2:
             print("| %s | %s |" % r)
             continue
-        print("| %s | %d | %.1f | %s | %.1f | %.1f | %.1f | %.0f | %d | %s | %d | %s | %s | %s | %s |" % r)
+        print("| %s | %d | %.1f | %s | %.1f | %.1f | %.1f | %.0f | %d | %s | %d | %s | %s | %s | %s | %s |" % r)
     return 0
 
 
