@@ -14,9 +14,10 @@
 // along a disk, or adding a 2-handle across a tunnel; computed exactly in the cubes around
 // the points, grid/kuhn_labels.hpp) and none of them is next to a point flipped in this
 // round. Then the iso-surface is extracted again: its components and total genus must be
-// the round's start less one genus per flipped loop; if not, the longest prefix of the
-// round's loops that passes is kept (bisection) and the loop after it is not tried again
-// with the same points. Loops that are thicker than their own Kuhn edges (the flips would
+// the round's start less one genus per flipped loop; if not, bisection finds the first
+// flip that breaks it, which is rolled back (its points barred from later rounds), and the
+// flips after it are checked again the same way (util/keep_passing.hpp, up to 8 rollbacks
+// a round). Loops that are thicker than their own Kuhn edges (the flips would
 // carve a groove, not a cut) change the Euler characteristic by something else and are left
 // to surgery.
 #pragma once
