@@ -56,15 +56,22 @@ constexpr int kRegularizeRounds = 64;
 // rounds the caller's checks (manifold, one genus less, embedded) decide. Returns how many
 // tets moved.
 Index regularize(VolumeComplex& k, std::int8_t from) {
+  // The tets that may still move, by edge and by vertex: made when a singular place is first
+  // found (most removals have none, and a large complex has millions of edges).
   std::unordered_map<std::uint64_t, std::vector<Index>> tets_at_edge;
-  std::vector<std::vector<Index>> tets_at_vertex(k.points.size());
-  for (size_t t = 0; t < k.tets.size(); ++t) {
-    const Tet& q = k.tets[t];
-    for (int a = 0; a < 4; ++a) {
-      tets_at_vertex[q[a]].push_back(static_cast<Index>(t));
-      for (int b = a + 1; b < 4; ++b) tets_at_edge[edge_key(q[a], q[b])].push_back(static_cast<Index>(t));
+  std::vector<std::vector<Index>> tets_at_vertex;
+  auto index_tets = [&] {
+    if (!tets_at_vertex.empty()) return;
+    tets_at_vertex.resize(k.points.size());
+    for (size_t t = 0; t < k.tets.size(); ++t) {
+      if (k.inside[t] != from) continue;
+      const Tet& q = k.tets[t];
+      for (int a = 0; a < 4; ++a) {
+        tets_at_vertex[q[a]].push_back(static_cast<Index>(t));
+        for (int b = a + 1; b < 4; ++b) tets_at_edge[edge_key(q[a], q[b])].push_back(static_cast<Index>(t));
+      }
     }
-  }
+  };
   Index moved = 0;
   for (int round = 0; round < kRegularizeRounds; ++round) {
     const std::vector<std::array<Index, 3>> faces = boundary_faces(k);
@@ -79,17 +86,22 @@ Index regularize(VolumeComplex& k, std::int8_t from) {
       }
     std::vector<Index> to_move;
     for (const auto& [e, count] : faces_at_edge)
-      if (count > 2)
-        for (const Index t : tets_at_edge.at(e))
-          if (k.inside[t] == from) to_move.push_back(t);
+      if (count > 2) {
+        index_tets();
+        if (const auto it = tets_at_edge.find(e); it != tets_at_edge.end())
+          for (const Index t : it->second)
+            if (k.inside[t] == from) to_move.push_back(t);
+      }
     for (const auto& [v, edges] : link) {
       std::unordered_map<Index, Index> parent;
       for (const auto& [x, y] : edges) parent[find_root(parent, x)] = find_root(parent, y);
       Index fans = 0;
       for (const auto& [x, unused] : parent) fans += find_root(parent, x) == x ? 1 : 0;
-      if (fans > 1)
-        for (const Index t : tets_at_vertex[v])
+      if (fans > 1) {
+        index_tets();
+        for (const Index t : tets_at_vertex[static_cast<size_t>(v)])
           if (k.inside[t] == from) to_move.push_back(t);
+      }
     }
     if (to_move.empty()) break;
     for (const Index t : to_move)
