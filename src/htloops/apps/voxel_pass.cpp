@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
-#include <numeric>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -81,7 +81,7 @@ class LoopReuse {
       if (found == component_of_edge_.end()) continue;
       bool same = true;
       for (const Index w : sc.vertices) {
-        const auto [a, b] = kuhn::edge_ends(labels, edges[static_cast<size_t>(w)]);
+        const auto [a, b] = kuhn_edge_ends(labels.dims(), edges[static_cast<size_t>(w)]);
         if (at_flip(a) || at_flip(b)) {
           same = false;
           break;
@@ -109,22 +109,17 @@ class LoopReuse {
       if (before[c] >= 0) {
         ++reused;
         k.loops = std::move(kept_[static_cast<size_t>(before[c])].loops);
-        for (const auto& [kind, codes, length, unshortened, death] : k.loops) {
-          Loop l;
-          l.kind = kind;
-          l.component = c;
-          for (const std::int64_t code : codes) l.vertices.push_back(vertex_of_edge.at(code));
-          l.length = length;
-          l.unshortened_length = unshortened;
-          l.death = death;
-          out.push_back(std::move(l));
+        for (KeptLoop& kl : k.loops) {
+          kl.loop.component = c;
+          for (size_t n = 0; n < kl.codes.size(); ++n) kl.loop.vertices[n] = vertex_of_edge.at(kl.codes[n]);
+          out.push_back(kl.loop);
         }
       } else {
         for (const Loop& l : set.components[static_cast<size_t>(c)].loops) {
           out.push_back(l);
-          std::vector<std::int64_t> codes;
-          for (const Index w : l.vertices) codes.push_back(edges[static_cast<size_t>(w)]);
-          k.loops.push_back({l.kind, std::move(codes), l.length, l.unshortened_length, l.death});
+          KeptLoop& kl = k.loops.emplace_back();
+          kl.loop = l;
+          for (const Index w : l.vertices) kl.codes.push_back(edges[static_cast<size_t>(w)]);
         }
       }
       component_of_edge.emplace(edges[static_cast<size_t>(sc.vertices[0])], static_cast<Index>(kept.size()));
@@ -140,11 +135,10 @@ class LoopReuse {
   }
 
  private:
-  // A loop by the Kuhn edges of its vertices, which name them across rounds.
+  // A loop and the Kuhn edges of its vertices, which name them across rounds.
   struct KeptLoop {
-    LoopKind kind;
+    Loop loop;
     std::vector<std::int64_t> codes;
-    double length, unshortened_length, death;
   };
   struct Kept {
     int genus = 0;
@@ -180,13 +174,17 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
   // loop whose flips failed the check of the new surface.
   std::vector<char> never(labels.size(), 0);
   int removed = 0;
+  // The iso-surface of the volume as it is, while no kept flip has changed it since.
+  std::optional<Surface> current;
+  auto flip_to = [&](LoopKind kind) { return kind == LoopKind::Handle ? out.outside_value : out.inside_value; };
 
   for (int round = 1; round <= options.max_rounds; ++round) {
     if (over_time()) break;
     if (options.count >= 0 && removed >= options.count) break;
     const auto round_start = std::chrono::steady_clock::now();
     std::vector<std::int64_t> edges;
-    Surface surface;
+    current.emplace();
+    Surface& surface = *current;
     const Topology top = topology_of(v, iso, name, &edges, &surface);
     if (round == 1) out.genus_before = top.per_component;
     if (top.genus == 0) break;
@@ -207,7 +205,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
       f.kind = l.kind;
       bool usable = true;
       for (const Index w : l.vertices) {
-        const auto [a, b] = kuhn::edge_ends(labels, edges[static_cast<size_t>(w)]);
+        const auto [a, b] = kuhn_edge_ends(labels.dims(), edges[static_cast<size_t>(w)]);
         // The end on the removed side (the edge crosses the surface, so exactly one is).
         const std::array<std::int64_t, 3>& end = labels.inside(a[0], a[1], a[2]) == cut ? a : b;
         if (!labels.in_grid(end[0], end[1], end[2])) {  // the padding cannot flip
@@ -272,7 +270,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
       }
       for (const std::int64_t p : f.points) {
         f.before.push_back(v.values[static_cast<size_t>(p)]);
-        v.values[static_cast<size_t>(p)] = cut ? out.outside_value : out.inside_value;
+        v.values[static_cast<size_t>(p)] = flip_to(l.kind);
       }
       flips.push_back(std::move(f));
     }
@@ -286,8 +284,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     auto set = [&](size_t j, bool want) {
       for (size_t q = 0; q < flips[j].points.size(); ++q) {
         const std::int64_t p = flips[j].points[q];
-        v.values[static_cast<size_t>(p)] =
-            !want ? flips[j].before[q] : flips[j].kind == LoopKind::Handle ? out.outside_value : out.inside_value;
+        v.values[static_cast<size_t>(p)] = want ? flip_to(flips[j].kind) : flips[j].before[q];
         labels.flip(p);
       }
       held_count = want ? held_count + 1 : held_count - 1;
@@ -306,6 +303,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     out.rolled_back += static_cast<int>(flips.size() - held.size());
     flips = std::move(held);
     const size_t kept = flips.size();
+    if (kept > 0) current.reset();
     for (const Flip& f : flips) {
       reuse.flipped(f.points);
       (f.kind == LoopKind::Handle ? out.cuts : out.fills)++;
@@ -326,7 +324,12 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
   // toggled flips it did not hold once made every later local check wrong).
   if (kuhn::Labels(v, iso).differs_from(labels))
     throw Error(ErrorKind::Internal, name + ": the voxel pass's labels no longer match its volume");
-  out.genus_after = topology_of(v, iso, name, nullptr, &out.surface).per_component;
+  if (current) {  // the last round's start: nothing kept changed the volume since
+    out.surface = std::move(*current);
+    for (const SurfaceComponent& c : out.surface.components) out.genus_after.push_back(c.genus);
+  } else {
+    out.genus_after = topology_of(v, iso, name, nullptr, &out.surface).per_component;
+  }
   if (out.genus_before.empty()) out.genus_before = out.genus_after;  // no round ran
   out.seconds = seconds_since(start);
   return out;

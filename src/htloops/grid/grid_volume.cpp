@@ -43,12 +43,11 @@ void component_box(const IsoGrid& grid, const ComponentMesh& mesh, std::int64_t 
   const std::int64_t P[3] = {vol.dims[0] + 2, vol.dims[1] + 2, vol.dims[2] + 2};
   for (int a = 0; a < 3; ++a) lo[a] = P[a], hi[a] = -1;
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    const std::int64_t key = grid.vertex_edges.at(static_cast<std::size_t>(mesh.global_vertex[v]));
-    const std::int64_t p = key / 7, d = key % 7 + 1;
-    const std::int64_t c[3] = {p % P[0], (p / P[0]) % P[1], p / (P[0] * P[1])};
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a] + ((d >> a) & 1));
+    const auto [a_end, b_end] =
+        kuhn_edge_ends(vol.dims, grid.vertex_edges.at(static_cast<std::size_t>(mesh.global_vertex[v])));
+    for (int a = 0; a < 3; ++a) {  // padded coordinates are one more
+      lo[a] = std::min(lo[a], a_end[a] + 1);
+      hi[a] = std::max(hi[a], b_end[a] + 1);
     }
   }
   for (int a = 0; a < 3; ++a) {

@@ -195,4 +195,13 @@ TriangleMesh extract_iso_surface(const ScalarVolume& volume, const IsoOptions& o
   return mesh;
 }
 
+KuhnEdgeEnds kuhn_edge_ends(const std::array<std::int64_t, 3>& dims, std::int64_t code) {
+  const std::int64_t px = dims[0] + 2, py = dims[1] + 2;
+  const std::int64_t padded = code / 7, dir = code % 7 + 1;
+  KuhnEdgeEnds e;
+  e.a = {padded % px - 1, (padded / px) % py - 1, padded / (px * py) - 1};
+  e.b = {e.a[0] + (dir & 1), e.a[1] + ((dir >> 1) & 1), e.a[2] + ((dir >> 2) & 1)};
+  return e;
+}
+
 }  // namespace htloops

@@ -4,6 +4,7 @@
 // grid and the piecewise-linear level set is a closed 2-manifold by construction.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -45,5 +46,12 @@ struct IsoStats {
 TriangleMesh extract_iso_surface(const ScalarVolume& volume, const IsoOptions& options,
                                  IsoStats* stats = nullptr,
                                  std::vector<std::int64_t>* vertex_edges = nullptr);
+
+// The two ends of the Kuhn edge a `vertex_edges` entry names, in unpadded grid coordinates
+// of a volume of `dims` points (-1 and dims[k] are the padding layer); `a` is the lower end.
+struct KuhnEdgeEnds {
+  std::array<std::int64_t, 3> a, b;
+};
+KuhnEdgeEnds kuhn_edge_ends(const std::array<std::int64_t, 3>& dims, std::int64_t code);
 
 }  // namespace htloops

@@ -77,15 +77,6 @@ std::vector<std::int64_t> cubes_at(const Labels& labels, const std::vector<std::
 
 // Whether a Kuhn neighbour of p (along +-(dx, dy, dz), d in {0, 1}^3 not 0) is on the other
 // side; the padding is outside.
-EdgeEnds edge_ends(const Labels& labels, std::int64_t code) {
-  const std::int64_t px = labels.dims()[0] + 2, py = labels.dims()[1] + 2;
-  const std::int64_t padded = code / 7, dir = code % 7 + 1;
-  EdgeEnds e;
-  e.a = {padded % px - 1, (padded / px) % py - 1, padded / (px * py) - 1};
-  e.b = {e.a[0] + (dir & 1), e.a[1] + ((dir >> 1) & 1), e.a[2] + ((dir >> 2) & 1)};
-  return e;
-}
-
 bool touches_other_side(const Labels& labels, std::int64_t p) {
   const auto [i, j, k] = labels.point(p);
   const bool side = labels.inside(p);

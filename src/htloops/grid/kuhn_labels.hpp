@@ -67,13 +67,6 @@ int local_chi(const Labels& labels, const std::vector<std::int64_t>& bases,
 std::vector<std::int64_t> cubes_at(const Labels& labels, const std::vector<std::int64_t>& points,
                                    std::vector<int>& stamp, int mark);
 
-// The two ends of the Kuhn edge that extract_iso_surface's `vertex_edges` names by `code`,
-// in grid coordinates (-1 and dims[k] are the padding layer).
-struct EdgeEnds {
-  std::array<std::int64_t, 3> a, b;
-};
-EdgeEnds edge_ends(const Labels& labels, std::int64_t code);
-
 // Whether a Kuhn neighbour of p (along +-(dx, dy, dz), d in {0, 1}^3 not 0) is on the other
 // side; the padding is outside.
 bool touches_other_side(const Labels& labels, std::int64_t p);
