@@ -12,6 +12,7 @@
 #include "htloops/core/vec.hpp"
 #include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/util/union_find.hpp"
 
 namespace htloops {
 
@@ -22,29 +23,40 @@ std::uint64_t edge_key(Index a, Index b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
-// The faces between inside tets and the rest (the new surface), as vertex triples.
-std::vector<std::array<Index, 3>> boundary_faces(const VolumeComplex& k) {
-  std::vector<std::array<Index, 3>> out;
+// A face between an inside tet and the rest (the new surface), and the inside tet's fourth
+// vertex, which lies behind it.
+struct BoundaryFace {
+  std::array<Index, 3> corners;
+  Index apex;
+};
+
+std::vector<BoundaryFace> boundary_faces(const VolumeComplex& k) {
+  std::vector<BoundaryFace> out;
   for (size_t t = 0; t < k.tets.size(); ++t) {
     if (k.inside[t] != 1) continue;
     for (int i = 0; i < 4; ++i) {
       const Index u = k.neighbors[t][i];
       if (u >= 0 && k.inside[u] == 1) continue;
-      out.push_back({k.tets[t][(i + 1) % 4], k.tets[t][(i + 2) % 4], k.tets[t][(i + 3) % 4]});
+      out.push_back({{k.tets[t][(i + 1) % 4], k.tets[t][(i + 2) % 4], k.tets[t][(i + 3) % 4]}, k.tets[t][i]});
     }
   }
   return out;
 }
 
-Index find_root(std::unordered_map<Index, Index>& parent, Index x) {
-  while (true) {
-    auto it = parent.find(x);
-    if (it == parent.end()) return parent[x] = x;
-    if (it->second == x) return x;
-    const auto up = parent.find(it->second);
-    if (up != parent.end()) it->second = up->second;  // halve the path
-    x = it->second;
-  }
+// How many pieces the edges of a vertex's link form (one cycle where the surface is
+// regular there).
+Index link_pieces(const std::vector<std::pair<Index, Index>>& edges) {
+  std::vector<Index> ids;
+  for (const auto& [x, y] : edges) ids.insert(ids.end(), {x, y});
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto local = [&](Index x) {
+    return static_cast<Index>(std::lower_bound(ids.begin(), ids.end(), x) - ids.begin());
+  };
+  UnionFind sets(static_cast<Index>(ids.size()));
+  Index pieces = static_cast<Index>(ids.size());
+  for (const auto& [x, y] : edges) pieces -= sets.unite(local(x), local(y)) ? 1 : 0;
+  return pieces;
 }
 
 constexpr int kRegularizeRounds = 64;
@@ -74,12 +86,12 @@ Index regularize(VolumeComplex& k, std::int8_t from) {
   };
   Index moved = 0;
   for (int round = 0; round < kRegularizeRounds; ++round) {
-    const std::vector<std::array<Index, 3>> faces = boundary_faces(k);
+    const std::vector<BoundaryFace> faces = boundary_faces(k);
     std::unordered_map<std::uint64_t, int> faces_at_edge;
     // Per vertex the edges of its link (the opposite edge of each face at it): one cycle
     // where the surface is regular, several where fans meet.
     std::unordered_map<Index, std::vector<std::pair<Index, Index>>> link;
-    for (const auto& f : faces)
+    for (const auto& [f, unused] : faces)
       for (int i = 0; i < 3; ++i) {
         ++faces_at_edge[edge_key(f[i], f[(i + 1) % 3])];
         link[f[i]].push_back({f[(i + 1) % 3], f[(i + 2) % 3]});
@@ -93,11 +105,7 @@ Index regularize(VolumeComplex& k, std::int8_t from) {
             if (k.inside[t] == from) to_move.push_back(t);
       }
     for (const auto& [v, edges] : link) {
-      std::unordered_map<Index, Index> parent;
-      for (const auto& [x, y] : edges) parent[find_root(parent, x)] = find_root(parent, y);
-      Index fans = 0;
-      for (const auto& [x, unused] : parent) fans += find_root(parent, x) == x ? 1 : 0;
-      if (fans > 1) {
+      if (link_pieces(edges) > 1) {
         index_tets();
         for (const Index t : tets_at_vertex[static_cast<size_t>(v)])
           if (k.inside[t] == from) to_move.push_back(t);
@@ -167,22 +175,13 @@ std::optional<VolumeRemoval> remove_feature_by_tets(const Surface& surface, Inde
     }
     return global_of[v];
   };
-  for (size_t t = 0; t < complex.tets.size(); ++t) {
-    if (complex.inside[t] != 1) continue;
-    for (int i = 0; i < 4; ++i) {
-      const Index u = complex.neighbors[t][i];
-      if (u >= 0 && complex.inside[u] == 1) continue;
-      Triangle f = {complex.tets[t][(i + 1) % 4], complex.tets[t][(i + 2) % 4],
-                    complex.tets[t][(i + 3) % 4]};
-      const Index apex = complex.tets[t][i];
-      // orient3d(a, b, c, d) > 0 when d lies below the plane of (a, b, c) seen with a, b, c
-      // counterclockwise (Shewchuk); the apex must lie behind an outward face.
-      if (orient3d_exact(complex.points[f[0]], complex.points[f[1]], complex.points[f[2]],
-                         complex.points[apex]) < 0)
-        std::swap(f[1], f[2]);
-      const Triangle g = {global(f[0]), global(f[1]), global(f[2])};
-      out.triangles.push_back(g);
-    }
+  for (auto [f, apex] : boundary_faces(complex)) {
+    // orient3d(a, b, c, d) > 0 when d lies below the plane of (a, b, c) seen with a, b, c
+    // counterclockwise (Shewchuk); the apex must lie behind an outward face.
+    if (orient3d_exact(complex.points[f[0]], complex.points[f[1]], complex.points[f[2]],
+                       complex.points[apex]) < 0)
+      std::swap(f[1], f[2]);
+    out.triangles.push_back({global(f[0]), global(f[1]), global(f[2])});
   }
   // New faces and their area: those that are not faces of the input.
   {
