@@ -1401,7 +1401,8 @@ SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions opti
 
 SimplifyResult simplify_topology(const Surface& input, const std::string& name,
                                  const SimplifyOptions& options) {
-  return RoundDriver(input, name, with_absolute_lengths(input, options)).run();
+  const SimplifyOptions resolved = with_absolute_lengths(input, options);  // the driver keeps a reference
+  return RoundDriver(input, name, resolved).run();
 }
 
 }  // namespace htloops
