@@ -2,6 +2,7 @@
 // the linking form of constructed surfaces, and the engine against HanTun.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -112,7 +113,8 @@ TorusCycles torus_cycles(int nu, int nv, double R, double r) {
   return t;
 }
 
-bool at(const linking::LinkingForm& f, int i, int j) { return f.V[i][j / 64] >> (j % 64) & 1; }
+bool has(const Z2Vec& row, int j) { return std::binary_search(row.begin(), row.end(), j); }
+bool at(const linking::LinkingForm& f, int i, int j) { return has(f.V[i], j); }
 
 // On a torus, lk(meridian, longitude+) = 0 (the pushed longitude misses the meridian's disk)
 // and lk(longitude, meridian+) = 1 (the longitude runs through the pushed meridian's disk):
@@ -138,10 +140,10 @@ TEST(LinkingForm, TorusMeridianIsHandleLongitudeIsTunnel) {
     // V + V^T is the intersection form: meridian . longitude = 1.
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
-        const bool o = f.omega[i][0] >> j & 1;
+        const bool o = has(f.omega[i], j);
         EXPECT_EQ(o, at(f, i, j) != at(f, j, i)) << i << " " << j;
       }
-    EXPECT_TRUE(f.omega[0][0] >> 1 & 1);
+    EXPECT_TRUE(has(f.omega[0], 1));
   }
 }
 

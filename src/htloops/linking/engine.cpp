@@ -29,7 +29,7 @@ struct Candidate {
   double length = 0;  // through the root: d(a) + |ab| + d(b)
   int root = 0;       // index into the roots
   Index edge = -1;
-  Bits x;             // class coordinates
+  std::uint64_t key = 0;  // the class's fingerprint (its coordinates are computed when used)
   bool operator<(const Candidate& o) const {
     if (length != o.length) return length < o.length;
     if (root != o.root) return root < o.root;
@@ -88,29 +88,16 @@ class TreeSearch {
 
   // The shortest candidate of every nonzero class among the edges of the tree's ball that
   // are not tree edges (both ends settled), into `best`, keyed by the class's fingerprint
-  // (loops/surface_homology.hpp): the per-edge work is one word; the exact class is
-  // computed only for a candidate that is kept. (Two classes with one fingerprint, a 2^-64
-  // chance per pair, would only lose a candidate: selection uses the exact classes.)
-  void candidates(const SurfaceHomology& h, const std::vector<std::uint64_t>& fp, int root_index,
+  // (loops/surface_homology.hpp): the per-edge work is one word, whatever the genus; the
+  // exact class is computed only for a candidate that selection reaches. (Two classes with
+  // one fingerprint, a 2^-64 chance per pair, would only lose a candidate: selection uses
+  // the exact classes.)
+  void candidates(const std::vector<std::uint64_t>& fp, int root_index,
                   std::unordered_map<std::uint64_t, Candidate>& best) {
-    const int words = h.words();
-    if (a_.size() < static_cast<size_t>(m_.num_vertices()) * words) {
-      a_.resize(static_cast<size_t>(m_.num_vertices()) * words);
-      f_.resize(m_.num_vertices());
-    }
+    if (f_.size() < static_cast<size_t>(m_.num_vertices())) f_.resize(m_.num_vertices());
     for (Index v : order_) {  // parents are settled first
-      std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
       const Index e = paths_.parent_edge(v);
-      if (e < 0) {
-        std::fill(av, av + words, 0);
-        f_[v] = 0;
-        continue;
-      }
-      const Index p = paths_.parent(v);
-      const std::uint64_t* ap = &a_[static_cast<size_t>(p) * words];
-      const std::uint64_t* mask = h.edge_mask(e);
-      for (int w = 0; w < words; ++w) av[w] = ap[w] ^ mask[w];
-      f_[v] = f_[p] ^ fp[e];
+      f_[v] = e < 0 ? 0 : f_[paths_.parent(v)] ^ fp[e];
     }
     for (Index u : order_)
       for (Index k = g_.begin[u]; k < g_.begin[u + 1]; ++k) {
@@ -122,14 +109,9 @@ class TreeSearch {
         c.length = paths_.distance(u) + paths_.distance(v) + g_.length[k];
         c.root = root_index;
         c.edge = e;
+        c.key = key;
         auto [it, fresh] = best.try_emplace(key);
-        if (!fresh && !(c < it->second)) continue;
-        c.x.resize(words);
-        const std::uint64_t* mask = h.edge_mask(e);
-        const std::uint64_t* au = &a_[static_cast<size_t>(u) * words];
-        const std::uint64_t* av = &a_[static_cast<size_t>(v) * words];
-        for (int w = 0; w < words; ++w) c.x[w] = au[w] ^ av[w] ^ mask[w];
-        it->second = std::move(c);
+        if (fresh || c < it->second) it->second = c;
       }
   }
 
@@ -138,8 +120,7 @@ class TreeSearch {
   const SurfaceGraph& g_;
   ShortestPaths paths_;
   std::vector<Index> order_;
-  std::vector<std::uint64_t> a_;  // per settled vertex: the class of its tree path
-  std::vector<std::uint64_t> f_;  // ... and its fingerprint
+  std::vector<std::uint64_t> f_;  // per settled vertex: the fingerprint of its tree path's class
 };
 
 // Roots spread over the component: farthest-point sampling in Euclidean distance from
@@ -164,73 +145,18 @@ std::vector<Index> spread_roots(const ComponentMesh& m, int k) {
   return roots;
 }
 
-// Z/2 matrices as rows of bits.
-using Rows = std::vector<Bits>;
-
-bool bit(const Bits& b, int i) { return b[i / 64] >> (i % 64) & 1; }
-void flip(Bits& b, int i) { b[i / 64] ^= std::uint64_t{1} << (i % 64); }
-bool is_zero(const Bits& b) {
-  for (auto w : b)
-    if (w) return false;
-  return true;
-}
-
-// x M: the XOR of the rows of M where x has a one.
-Bits times(const Bits& x, const Rows& m, int words) {
-  Bits out(words, 0);
-  for (size_t i = 0; i < m.size(); ++i)
-    if (bit(x, static_cast<int>(i)))
-      for (int w = 0; w < words; ++w) out[w] ^= m[i][w];
+// The transpose of a square Z/2 matrix given by sorted rows.
+std::vector<Z2Vec> transpose(const std::vector<Z2Vec>& rows) {
+  std::vector<Z2Vec> out(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (std::int32_t j : rows[i]) out[j].push_back(static_cast<std::int32_t>(i));
   return out;
-}
-
-Rows product(const Rows& a, const Rows& b, int words) {
-  Rows out;
-  for (const Bits& row : a) out.push_back(times(row, b, words));
-  return out;
-}
-
-Rows transpose(const Rows& a, int n, int words) {
-  Rows out(n, Bits(words, 0));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (bit(a[i], j)) flip(out[j], i);
-  return out;
-}
-
-// Gauss-Jordan on [A | I]: with `inverse`, A^-1 (A must be invertible); else the rows x
-// with x A = 0 (a basis of A's left kernel).
-Rows gauss(const Rows& a, int n, int words, bool inverse) {
-  Rows left = a, right(n, Bits(words, 0));
-  for (int i = 0; i < n; ++i) flip(right[i], i);
-  int rank = 0;
-  for (int col = 0; col < n; ++col) {
-    int pivot = -1;
-    for (int r = rank; r < n; ++r)
-      if (bit(left[r], col)) {
-        pivot = r;
-        break;
-      }
-    if (pivot < 0) continue;
-    std::swap(left[rank], left[pivot]);
-    std::swap(right[rank], right[pivot]);
-    for (int r = 0; r < n; ++r)
-      if (r != rank && bit(left[r], col))
-        for (int w = 0; w < words; ++w) left[r][w] ^= left[rank][w], right[r][w] ^= right[rank][w];
-    ++rank;
-  }
-  if (inverse) {
-    if (rank != n) throw Error(ErrorKind::Internal, "linking: the candidate basis is singular");
-    // The pivots are in column order: left is the identity, right = A^-1.
-    return right;
-  }
-  return Rows(right.begin() + rank, right.end());
 }
 
 struct Chosen {
   LoopKind kind;
   const Candidate* candidate = nullptr;  // or a completion from the basis cycles:
-  Bits x;
+  Z2Vec alpha;                           // the sum of the basis cycles it picks
 };
 
 // One component's candidate pool, linking form and selection.
@@ -238,8 +164,7 @@ class ComponentSolver {
  public:
   ComponentSolver(const ComponentMesh& mesh, const LinkingOptions& options, std::string cname)
       : m_(mesh), o_(options), cname_(std::move(cname)), homology_(mesh), graph_(mesh),
-        g_(mesh.genus), n_(2 * mesh.genus), words_(homology_.words()),
-        threads_(std::max(1, options.threads)), fingerprints_(homology_.edge_fingerprints()) {
+        g_(mesh.genus), n_(2 * mesh.genus), threads_(std::max(1, options.threads)), fingerprints_(homology_.edge_fingerprints()) {
     for (int t = 0; t < threads_; ++t) search_.push_back(std::make_unique<TreeSearch>(m_, graph_));
     local_.resize(threads_);
   }
@@ -265,7 +190,7 @@ class ComponentSolver {
       // whichever thread saw which root (candidates are totally ordered).
       parallel_for(threads_, e - b, [&](size_t i, int t) {
         work[i] = search_[t]->run(fresh[b + i]);
-        search_[t]->candidates(homology_, fingerprints_, base + static_cast<int>(i), local_[t]);
+        search_[t]->candidates(fingerprints_, base + static_cast<int>(i), local_[t]);
       });
       for (std::int64_t w : work) spent += w;
     }
@@ -280,6 +205,19 @@ class ComponentSolver {
     for (auto& [key, cand] : best_) pool_.push_back(cand);
     std::sort(pool_.begin(), pool_.end());
     return spent;
+  }
+
+  // The classes of pool_[begin, end) that are not known yet.
+  void compute_classes(size_t begin, size_t end) {
+    std::vector<const Candidate*> todo;
+    for (size_t i = begin; i < end; ++i)
+      if (!classes_.contains(pool_[i].key)) todo.push_back(&pool_[i]);
+    const std::vector<std::vector<Index>> ws = walks(todo);
+    std::vector<Z2Vec> xs(todo.size());
+    parallel_for(threads_, todo.size(), [&](size_t i, int) {
+      xs[i] = homology_.sparse_coordinates(walk_edges(m_, ws[i]));
+    });
+    for (size_t i = 0; i < todo.size(); ++i) classes_.emplace(todo[i]->key, std::move(xs[i]));
   }
 
   // The closed walks of these candidates (trees computed again, once per root).
@@ -310,13 +248,33 @@ class ComponentSolver {
     return out;
   }
 
+  // Calls f(candidate, its class) for the pool in order while f returns true. Classes are
+  // computed in growing chunks (walks along the trees again, and the sparse sum of their
+  // edges' coordinates), kept by fingerprint: selection reaches a small prefix of the pool.
+  template <class F>
+  void for_each_in_pool(F&& f) {
+    size_t chunk = 1024;
+    for (size_t begin = 0; begin < pool_.size(); begin += chunk, chunk *= 2) {
+      const size_t end = std::min(pool_.size(), begin + chunk);
+      compute_classes(begin, end);
+      for (size_t i = begin; i < end; ++i)
+        if (!f(pool_[i], classes_.at(pool_[i].key))) return;
+    }
+  }
+
   // The basis of H1 (the 2g shortest independent candidates) and its linking form; false
   // if the certificate fails.
   bool certify(LinkingSummary& summary) {
-    Z2Basis span(words_);
-    for (const Candidate& cand : pool_) {
-      if (span.add(cand.x)) basis_.push_back(cand);
-      if (static_cast<int>(basis_.size()) == n_) break;
+    std::vector<const Z2Vec*> basis_classes;
+    {
+      Z2Echelon span(n_);
+      for_each_in_pool([&](const Candidate& cand, const Z2Vec& x) {
+        if (span.add(x)) {
+          basis_.push_back(cand);
+          basis_classes.push_back(&x);
+        }
+        return static_cast<int>(basis_.size()) < n_;
+      });
     }
     if (static_cast<int>(basis_.size()) != n_)
       throw Error(ErrorKind::Internal, cname_ + ": linking: the candidates span " +
@@ -331,45 +289,60 @@ class ComponentSolver {
     summary.far_tests = form.far_tests;
     summary.far_crossings = form.far_crossings;
     summary.near_tests = form.near_tests;
-    Rows sum = form.V;
-    const Rows vt = transpose(form.V, n_, form.words);
-    for (int i = 0; i < n_; ++i)
-      for (int w = 0; w < form.words; ++w) sum[i][w] ^= vt[i][w];
-    summary.form_matches = sum == form.omega;
-    summary.rank_omega = linking::z2_rank(form.omega, form.words);
-    summary.rank_v = linking::z2_rank(form.V, form.words);
+    v_ = form.V;
+    vt_ = transpose(form.V);
+    summary.form_matches = true;
+    Z2Vec sum, scratch;
+    for (int i = 0; i < n_ && summary.form_matches; ++i) {
+      sum = v_[i];
+      z2_add(sum, vt_[i], scratch);
+      summary.form_matches = sum == form.omega[i];
+    }
+    summary.rank_omega = z2_rank(form.omega, n_);
+    summary.rank_v = z2_rank(v_, n_);
     summary.certified = summary.form_matches && summary.rank_omega == n_ && summary.rank_v == g_;
     if (!summary.certified) return false;
-    // x = alpha Z for the basis classes Z, V(x, y) = alpha V_B beta^T: x is a handle iff
-    // x Z^-1 V_B = 0, a tunnel iff x Z^-1 V_B^T = 0.
-    Rows z;
-    for (const Candidate& b : basis_) z.push_back(b.x);
-    z_inv_ = gauss(z, n_, words_, /*inverse=*/true);
-    k_handle_ = product(z_inv_, form.V, words_);
-    k_tunnel_ = product(z_inv_, vt, words_);
+    // A class x = alpha Z (Z: the basis classes) is a handle iff V(x, .) = alpha V_B = 0, a
+    // tunnel iff V(., x) = alpha V_B^T = 0: the basis's echelon form carries, per row, its
+    // images under V_B and V_B^T, so reducing x to zero sums alpha V_B and alpha V_B^T.
+    coordinates_ = Z2Echelon(n_, 2);
+    for (int i = 0; i < n_; ++i)
+      if (!coordinates_.add(*basis_classes[i], {v_[i], vt_[i]}))
+        throw Error(ErrorKind::Internal, cname_ + ": linking: the candidate basis is singular");
     return true;
   }
 
   // Greedy by length within each space, completed from a basis of the space where no
   // candidate gave a class.
-  std::vector<Chosen> select(int& completed) const {
+  std::vector<Chosen> select(int& completed) {
     std::vector<Chosen> chosen;
-    Z2Basis handles(words_), tunnels(words_);
-    for (const Candidate& cand : pool_) {
-      if (handles.size() == g_ && tunnels.size() == g_) break;
-      if (handles.size() < g_ && is_zero(times(cand.x, k_handle_, words_)) && handles.add(cand.x))
-        chosen.push_back({LoopKind::Handle, &cand, cand.x});
-      else if (tunnels.size() < g_ && is_zero(times(cand.x, k_tunnel_, words_)) &&
-               tunnels.add(cand.x))
-        chosen.push_back({LoopKind::Tunnel, &cand, cand.x});
-    }
+    Z2Echelon handles(n_), tunnels(n_);
+    std::vector<Z2Vec> images;
+    for_each_in_pool([&](const Candidate& cand, const Z2Vec& x) {
+      if (handles.size() == g_ && tunnels.size() == g_) return false;
+      Z2Vec rest = x;
+      images.assign(2, {});
+      if (!coordinates_.reduce(rest, &images))
+        throw Error(ErrorKind::Internal, cname_ + ": linking: a class outside the basis's span");
+      if (handles.size() < g_ && images[0].empty() && handles.add(x))
+        chosen.push_back({LoopKind::Handle, &cand, {}});
+      else if (tunnels.size() < g_ && images[1].empty() && tunnels.add(x))
+        chosen.push_back({LoopKind::Tunnel, &cand, {}});
+      return true;
+    });
     completed = 0;
     for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
-      Z2Basis& have = kind == LoopKind::Handle ? handles : tunnels;
-      for (const Bits& x : gauss(kind == LoopKind::Handle ? k_handle_ : k_tunnel_, n_, words_, false)) {
-        if (have.size() == g_) break;
-        if (have.add(x)) {
-          chosen.push_back({kind, nullptr, x});
+      Z2Echelon& have = kind == LoopKind::Handle ? handles : tunnels;
+      if (have.size() == g_) continue;
+      // The space is the left kernel of V_B (handles) or of V_B^T (tunnels) in basis
+      // coefficients alpha: the combinations of its rows that sum to zero.
+      const std::vector<Z2Vec>& form = kind == LoopKind::Handle ? v_ : vt_;
+      Z2Echelon rows(n_, 1);
+      std::vector<Z2Vec> alpha;
+      for (int i = 0; i < n_ && have.size() < g_; ++i) {
+        if (rows.add(form[i], {Z2Vec{i}}, &alpha)) continue;
+        if (have.add(basis_sum_class(alpha[0]))) {
+          chosen.push_back({kind, nullptr, alpha[0]});
           ++completed;
         }
       }
@@ -394,7 +367,7 @@ class ComponentSolver {
       Loop& loop = out[i];
       loop.kind = chosen[i].kind;
       loop.component = m_.component;
-      loop.vertices = chosen[i].candidate ? cand_walks[next_cand++] : basis_sum_walk(chosen[i].x);
+      loop.vertices = chosen[i].candidate ? cand_walks[next_cand++] : basis_sum_walk(chosen[i].alpha);
       loop.length = loop.unshortened_length = loop.death = walk_length(m_, loop.vertices);
     }
     return out;
@@ -412,13 +385,17 @@ class ComponentSolver {
   }
 
  private:
-  // A closed walk in class x: the sum of the basis cycles x Z^-1 picks.
-  std::vector<Index> basis_sum_walk(const Bits& x) const {
-    const Bits alpha = times(x, z_inv_, words_);
+  // The coordinates of the sum of the basis cycles alpha picks.
+  Z2Vec basis_sum_class(const Z2Vec& alpha) const {
+    Z2Vec x, scratch;
+    for (std::int32_t i : alpha) z2_add(x, classes_.at(basis_[i].key), scratch);
+    return x;
+  }
+  // A closed walk along the sum of the basis cycles alpha picks.
+  std::vector<Index> basis_sum_walk(const Z2Vec& alpha) const {
     std::vector<char> parity(m_.num_edges(), 0);
-    for (int i = 0; i < n_; ++i)
-      if (bit(alpha, i))
-        for (Index e : basis_cycles_[i]) parity[e] ^= 1;
+    for (std::int32_t i : alpha)
+      for (Index e : basis_cycles_[i]) parity[e] ^= 1;
     std::vector<Index> edges;
     for (Index e = 0; e < m_.num_edges(); ++e)
       if (parity[e]) edges.push_back(e);
@@ -430,16 +407,18 @@ class ComponentSolver {
   std::string cname_;
   SurfaceHomology homology_;
   SurfaceGraph graph_;
-  int g_, n_, words_, threads_;
+  int g_, n_, threads_;
   std::vector<std::uint64_t> fingerprints_;  // per edge (loops/surface_homology.hpp)
   std::vector<std::unique_ptr<TreeSearch>> search_;  // one per thread
   std::vector<Root> roots_;
   std::unordered_map<std::uint64_t, Candidate> best_;  // by class fingerprint
   std::vector<std::unordered_map<std::uint64_t, Candidate>> local_;  // per thread, merged into best_
   std::vector<Candidate> pool_;  // best_ by length
+  std::unordered_map<std::uint64_t, Z2Vec> classes_;  // by fingerprint, as for_each_in_pool needs
   std::vector<Candidate> basis_;
   std::vector<std::vector<Index>> basis_cycles_;
-  Rows z_inv_, k_handle_, k_tunnel_;
+  std::vector<Z2Vec> v_, vt_;  // the basis's linking form V_B and its transpose
+  Z2Echelon coordinates_{0, 2};
 };
 
 double total_length(const std::vector<Loop>& loops, LoopKind kind) {

@@ -110,22 +110,20 @@ class Pushoff {
   std::vector<Corner> rot_;
 };
 
+// The nonzero entries of X and X_M as pairs of union edges (ua, ub), each pair listed once
+// per crossing: V = C^T X C is then summed per pair of cycles, mod 2 (so the work is the
+// crossings that exist and the cycles through their edges, not the pairs of cycles).
 struct Accumulator {
-  std::vector<std::uint64_t> y, z;  // per union edge: rows of X C and of X_M C
+  std::vector<std::pair<Index, Index>> x, x_surface;
   std::int64_t far_tests = 0, far_crossings = 0, near_tests = 0;
   bool degenerate = false;
 };
-
-inline void xor_into(std::uint64_t* dst, const std::uint64_t* src, int words) {
-  for (int w = 0; w < words; ++w) dst[w] ^= src[w];
-}
 
 class FormBuilder {
  public:
   FormBuilder(const ComponentMesh& m, const std::vector<std::vector<Index>>& cycles, int threads)
       : m_(m), cycles_(cycles), threads_(std::max(1, threads)) {
     n_ = static_cast<int>(cycles.size());
-    words_ = std::max(1, (n_ + 63) / 64);
     unit_of_edge_.assign(m.num_edges(), -1);
     for (int i = 0; i < n_; ++i)
       for (Index e : cycles[i]) {
@@ -136,9 +134,15 @@ class FormBuilder {
         }
       }
     const size_t nu = units_.size();
-    c_.assign(nu * words_, 0);
+    c_.assign(nu, {});
     for (int i = 0; i < n_; ++i)
-      for (Index e : cycles[i]) c_[static_cast<size_t>(unit_of_edge_[e]) * words_ + i / 64] ^= std::uint64_t{1} << (i % 64);
+      for (Index e : cycles[i]) {  // i increases: each list stays sorted
+        Z2Vec& c = c_[unit_of_edge_[e]];
+        if (!c.empty() && c.back() == i)
+          c.pop_back();
+        else
+          c.push_back(i);
+      }
     // Edges whose class vector is zero (listed an even number of times everywhere) take no
     // part; the others, per vertex.
     std::vector<char> needed(m.num_vertices(), 0);
@@ -164,7 +168,6 @@ class FormBuilder {
   LinkingForm run() {
     LinkingForm out;
     out.size = n_;
-    out.words = words_;
     out.union_edges = static_cast<std::int64_t>(units_.size());
     for (const Point& d : kDirections) {
       ++out.directions_tried;
@@ -172,10 +175,6 @@ class FormBuilder {
       pr.d = d;
       pr.points = &m_.points;
       std::vector<Accumulator> acc(threads_);
-      for (auto& a : acc) {
-        a.y.assign(c_.size(), 0);
-        a.z.assign(c_.size(), 0);
-      }
       run_threads([&](int t) { near_field(pr, t, acc[t]); });
       bool degenerate = false;
       for (auto& a : acc) degenerate |= a.degenerate;
@@ -185,21 +184,16 @@ class FormBuilder {
       }
       for (auto& a : acc) degenerate |= a.degenerate;
       if (degenerate) continue;
-      std::vector<std::uint64_t> y(c_.size(), 0), z(c_.size(), 0);
+      std::vector<std::pair<Index, Index>> x, x_surface;
       for (auto& a : acc) {
-        for (size_t k = 0; k < y.size(); ++k) y[k] ^= a.y[k], z[k] ^= a.z[k];
+        x.insert(x.end(), a.x.begin(), a.x.end());
+        x_surface.insert(x_surface.end(), a.x_surface.begin(), a.x_surface.end());
         out.far_tests += a.far_tests;
         out.far_crossings += a.far_crossings;
         out.near_tests += a.near_tests;
       }
-      out.V.assign(n_, Bits(words_, 0));
-      out.omega.assign(n_, Bits(words_, 0));
-      for (int i = 0; i < n_; ++i)
-        for (Index e : cycles_[i]) {
-          const size_t u = static_cast<size_t>(unit_of_edge_[e]) * words_;
-          xor_into(out.V[i].data(), &y[u], words_);
-          xor_into(out.omega[i].data(), &z[u], words_);
-        }
+      out.V = cycle_form(x);
+      out.omega = cycle_form(x_surface);
       out.direction = d;
       return out;
     }
@@ -207,12 +201,27 @@ class FormBuilder {
   }
 
  private:
-  bool nonzero(size_t u) const {
-    for (int w = 0; w < words_; ++w)
-      if (c_[u * words_ + w]) return true;
-    return false;
+  bool nonzero(size_t u) const { return !c_[u].empty(); }
+
+  // C^T X C: entry (i, j) is the parity of the pairs (ua, ub) with cycle i through ua and
+  // cycle j through ub; as sorted rows, whatever order the pairs came in.
+  std::vector<Z2Vec> cycle_form(std::vector<std::pair<Index, Index>>& pairs) const {
+    std::vector<std::uint64_t> entries;
+    for (const auto& [ua, ub] : pairs)
+      for (std::int32_t i : c_[ua])
+        for (std::int32_t j : c_[ub])
+          entries.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
+    std::vector<std::pair<Index, Index>>().swap(pairs);
+    std::sort(entries.begin(), entries.end());
+    std::vector<Z2Vec> rows(n_);
+    for (size_t k = 0; k < entries.size();) {
+      size_t l = k;
+      while (l < entries.size() && entries[l] == entries[k]) ++l;
+      if ((l - k) % 2) rows[entries[k] >> 32].push_back(static_cast<std::int32_t>(entries[k] & 0xffffffffu));
+      k = l;
+    }
+    return rows;
   }
-  const std::uint64_t* cls(Index u) const { return &c_[static_cast<size_t>(u) * words_]; }
 
   // f(k) for k in [0, threads): job k takes the k-th of every `threads` items and its own
   // accumulator, so the sums do not depend on which thread ran which job.
@@ -290,7 +299,7 @@ class FormBuilder {
           // an edge paired with itself.
           const bool with_middle = ea != eb || w == m_.edges[eb][0];
           if (crossings_above(pr, ea, turn, with_middle ? &mid : nullptr, acc))
-            xor_into(&acc.y[static_cast<size_t>(ua) * words_], cls(ub), words_);
+            acc.x.push_back({ua, ub});
           if (acc.degenerate) return;
           // On the surface: p(eb)'s turn at w crosses the edges (w, y_j) from its face's
           // position to the end of the rotation.
@@ -298,7 +307,7 @@ class FormBuilder {
           if (k == 0) continue;
           for (Index j = k; j < pushoff_->degree(w); ++j)
             if (pushoff_->corner(w, j).y == other) {
-              xor_into(&acc.z[static_cast<size_t>(ua) * words_], cls(ub), words_);
+              acc.x_surface.push_back({ua, ub});
               break;
             }
         }
@@ -389,17 +398,15 @@ class FormBuilder {
               if (!ct.crosses) continue;
               ++acc.far_crossings;
               if (ct.first_above)
-                xor_into(&acc.y[static_cast<size_t>(up) * words_], cls(uq), words_);
+                acc.x.push_back({up, uq});
               else
-                xor_into(&acc.y[static_cast<size_t>(uq) * words_], cls(up), words_);
+                acc.x.push_back({uq, up});
               continue;
             }
             // A projection through a vertex of the other edge: the pushed paths decide
             // (both ways: each edge against the other's push-off, turns included).
-            if (crossings_with_path(pr, units_[up], units_[uq], acc))
-              xor_into(&acc.y[static_cast<size_t>(up) * words_], cls(uq), words_);
-            if (crossings_with_path(pr, units_[uq], units_[up], acc))
-              xor_into(&acc.y[static_cast<size_t>(uq) * words_], cls(up), words_);
+            if (crossings_with_path(pr, units_[up], units_[uq], acc)) acc.x.push_back({up, uq});
+            if (crossings_with_path(pr, units_[uq], units_[up], acc)) acc.x.push_back({uq, up});
             if (acc.degenerate) return;
           }
       }
@@ -409,9 +416,9 @@ class FormBuilder {
   const ComponentMesh& m_;
   const std::vector<std::vector<Index>>& cycles_;
   int threads_;
-  int n_ = 0, words_ = 1;
+  int n_ = 0;
   std::vector<Index> unit_of_edge_, units_;  // edge -> union id, union id -> edge
-  std::vector<std::uint64_t> c_;             // per union edge: which cycles hold it
+  std::vector<Z2Vec> c_;                     // per union edge: which cycles hold it
   std::vector<Index> vbegin_, vunits_;       // per vertex: its union edges
   std::vector<Index> vertices_;              // vertices with a union edge
   std::unique_ptr<Pushoff> pushoff_;
@@ -423,13 +430,6 @@ LinkingForm compute_linking_form(const ComponentMesh& mesh,
                                  const std::vector<std::vector<Index>>& cycles, int threads) {
   FormBuilder builder(mesh, cycles, threads);
   return builder.run();
-}
-
-int z2_rank(const std::vector<Bits>& rows, int words) {
-  Z2Basis basis(words);
-  int rank = 0;
-  for (const Bits& row : rows) rank += basis.add(row);
-  return rank;
 }
 
 }  // namespace htloops::linking

@@ -16,16 +16,15 @@
 #include <vector>
 
 #include "htloops/core/types.hpp"
-#include "htloops/topology/surface_homology.hpp"
+#include "htloops/topology/z2_sparse.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops::linking {
 
 struct LinkingForm {
-  int size = 0;            // number of cycles
-  int words = 1;           // 64-bit words per row
-  std::vector<Bits> V;     // V[i] bit j: lk(z_i, z_j+) mod 2
-  std::vector<Bits> omega; // omega[i] bit j: z_i . z_j on the surface, mod 2
+  int size = 0;              // number of cycles
+  std::vector<Z2Vec> V;      // V[i] holds j iff lk(z_i, z_j+) = 1 mod 2
+  std::vector<Z2Vec> omega;  // omega[i] holds j iff z_i . z_j = 1 on the surface, mod 2
   Point direction{0, 0, 0};   // the projection direction used
   int directions_tried = 0;   // directions tried (the others had a degenerate projection)
   std::int64_t union_edges = 0;     // distinct edges over all cycles
@@ -38,8 +37,5 @@ struct LinkingForm {
 // each must be a cycle. Same result for any thread count.
 LinkingForm compute_linking_form(const ComponentMesh& mesh,
                                  const std::vector<std::vector<Index>>& cycles, int threads = 1);
-
-// Rank over Z/2 of a bit matrix given by rows (Z2Basis, loops/surface_homology.hpp).
-int z2_rank(const std::vector<Bits>& rows, int words);
 
 }  // namespace htloops::linking

@@ -1,5 +1,6 @@
 #include "htloops/topology/surface_homology.hpp"
 
+#include <algorithm>
 #include <bit>
 
 #include "htloops/core/errors.hpp"
@@ -74,35 +75,45 @@ SurfaceHomology::SurfaceHomology(const ComponentMesh& m) {
                                          std::to_string(rank_) + " edges, expected 2g = " +
                                          std::to_string(2 * m.genus));
   words_ = std::max(1, (rank_ + 63) / 64);
-  mask_.assign(static_cast<size_t>(ne) * words_, 0);
 
   // Bit j on the edges of d_j: l_j itself, and the cotree path between its faces, which is
   // the symmetric difference of both faces' paths to the root: the tree edge above face f
-  // carries bit j iff exactly one of l_j's faces lies in f's subtree.
-  std::vector<std::uint64_t> acc(static_cast<size_t>(nf) * words_, 0);
+  // carries bit j iff exactly one of l_j's faces lies in f's subtree. The sets are sparse
+  // (a cocycle crosses few edges), so they are sorted index lists, summed up the cotree.
+  std::vector<Z2Vec> acc(nf), mask(ne);
   for (int j = 0; j < rank_; ++j) {
     const Index e = leftover[j];
-    const std::uint64_t bit = std::uint64_t{1} << (j % 64);
-    mask_[static_cast<size_t>(e) * words_ + j / 64] ^= bit;
-    acc[static_cast<size_t>(faces[e][0]) * words_ + j / 64] ^= bit;
-    acc[static_cast<size_t>(faces[e][1]) * words_ + j / 64] ^= bit;
+    mask[e].push_back(j);
+    acc[faces[e][0]].push_back(j);  // j increases: the lists stay sorted
+    acc[faces[e][1]].push_back(j);
   }
+  Z2Vec scratch;
   for (size_t q = order.size(); q-- > 1;) {
     const Index f = order[q];
     const Index e = parent_edge[f];
     const Index p = faces[e][0] == f ? faces[e][1] : faces[e][0];
-    for (int w = 0; w < words_; ++w) {
-      const std::uint64_t a = acc[static_cast<size_t>(f) * words_ + w];
-      mask_[static_cast<size_t>(e) * words_ + w] = a;
-      acc[static_cast<size_t>(p) * words_ + w] ^= a;
-    }
+    z2_add(acc[p], acc[f], scratch);
+    mask[e] = std::move(acc[f]);
   }
+  begin_.assign(ne + 1, 0);
+  for (Index e = 0; e < ne; ++e) begin_[e + 1] = begin_[e] + static_cast<std::int64_t>(mask[e].size());
+  cocycles_.resize(begin_[ne]);
+  for (Index e = 0; e < ne; ++e) {
+    std::copy(mask[e].begin(), mask[e].end(), cocycles_.begin() + begin_[e]);
+    Z2Vec().swap(mask[e]);
+  }
+}
+
+Z2Vec SurfaceHomology::sparse_coordinates(const std::vector<Index>& edges) const {
+  Z2Vec out, scratch;
+  for (Index e : edges) z2_add(out, edge_cocycles(e), scratch);
+  return out;
 }
 
 Bits SurfaceHomology::coordinates(const std::vector<Index>& edges) const {
   Bits out(words_, 0);
   for (Index e : edges)
-    for (int w = 0; w < words_; ++w) out[w] ^= mask_[static_cast<size_t>(e) * words_ + w];
+    for (std::int32_t j : edge_cocycles(e)) out[j / 64] ^= std::uint64_t{1} << (j % 64);
   return out;
 }
 
@@ -116,11 +127,10 @@ std::vector<std::uint64_t> SurfaceHomology::edge_fingerprints() const {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     r = z ^ (z >> 31);
   }
-  const size_t ne = mask_.size() / words_;
+  const Index ne = static_cast<Index>(begin_.size()) - 1;
   std::vector<std::uint64_t> fp(ne, 0);
-  for (size_t e = 0; e < ne; ++e)
-    for (int j = 0; j < rank_; ++j)
-      if (mask_[e * words_ + j / 64] >> (j % 64) & 1) fp[e] ^= random[j];
+  for (Index e = 0; e < ne; ++e)
+    for (std::int32_t j : edge_cocycles(e)) fp[e] ^= random[j];
   return fp;
 }
 
@@ -130,21 +140,17 @@ bool Z2Basis::add(Bits v) {
       if (b[w]) return 64 * w + 63 - std::countl_zero(b[w]);
     return -1;
   };
+  if (row_of_lead_.empty()) row_of_lead_.assign(static_cast<size_t>(words_) * 64, -1);
   for (;;) {
     const int l = lead(v);
     if (l < 0) return false;
-    bool reduced = false;
-    for (size_t r = 0; r < rows_.size(); ++r)
-      if (leads_[r] == l) {
-        for (int w = 0; w < words_; ++w) v[w] ^= rows_[r][w];
-        reduced = true;
-        break;
-      }
-    if (!reduced) {
-      leads_.push_back(l);
+    const int r = row_of_lead_[l];
+    if (r < 0) {
+      row_of_lead_[l] = static_cast<int>(rows_.size());
       rows_.push_back(std::move(v));
       return true;
     }
+    for (int w = 0; w < words_; ++w) v[w] ^= rows_[r][w];
   }
 }
 

@@ -5,14 +5,17 @@
 // two faces); the d_l form a basis of H1, and the intersection pairing is non-degenerate,
 // so the 2g numbers z . d_l (mod 2) are coordinates of the class of a cycle z: zero
 // exactly for boundaries. Per edge we keep the bit set of the d_l that cross it, so the
-// coordinates of z are the XOR over its edges. This stands in for the reduction of the
+// coordinates of z are the XOR over its edges (as sorted index lists: a cocycle crosses
+// few edges, so the lists are short even at a genus of thousands). This stands in for the reduction of the
 // surface part of the filtration (see docs/design.md).
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "htloops/mesh/component_mesh.hpp"
+#include "htloops/topology/z2_sparse.hpp"
 
 namespace htloops {
 
@@ -24,10 +27,13 @@ class SurfaceHomology {
 
   int rank() const { return rank_; }      // 2g
   int words() const { return words_; }    // 64-bit words per coordinate vector
-  // The coordinates of one edge (words() words): the d_l that cross it.
-  const std::uint64_t* edge_mask(Index e) const { return &mask_[static_cast<size_t>(e) * words_]; }
-  // Coordinates of the mod-2 sum of these edges (local edge ids).
+  // The coordinates of one edge: the d_l that cross it, increasing.
+  std::span<const std::int32_t> edge_cocycles(Index e) const {
+    return {cocycles_.data() + begin_[e], static_cast<size_t>(begin_[e + 1] - begin_[e])};
+  }
+  // Coordinates of the mod-2 sum of these edges (local edge ids), as words() words or sparse.
   Bits coordinates(const std::vector<Index>& edges) const;
+  Z2Vec sparse_coordinates(const std::vector<Index>& edges) const;
   // A 64-bit linear fingerprint of each edge's coordinates (XOR of fixed random words per
   // basis bit): the fingerprint of a cycle is the XOR over its edges, equal fingerprints
   // mean equal classes up to a 2^-64 chance (callers confirm with coordinates()).
@@ -36,7 +42,8 @@ class SurfaceHomology {
  private:
   int rank_ = 0;
   int words_ = 1;
-  std::vector<std::uint64_t> mask_;  // words_ per edge
+  std::vector<std::int64_t> begin_;     // CSR over edges
+  std::vector<std::int32_t> cocycles_;  // per edge: edge_cocycles
 };
 
 // Incremental Gaussian elimination over Z/2 on coordinate vectors.
@@ -49,8 +56,8 @@ class Z2Basis {
 
  private:
   int words_;
-  std::vector<Bits> rows_;   // each with a distinct leading bit
-  std::vector<int> leads_;
+  std::vector<Bits> rows_;         // each with a distinct leading bit
+  std::vector<int> row_of_lead_;   // per bit: the row leading there, or -1
 };
 
 }  // namespace htloops
