@@ -41,7 +41,31 @@ struct Candidate {
 struct Root {
   Index vertex = 0;
   double radius = kInfinity;
+  // If positive: the tree grows until its distance passes `adapt` times the shortest loop
+  // of a nonzero class through the root (TreeSearch::run_adaptive), and radius becomes the
+  // distance it reached.
+  double adapt = 0;
 };
+
+// The loop of candidate edge e = (a, b) in a tree given by parent(v) (-1 at the root): a up
+// to the lowest common ancestor, down to b (the walk closes with b -> a, which is e). Its
+// class is the through-root loop's.
+template <class Parent>
+std::vector<Index> tree_walk(const ComponentMesh& m, Index e, Parent&& parent) {
+  const Index a = m.edges[e][0], b = m.edges[e][1];
+  std::vector<Index> up_a{a}, up_b{b};
+  for (Index v = a; parent(v) >= 0;) up_a.push_back(v = parent(v));
+  for (Index v = b; parent(v) >= 0;) up_b.push_back(v = parent(v));
+  // Both end at the root: drop the common tail but the lowest common ancestor.
+  while (up_a.size() > 1 && up_b.size() > 1 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
+    up_a.pop_back();
+    up_b.pop_back();
+  }
+  up_b.pop_back();  // the common ancestor is the last of up_a
+  std::vector<Index> walk = std::move(up_a);
+  walk.insert(walk.end(), up_b.rbegin(), up_b.rend());
+  return walk;
+}
 
 // Shortest-path trees of the surface's edge graph from one root, up to a radius (ties by
 // vertex id: deterministic), with per-vertex state reused across roots (stamps instead of
@@ -64,26 +88,56 @@ class TreeSearch {
     });
   }
 
+  // The tree from `root` grown until its distance passes `factor` times the shortest loop of
+  // a nonzero class through the root, or `cap` vertices are settled. Returns how many it
+  // settled; `shortest` gets that loop's length (infinite if none) and `reached` the last
+  // distance settled.
+  std::int64_t run_adaptive(Index root, double factor, std::int64_t cap,
+                            const std::vector<std::uint64_t>& fp, double& shortest, double& reached) {
+    order_.clear();
+    paths_.clear();
+    paths_.add_source(root);
+    if (f_.size() < static_cast<size_t>(m_.num_vertices())) f_.resize(m_.num_vertices());
+    shortest = kInfinity;
+    reached = 0;
+    return paths_.run(kInfinity, [&](Index v, double d) {
+      order_.push_back(v);
+      reached = d;
+      const Index pe = paths_.parent_edge(v);
+      f_[v] = pe < 0 ? 0 : f_[paths_.parent(v)] ^ fp[pe];
+      for (Index k = g_.begin[v]; k < g_.begin[v + 1]; ++k) {
+        const Index w = g_.to[k], e = g_.edge[k];
+        if (w == v || !settled(w) || e == pe || paths_.parent_edge(w) == e) continue;
+        if ((f_[v] ^ f_[w] ^ fp[e]) != 0) shortest = std::min(shortest, d + dist(w) + g_.length[k]);
+      }
+      return d <= factor * shortest && static_cast<std::int64_t>(order_.size()) < cap;
+    });
+  }
+
   bool settled(Index v) const { return paths_.settled(v); }
   double dist(Index v) const { return paths_.distance(v); }  // of a settled vertex
   const std::vector<Index>& order() const { return order_; }  // settled, in order
 
-  // The loop of candidate edge e = (a, b): a up to the lowest common ancestor, down to b
-  // (the walk closes with b -> a, which is e). Its class is the through-root loop's.
+  // The loop of candidate edge e in this tree (tree_walk).
   std::vector<Index> walk(Index e) const {
-    const Index a = m_.edges[e][0], b = m_.edges[e][1];
-    std::vector<Index> up_a{a}, up_b{b};
-    for (Index v = a; paths_.parent(v) >= 0;) up_a.push_back(v = paths_.parent(v));
-    for (Index v = b; paths_.parent(v) >= 0;) up_b.push_back(v = paths_.parent(v));
-    // Both end at the root: drop the common tail but the lowest common ancestor.
-    while (up_a.size() > 1 && up_b.size() > 1 && up_a[up_a.size() - 2] == up_b[up_b.size() - 2]) {
-      up_a.pop_back();
-      up_b.pop_back();
+    return tree_walk(m_, e, [this](Index v) { return paths_.parent(v); });
+  }
+
+  // The tree as each settled vertex's position of its parent among its neighbours (255 for
+  // the root and the unsettled), to walk in later without searching again; empty if a
+  // vertex has 255 neighbours or more.
+  std::vector<std::uint8_t> parents() const {
+    std::vector<std::uint8_t> out(m_.num_vertices(), 255);
+    for (Index v : order_) {
+      const Index p = paths_.parent(v);
+      if (p < 0) continue;
+      const Index k = g_.begin[v];
+      Index j = 0;
+      while (g_.to[k + j] != p) ++j;
+      if (j >= 255) return {};
+      out[v] = static_cast<std::uint8_t>(j);
     }
-    up_b.pop_back();  // the common ancestor is the last of up_a
-    std::vector<Index> walk = std::move(up_a);
-    walk.insert(walk.end(), up_b.rbegin(), up_b.rend());
-    return walk;
+    return out;
   }
 
   // The shortest candidate of every nonzero class among the edges of the tree's ball that
@@ -169,6 +223,9 @@ class ComponentSolver {
     local_.resize(threads_);
   }
 
+  // Whether add_roots keeps the trees of roots without a radius (they are walked in again
+  // for every class that selection reaches).
+  void keep_whole_trees(bool on) { keep_trees_ = on; }
   // A tree search for the calling thread, outside add_roots and walks.
   TreeSearch& search() { return *search_[0]; }
   int roots() const { return static_cast<int>(roots_.size()); }
@@ -177,8 +234,15 @@ class ComponentSolver {
   // Adds the candidates of these roots to the pool (the shortest per class), in batches
   // while the work (settled vertices) stays within `budget`: deterministic, since each
   // batch is fixed and its work is a count. Returns the work done.
-  std::int64_t add_roots(const std::vector<Root>& fresh,
+  std::int64_t add_roots(std::vector<Root> fresh,
                          std::int64_t budget = std::numeric_limits<std::int64_t>::max()) {
+    // A root whose vertex had a tree at least as large already adds nothing.
+    if (reach_.empty()) reach_.assign(m_.num_vertices(), -1);
+    std::erase_if(fresh, [&](const Root& r) {
+      if (r.radius <= reach_[r.vertex]) return true;
+      reach_[r.vertex] = r.radius;
+      return false;
+    });
     constexpr size_t kBatch = 16;
     std::int64_t spent = 0;
     for (size_t b = 0; b < fresh.size() && spent < budget; b += kBatch) {
@@ -188,12 +252,51 @@ class ComponentSolver {
       std::vector<std::int64_t> work(e - b, 0);
       // Each thread keeps its own shortest per class; the shortest of those is the same
       // whichever thread saw which root (candidates are totally ordered).
+      kept_.resize(roots_.size());
       parallel_for(threads_, e - b, [&](size_t i, int t) {
         work[i] = search_[t]->run(fresh[b + i]);
         search_[t]->candidates(fingerprints_, base + static_cast<int>(i), local_[t]);
+        if (fresh[b + i].radius == kInfinity && keep_trees_) kept_[base + i] = search_[t]->parents();
       });
       for (std::int64_t w : work) spent += w;
     }
+    merge_local();
+    return spent;
+  }
+
+  // Roots that cover the component, for surfaces with many small handles: the vertices in
+  // id order that no earlier root's tree reached within a quarter of its radius, each tree
+  // grown to `factor` times the shortest loop of a nonzero class through its root
+  // (Root::adapt) or `cap` vertices. Every vertex is so near a root that the short loops
+  // through it are candidates, at the cost of the balls, not of whole trees. Returns the
+  // work done.
+  std::int64_t add_covering_roots(double factor, std::int64_t cap) {
+    const Index nv = m_.num_vertices();
+    std::vector<char> covered(nv, 0);
+    std::int64_t spent = 0;
+    TreeSearch& search = *search_[0];
+    for (Index v = 0; v < nv; ++v) {
+      if (covered[v]) continue;
+      double shortest = 0, reached = 0;
+      spent += search.run_adaptive(v, factor, cap, fingerprints_, shortest, reached);
+      search.candidates(fingerprints_, static_cast<int>(roots_.size()), local_[0]);
+      roots_.push_back({v, reached, factor});
+      if (reach_.empty()) reach_.assign(nv, -1);
+      reach_[v] = std::max(reach_[v], reached);
+      for (Index w : search.order())
+        if (search.dist(w) <= reached / 4) covered[w] = 1;
+      covered[v] = 1;
+    }
+    kept_.resize(roots_.size());
+    merge_local();
+    return spent;
+  }
+
+  // The threads' candidates into best_, and pool_ sorted again.
+  void merge_local() {
+    bool any = false;
+    for (const auto& m : local_) any |= !m.empty();
+    if (!any && pool_.size() == best_.size()) return;
     for (auto& m : local_) {
       for (auto& [key, cand] : m) {
         auto [it, fresh_key] = best_.try_emplace(key);
@@ -204,7 +307,6 @@ class ComponentSolver {
     pool_.clear();
     for (auto& [key, cand] : best_) pool_.push_back(cand);
     std::sort(pool_.begin(), pool_.end());
-    return spent;
   }
 
   // The classes of pool_[begin, end) that are not known yet.
@@ -217,10 +319,11 @@ class ComponentSolver {
     parallel_for(threads_, todo.size(), [&](size_t i, int) {
       xs[i] = homology_.sparse_coordinates(walk_edges(m_, ws[i]));
     });
-    for (size_t i = 0; i < todo.size(); ++i) classes_.emplace(todo[i]->key, std::move(xs[i]));
+    for (size_t i = 0; i < todo.size(); ++i) classes_[todo[i]->key].x = std::move(xs[i]);
   }
 
-  // The closed walks of these candidates (trees computed again, once per root).
+  // The closed walks of these candidates (in the kept trees, or trees computed again, once
+  // per root).
   std::vector<std::vector<Index>> walks(const std::vector<const Candidate*>& cs) {
     std::vector<size_t> by_root(cs.size());
     for (size_t i = 0; i < cs.size(); ++i) by_root[i] = i;
@@ -236,6 +339,12 @@ class ComponentSolver {
     std::vector<std::vector<Index>> out(cs.size());
     parallel_for(threads_, groups.size(), [&](size_t gi, int t) {
       const auto [i, j] = groups[gi];
+      const std::vector<std::uint8_t>& kept = kept_[cs[by_root[i]]->root];
+      if (!kept.empty()) {
+        auto parent = [&](Index v) { return kept[v] == 255 ? -1 : graph_.to[graph_.begin[v] + kept[v]]; };
+        for (size_t k = i; k < j; ++k) out[by_root[k]] = tree_walk(m_, cs[by_root[k]]->edge, parent);
+        return;
+      }
       // A tree grown only as far as the candidates' ends (at most their length away) has
       // the same paths to them as the whole tree: Dijkstra settles in the same order.
       Root root = roots_[cs[by_root[i]]->root];
@@ -268,10 +377,10 @@ class ComponentSolver {
     std::vector<const Z2Vec*> basis_classes;
     {
       Z2Echelon span(n_);
-      for_each_in_pool([&](const Candidate& cand, const Z2Vec& x) {
-        if (span.add(x)) {
+      for_each_in_pool([&](const Candidate& cand, ClassInfo& info) {
+        if (span.add(info.x)) {
           basis_.push_back(cand);
-          basis_classes.push_back(&x);
+          basis_classes.push_back(&info.x);
         }
         return static_cast<int>(basis_.size()) < n_;
       });
@@ -318,15 +427,18 @@ class ComponentSolver {
     std::vector<Chosen> chosen;
     Z2Echelon handles(n_), tunnels(n_);
     std::vector<Z2Vec> images;
-    for_each_in_pool([&](const Candidate& cand, const Z2Vec& x) {
+    for_each_in_pool([&](const Candidate& cand, ClassInfo& info) {
       if (handles.size() == g_ && tunnels.size() == g_) return false;
-      Z2Vec rest = x;
-      images.assign(2, {});
-      if (!coordinates_.reduce(rest, &images))
-        throw Error(ErrorKind::Internal, cname_ + ": linking: a class outside the basis's span");
-      if (handles.size() < g_ && images[0].empty() && handles.add(x))
+      if (info.spaces < 0) {
+        Z2Vec rest = info.x;
+        images.assign(2, {});
+        if (!coordinates_.reduce(rest, &images))
+          throw Error(ErrorKind::Internal, cname_ + ": linking: a class outside the basis's span");
+        info.spaces = static_cast<std::int8_t>((images[0].empty() ? 1 : 0) | (images[1].empty() ? 2 : 0));
+      }
+      if (handles.size() < g_ && (info.spaces & 1) && handles.add(info.x))
         chosen.push_back({LoopKind::Handle, &cand, {}});
-      else if (tunnels.size() < g_ && images[1].empty() && tunnels.add(x))
+      else if (tunnels.size() < g_ && (info.spaces & 2) && tunnels.add(info.x))
         chosen.push_back({LoopKind::Tunnel, &cand, {}});
       return true;
     });
@@ -388,7 +500,7 @@ class ComponentSolver {
   // The coordinates of the sum of the basis cycles alpha picks.
   Z2Vec basis_sum_class(const Z2Vec& alpha) const {
     Z2Vec x, scratch;
-    for (std::int32_t i : alpha) z2_add(x, classes_.at(basis_[i].key), scratch);
+    for (std::int32_t i : alpha) z2_add(x, classes_.at(basis_[i].key).x, scratch);
     return x;
   }
   // A closed walk along the sum of the basis cycles alpha picks.
@@ -411,10 +523,21 @@ class ComponentSolver {
   std::vector<std::uint64_t> fingerprints_;  // per edge (loops/surface_homology.hpp)
   std::vector<std::unique_ptr<TreeSearch>> search_;  // one per thread
   std::vector<Root> roots_;
+  std::vector<double> reach_;  // per vertex: the largest radius of a tree from it so far
+  // Per root: its whole tree (TreeSearch::parents) where the spread roots' trees fit in
+  // kKeptTreeBytes, so that walks need no search; else empty.
+  std::vector<std::vector<std::uint8_t>> kept_;
+  bool keep_trees_ = true;
   std::unordered_map<std::uint64_t, Candidate> best_;  // by class fingerprint
   std::vector<std::unordered_map<std::uint64_t, Candidate>> local_;  // per thread, merged into best_
   std::vector<Candidate> pool_;  // best_ by length
-  std::unordered_map<std::uint64_t, Z2Vec> classes_;  // by fingerprint, as for_each_in_pool needs
+  // A class met by selection: its coordinates, and (once known, after certify) whether it
+  // lies in the handle space (bit 0) and the tunnel space (bit 1).
+  struct ClassInfo {
+    Z2Vec x;
+    std::int8_t spaces = -1;
+  };
+  std::unordered_map<std::uint64_t, ClassInfo> classes_;  // by fingerprint (for_each_in_pool)
   std::vector<Candidate> basis_;
   std::vector<std::vector<Index>> basis_cycles_;
   std::vector<Z2Vec> v_, vt_;  // the basis's linking form V_B and its transpose
@@ -476,6 +599,13 @@ std::vector<Root> roots_near(const ComponentMesh& m, TreeSearch& search,
 // Settled vertices of the spread roots' trees, in all (per 64 classes: a candidate's
 // class takes a word per 64).
 constexpr double kRootBudget = 1.5e6;
+// Memory for the spread roots' trees, a byte per vertex each (ComponentSolver::kept_).
+constexpr size_t kKeptTreeBytes = size_t{512} << 20;
+// From this genus on, covering roots too (ComponentSolver::add_covering_roots).
+constexpr int kCoveringGenus = 512;
+// ... and then only this many whole trees: they are there for the long classes (one tree's
+// candidates span H1), the covering roots give the short ones.
+constexpr int kCoveringSpreadRoots = 8;
 
 ComponentLoops run_component(const Surface& surface, Index c, const std::string& name,
                              const LinkingOptions& options) {
@@ -531,9 +661,11 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // roots, the greedy over nearly all of Erickson-Whittlesey's candidates) and 64 per
   // handle (a genus-1 mesh needs no more), at least 8 + 2g up to 64.
   const Index nv = mesh.num_vertices();
+  const bool covering = g >= kCoveringGenus && options.roots == 0;
   const int k = options.roots > 0
                     ? options.roots
-                    : static_cast<int>(std::clamp<double>(
+                    : covering ? kCoveringSpreadRoots
+                               : static_cast<int>(std::clamp<double>(
                           std::min<double>(kRootBudget / std::max<Index>(1, nv) / ((2 * g + 63) / 64),
                                            64.0 * (g + 1)),
                           std::min(64, 8 + 2 * g), 1024));
@@ -541,8 +673,14 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   for (Index v : spread_roots(mesh, k)) spread.push_back({v, kInfinity});
   say("candidate loops from " + std::to_string(spread.size()) + " roots (genus " +
       std::to_string(g) + ")");
+  solver.keep_whole_trees(spread.size() * static_cast<size_t>(nv) <= kKeptTreeBytes);
   solver.add_roots(spread);
   out.seconds["candidates"] = since(t0);
+  if (covering) {
+    t0 = Clock::now();
+    solver.add_covering_roots(1.5, static_cast<std::int64_t>(20.0 * nv / g) + 1000);
+    out.seconds["covering-roots"] = since(t0);
+  }
 
   t0 = Clock::now();
   out.linking.used = true;

@@ -25,12 +25,7 @@ LoopShortener::LoopShortener(const ComponentMesh& mesh, const SurfaceGraph& grap
     : m_(mesh), g_(graph), h_(homology), fp_(fingerprints), o_(options),
       band_(graph), state_stamp_(mesh.num_vertices(), 0), first_state_(mesh.num_vertices(), -1) {}
 
-std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t target, double radius,
-                                                   const std::vector<Index>& walk) {
-  // The band: vertices within `radius` of the walk (multi-source Dijkstra).
-  band_.clear();
-  for (Index v : walk) band_.add_source(v);
-  band_.run(radius);
+std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t target) {
   using Item = std::pair<double, Index>;
   // Dijkstra over (vertex, fingerprint) in the band, from (start, 0) to (start, target).
   ++state_gen_;
@@ -85,7 +80,7 @@ std::vector<Index> LoopShortener::shortest_through(Index start, std::uint64_t ta
 
 std::vector<Index> LoopShortener::shorten(std::vector<Index> walk) {
   if (walk.size() < 3) return walk;
-  const Bits cls = h_.coordinates(walk_edges(m_, walk));
+  const Z2Vec cls = h_.sparse_coordinates(walk_edges(m_, walk));
   for (int round = 0; round < o_.rounds; ++round) {
     const std::vector<Index> edges = walk_edges(m_, walk);
     std::uint64_t target = 0;
@@ -94,14 +89,18 @@ std::vector<Index> LoopShortener::shorten(std::vector<Index> walk) {
     const double radius = o_.band_edges * length / static_cast<double>(walk.size());
     std::vector<Index> best = walk;
     double best_length = length;
+    // The band: vertices within `radius` of the walk (multi-source Dijkstra).
+    band_.clear();
+    for (Index v : walk) band_.add_source(v);
+    band_.run(radius);
     const size_t tries = std::min<size_t>(static_cast<size_t>(o_.start_vertices), walk.size());
     for (size_t t = 0; t < tries; ++t) {
       const Index start = walk[t * walk.size() / tries];
-      std::vector<Index> candidate = shortest_through(start, target, radius, walk);
+      std::vector<Index> candidate = shortest_through(start, target);
       if (candidate.size() < 3) continue;
       const double l = walk_length(m_, candidate);
       if (l < best_length - 1e-12 * length &&
-          h_.coordinates(walk_edges(m_, candidate)) == cls) {
+          h_.sparse_coordinates(walk_edges(m_, candidate)) == cls) {
         best = std::move(candidate);
         best_length = l;
       }

@@ -30,8 +30,8 @@ class LoopShortener {
   std::vector<Index> shorten(std::vector<Index> walk);
 
  private:
-  std::vector<Index> shortest_through(Index start, std::uint64_t target, double radius,
-                                      const std::vector<Index>& walk);
+  // The shortest closed walk from start with this class fingerprint within band_.
+  std::vector<Index> shortest_through(Index start, std::uint64_t target);
   const ComponentMesh& m_;
   const SurfaceGraph& g_;
   const SurfaceHomology& h_;
