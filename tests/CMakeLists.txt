@@ -28,6 +28,14 @@ add_test(NAME linking.plate_genus529
 add_test(NAME linking.plate_genus529_jittered
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 23
                  ${CMAKE_BINARY_DIR}/linking-out 0.02)
+# Genus 1,024 (the covering roots of the linking engine at high genus, docs/design.md) and
+# a 64^3 gyroid lattice through the iso-surface path.
+add_test(NAME linking.plate_genus1024_jittered
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 32
+                 ${CMAKE_BINARY_DIR}/linking-out 0.01)
+add_test(NAME linking.gyroid_64
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_gyroid.sh $<TARGET_FILE:htloops> 64 3
+                 ${CMAKE_BINARY_DIR}/linking-out)
 add_test(NAME referee.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)

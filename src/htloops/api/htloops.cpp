@@ -144,7 +144,9 @@ LoopsResult compute_loops_iso(const ScalarVolume& volume, const IsoOptions& iso,
   d.surface = validated_iso_surface(volume, iso, options.name, options.warning, d, &grid.vertex_edges);
   grid.volume = &volume;
   grid.options = iso;
-  find_loops(options, &grid, d);
+  LoopsOptions embedded = options;
+  embedded.assume_embedded = true;  // an iso-surface of the Kuhn tets is embedded by construction
+  find_loops(embedded, &grid, d);
   return results_of(d.detail);
 }
 
