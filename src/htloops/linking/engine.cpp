@@ -271,21 +271,58 @@ class ComponentSolver {
   // through it are candidates, at the cost of the balls, not of whole trees. Returns the
   // work done.
   std::int64_t add_covering_roots(double factor, std::int64_t cap) {
+    // The vertex ids are cut into kCoveringParts ranges, each covered on its own (its roots
+    // in it, marking only its own vertices), so that the ranges run in parallel and the
+    // roots do not depend on the thread count.
+    constexpr int kCoveringParts = 4;
     const Index nv = m_.num_vertices();
+    if (reach_.empty()) reach_.assign(nv, -1);
     std::vector<char> covered(nv, 0);
+    std::vector<std::vector<Root>> part_roots(kCoveringParts);
+    std::vector<std::vector<Candidate>> part_candidates(kCoveringParts);
+    std::vector<std::int64_t> work(kCoveringParts, 0);
+    parallel_for(threads_, kCoveringParts, [&](size_t p, int t) {
+      const Index lo = static_cast<Index>(nv * p / kCoveringParts);
+      const Index hi = static_cast<Index>(nv * (p + 1) / kCoveringParts);
+      TreeSearch& search = *search_[t];
+      std::unordered_map<std::uint64_t, Candidate> best;  // root ids local to the part
+      for (Index v = lo; v < hi; ++v) {
+        if (covered[v]) continue;
+        double shortest = 0, reached = 0;
+        const std::int64_t settled = search.run_adaptive(v, factor, cap, fingerprints_, shortest, reached);
+        work[p] += settled;
+        search.candidates(fingerprints_, static_cast<int>(part_roots[p].size()), best);
+        part_roots[p].push_back({v, reached, factor});
+        // A tree that stopped on its own covers what lies within a quarter of its radius;
+        // one stopped by the cap (handles large for the vertex spacing: its neighbours'
+        // trees would be as large) covers the nearest quarter of its vertices, so that the
+        // trees overlap about four times whatever the shape of the balls.
+        const std::vector<Index>& ball = search.order();
+        auto cover = [&](Index w) {
+          if (w >= lo && w < hi) covered[w] = 1;
+        };
+        if (settled >= cap)
+          for (size_t i = 0; i < ball.size() / 4; ++i) cover(ball[i]);
+        else
+          for (Index w : ball)
+            if (search.dist(w) <= reached / 4) cover(w);
+        covered[v] = 1;
+      }
+      for (auto& [key, cand] : best) part_candidates[p].push_back(cand);
+    });
     std::int64_t spent = 0;
-    TreeSearch& search = *search_[0];
-    for (Index v = 0; v < nv; ++v) {
-      if (covered[v]) continue;
-      double shortest = 0, reached = 0;
-      spent += search.run_adaptive(v, factor, cap, fingerprints_, shortest, reached);
-      search.candidates(fingerprints_, static_cast<int>(roots_.size()), local_[0]);
-      roots_.push_back({v, reached, factor});
-      if (reach_.empty()) reach_.assign(nv, -1);
-      reach_[v] = std::max(reach_[v], reached);
-      for (Index w : search.order())
-        if (search.dist(w) <= reached / 4) covered[w] = 1;
-      covered[v] = 1;
+    for (int p = 0; p < kCoveringParts; ++p) {
+      const int base = static_cast<int>(roots_.size());
+      for (const Root& r : part_roots[p]) {
+        roots_.push_back(r);
+        reach_[r.vertex] = std::max(reach_[r.vertex], r.radius);
+      }
+      for (Candidate& c : part_candidates[p]) {
+        c.root += base;
+        auto [it, fresh] = best_.try_emplace(c.key);
+        if (fresh || c < it->second) it->second = c;
+      }
+      spent += work[p];
     }
     kept_.resize(roots_.size());
     merge_local();
@@ -602,7 +639,7 @@ constexpr double kRootBudget = 1.5e6;
 // Memory for the spread roots' trees, a byte per vertex each (ComponentSolver::kept_).
 constexpr size_t kKeptTreeBytes = size_t{512} << 20;
 // From this genus on, covering roots too (ComponentSolver::add_covering_roots).
-constexpr int kCoveringGenus = 512;
+constexpr int kCoveringGenus = 256;
 // ... and then only this many whole trees: they are there for the long classes (one tree's
 // candidates span H1), the covering roots give the short ones.
 constexpr int kCoveringSpreadRoots = 8;
@@ -678,7 +715,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   out.seconds["candidates"] = since(t0);
   if (covering) {
     t0 = Clock::now();
-    solver.add_covering_roots(1.5, static_cast<std::int64_t>(20.0 * nv / g) + 1000);
+    solver.add_covering_roots(1.5, static_cast<std::int64_t>(8.0 * nv / g) + 1000);
     out.seconds["covering-roots"] = since(t0);
   }
 
