@@ -45,6 +45,7 @@ struct Root {
   // of a nonzero class through the root (TreeSearch::run_adaptive), and radius becomes the
   // distance it reached.
   double adapt = 0;
+  std::int64_t work = 0;  // vertices its tree settled
 };
 
 // The loop of candidate edge e = (a, b) in a tree given by parent(v) (-1 at the root): a up
@@ -213,6 +214,10 @@ struct Chosen {
   Z2Vec alpha;                           // the sum of the basis cycles it picks
 };
 
+// A root whose tree settled this many vertices gets the classes of all its candidates at
+// once (ComponentSolver::compute_classes).
+constexpr std::int64_t kSearchOnceWork = 4096;
+
 // One component's candidate pool, linking form and selection.
 class ComponentSolver {
  public:
@@ -255,6 +260,7 @@ class ComponentSolver {
       kept_.resize(roots_.size());
       parallel_for(threads_, e - b, [&](size_t i, int t) {
         work[i] = search_[t]->run(fresh[b + i]);
+        roots_[base + i].work = work[i];
         search_[t]->candidates(fingerprints_, base + static_cast<int>(i), local_[t]);
         if (fresh[b + i].radius == kInfinity && keep_trees_) kept_[base + i] = search_[t]->parents();
       });
@@ -292,7 +298,7 @@ class ComponentSolver {
         const std::int64_t settled = search.run_adaptive(v, factor, cap, fingerprints_, shortest, reached);
         work[p] += settled;
         search.candidates(fingerprints_, static_cast<int>(part_roots[p].size()), best);
-        part_roots[p].push_back({v, reached, factor});
+        part_roots[p].push_back({v, reached, factor, settled});
         // A tree that stopped on its own covers what lies within a quarter of its radius;
         // one stopped by the cap (handles large for the vertex spacing: its neighbours'
         // trees would be as large) covers the nearest quarter of its vertices, so that the
@@ -344,13 +350,30 @@ class ComponentSolver {
     pool_.clear();
     for (auto& [key, cand] : best_) pool_.push_back(cand);
     std::sort(pool_.begin(), pool_.end());
+    by_root_.assign(roots_.size(), {});
+    for (size_t i = 0; i < pool_.size(); ++i) by_root_[pool_[i].root].push_back(i);
   }
 
-  // The classes of pool_[begin, end) that are not known yet.
+  // The classes of pool_[begin, end) that are not known yet. A root whose tree is not kept
+  // must be searched again for its walks; where that tree is large (the covering roots on
+  // a surface whose handles are large for its vertex spacing) all of the root's candidates
+  // get their classes, a few each, so that its tree is searched once, not once per chunk.
   void compute_classes(size_t begin, size_t end) {
     std::vector<const Candidate*> todo;
-    for (size_t i = begin; i < end; ++i)
-      if (!classes_.contains(pool_[i].key)) todo.push_back(&pool_[i]);
+    std::vector<char> expanded(roots_.size(), 0);
+    for (size_t i = begin; i < end; ++i) {
+      const Candidate& c = pool_[i];
+      if (classes_.contains(c.key)) continue;
+      if (!kept_[c.root].empty()) {
+        todo.push_back(&c);
+      } else if (roots_[c.root].work < kSearchOnceWork) {
+        todo.push_back(&c);
+      } else if (!expanded[c.root]) {
+        expanded[c.root] = 1;
+        for (size_t j : by_root_[c.root])
+          if (!classes_.contains(pool_[j].key)) todo.push_back(&pool_[j]);
+      }
+    }
     const std::vector<std::vector<Index>> ws = walks(todo);
     std::vector<Z2Vec> xs(todo.size());
     parallel_for(threads_, todo.size(), [&](size_t i, int) {
@@ -568,6 +591,7 @@ class ComponentSolver {
   std::unordered_map<std::uint64_t, Candidate> best_;  // by class fingerprint
   std::vector<std::unordered_map<std::uint64_t, Candidate>> local_;  // per thread, merged into best_
   std::vector<Candidate> pool_;  // best_ by length
+  std::vector<std::vector<size_t>> by_root_;  // per root: its candidates' places in pool_
   // A class met by selection: its coordinates, and (once known, after certify) whether it
   // lies in the handle space (bit 0) and the tunnel space (bit 1).
   struct ClassInfo {
