@@ -51,7 +51,7 @@ def main():
     engine_stages = {
         "hantun": ["read", "validate", "surface", "volume", "volume-tetgen", "skeleton",
                    "geodesic", "pair-inside", "pair-outside", "walks"],
-        "linking": ["read", "validate", "surface", "candidates", "linking-form", "select",
+        "linking": ["read", "validate", "surface", "candidates", "covering-roots", "linking-form", "select",
                     "refine", "shorten"]}
     with tempfile.TemporaryDirectory() as d:
         # Each mesh is made by a child process: a process's peak memory (the report's
