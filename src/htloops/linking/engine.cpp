@@ -40,13 +40,16 @@ struct Candidate {
 // A root of candidate loops: its tree reaches this far.
 struct Root {
   Index vertex = 0;
-  double radius = kInfinity;
-  // If positive: the tree grows until its distance passes `adapt` times the shortest loop
-  // of a nonzero class through the root (TreeSearch::run_adaptive), and radius becomes the
-  // distance it reached.
-  double adapt = 0;
-  std::int64_t work = 0;  // vertices its tree settled
+  double radius = kInfinity;  // of a covering root: the distance its adaptive tree reached
+  std::int64_t work = 0;      // vertices its tree settled
 };
+
+// Keeps c in `best` if it is the shortest candidate of its class so far (candidates are
+// totally ordered, so the survivor does not depend on the order they come in).
+void keep_shortest(std::unordered_map<std::uint64_t, Candidate>& best, const Candidate& c) {
+  auto [it, fresh] = best.try_emplace(c.key, c);
+  if (!fresh && c < it->second) it->second = c;
+}
 
 // The loop of candidate edge e = (a, b) in a tree given by parent(v) (-1 at the root): a up
 // to the lowest common ancestor, down to b (the walk closes with b -> a, which is e). Its
@@ -165,8 +168,7 @@ class TreeSearch {
         c.root = root_index;
         c.edge = e;
         c.key = key;
-        auto [it, fresh] = best.try_emplace(key);
-        if (fresh || c < it->second) it->second = c;
+        keep_shortest(best, c);
       }
   }
 
@@ -223,7 +225,8 @@ class ComponentSolver {
  public:
   ComponentSolver(const ComponentMesh& mesh, const LinkingOptions& options, std::string cname)
       : m_(mesh), o_(options), cname_(std::move(cname)), homology_(mesh), graph_(mesh),
-        g_(mesh.genus), n_(2 * mesh.genus), threads_(std::max(1, options.threads)), fingerprints_(homology_.edge_fingerprints()) {
+        g_(mesh.genus), n_(2 * mesh.genus), threads_(std::max(1, options.threads)),
+        fingerprints_(homology_.edge_fingerprints()) {
     for (int t = 0; t < threads_; ++t) search_.push_back(std::make_unique<TreeSearch>(m_, graph_));
     local_.resize(threads_);
   }
@@ -273,7 +276,7 @@ class ComponentSolver {
   // Roots that cover the component, for surfaces with many small handles: the vertices in
   // id order that no earlier root's tree reached within a quarter of its radius, each tree
   // grown to `factor` times the shortest loop of a nonzero class through its root
-  // (Root::adapt) or `cap` vertices. Every vertex is so near a root that the short loops
+  // (TreeSearch::run_adaptive) or `cap` vertices. Every vertex is so near a root that the short loops
   // through it are candidates, at the cost of the balls, not of whole trees. Returns the
   // work done.
   std::int64_t add_covering_roots(double factor, std::int64_t cap) {
@@ -298,7 +301,7 @@ class ComponentSolver {
         const std::int64_t settled = search.run_adaptive(v, factor, cap, fingerprints_, shortest, reached);
         work[p] += settled;
         search.candidates(fingerprints_, static_cast<int>(part_roots[p].size()), best);
-        part_roots[p].push_back({v, reached, factor, settled});
+        part_roots[p].push_back({v, reached, settled});
         // A tree that stopped on its own covers what lies within a quarter of its radius;
         // one stopped by the cap (handles large for the vertex spacing: its neighbours'
         // trees would be as large) covers the nearest quarter of its vertices, so that the
@@ -325,8 +328,7 @@ class ComponentSolver {
       }
       for (Candidate& c : part_candidates[p]) {
         c.root += base;
-        auto [it, fresh] = best_.try_emplace(c.key);
-        if (fresh || c < it->second) it->second = c;
+        keep_shortest(best_, c);
       }
       spent += work[p];
     }
@@ -341,10 +343,7 @@ class ComponentSolver {
     for (const auto& m : local_) any |= !m.empty();
     if (!any && pool_.size() == best_.size()) return;
     for (auto& m : local_) {
-      for (auto& [key, cand] : m) {
-        auto [it, fresh_key] = best_.try_emplace(key);
-        if (fresh_key || cand < it->second) it->second = std::move(cand);
-      }
+      for (const auto& [key, cand] : m) keep_shortest(best_, cand);
       m.clear();
     }
     pool_.clear();
@@ -364,9 +363,7 @@ class ComponentSolver {
     for (size_t i = begin; i < end; ++i) {
       const Candidate& c = pool_[i];
       if (classes_.contains(c.key)) continue;
-      if (!kept_[c.root].empty()) {
-        todo.push_back(&c);
-      } else if (roots_[c.root].work < kSearchOnceWork) {
+      if (!kept_[c.root].empty() || roots_[c.root].work < kSearchOnceWork) {
         todo.push_back(&c);
       } else if (!expanded[c.root]) {
         expanded[c.root] = 1;
@@ -452,14 +449,14 @@ class ComponentSolver {
     std::vector<const Candidate*> bp;
     for (const Candidate& b : basis_) bp.push_back(&b);
     for (const auto& w : walks(bp)) basis_cycles_.push_back(walk_edges(m_, w));
-    const linking::LinkingForm form = linking::compute_linking_form(m_, basis_cycles_, threads_);
+    linking::LinkingForm form = linking::compute_linking_form(m_, basis_cycles_, threads_);
     summary.directions_tried = form.directions_tried;
     summary.union_edges = form.union_edges;
     summary.far_tests = form.far_tests;
     summary.far_crossings = form.far_crossings;
     summary.near_tests = form.near_tests;
-    v_ = form.V;
-    vt_ = transpose(form.V);
+    v_ = std::move(form.V);
+    vt_ = transpose(v_);
     summary.form_matches = true;
     Z2Vec sum, scratch;
     for (int i = 0; i < n_ && summary.form_matches; ++i) {
