@@ -206,10 +206,10 @@ void expect_same_spaces(const Surface& s, const LoopSet& a, const LoopSet& b) {
     auto coords = [&](const Loop& l) {
       std::vector<Index> w;
       for (Index v : l.vertices) w.push_back(local[v]);
-      return h.coordinates(walk_edges(m, w));
+      return h.sparse_coordinates(walk_edges(m, w));
     };
     for (LoopKind kind : {LoopKind::Handle, LoopKind::Tunnel}) {
-      Z2Basis span(h.words());
+      Z2Echelon span(h.rank());
       int nb = 0, na = 0;
       for (const Loop& l : b.components[c].loops)
         if (l.kind == kind) {

@@ -178,10 +178,13 @@ TEST_F(TorusTest, HomologyCoordinates) {
   EXPECT_EQ(coords(meridian(0)), coords(meridian(5)));
   EXPECT_EQ(coords(longitude(0)), coords(longitude(3)));
   EXPECT_NE(coords(meridian(0)), coords(longitude(0)));
-  Z2Basis basis(homology.words());
-  EXPECT_TRUE(basis.add(coords(meridian(0))));
-  EXPECT_TRUE(basis.add(coords(longitude(0))));
-  EXPECT_FALSE(basis.add(coords(meridian(3))));
+  Z2Echelon basis(homology.rank());
+  auto sparse = [&](const std::vector<Index>& walk) {
+    return homology.sparse_coordinates(checked_walk_edges(mesh, walk));
+  };
+  EXPECT_TRUE(basis.add(sparse(meridian(0))));
+  EXPECT_TRUE(basis.add(sparse(longitude(0))));
+  EXPECT_FALSE(basis.add(sparse(meridian(3))));
 }
 
 TEST_F(TorusTest, VolumeSidesAreConsistent) {

@@ -1,9 +1,9 @@
-// The sparse Z/2 vectors and echelon form against dense bit rows (topology/z2_sparse.hpp).
+// The sparse Z/2 vectors and echelon form against a dense elimination written out here
+// (topology/z2_sparse.hpp).
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "htloops/topology/surface_homology.hpp"
 #include "htloops/topology/z2_sparse.hpp"
 
 namespace htloops {
@@ -17,10 +17,26 @@ Z2Vec random_vec(std::mt19937& rng, int dim, double density) {
   return v;
 }
 
-Bits dense(const Z2Vec& v, int dim) {
-  Bits b((dim + 63) / 64, 0);
-  for (int i : v) b[i / 64] ^= std::uint64_t{1} << (i % 64);
-  return b;
+// The rank of these vectors by Gauss-Jordan elimination on dense rows of bools.
+int dense_rank(const std::vector<Z2Vec>& vectors, int dim) {
+  std::vector<std::vector<bool>> rows;
+  for (const Z2Vec& v : vectors) {
+    std::vector<bool> row(dim, false);
+    for (int i : v) row[i] = true;
+    rows.push_back(row);
+  }
+  int rank = 0;
+  for (int col = 0; col < dim && rank < static_cast<int>(rows.size()); ++col) {
+    int pivot = rank;
+    while (pivot < static_cast<int>(rows.size()) && !rows[pivot][col]) ++pivot;
+    if (pivot == static_cast<int>(rows.size())) continue;
+    std::swap(rows[rank], rows[pivot]);
+    for (size_t r = 0; r < rows.size(); ++r)
+      if (static_cast<int>(r) != rank && rows[r][col])
+        for (int c = 0; c < dim; ++c) rows[r][c] = rows[r][c] != rows[rank][c];
+    ++rank;
+  }
+  return rank;
 }
 
 TEST(Z2Sparse, AddIsTheSymmetricDifference) {
@@ -39,13 +55,10 @@ TEST(Z2Sparse, RankAgreesWithDenseElimination) {
     for (double density : {0.02, 0.1, 0.5})
       for (int count : {dim / 2 + 1, dim, dim + 7}) {
         std::vector<Z2Vec> rows;
-        Z2Basis basis((dim + 63) / 64);
-        int dense_rank = 0;
-        for (int k = 0; k < count; ++k) {
-          rows.push_back(random_vec(rng, dim, density));
-          dense_rank += basis.add(dense(rows.back(), dim));
-        }
-        EXPECT_EQ(z2_rank(rows, dim), dense_rank) << dim << " " << density << " " << count;
+        for (int k = 0; k < count; ++k) rows.push_back(random_vec(rng, dim, density));
+        EXPECT_EQ(z2_rank(rows, dim), dense_rank(rows, dim)) << dim << " " << density << " " << count;
+        // Entries past the dimension given make the table of leads grow.
+        EXPECT_EQ(z2_rank(rows, 1), dense_rank(rows, dim));
       }
 }
 

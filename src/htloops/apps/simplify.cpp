@@ -584,7 +584,7 @@ VariantSearch search_variants(const TriangleMesh& mesh, const DirectedEdges& dir
 // bounds there, i.e. that it is a handle loop; outside, a tunnel loop).
 struct SurfaceCandidate {
   Loop loop;
-  Bits coordinates;  // class in H1 of its component, in that component's basis
+  Z2Vec coordinates;  // class in H1 of its component, in that component's basis
 };
 
 // For `bases` base points per component of positive genus, spread by farthest-point
@@ -639,7 +639,7 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
         edges.push_back({dist[a] + dist[z] + mesh.edge_length(e), e});
       }
       std::sort(edges.begin(), edges.end());
-      Z2Basis basis(homology.words());
+      Z2Echelon basis(homology.rank());
       int found = 0;
       for (const auto& [unused, e] : edges) {
         if (found >= homology.rank()) break;
@@ -651,7 +651,7 @@ std::vector<SurfaceCandidate> surface_candidates(const Surface& surface, int bas
           cycle_edges.push_back(parent_edge[deeper.back()]);
           deeper.push_back(parent[deeper.back()]);
         }
-        Bits coordinates = homology.coordinates(cycle_edges);
+        Z2Vec coordinates = homology.sparse_coordinates(cycle_edges);
         if (!basis.add(coordinates)) continue;
         ++found;
         std::vector<Index> walk = up;  // a ... meeting point
@@ -793,7 +793,7 @@ class RoundDriver {
   struct RoundLoops {
     LoopSet loops;
     std::vector<Loop> all;
-    std::vector<Bits> classes;  // surface loops: their classes, to keep a batch independent
+    std::vector<Z2Vec> classes;  // surface loops: their classes, to keep a batch independent
     std::vector<size_t> order;  // the eligible ones, in the order they are tried
   };
 
@@ -1101,7 +1101,7 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
   at.plans.clear();
   at.chosen.clear();
   std::unordered_set<Index> blocked;
-  std::map<Index, Z2Basis> batch_classes;  // surface loops: by component
+  std::map<Index, Z2Echelon> batch_classes;  // surface loops: by component
   auto apart = [&](size_t j) {
     for (const Index w : rl.all[j].vertices)
       if (blocked.count(w)) return false;
@@ -1124,11 +1124,10 @@ void RoundDriver::choose_plans(Attempt& at, const DirectedEdges& directed, const
     if (!apart(i)) continue;  // a later attempt or round
     // Surface loops of a batch must have independent classes (so that together they
     // do not separate); a dependent one waits for a later attempt or round.
-    std::optional<Z2Basis> with_it;
+    std::optional<Z2Echelon> with_it;
     if (!rl.classes.empty()) {
       const auto it = batch_classes.find(l.component);
-      with_it = it != batch_classes.end() ? it->second
-                                          : Z2Basis(static_cast<int>(rl.classes[i].size()));
+      with_it = it != batch_classes.end() ? it->second : Z2Echelon();
       if (!with_it->add(rl.classes[i])) continue;
     }
     // The first variant that passes a local check; the whole batch is checked again below.

@@ -187,7 +187,7 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
   std::vector<std::vector<Index>> surface_stored;  // this side's loops by surface pivot
   if (options.full_reduction) surface_stored.resize(num_surface_edges);
   std::vector<Index> column, scratch;
-  Z2Basis basis(homology.words());
+  Z2Echelon basis(homology.rank());
   for (Index i = 0; i < nt && static_cast<int>(result.loops.size()) < genus; ++i) {
     // The triangles come in filtration order, random in memory: ask for the next ones'
     // edges and rows ahead of time.
@@ -208,7 +208,7 @@ SidePairingResult pair_side(const Skeleton& sk, const VolumeComplex& k,
                     "pairing: a triangle classified negative reduced to zero");
       const Index pivot = column.back();
       if (pivot < num_surface_edges) {
-        if (!basis.add(homology.coordinates(column)))
+        if (!basis.add(homology.sparse_coordinates(column)))
           throw Error(ErrorKind::Internal,
                       "pairing: a surface loop killed twice (dependent class)");
         if (options.full_reduction) {

@@ -1,7 +1,6 @@
 #include "htloops/topology/surface_homology.hpp"
 
 #include <algorithm>
-#include <bit>
 
 #include "htloops/core/errors.hpp"
 
@@ -132,26 +131,6 @@ std::vector<std::uint64_t> SurfaceHomology::edge_fingerprints() const {
   for (Index e = 0; e < ne; ++e)
     for (std::int32_t j : edge_cocycles(e)) fp[e] ^= random[j];
   return fp;
-}
-
-bool Z2Basis::add(Bits v) {
-  auto lead = [&](const Bits& b) {
-    for (int w = words_; w-- > 0;)
-      if (b[w]) return 64 * w + 63 - std::countl_zero(b[w]);
-    return -1;
-  };
-  if (row_of_lead_.empty()) row_of_lead_.assign(static_cast<size_t>(words_) * 64, -1);
-  for (;;) {
-    const int l = lead(v);
-    if (l < 0) return false;
-    const int r = row_of_lead_[l];
-    if (r < 0) {
-      row_of_lead_[l] = static_cast<int>(rows_.size());
-      rows_.push_back(std::move(v));
-      return true;
-    }
-    for (int w = 0; w < words_; ++w) v[w] ^= rows_[r][w];
-  }
 }
 
 }  // namespace htloops

@@ -6,7 +6,8 @@
 // so the 2g numbers z . d_l (mod 2) are coordinates of the class of a cycle z: zero
 // exactly for boundaries. Per edge we keep the bit set of the d_l that cross it, so the
 // coordinates of z are the XOR over its edges (as sorted index lists: a cocycle crosses
-// few edges, so the lists are short even at a genus of thousands). This stands in for the reduction of the
+// few edges, so the lists are short even at a genus of thousands). Independence of classes
+// is Z2Echelon's (topology/z2_sparse.hpp). This stands in for the reduction of the
 // surface part of the filtration (see docs/design.md).
 #pragma once
 
@@ -44,20 +45,6 @@ class SurfaceHomology {
   int words_ = 1;
   std::vector<std::int64_t> begin_;     // CSR over edges
   std::vector<std::int32_t> cocycles_;  // per edge: edge_cocycles
-};
-
-// Incremental Gaussian elimination over Z/2 on coordinate vectors.
-class Z2Basis {
- public:
-  explicit Z2Basis(int words) : words_(words) {}
-  // Adds v if it is independent of the vectors so far; returns whether it was.
-  bool add(Bits v);
-  int size() const { return static_cast<int>(rows_.size()); }
-
- private:
-  int words_;
-  std::vector<Bits> rows_;         // each with a distinct leading bit
-  std::vector<int> row_of_lead_;   // per bit: the row leading there, or -1
 };
 
 }  // namespace htloops

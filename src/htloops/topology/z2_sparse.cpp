@@ -29,7 +29,8 @@ bool Z2Echelon::reduce(Z2Vec& v, std::vector<Z2Vec>* images) const {
   if (images) images->resize(payloads_);
   Z2Vec scratch;
   while (!v.empty()) {
-    const std::int32_t r = row_of_lead_[v.back()];
+    const auto lead = static_cast<size_t>(v.back());
+    const std::int32_t r = lead < row_of_lead_.size() ? row_of_lead_[lead] : -1;
     if (r < 0) return false;
     const Row& row = rows_[r];
     z2_add(v, row.v, scratch);
@@ -45,7 +46,9 @@ bool Z2Echelon::add(Z2Vec v, std::vector<Z2Vec> payloads, std::vector<Z2Vec>* de
     if (dependent) *dependent = std::move(payloads);
     return false;
   }
-  row_of_lead_[v.back()] = static_cast<std::int32_t>(rows_.size());
+  const auto lead = static_cast<size_t>(v.back());
+  if (lead >= row_of_lead_.size()) row_of_lead_.resize(lead + 1, -1);
+  row_of_lead_[lead] = static_cast<std::int32_t>(rows_.size());
   rows_.push_back({std::move(v), std::move(payloads)});
   return true;
 }

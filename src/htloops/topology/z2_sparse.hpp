@@ -24,10 +24,11 @@ void z2_add(Z2Vec& a, std::span<const std::int32_t> b, Z2Vec& scratch);
 // reduces to zero gets the images of itself (the maps' values on the span, by linearity).
 class Z2Echelon {
  public:
-  explicit Z2Echelon(int dim, int payloads = 0);
+  // `dim`: the dimension expected (entries beyond it are taken too, at the cost of growing
+  // the table of leads).
+  explicit Z2Echelon(int dim = 0, int payloads = 0);
 
   int size() const { return static_cast<int>(rows_.size()); }
-  int dim() const { return static_cast<int>(row_of_lead_.size()); }
   // Adds v (with its payloads: `payloads` vectors, or none for zeros) if it is independent
   // of the rows so far; returns whether it was. When it was not, `dependent` (if given)
   // gets the payloads plus those of the rows that reduced v to zero: with identity
