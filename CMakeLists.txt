@@ -47,11 +47,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(HTLOOPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/htloops)
 
-# Sources by component: render/ and io/volume.cpp are components of their own, dls/ is in
+# Sources by component: render/ and io/scalar_volume.cpp are components of their own, dls/ is in
 # the core when HTLOOPS_WITH_DLS.
 file(GLOB_RECURSE HTLOOPS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/*.cpp)
 file(GLOB HTLOOPS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/render/*.cpp)
-set(HTLOOPS_VOLUME_SOURCES ${CMAKE_SOURCE_DIR}/src/htloops/io/volume.cpp)
+set(HTLOOPS_VOLUME_SOURCES ${CMAKE_SOURCE_DIR}/src/htloops/io/scalar_volume.cpp)
 file(GLOB HTLOOPS_DLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/htloops/dls/*.cpp)
 list(REMOVE_ITEM HTLOOPS_CORE_SOURCES ${HTLOOPS_RENDER_SOURCES} ${HTLOOPS_VOLUME_SOURCES})
 if(NOT HTLOOPS_WITH_DLS)
@@ -85,7 +85,7 @@ target_link_libraries(htloops_core PUBLIC nlohmann_json::nlohmann_json Threads::
 set(HTLOOPS_INSTALLED_TARGETS htloops_core)
 
 if(HTLOOPS_WITH_VOLUMES)
-  # NIfTI headers are checked before ITK reads them (src/htloops/io/volume.cpp), .nii.gz too.
+  # NIfTI headers are checked before ITK reads them (src/htloops/io/scalar_volume.cpp), .nii.gz too.
   find_package(ZLIB REQUIRED)
   # ITK's config looks for HDF5, whose CMake module needs the C compiler.
   enable_language(C)

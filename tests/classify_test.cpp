@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "htloops/core/errors.hpp"
-#include "htloops/loops/classify.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/algorithms/classify.hpp"
+#include "htloops/hantun/hantun.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"

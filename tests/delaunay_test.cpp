@@ -1,11 +1,11 @@
-// The Delaunay path's volume complex (volume/delaunay_volume.hpp) on surfaces small enough
+// The Delaunay path's volume complex (complex/delaunay_complex.hpp) on surfaces small enough
 // to reason about by hand. Generated Delaunay surfaces of genus > 0 and the CLI are tested
 // by tests/delaunay_referee.sh.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "htloops/volume/delaunay_volume.hpp"
+#include "htloops/complex/delaunay_complex.hpp"
 #include "synthetic.hpp"
 
 using namespace htloops;
@@ -21,7 +21,7 @@ const std::vector<Triangle> kTetSurface = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 
 TEST(DelaunayVolume, TetrahedronIsItsOwnInside) {
   const std::vector<Point> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   std::string why;
-  const std::optional<VolumeComplex> k = build_volume_delaunay(points, kTetSurface, "tet", {}, why);
+  const std::optional<VolumeComplex> k = build_complex_delaunay(points, kTetSurface, "tet", {}, why);
   ASSERT_TRUE(k) << why;
   EXPECT_EQ(k->method, "delaunay (CGAL)");
   EXPECT_EQ(k->num_surface_vertices, 4);
@@ -51,10 +51,10 @@ TEST(DelaunayVolume, TetrahedronIsItsOwnInside) {
 TEST(DelaunayVolume, FlatTetrahedronFallsBackToTetgen) {
   const std::vector<Point> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 0.01}};
   std::string why;
-  EXPECT_FALSE(build_volume_delaunay(points, kTetSurface, "flat", {}, why));
+  EXPECT_FALSE(build_complex_delaunay(points, kTetSurface, "flat", {}, why));
   EXPECT_EQ(why, "not a Delaunay subcomplex: 2 of 4 triangles are not Delaunay faces, first at "
                  "vertices 0 2 1");
-  const VolumeComplex k = build_volume_delaunay_or_tetgen(points, kTetSurface, "flat");
+  const VolumeComplex k = build_complex_delaunay_or_tetgen(points, kTetSurface, "flat");
   EXPECT_EQ(k.method.rfind("tetgen", 0), 0u) << k.method;
   EXPECT_EQ(k.delaunay_fallback, why);
   EXPECT_EQ(std::count(k.inside.begin(), k.inside.end(), 1), 1);
@@ -77,7 +77,7 @@ TEST(DelaunayVolume, QuickRejectionIsSound) {
       continue;
     ++refused;
     EXPECT_NE(quick.find("has no empty sphere"), std::string::npos) << quick;
-    EXPECT_FALSE(build_volume_delaunay(torus.vertices, torus.triangles, "torus", {}, full))
+    EXPECT_FALSE(build_complex_delaunay(torus.vertices, torus.triangles, "torus", {}, full))
         << nu << " x " << nv << ": the quick test refused (" << quick
         << ") what the triangulation accepts";
   }

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <set>
 
-#include "htloops/apps/features.hpp"
+#include "htloops/algorithms/features.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/write_mesh.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/hantun/hantun.hpp"
 #include "synthetic.hpp"
 
 namespace htloops {

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <random>
 
-#include "htloops/loops/geodesic_size.hpp"
+#include "htloops/hantun/geodesic_size.hpp"
 #include "htloops/topology/shorten.hpp"
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
-#include "htloops/volume/skeleton.hpp"
+#include "htloops/complex/skeleton.hpp"
 #include "synthetic.hpp"
 
 namespace htloops {
@@ -34,7 +34,7 @@ class SmallTorus : public ::testing::Test {
  protected:
   Surface surface = validate_surface(testing::make_torus(20, 8), "torus");
   ComponentMesh mesh = extract_component(surface, 0);
-  VolumeComplex k = build_volume_tetgen(mesh.points, mesh.triangles, "torus");
+  VolumeComplex k = build_complex_tetgen(mesh.points, mesh.triangles, "torus");
   Skeleton sk = build_skeleton(k, mesh);
 };
 

@@ -17,11 +17,11 @@
 
 #include "cli_run.hpp"
 #include "htloops/core/errors.hpp"
-#include "htloops/grid/grid_volume.hpp"
+#include "htloops/complex/grid_complex.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/io/read_mesh.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace {
@@ -237,7 +237,7 @@ TEST(GridVolume, IsATriangulatedBallAroundEachComponent) {
   ASSERT_EQ(genera(s), (std::multiset<int>{0, 3}));
   for (const SurfaceComponent& c : s.components) {
     const ComponentMesh m = extract_component(s, c.id);
-    const VolumeComplex k = build_volume_grid(grid, m, "iso");
+    const VolumeComplex k = build_complex_grid(grid, m, "iso");
     auto euler = [&](bool only_inside) {
       std::set<std::array<Index, 2>> edges;
       std::set<std::array<Index, 3>> faces;
@@ -276,7 +276,7 @@ TEST(GridVolume, AutoPrefersTheGridUnlessItsBoxIsLargeForTheSurface) {
     const Surface s = validate_surface(extract_iso_surface(*v, grid.options, nullptr, &grid.vertex_edges), "iso");
     ASSERT_EQ(s.components.size(), 1u);
     const ComponentMesh m = extract_component(s, 0);
-    EXPECT_EQ(prefer_grid_volume(grid, m), v == &small) << m.triangles.size() << " triangles";
+    EXPECT_EQ(prefer_grid_complex(grid, m), v == &small) << m.triangles.size() << " triangles";
   }
 }
 

@@ -7,11 +7,11 @@
 #include <map>
 #include <random>
 
-#include "htloops/dls/linking.hpp"
-#include "htloops/linking/engine.hpp"
+#include "htloops/dls/linking_number.hpp"
+#include "htloops/pipeline/engines.hpp"
 #include "htloops/linking/linking_form.hpp"
 #include "htloops/linking/symbolic.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/hantun/hantun.hpp"
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"

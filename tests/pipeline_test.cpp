@@ -8,13 +8,13 @@
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/hantun/hantun.hpp"
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/topology/walk.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/surface.hpp"
-#include "htloops/volume/skeleton.hpp"
-#include "htloops/volume/volume_complex.hpp"
+#include "htloops/complex/skeleton.hpp"
+#include "htloops/complex/volume_complex.hpp"
 #include "synthetic.hpp"
 
 namespace htloops {
@@ -188,7 +188,7 @@ TEST_F(TorusTest, HomologyCoordinates) {
 }
 
 TEST_F(TorusTest, VolumeSidesAreConsistent) {
-  const VolumeComplex k = build_volume_tetgen(mesh.points, mesh.triangles, "torus");
+  const VolumeComplex k = build_complex_tetgen(mesh.points, mesh.triangles, "torus");
   ASSERT_EQ(k.inside.size(), k.tets.size());
   const Index inside = static_cast<Index>(std::count(k.inside.begin(), k.inside.end(), 1));
   EXPECT_GT(inside, 0);
@@ -213,7 +213,7 @@ TEST_F(TorusTest, VolumeSidesAreConsistent) {
 TEST(Skeleton, TwoThreadsGiveTheSameSkeleton) {
   const Surface s = validate_surface(testing::make_torus(48, 16), "torus");
   const ComponentMesh m = extract_component(s, 0);
-  const VolumeComplex k = build_volume_tetgen(m.points, m.triangles, "torus");
+  const VolumeComplex k = build_complex_tetgen(m.points, m.triangles, "torus");
   ASSERT_GE(k.tets.size(), 4096u);  // else build_skeleton uses one thread anyway
   const Skeleton a = build_skeleton(k, m, 1), b = build_skeleton(k, m, 2);
   EXPECT_EQ(a.edges, b.edges);
@@ -293,7 +293,7 @@ TEST(Volume, SelfIntersectionIsReportedNotCrashed) {
   std::vector<Point> pts = s.mesh.vertices;
   std::vector<Triangle> tris = s.mesh.triangles;
   try {
-    build_volume_tetgen(pts, tris, "overlap");
+    build_complex_tetgen(pts, tris, "overlap");
     FAIL() << "self-intersection not detected";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::SelfIntersection) << e.what();
@@ -374,12 +374,12 @@ namespace htloops {
 namespace {
 
 // The complexes TetGen builds for a torus of nu x nv quads with options a and b.
-std::pair<VolumeComplex, VolumeComplex> torus_complexes(int nu, int nv, const VolumeOptions& a,
-                                                        const VolumeOptions& b) {
+std::pair<VolumeComplex, VolumeComplex> torus_complexes(int nu, int nv, const ComplexOptions& a,
+                                                        const ComplexOptions& b) {
   const Surface s = validate_surface(testing::make_torus(nu, nv), "torus");
   const ComponentMesh m = extract_component(s, 0);
-  return {build_volume_tetgen(m.points, m.triangles, "torus", a),
-          build_volume_tetgen(m.points, m.triangles, "torus", b)};
+  return {build_complex_tetgen(m.points, m.triangles, "torus", a),
+          build_complex_tetgen(m.points, m.triangles, "torus", b)};
 }
 
 void expect_same_complex(const VolumeComplex& a, const VolumeComplex& b) {
@@ -391,7 +391,7 @@ void expect_same_complex(const VolumeComplex& a, const VolumeComplex& b) {
 }
 
 TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
-  VolumeOptions one, two;
+  ComplexOptions one, two;
   two.parallel_runs = 2;
   const auto [a, b] = torus_complexes(24, 8, one, two);
   expect_same_complex(a, b);
@@ -400,7 +400,7 @@ TEST(Volume, ConcurrentStrategiesGiveTheSameComplex) {
 // A lone TetGen run pre-faults its heap on a second thread (tetgen_volume.cpp): only where
 // page faults are taken may change. 36864 triangles: above the 64 MB it starts at.
 TEST(Volume, PrefaultThreadGivesTheSameComplex) {
-  VolumeOptions plain, prefault;
+  ComplexOptions plain, prefault;
   prefault.prefault_thread = true;
   const auto [a, b] = torus_complexes(256, 72, plain, prefault);
   EXPECT_EQ(a.prefaulted_bytes, 0);
@@ -412,12 +412,12 @@ TEST(Volume, PrefaultThreadGivesTheSameComplex) {
 // exactly its inside tets: the tets' volumes add up to the box's, the inside ones' to the
 // volume the surface encloses (label_sides has checked the surface triangles already).
 TEST(Volume, WithoutDelaunayRecoveryTheInsideIsStillTheSolid) {
-  VolumeOptions with, without;
+  ComplexOptions with, without;
   without.delaunay_recovery_max_triangles = 0;
   const Surface s = validate_surface(testing::make_torus(96, 32), "torus");
   const ComponentMesh m = extract_component(s, 0);
-  const VolumeComplex a = build_volume_tetgen(m.points, m.triangles, "torus", with);
-  const VolumeComplex b = build_volume_tetgen(m.points, m.triangles, "torus", without);
+  const VolumeComplex a = build_complex_tetgen(m.points, m.triangles, "torus", with);
+  const VolumeComplex b = build_complex_tetgen(m.points, m.triangles, "torus", without);
   EXPECT_EQ(a.method.find("without Delaunay recovery"), std::string::npos) << a.method;
   EXPECT_NE(b.method.find("without Delaunay recovery"), std::string::npos) << b.method;
   auto tet_volume = [&](const VolumeComplex& k, const Tet& t) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "htloops/apps/simplify.hpp"
+#include "htloops/algorithms/simplify.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "synthetic.hpp"
@@ -121,7 +121,7 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   for (const Refusal& r : res.refused) EXPECT_EQ(r.kind, LoopKind::Tunnel);
   EXPECT_NE(res.refused[0].reason.find("intersect"), std::string::npos) << res.refused[0].reason;
   // The volume method's fill would run around the tetrahedron and swallow it (its tets
-  // around the hole made regular, apps/simplify_volume.cpp): embedded, but a component
+  // around the hole made regular, algorithms/simplify_tets.cpp): embedded, but a component
   // enclosed that was not, which mesh/nesting finds.
   EXPECT_NE(res.refused[1].reason.find("tetrahedra would enclose another component"), std::string::npos)
       << res.refused[1].reason;
@@ -205,7 +205,7 @@ TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
   EXPECT_EQ(out.unreferenced_vertices, 0);
 
   // On a coarser torus both loops' moved tets leave edges on four faces; the tets of the
-  // moved side around them move too (regularize in apps/simplify_volume.cpp), and the torus
+  // moved side around them move too (regularize in algorithms/simplify_tets.cpp), and the torus
   // becomes a sphere as surgery makes it.
   const Surface coarse = validate_surface(testing::make_torus(48, 16, 2.0, 0.5), "coarse");
   const SimplifyResult regular = simplify_topology(coarse, "coarse", o);

@@ -21,7 +21,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/iso_surface.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/grid/label_repair.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/util/keep_passing.hpp"
 
@@ -225,7 +225,7 @@ TEST(WriteVolume, InsideBelowFlipsTheOtherWay) {
   EXPECT_EQ(loops_genera(scratch() / "below.out.nrrd", "--iso 0.5 --inside below"), std::vector<int>{0});
 }
 
-// The voxel pass (apps/voxel_pass.hpp, on by default for volumes): the handles and tunnels
+// The voxel pass (algorithms/voxel_pass.hpp, on by default for volumes): the handles and tunnels
 // of these label maps are thin enough to go by flipping grid points alone; surgery then has
 // nothing left, and the written volume holds exactly the pass's flips.
 nlohmann::json voxel_pass_run(const ScalarVolume& in, const std::string& stem, const std::string& options,

@@ -14,7 +14,7 @@
 
 #include "htloops/dls/core_graph.hpp"
 #include "htloops/dls/generate.hpp"
-#include "htloops/dls/linking.hpp"
+#include "htloops/dls/linking_number.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/mesh/surface.hpp"
 

@@ -26,7 +26,7 @@
 
 #include "htloops/core/types.hpp"
 #include "htloops/grid/iso_surface.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 
 namespace htloops::knotty {
 

@@ -16,7 +16,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/input_file.hpp"
 #include "htloops/io/read_mesh.hpp"
-#include "htloops/loops/classify.hpp"
+#include "htloops/algorithms/classify.hpp"
 #include "htloops/htloops.hpp"
 #include "htloops/pipeline/run_engine.hpp"
 #include "htloops/mesh/surface.hpp"

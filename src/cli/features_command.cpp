@@ -10,7 +10,7 @@
 #include "cli/input.hpp"
 #include "cli/messages.hpp"
 #include "cli/options.hpp"
-#include "htloops/apps/features.hpp"
+#include "htloops/algorithms/features.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/io/write_mesh.hpp"

@@ -9,7 +9,7 @@
 
 #include "cli/options.hpp"
 #include "htloops/grid/iso_surface.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
 

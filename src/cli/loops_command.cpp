@@ -281,7 +281,7 @@ Command add_loops_command(CLI::App& app) {
   loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,
                     "TetGen's last step, flips back to a constrained Delaunay "
                     "tetrahedralization: auto (up to " +
-                        std::to_string(htloops::VolumeOptions{}.delaunay_recovery_max_triangles) +
+                        std::to_string(htloops::ComplexOptions{}.delaunay_recovery_max_triangles) +
                         " triangles; above, a quarter of TetGen's time), always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   loops->add_flag("--no-geodesic", la.no_geodesic,

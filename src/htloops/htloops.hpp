@@ -24,15 +24,15 @@
 #include <string>
 #include <vector>
 
-#include "htloops/apps/features.hpp"
-#include "htloops/apps/simplify.hpp"
-#include "htloops/apps/simplify_iso.hpp"
+#include "htloops/algorithms/features.hpp"
+#include "htloops/algorithms/simplify.hpp"
+#include "htloops/algorithms/simplify_iso.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/core/types.hpp"
 #include "htloops/grid/iso_surface.hpp"
 #include "htloops/io/read_mesh.hpp"  // read_mesh(path): OFF, OBJ, PLY, STL
-#include "htloops/io/volume.hpp"
-#include "htloops/loops/classify.hpp"
+#include "htloops/io/scalar_volume.hpp"
+#include "htloops/algorithms/classify.hpp"
 #include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/loops_options.hpp"
@@ -103,19 +103,19 @@ struct FeaturesResult {
   LoopsResult loops;
   FeatureSet features;  // one per loop, in LoopsResult::loops order
 };
-// The handle and tunnel features (the region around each loop, apps/features.hpp).
+// The handle and tunnel features (the region around each loop, algorithms/features.hpp).
 FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& features = {},
                                 const LoopsOptions& loops = {},
                                 Diagnostics* diagnostics = nullptr);
 
-// Removes handles and tunnels as SimplifyOptions says (apps/simplify.hpp); SimplifyResult
+// Removes handles and tunnels as SimplifyOptions says (algorithms/simplify.hpp); SimplifyResult
 // holds the new mesh.
 SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& options = {},
                                  Diagnostics* diagnostics = nullptr);
 
 // ... of the iso-surface of a scalar volume, as `htloops simplify VOLUME --iso T` does: the
 // voxel pass first, then surgery on what it leaves, and with what.label_map the volume whose
-// iso-surface has the simplified topology (apps/simplify_iso.hpp). IsoSimplifyResult::surface
+// iso-surface has the simplified topology (algorithms/simplify_iso.hpp). IsoSimplifyResult::surface
 // is the surface surgery started from (Diagnostics::surface stays empty). Error(Empty) when
 // no voxel is on the other side of iso.
 IsoSimplifyResult simplify_topology_iso(const ScalarVolume& volume, const IsoOptions& iso,

@@ -7,7 +7,7 @@
 #include <functional>
 #include <utility>
 
-#include "htloops/grid/grid_volume.hpp"
+#include "htloops/complex/grid_complex.hpp"
 #include "htloops/pipeline/run_engine.hpp"
 
 namespace htloops {

@@ -26,7 +26,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/dls/cgal.hpp"
-#include "htloops/dls/linking.hpp"
+#include "htloops/dls/linking_number.hpp"
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/mesh/enclosed_volume.hpp"

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "htloops/core/errors.hpp"
-#include "htloops/dls/linking.hpp"
+#include "htloops/dls/linking_number.hpp"
 
 namespace htloops::dls {
 

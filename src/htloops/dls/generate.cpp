@@ -7,7 +7,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/dls/core_graph.hpp"
-#include "htloops/dls/linking.hpp"
+#include "htloops/dls/linking_number.hpp"
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/util/union_find.hpp"

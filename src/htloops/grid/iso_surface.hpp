@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "htloops/core/types.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 
 namespace htloops {
 

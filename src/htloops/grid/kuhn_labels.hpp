@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "htloops/grid/iso_surface.hpp"
-#include "htloops/io/volume.hpp"
+#include "htloops/io/scalar_volume.hpp"
 
 namespace htloops::kuhn {
 

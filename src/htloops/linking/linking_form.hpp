@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "htloops/core/types.hpp"
-#include "htloops/topology/z2_sparse.hpp"
+#include "htloops/topology/z2.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops::linking {

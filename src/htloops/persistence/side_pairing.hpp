@@ -12,7 +12,7 @@
 
 #include "htloops/topology/surface_homology.hpp"
 #include "htloops/mesh/component_mesh.hpp"
-#include "htloops/volume/skeleton.hpp"
+#include "htloops/complex/skeleton.hpp"
 
 namespace htloops {
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "htloops/dls/collapse_order.hpp"
-#include "htloops/linking/engine.hpp"
-#include "htloops/loops/hantun.hpp"
+#include "htloops/pipeline/engines.hpp"
+#include "htloops/hantun/hantun.hpp"
 
 namespace htloops {
 
@@ -28,7 +28,7 @@ struct LoopsOptions {
   // Worker threads (geodesic searches, candidate roots, shortening, TetGen strategies);
   // the loops are the same for any number.
   int threads = 2;
-  // Shorten every loop within its homology class (loops/shorten.hpp).
+  // Shorten every loop within its homology class (topology/shorten.hpp).
   bool shorten = true;
 
   // The linking engine: roots of candidate loops per component (0: as a work budget allows).
@@ -43,9 +43,9 @@ struct LoopsOptions {
   VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;
   // Per TetGen run; 0 = none, < 0 (the default) = default_tetgen_timeout(triangles):
   // 10 s + 1 ms per surface triangle of the component.
-  double tetgen_timeout = VolumeOptions{}.tetgen_timeout_seconds;
+  double tetgen_timeout = ComplexOptions{}.tetgen_timeout_seconds;
   bool tetgen_perturb = true;  // retry TetGen on a slightly perturbed copy
-  std::size_t tetgen_delaunay_recovery_max_triangles = VolumeOptions{}.delaunay_recovery_max_triangles;
+  std::size_t tetgen_delaunay_recovery_max_triangles = ComplexOptions{}.delaunay_recovery_max_triangles;
   bool geodesic_order = HantunOptions{}.geodesic_order;            // the paper's Refinement 2
   bool first_surface_loop = HantunOptions{}.first_surface_loop;    // its Refinement 1
   double geodesic_max_radius = HantunOptions{}.max_radius;

@@ -3,10 +3,10 @@
 #include <limits>
 
 #include "htloops/core/errors.hpp"
-#include "htloops/grid/grid_volume.hpp"
+#include "htloops/complex/grid_complex.hpp"
 #include "htloops/mesh/component_mesh.hpp"
-#include "htloops/volume/delaunay_volume.hpp"
-#include "htloops/volume/volume_complex.hpp"
+#include "htloops/complex/delaunay_complex.hpp"
+#include "htloops/complex/volume_complex.hpp"
 #ifdef HTLOOPS_WITH_DLS
 #include "htloops/dls/generate.hpp"
 #endif
@@ -35,7 +35,7 @@ namespace {
 
 // HanTun's volume builder for `options`, or none (TetGen, compute_loops_hantun's own).
 std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder(
-    const LoopsOptions& options, const IsoGrid* grid, const VolumeOptions& volume,
+    const LoopsOptions& options, const IsoGrid* grid, const ComplexOptions& volume,
     std::vector<std::string>* warnings) {
   const VolumeComplexMethod how = options.volume_complex;
   auto warn = [warnings, sink = options.warning](const std::string& w) {
@@ -43,12 +43,12 @@ std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_bu
     if (sink) sink(w);
   };
   auto progress = options.progress;
-  // The Delaunay path (volume/delaunay_volume.hpp): forced, or for meshes by default, since
+  // The Delaunay path (complex/delaunay_complex.hpp): forced, or for meshes by default, since
   // its test costs a few percent of TetGen's time (docs/design.md, "Delaunay surfaces").
   if (how == VolumeComplexMethod::Delaunay || (how == VolumeComplexMethod::Auto && !grid))
     return [volume, warn, progress, forced = how == VolumeComplexMethod::Delaunay](
                const ComponentMesh& m, const std::string& name) {
-      VolumeComplex k = build_volume_delaunay_or_tetgen(m.points, m.triangles, name, volume,
+      VolumeComplex k = build_complex_delaunay_or_tetgen(m.points, m.triangles, name, volume,
                                                         &m.global_vertex,
                                                         /*quick_rejection=*/!forced);
       if (k.delaunay_fallback.empty()) {
@@ -62,9 +62,9 @@ std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_bu
     };
   if (grid && how != VolumeComplexMethod::Tetgen)
     return [grid, how, volume](const ComponentMesh& m, const std::string& name) {
-      if (how == VolumeComplexMethod::Grid || prefer_grid_volume(*grid, m))
-        return build_volume_grid(*grid, m, name);
-      return build_volume_tetgen(m.points, m.triangles, name, volume, &m.global_vertex);
+      if (how == VolumeComplexMethod::Grid || prefer_grid_complex(*grid, m))
+        return build_complex_grid(*grid, m, name);
+      return build_complex_tetgen(m.points, m.triangles, name, volume, &m.global_vertex);
     };
   return {};
 }

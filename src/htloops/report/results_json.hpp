@@ -7,13 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "htloops/apps/features.hpp"
-#include "htloops/apps/simplify.hpp"
-#include "htloops/apps/simplify_iso.hpp"
-#include "htloops/apps/voxel_pass.hpp"
+#include "htloops/algorithms/features.hpp"
+#include "htloops/algorithms/simplify.hpp"
+#include "htloops/algorithms/simplify_iso.hpp"
+#include "htloops/algorithms/voxel_pass.hpp"
 #include "htloops/dls/detect.hpp"
 #include "htloops/grid/label_repair.hpp"
-#include "htloops/loops/classify.hpp"
+#include "htloops/algorithms/classify.hpp"
 #include "htloops/mesh/surface.hpp"
 
 namespace htloops {

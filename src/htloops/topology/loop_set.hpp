@@ -29,7 +29,7 @@ struct Loop {
   double death = 0;             // filtration value of the killing triangle
 };
 
-// What the linking engine did on a component (linking/engine.hpp): its certificate and
+// What the linking engine did on a component (linking/linking_engine.hpp): its certificate and
 // the sizes of its work.
 struct LinkingSummary {
   bool used = false;            // the component went through the linking engine

@@ -7,7 +7,7 @@
 // exactly for boundaries. Per edge we keep the bit set of the d_l that cross it, so the
 // coordinates of z are the XOR over its edges (as sorted index lists: a cocycle crosses
 // few edges, so the lists are short even at a genus of thousands). Independence of classes
-// is Z2Echelon's (topology/z2_sparse.hpp). This stands in for the reduction of the
+// is Z2Echelon's (topology/z2.hpp). This stands in for the reduction of the
 // surface part of the filtration (see docs/design.md).
 #pragma once
 
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "htloops/mesh/component_mesh.hpp"
-#include "htloops/topology/z2_sparse.hpp"
+#include "htloops/topology/z2.hpp"
 
 namespace htloops {
 
