@@ -35,6 +35,7 @@
 #include "htloops/render/image.hpp"
 #include "htloops/render/picture.hpp"
 #include "htloops/render/render_image.hpp"
+#include "htloops/util/timer.hpp"
 #endif
 
 namespace py = pybind11;
@@ -42,13 +43,9 @@ using namespace htloops;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 using Vertices = py::array_t<double, py::array::c_style>;
 using Faces = py::array_t<std::int64_t, py::array::c_style>;
 
-constexpr int kMaxThreads = 256;  // as the CLI's --threads
 
 // ---------------------------------------------------------------------------------------
 // Errors
@@ -135,6 +132,35 @@ class Kwargs {
     out = static_cast<int>(x);
   }
 
+  // An integer or None (left out: the library chooses, or no limit).
+  void optional_integer(const std::string& name, std::optional<int>& out, long long lo, long long hi) {
+    auto v = take(name);
+    if (!v) return;
+    if (v->is_none()) {
+      out.reset();
+      return;
+    }
+    int x = 0;
+    kwargs_[py::str(name)] = *v;  // taken again by integer()
+    integer(name, x, lo, hi);
+    out = x;
+  }
+
+  // A number or None, as optional_integer.
+  void optional_number(const std::string& name, std::optional<double>& out, double lo, bool open,
+                       bool infinite = false) {
+    auto v = take(name);
+    if (!v) return;
+    if (v->is_none()) {
+      out.reset();
+      return;
+    }
+    double x = 0;
+    kwargs_[py::str(name)] = *v;
+    number(name, x, lo, open, infinite);
+    out = x;
+  }
+
   void size(const std::string& name, std::size_t& out) {
     auto v = take(name);
     if (!v) return;
@@ -209,27 +235,31 @@ LoopsOptions take_loops_options(Kwargs& kw, Callbacks& callbacks, LoopsOptions o
   if (auto e = kw.text("engine")) o.engine = parse_engine(*e);
   kw.integer("threads", o.threads, 1, kMaxThreads);
   kw.flag("shorten", o.shorten);
-  kw.integer("linking_roots", o.linking_roots, 0, std::numeric_limits<int>::max());
-  if (auto v = kw.text("volume_complex")) {
-    o.volume_complex = parse_volume_complex(*v);
-  }
-  kw.number("tetgen_timeout", o.tetgen_timeout, 0, false);
-  kw.flag("tetgen_perturb", o.tetgen_perturb);
-  kw.size("tetgen_delaunay_recovery_max_triangles", o.tetgen_delaunay_recovery_max_triangles);
+  kw.optional_integer("linking_roots", o.linking.roots, 1, std::numeric_limits<int>::max());
+  LoopsOptions::Hantun& h = o.hantun;
+  if (auto v = kw.text("volume_complex")) h.volume_complex = parse_volume_complex(*v);
+  kw.optional_number("tetgen_timeout", h.tetgen_timeout, 0, true, /*infinite=*/true);
+  kw.flag("tetgen_perturb", h.tetgen_perturb);
+  kw.size("tetgen_delaunay_recovery_max_triangles", h.tetgen_delaunay_recovery_max_triangles);
   if (auto v = kw.text("tetgen_delaunay_recovery")) {
-    if (*v == "always") o.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<std::size_t>::max();
-    else if (*v == "never") o.tetgen_delaunay_recovery_max_triangles = 0;
+    if (*v == "always") h.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<std::size_t>::max();
+    else if (*v == "never") h.tetgen_delaunay_recovery_max_triangles = 0;
     else if (*v != "auto")
       usage(kw.function() + "(): tetgen_delaunay_recovery must be auto, always or never, not " + *v);
   }
-  kw.flag("geodesic_order", o.geodesic_order);
-  kw.flag("first_surface_loop", o.first_surface_loop);
-  kw.number("geodesic_max_radius", o.geodesic_max_radius, 0, true);
-  kw.number("geodesic_budget", o.geodesic_budget, 0, false);
-  if (auto v = kw.text("dls_collapse")) o.dls_collapse = dls::parse_collapse_order(*v);
+  kw.flag("geodesic_order", h.geodesic_order);
+  kw.flag("first_surface_loop", h.first_surface_loop);
+  kw.number("geodesic_max_radius", h.geodesic_max_radius, 0, true);
+  kw.number("geodesic_budget", h.geodesic_budget, 0, false);
+  if (auto v = kw.text("dls_collapse")) o.dls.collapse = dls::parse_collapse_order(*v);
   kw.text("name", o.name);
   if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
   if (auto f = kw.take("warning")) o.warning = callbacks.wrap(*f, "warning");
+  try {
+    validate(o);
+  } catch (const Error& e) {
+    usage(kw.function() + "(): " + e.what());
+  }
   return o;
 }
 
@@ -322,7 +352,7 @@ py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, Callbacks
   {
     py::gil_scoped_release release;
     r = compute_loops(std::move(mesh), options, &d);
-    info.seconds["total"] = since(start);
+    info.seconds["total"] = seconds_since(start);
   }
   callbacks.raise_if_failed();
   return loops_result(r, d, std::move(info));
@@ -356,7 +386,7 @@ py::dict loops_file(const std::string& path, py::dict kwargs) {
     py::gil_scoped_release release;
     const auto t = Clock::now();
     mesh = read_mesh(path);
-    info.seconds["read"] = since(t);
+    info.seconds["read"] = seconds_since(t);
   }
   return loops_of_mesh(std::move(mesh), options, callbacks, info, start);
 }
@@ -417,7 +447,7 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
   {
     py::gil_scoped_release release;
     r = compute_loops_iso(volume, io, options, &d);
-    info.seconds["total"] = since(start);
+    info.seconds["total"] = seconds_since(start);
   }
   callbacks.raise_if_failed();
   py::dict out = loops_result(r, d, info);
@@ -560,7 +590,7 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   callbacks.raise_if_failed();
   // The CLI's `simplify --json` report; no output file, so no output path.
   py::dict report = python_json(simplify_json(d.surface, r, o.loops.name, "",
-                                              engine_name(o.loops.engine), since(start)));
+                                              engine_name(o.loops.engine), seconds_since(start)));
   if (!r.vertex_map.empty()) report["vertex_map"] = ids_array(r.vertex_map);
   return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), report);
 }
@@ -588,7 +618,7 @@ py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::
     r = simplify_topology_iso(volume, io, o, what);
   }
   callbacks.raise_if_failed();
-  py::dict report = python_json(simplify_iso_json(r, o.loops.name, "", "", engine_name(o.loops.engine), since(start)));
+  py::dict report = python_json(simplify_iso_json(r, o.loops.name, "", "", engine_name(o.loops.engine), seconds_since(start)));
   py::object label_map = py::none();
   if (r.label_map) {
     const auto& dims = r.label_map->volume.dims;

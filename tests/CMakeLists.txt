@@ -69,7 +69,7 @@ foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out surface)
 endforeach()
 
-# Iso-surfaces of volumes (issue 4): a small run of the benchmark's volume (slab with 9
+# Iso-surfaces of volumes: a small run of the benchmark's volume (slab with 9
 # holes and tiny balls, NRRD with a hand-written header) must give the known genera and
 # pass the referee; a real MRI from Debian's insighttoolkit5-examples, when installed.
 add_test(NAME iso.bench_small
@@ -84,9 +84,9 @@ set_tests_properties(iso.real_mri PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME dls.synthetic
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/dls-synthetic-out)
-# The DLS engine's loops on the shared meshes it answers (cheese: answered at sample level 3
-# in 735 s, too slow for a test, see design.md;
-# the two derived 1M-face meshes: too slow for a test).
+# The DLS engine's loops on the shared meshes it answers, except those too slow for a test:
+# cheese (answered at sample level 3, bench/RESULTS.md "DLS engine: cheese by sample level")
+# and the two derived 1M-face meshes.
 set(REFEREE_DLS_MESHES
   good/igltests__TinyTorus.obj good/cfwen__eight.off good/avax__Kitten.off
   good/trimesh__1002_tray_bottom.STL good/trimesh__fixed_top.ply good/igltut__fertility.off
@@ -135,7 +135,7 @@ add_test(NAME install.consumer
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)
 
-# The fuzzer (tools/fuzz.py, issue 17): 300 seeded mutants of every mesh format, the volume
+# The fuzzer (tools/fuzz.py): 300 seeded mutants of every mesh format, the volume
 # headers and the command line (about a minute on 2 cores); any crash, hang, exit 16,
 # destroyed file or error that is not one line fails it. bench/fuzz_long.sh runs more.
 add_test(NAME fuzz.short
@@ -168,7 +168,7 @@ if(HTLOOPS_PYTHON)
   set_tests_properties(python.venv_install PROPERTIES RUN_SERIAL TRUE)
 endif()
 
-# Repair on request (issue 18, tests/repair_check.sh): each mesh broken six ways (a deleted
+# Repair on request (tests/repair_check.sh): each mesh broken six ways (a deleted
 # face, a deleted ring of faces, a seam of split vertices in an OBJ, duplicate faces, a
 # pinched vertex joining two copies, dust triangles); refused with a hint without --repair;
 # with it, the genus and loops of the original and the referee's pass on the repaired surface.

@@ -122,7 +122,7 @@ TEST(Api, EveryEngineAsTheCommand) {
   LoopsOptions paper;
   paper.name = mesh;
   paper.engine = Engine::Hantun;
-  paper.geodesic_order = false;
+  paper.hantun.geodesic_order = false;
   expect_same_loops(cli_report(mesh, "--no-geodesic"), compute_loops(read_mesh(mesh), paper), "--no-geodesic");
 }
 

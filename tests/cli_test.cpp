@@ -362,7 +362,7 @@ TEST(Cli, SimplifyReportsWhatItRemoved) {
 
 }  // namespace
 
-// Output paths (issue 17): an output that exists and is not a regular file is refused
+// Output paths: an output that exists and is not a regular file is refused
 // (exit 15, one line naming it) and left as it was; so is an output that is an input or
 // another output of the same run; all before any work.
 namespace {
@@ -553,7 +553,7 @@ TEST(OutputPaths, ClassifyRefusesAFolderAndHugeVertexIdsAsLoops) {
 
 }  // namespace
 
-// Options (issue 17): finite numbers only, ranges in plain numbers, a capped thread count,
+// Options: finite numbers only, ranges in plain numbers, a capped thread count,
 // conflicting options and mismatched output extensions refused, --version, defaults in
 // --help, unknown options named.
 namespace {
@@ -596,7 +596,9 @@ TEST(Options, FloatingPointOptionsRefuseNanAndInfinities) {
 TEST(Options, RangesAreCheckedAndPrintedReadably) {
   const std::string mesh = data("good/igltests__TinyTorus.obj");
   const std::string out = (scratch() / "range.ply").string();
-  expect_usage_error("loops " + mesh + " --tetgen-timeout -1", "--tetgen-timeout: -1 is too small: must be at least 0");
+  expect_usage_error("loops " + mesh + " --tetgen-timeout -1", "--tetgen-timeout: -1 is too small: must be more than 0");
+  expect_usage_error("loops " + mesh + " --tetgen-timeout 0", "--tetgen-timeout: 0 is too small: must be more than 0");
+  expect_usage_error("loops " + mesh + " --linking-roots 0", "--linking-roots: 0 is too small: must be at least 1");
   expect_usage_error("loops " + mesh + " --geodesic-budget -0.5", "must be at least 0");
   expect_usage_error("loops " + mesh + " --geodesic-max-radius 0", "must be more than 0");
   expect_usage_error("simplify " + mesh + " -o " + out + " --max-length -2", "must be -1 (no limit) or at least 0");
@@ -665,7 +667,7 @@ TEST(Options, VersionComesFromCMakeAndIsInEveryReport) {
 
 TEST(Options, HelpShowsDefaults) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
-      {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:0..86400=auto",
+      {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:SECONDS OR none=auto",
                  "--geodesic-max-radius FLOAT:POSITIVE=0.25",
                  "--engine TEXT:{hantun,linking,dls}=linking"}},
       {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:-1 OR NONNEGATIVE=-1",
@@ -771,6 +773,9 @@ TEST(Options, TetgenTimeoutIsAppliedAndBounded) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("timed out after 0.001 s"), std::string::npos) << r.err;
   expect_usage_error("loops " + mesh + " --tetgen-timeout 1e6", "--tetgen-timeout: 1e6 is too large: must be at most 86400");
+  // "none": no limit at all (the library's infinity), so the same run succeeds.
+  const CliRun unlimited = run("loops -q " + mesh + " --volume-complex tetgen --no-perturb --tetgen-timeout none");
+  EXPECT_EQ(unlimited.code, 0) << unlimited.err;
 }
 
 }  // namespace
@@ -877,7 +882,7 @@ TEST(Cli, ReadmeExampleOutputIsTheProgramsOwn) {
 
 namespace {
 
-// Repair on request (issue 18): without --repair, what it could fix says so (one line, the
+// Repair on request: without --repair, what it could fix says so (one line, the
 // same exit code); what it cannot fix does not, with or without it.
 TEST(Cli, RepairableProblemsNameRepair) {
   for (const auto& [file, code] : {std::pair<const char*, int>{"cfwen__eight.hole.off", 8},
@@ -940,7 +945,7 @@ TEST(Cli, RepairCommandWritesACheckedMesh) {
 
 namespace {
 
-// Many components (issue 18): genus-0 components in one line, totals first, and filters.
+// Many components: genus-0 components in one line, totals first, and filters.
 TEST(Cli, SummaryCollapsesGenusZeroComponentsAndFilters) {
   CliRun r = run("loops -q " + data("tricky/vhacd__octopus.off"));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -973,7 +978,7 @@ TEST(Cli, SummaryCollapsesGenusZeroComponentsAndFilters) {
 
 namespace {
 
-// simplify's limits and --prefer (issue 18): a run cut short writes the surface of its last
+// simplify's limits and --prefer: a run cut short writes the surface of its last
 // completed round and says partial; --prefer fill closes the casting's bolt holes.
 TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
   const fs::path d = scratch();
@@ -1023,7 +1028,7 @@ TEST(Cli, SimplifyLimitsWriteAPartialResultAndPreferChoosesTheSide) {
 
 namespace {
 
-// Volumes everywhere (issue 18): every subcommand that reads a mesh takes a volume with --iso
+// Volumes everywhere: every subcommand that reads a mesh takes a volume with --iso
 // (the option group of `loops`). A solid torus as headerless raw voxels, genus 1.
 TEST(Cli, EverySubcommandReadsVolumes) {
   const fs::path d = scratch();

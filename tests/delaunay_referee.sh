@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Delaunay path (issue 4, item 4) on generated Delaunay surfaces of known genus
+# The Delaunay path on generated Delaunay surfaces of known genus
 # (tools/gen_delaunay_surface.cpp): --volume-complex delaunay must detect them, give the same
 # genus and loop counts per component as --volume-complex tetgen, and both reports must
 # pass ../shared/tools/verify_loops.py. A shared mesh that is not a Delaunay subcomplex,

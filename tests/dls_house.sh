@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bing's house with two rooms, thickened (issue 5, item 6; tools/knotty_solid.hpp, made by
+# Bing's house with two rooms, thickened (tools/knotty_solid.hpp, made by
 # tools/gen_knotty_solid.cpp): a contractible 2-complex with no free edge, so the inside
 # Voronoi complex, which follows the medial axis, cannot collapse to a graph.
 #   house-handle (genus 1, the house with a solid handle outside): the DLS engine must

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Figure 4 of the DLS paper (issue 5, item 6), made by tools/gen_knotty_solid.cpp: a box
+# Figure 4 of the DLS paper, made by tools/gen_knotty_solid.cpp: a box
 # with a knotted tunnel (genus 1: the inside is a knot complement) and the knotty cup
 # (genus 2: a knotted tunnel and a knotted handle). The DLS engine must refuse both, in
 # `loops` and in `classify`, with exit 17 and one line naming the reason; the HanTun

@@ -139,7 +139,7 @@ TEST_F(SmallTorus, ShorteningKeepsTheClassAndNeverLengthens) {
   LoopShortener shortener(mesh, g, h, fp);
   const std::vector<Index> shorter = shortener.shorten(walk);
   for (Index e : edges(shorter)) EXPECT_GE(e, 0);
-  EXPECT_EQ(h.coordinates(edges(shorter)), h.coordinates(edges(walk)));
+  EXPECT_EQ(h.sparse_coordinates(edges(shorter)), h.sparse_coordinates(edges(walk)));
   EXPECT_LT(walk_length(mesh, shorter), walk_length(mesh, walk) - 1e-9);
   // The meridian polygon itself is the shortest in its class here: no longer than that.
   std::vector<Index> meridian;

@@ -1,4 +1,4 @@
-// Volumes and iso-surfaces (issue 4): ITK readers and writers, marching tetrahedra on
+// Volumes and iso-surfaces: ITK readers and writers, marching tetrahedra on
 // synthetic implicit volumes of known genus, the CLI on volumes judged by the referee,
 // and bad volume files.
 #include <gtest/gtest.h>

@@ -161,16 +161,16 @@ class TorusTest : public ::testing::Test {
     for (int i = 0; i < nu; ++i) w.push_back(i * nv + j);
     return w;
   }
-  Bits coords(const std::vector<Index>& walk) const {
-    return homology.coordinates(checked_walk_edges(mesh, walk));
+  Z2Vec coords(const std::vector<Index>& walk) const {
+    return homology.sparse_coordinates(checked_walk_edges(mesh, walk));
   }
 };
 
 TEST_F(TorusTest, HomologyCoordinates) {
   EXPECT_EQ(homology.rank(), 2);
-  const Bits zero(homology.words(), 0);
+  const Z2Vec zero;
   // A triangle's boundary is null-homologous; meridians are not, and are all homologous.
-  EXPECT_EQ(homology.coordinates({mesh.triangle_edges[5][0], mesh.triangle_edges[5][1],
+  EXPECT_EQ(homology.sparse_coordinates({mesh.triangle_edges[5][0], mesh.triangle_edges[5][1],
                                   mesh.triangle_edges[5][2]}),
             zero);
   EXPECT_NE(coords(meridian(0)), zero);
@@ -237,7 +237,7 @@ TEST_F(TorusTest, HandleIsMeridianAndTunnelIsLongitude) {
   ASSERT_EQ(loops.size(), 2u);
   for (const Loop& l : loops) {
     // Global and local ids agree on a single component.
-    const Bits c = coords(l.vertices);
+    const Z2Vec c = coords(l.vertices);
     if (l.kind == LoopKind::Handle)
       EXPECT_EQ(c, coords(meridian(0)));
     else
@@ -263,7 +263,7 @@ TEST_F(TorusTest, WalkJoinsPiecesAndDropsBoundaries) {
   add(checked_walk_edges(mesh, meridian(9)));
   EXPECT_GE(cycle_pieces(mesh, cycle).size(), 1u);
   const std::vector<Index> walk = cycle_to_walk(mesh, homology, cycle);
-  const Bits target = homology.coordinates(cycle);
+  const Z2Vec target = homology.sparse_coordinates(cycle);
   EXPECT_EQ(coords(walk), target);
   // A lone meridian is one piece, and its walk is the meridian itself.
   const std::vector<Index> m0 = cycle_to_walk(mesh, homology, checked_walk_edges(mesh, meridian(0)));

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Repair on request (issue 18), judged by the referee: MESH (closed, OFF) is broken in each way
+# Repair on request, judged by the referee: MESH (closed, OFF) is broken in each way
 # of tests/make_broken_mesh.py. Without --repair, htloops refuses it with one line that names
 # --repair; with --repair, the repaired surface (--write-surface) passes the referee with the
 # loops htloops reports, every component has the genus of the original's (the pinched case:

@@ -1,4 +1,4 @@
-// Volume headers that lie (issue 17): a claimed size is checked against a limit and against
+// Volume headers that lie: a claimed size is checked against a limit and against
 // the data in the file before anything is allocated (exit 4, peak memory small), NaN or
 // infinite geometry is exit 6. Each header is written by the test: a few hundred bytes.
 #include <gtest/gtest.h>

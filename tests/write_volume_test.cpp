@@ -1,4 +1,4 @@
-// `simplify VOLUME --iso T --write-volume OUT` (issue 18, item 4): 0/1 label maps of a solid
+// `simplify VOLUME --iso T --write-volume OUT`: 0/1 label maps of a solid
 // torus and of a double torus beside a ball, simplified; the written volume is read back by
 // `htloops loops` and read_volume, and must have the simplified genus, the input's grid and
 // header, and few changed voxels. Also grid/label_repair's refusals.

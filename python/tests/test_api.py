@@ -1,6 +1,7 @@
 """The Python module against the CLI, meshio, the shared bad files, and itself."""
 
 import json
+import math
 import struct
 import subprocess
 from pathlib import Path
@@ -142,6 +143,13 @@ def test_options_are_checked():
     with pytest.raises(htloops.Error) as e:
         htloops.loops(V, F, engine="fast")
     assert e.value.kind == "usage"
+    # Left out or None: the library chooses; a given value means itself (no 0 or -1 for "none").
+    assert htloops.loops(V, F, engine="hantun", tetgen_timeout=None, linking_roots=None)["genus"] == 0
+    assert htloops.loops(V, F, engine="hantun", tetgen_timeout=math.inf)["genus"] == 0
+    for bad in ({"tetgen_timeout": 0}, {"tetgen_timeout": -1}, {"linking_roots": 0}):
+        with pytest.raises(htloops.Error) as e:
+            htloops.loops(V, F, **bad)
+        assert e.value.kind == "usage", bad
     with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
         htloops.simplify(V, F, bogus=1)
     with pytest.raises(htloops.Error, match="genus0"):

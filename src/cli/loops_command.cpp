@@ -19,11 +19,9 @@
 #include "htloops/render/image.hpp"
 #include "htloops/render/render_image.hpp"
 #include "htloops/report/report.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 double peak_rss_mb() {
   rusage self{}, children{};
@@ -37,25 +35,25 @@ struct LoopsArgs {
   bool quiet = false;
   // Defaults are the library's (LoopsOptions).
   int threads = htloops::LoopsOptions{}.threads;
-  double tetgen_timeout = htloops::LoopsOptions{}.tetgen_timeout;
+  std::optional<double> tetgen_timeout;  // "none" is infinity
   bool no_perturb = false;
   std::string delaunay_recovery = "auto";
   bool no_geodesic = false;
   bool no_first_surface_loop = false;
   bool no_shorten = false;
-  double max_radius = htloops::LoopsOptions{}.geodesic_max_radius;
-  double budget = htloops::LoopsOptions{}.geodesic_budget;
-  // Volume inputs (issue 4): the iso-surface is the mesh.
+  double max_radius = htloops::LoopsOptions{}.hantun.geodesic_max_radius;
+  double budget = htloops::LoopsOptions{}.hantun.geodesic_budget;
+  // Volume inputs: the iso-surface is the mesh.
   std::string write_surface;
   cli_options::VolumeArgs volume;
   std::string volume_complex = "auto";
   bool delaunay = false;  // = --volume-complex delaunay
   std::string engine = htloops::engine_name(htloops::LoopsOptions{}.engine);
-  int linking_roots = htloops::LoopsOptions{}.linking_roots;
+  std::optional<int> linking_roots;
   // Options only HanTun has: given without --engine, they select it.
   std::vector<const CLI::Option*> hantun_only;
   const CLI::Option* engine_option = nullptr;
-  std::string dls_collapse = htloops::dls::collapse_order_name(htloops::LoopsOptions{}.dls_collapse);
+  std::string dls_collapse = htloops::dls::collapse_order_name(htloops::LoopsOptions{}.dls.collapse);
   cli_options::RepairArgs repair;
   int min_genus = 0;
 };
@@ -69,18 +67,19 @@ htloops::LoopsOptions loops_options(const LoopsArgs& a,
   o.name = a.mesh;
   o.threads = a.threads;
   o.shorten = !a.no_shorten;
-  o.linking_roots = a.linking_roots;
-  o.tetgen_timeout = a.tetgen_timeout;
-  o.tetgen_perturb = !a.no_perturb;
+  o.linking.roots = a.linking_roots;
+  LoopsOptions::Hantun& h = o.hantun;
+  h.tetgen_timeout = a.tetgen_timeout;
+  h.tetgen_perturb = !a.no_perturb;
   if (a.delaunay_recovery == "always")
-    o.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<size_t>::max();
+    h.tetgen_delaunay_recovery_max_triangles = std::numeric_limits<size_t>::max();
   else if (a.delaunay_recovery == "never")
-    o.tetgen_delaunay_recovery_max_triangles = 0;
-  o.geodesic_order = !a.no_geodesic;
-  o.first_surface_loop = !a.no_first_surface_loop;
-  o.geodesic_max_radius = a.max_radius;
-  o.geodesic_budget = a.budget;
-  o.dls_collapse = dls::parse_collapse_order(a.dls_collapse);
+    h.tetgen_delaunay_recovery_max_triangles = 0;
+  h.geodesic_order = !a.no_geodesic;
+  h.first_surface_loop = !a.no_first_surface_loop;
+  h.geodesic_max_radius = a.max_radius;
+  h.geodesic_budget = a.budget;
+  o.dls.collapse = dls::parse_collapse_order(a.dls_collapse);
   std::string how = a.volume_complex;
   if (a.delaunay) {
     if (how != "auto" && how != "delaunay")
@@ -89,7 +88,7 @@ htloops::LoopsOptions loops_options(const LoopsArgs& a,
   }
   if (how == "grid" && !is_volume_path(a.mesh))
     throw Error(ErrorKind::Usage, a.mesh + ": --volume-complex grid needs a volume input");
-  o.volume_complex = parse_volume_complex(how);
+  h.volume_complex = parse_volume_complex(how);
   std::string engine = a.engine;
   if (a.engine_option && a.engine_option->count() == 0)
     for (const CLI::Option* opt : a.hantun_only)
@@ -101,6 +100,7 @@ htloops::LoopsOptions loops_options(const LoopsArgs& a,
   o.engine = parse_engine(engine);
   o.progress = progress;
   o.warning = [](const std::string& w) { cli_messages::warning(w); };
+  validate(o);
   return o;
 }
 
@@ -148,7 +148,7 @@ int run_loops(const LoopsArgs& a) {
   auto t = Clock::now();
   if (volume_input) {
     const ScalarVolume volume = read_volume_input(a.mesh, a.volume);
-    info.seconds["read_volume"] = since(t);
+    info.seconds["read_volume"] = seconds_since(t);
     IsoOptions iso;
     iso.iso = *a.volume.iso;
     iso.inside_above = a.volume.inside == "above";
@@ -163,16 +163,16 @@ int run_loops(const LoopsArgs& a) {
                   {"inside_points", d.iso.inside_points},
                   {"vertices_on_volume_boundary", d.iso.boundary_vertices},
                   {"surface", a.write_surface},
-                  {"volume_complex", volume_complex_name(options.volume_complex)}};
+                  {"volume_complex", volume_complex_name(options.hantun.volume_complex)}};
   } else {
     TriangleMesh mesh = read_mesh(a.mesh);
-    info.seconds["read"] = since(t);
+    info.seconds["read"] = seconds_since(t);
     progress("read " + std::to_string(mesh.vertices.size()) + " vertices, " +
              std::to_string(mesh.triangles.size()) + " triangles");
     // Repaired on request, validated with a hint at --repair, then the facade's loops.
     t = Clock::now();
     loaded = repair_and_validate(std::move(mesh), a.mesh, a.repair);
-    const double validate_seconds = since(t);
+    const double validate_seconds = seconds_since(t);
     for (const std::string& w : loaded.surface.warnings) options.warning(w);
     compute_loops(std::move(loaded.surface), options, &d);
     d.seconds["validate"] = validate_seconds;
@@ -182,7 +182,7 @@ int run_loops(const LoopsArgs& a) {
   const Surface& surface = d.surface;
   const LoopSet& loops = d.detail;
 
-  info.seconds["total"] = since(start);
+  info.seconds["total"] = seconds_since(start);
   info.peak_rss_mb = peak_rss_mb();
   info.huge_pages = huge_pages_in_use();
   if (!a.write_surface.empty())
@@ -261,8 +261,8 @@ Command add_loops_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"hantun", "linking", "dls"}));
   loops->add_option("--linking-roots", la.linking_roots,
-                    "linking: roots of candidate loops per component (0: automatic)")
-      ->check(CLI::NonNegativeNumber);
+                    "linking: roots of candidate loops per component (default: automatic)")
+      ->check(cli_options::finite_number(1, std::numeric_limits<int>::max(), false, "POSITIVE"));
   loops->add_option("--dls-collapse", la.dls_collapse,
                     "dls: collapse order of the Voronoi facets: geodesic (default, the medial "
                     "geodesic function, A* with landmark bounds), geodesic-euclidean-astar, "
@@ -271,11 +271,10 @@ Command add_loops_command(CLI::App& app) {
       ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
                              "euclidean"}));
   loops->add_option("--tetgen-timeout", la.tetgen_timeout,
-                    "seconds per TetGen run before it is abandoned (0 = none; default: 10 s + "
-                    "1 ms per surface triangle of the component)")
+                    "seconds per TetGen run before it is abandoned, or none (no limit; "
+                    "default: 10 s + 1 ms per surface triangle of the component)")
       ->default_str("auto")
-      ->check(cli_options::finite_number(0, cli_options::kMaxTetgenTimeout, false,
-                                         "0.." + cli_options::readable(cli_options::kMaxTetgenTimeout)));
+      ->transform(cli_options::seconds_or_none(htloops::kMaxTetgenTimeout));
   loops->add_flag("--no-perturb", la.no_perturb,
                   "never retry TetGen on a slightly perturbed copy");
   loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,

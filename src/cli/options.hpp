@@ -17,14 +17,11 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/io/write_mesh.hpp"
 #include "htloops/mesh/repair.hpp"
+#include "htloops/pipeline/loops_options.hpp"
 
 namespace cli_options {
 
-// The longest --tetgen-timeout: a day (a TetGen run of a million faces takes about 20 s).
-constexpr double kMaxTetgenTimeout = 86400;
-
-// The most threads any subcommand starts (each is a TetGen child or a worker thread).
-constexpr int kMaxThreads = 256;
+using htloops::kMaxThreads;
 
 inline std::string readable(double x) {
   char buffer[32];
@@ -69,6 +66,21 @@ inline CLI::Validator no_limit_or_non_negative() {
       },
       "-1 OR NONNEGATIVE");
 }
+// A time limit in seconds, more than 0 and at most `most`, or the word none (no limit, which
+// the library's options write as infinity).
+inline CLI::Validator seconds_or_none(double most) {
+  const CLI::Validator number = finite_number(0, most, true, "");
+  return CLI::Validator(
+      [number](std::string& text) -> std::string {
+        if (text == "none") {
+          text = "inf";
+          return "";
+        }
+        std::string copy = text;
+        return number(copy);
+      },
+      "SECONDS OR none");
+}
 // --threads: 1 to kMaxThreads.
 inline CLI::Validator thread_count() {
   return finite_number(1, kMaxThreads, false, "1.." + std::to_string(kMaxThreads));
@@ -109,7 +121,7 @@ inline CLI::Option* add_engine_option(CLI::App* sub, std::string& engine, const 
       ->check(CLI::IsMember({"hantun", "linking"}));
 }
 
-// --repair and its settings (issue 18), for every subcommand that reads a mesh; `htloops
+// --repair and its settings, for every subcommand that reads a mesh; `htloops
 // repair` always repairs (`always`: no --repair flag).
 struct RepairArgs {
   bool repair = false;
@@ -149,7 +161,7 @@ inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false
       ->check(finite_number(0, 2e9, false, "0..2e9"));
 }
 
-// A scalar volume as input (issue 4; every subcommand that reads a mesh, issue 18): the
+// A scalar volume as input (every subcommand that reads a mesh): the
 // iso-surface is the mesh. Read by read_volume_input() (cli/input.hpp).
 struct VolumeArgs {
   std::optional<double> iso;

@@ -1,4 +1,4 @@
-// `htloops repair MESH -o OUT`: repair a mesh (issue 18) and write it, checked as every
+// `htloops repair MESH -o OUT`: repair a mesh and write it, checked as every
 // subcommand checks its input.
 #include <iostream>
 #include <memory>

@@ -11,6 +11,7 @@
 #include "cli/command.hpp"
 #include "cli/input.hpp"
 #include "cli/messages.hpp"
+#include "htloops/util/timer.hpp"
 #include "cli/options.hpp"
 #include "htloops/algorithms/simplify.hpp"
 #include "htloops/algorithms/simplify_iso.hpp"
@@ -43,7 +44,7 @@ struct SimplifyArgs {
 int run_simplify(const SimplifyArgs& a) {
   cli_messages::set_quiet(a.quiet);
   using namespace htloops;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const std::string ext = extension_of(a.output);
   if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
     throw Error(ErrorKind::Output, a.output + ": unknown mesh format (use .ply .off .obj .stl)");
@@ -158,7 +159,7 @@ int run_simplify(const SimplifyArgs& a) {
             << " in component " << r.component << ": " << r.reason << '\n';
 
   if (!a.json.empty()) {
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double total = seconds_since(start);
     nlohmann::json report = simplify_iso_json(run, a.mesh, a.output, a.write_volume, a.engine, total);
     if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
     report["prefer"] = a.prefer;

@@ -1,59 +1,15 @@
 #include "htloops/algorithms/classify.hpp"
 
-#include <bit>
 #include <map>
 #include <memory>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/topology/surface_homology.hpp"
+#include "htloops/topology/z2.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 
 namespace htloops {
 namespace {
-
-// Solves sum_{i in S} basis[i] = v over Z/2; returns S (sorted) or throws if v is not in
-// the span (cannot happen for a basis of H1).
-std::vector<int> solve(const std::vector<Bits>& basis, Bits v) {
-  const int n = static_cast<int>(basis.size());
-  const int words = v.empty() ? 0 : static_cast<int>(v.size());
-  // Rows: basis vectors, each tagged with the set of original vectors it sums.
-  std::vector<Bits> rows = basis;
-  std::vector<std::vector<std::uint64_t>> tags(n, std::vector<std::uint64_t>((n + 63) / 64, 0));
-  for (int i = 0; i < n; ++i) tags[i][i / 64] |= std::uint64_t{1} << (i % 64);
-  auto lead = [&](const Bits& b) {
-    for (int w = words; w-- > 0;)
-      if (b[w]) return 64 * w + 63 - std::countl_zero(b[w]);
-    return -1;
-  };
-  std::vector<int> pivot_row;  // rows in echelon form
-  std::map<int, int> row_of_lead;
-  for (int i = 0; i < n; ++i) {
-    for (;;) {
-      const int l = lead(rows[i]);
-      if (l < 0) throw Error(ErrorKind::Internal, "classify: reference loops are dependent");
-      auto it = row_of_lead.find(l);
-      if (it == row_of_lead.end()) {
-        row_of_lead[l] = i;
-        break;
-      }
-      for (int w = 0; w < words; ++w) rows[i][w] ^= rows[it->second][w];
-      for (size_t w = 0; w < tags[i].size(); ++w) tags[i][w] ^= tags[it->second][w];
-    }
-  }
-  std::vector<std::uint64_t> used((n + 63) / 64, 0);
-  for (;;) {
-    const int l = lead(v);
-    if (l < 0) break;
-    auto it = row_of_lead.find(l);
-    if (it == row_of_lead.end()) throw Error(ErrorKind::Internal, "classify: class outside H1");
-    for (int w = 0; w < words; ++w) v[w] ^= rows[it->second][w];
-    for (size_t w = 0; w < used.size(); ++w) used[w] ^= tags[it->second][w];
-  }
-  std::vector<int> set;
-  for (int i = 0; i < n; ++i)
-    if (used[i / 64] >> (i % 64) & 1) set.push_back(i);
-  return set;
-}
 
 std::vector<Index> local_edges(const ComponentMesh& m, const std::vector<Index>& local_walk,
                                size_t loop_index) {
@@ -86,7 +42,9 @@ std::vector<LoopClass> classify_loops(const Surface& s, const LoopSet& reference
     ComponentMesh mesh;
     SurfaceHomology homology;
     std::vector<Index> local;  // global -> local vertex id
-    std::vector<Bits> basis;   // handles then tunnels
+    // The reference loops' classes, handles then tunnels, each row carrying e_i (the set of
+    // reference loops it sums), so that reducing a class gives its parts.
+    Z2Echelon basis{0, 1};
     int handles = 0;
   };
   std::map<Index, std::unique_ptr<Context>> contexts;
@@ -95,7 +53,7 @@ std::vector<LoopClass> classify_loops(const Surface& s, const LoopSet& reference
     if (!slot) {
       ComponentMesh mesh = extract_component(s, c);
       SurfaceHomology homology(mesh);
-      slot.reset(new Context{std::move(mesh), std::move(homology), {}, {}, 0});
+      slot.reset(new Context{std::move(mesh), std::move(homology), {}, Z2Echelon(0, 1), 0});
       slot->local.assign(nv, -1);
       for (size_t i = 0; i < slot->mesh.global_vertex.size(); ++i)
         slot->local[slot->mesh.global_vertex[i]] = static_cast<Index>(i);
@@ -106,7 +64,10 @@ std::vector<LoopClass> classify_loops(const Surface& s, const LoopSet& reference
               if (l.kind == kind) {
                 std::vector<Index> walk;
                 for (Index v : l.vertices) walk.push_back(slot->local[v]);
-                slot->basis.push_back(slot->homology.coordinates(local_edges(slot->mesh, walk, 0)));
+                const std::int32_t i = slot->basis.size();
+                if (!slot->basis.add(slot->homology.sparse_coordinates(local_edges(slot->mesh, walk, 0)),
+                                     {Z2Vec{i}}))
+                  throw Error(ErrorKind::Internal, "classify: reference loops are dependent");
                 if (kind == LoopKind::Handle) ++slot->handles;
               }
     }
@@ -132,8 +93,10 @@ std::vector<LoopClass> classify_loops(const Surface& s, const LoopSet& reference
     Context& ctx = context(lc.component);
     std::vector<Index> local;
     for (Index v : walk) local.push_back(ctx.local[v]);
-    const Bits c = ctx.homology.coordinates(local_edges(ctx.mesh, local, i));
-    const std::vector<int> parts = ctx.basis.empty() ? std::vector<int>{} : solve(ctx.basis, c);
+    Z2Vec c = ctx.homology.sparse_coordinates(local_edges(ctx.mesh, local, i));
+    std::vector<Z2Vec> images;
+    if (!ctx.basis.reduce(c, &images)) throw Error(ErrorKind::Internal, "classify: class outside H1");
+    const Z2Vec& parts = images[0];  // sum of these reference loops = the loop's class
     for (int p : parts) (p < ctx.handles ? lc.handle_part : lc.tunnel_part).push_back(p < ctx.handles ? p : p - ctx.handles);
     lc.trivial = parts.empty();
     lc.kind = lc.trivial                ? LoopClassKind::Neither

@@ -18,6 +18,7 @@
 #include "htloops/topology/loop_set.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/loops_options.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 
@@ -59,7 +60,7 @@ struct SimplifyOptions {
   double time_limit = 0;
   // When time_limit counts from (unset: when simplify starts); a volume's simplify sets it
   // to the voxel pass's start, so that the limit is the whole run's.
-  std::optional<std::chrono::steady_clock::time_point> started;
+  std::optional<Clock::time_point> started;
   SimplifyPrefer prefer = SimplifyPrefer::Cheaper;
   // How the loops are found in each round (pipeline/run_engine.hpp): by default the linking
   // engine, as for `htloops loops` (no volume complex, so no TetGen run per round); only the

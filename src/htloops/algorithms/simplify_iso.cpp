@@ -29,7 +29,7 @@ IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso
   IsoSimplifyResult out;
   options = with_absolute_lengths(surface, options);  // on the input's iso-surface
   const ScalarVolume* grid = &volume;  // the volume surgery's surface is the iso-surface of
-  if (!options.started) options.started = std::chrono::steady_clock::now();
+  if (!options.started) options.started = Clock::now();
   if (what.voxel_pass && options.method == SimplifyMethod::Surgery) {
     out.pass = voxel_pass(volume, iso, options, name);
     surface = std::move(out.pass->surface);

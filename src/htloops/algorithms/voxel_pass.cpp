@@ -13,6 +13,7 @@
 #include "htloops/mesh/surface.hpp"
 #include "htloops/pipeline/run_engine.hpp"
 #include "htloops/util/keep_passing.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
@@ -22,10 +23,6 @@ constexpr int kGrowLayers = 2;
 // How many flips a round rolls back, each found by a bisection of the round's flips, before
 // it leaves the rest to the next round.
 constexpr int kMaxRollbacks = 8;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // One loop's flips: its grid points and their values before.
 struct Flip {
@@ -154,7 +151,7 @@ class LoopReuse {
 
 VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
                            const SimplifyOptions& options, const std::string& name) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const auto limit_start = options.started.value_or(start);  // what time_limit counts from
   VoxelPassResult out;
   out.volume = volume;
@@ -181,7 +178,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
   for (int round = 1; round <= options.max_rounds; ++round) {
     if (over_time()) break;
     if (options.count >= 0 && removed >= options.count) break;
-    const auto round_start = std::chrono::steady_clock::now();
+    const auto round_start = Clock::now();
     std::vector<std::int64_t> edges;
     current.emplace();
     Surface& surface = *current;

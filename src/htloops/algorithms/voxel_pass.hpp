@@ -1,4 +1,4 @@
-// Topology simplification of an iso-surface in its volume (issue 18): small handles and
+// Topology simplification of an iso-surface in its volume: small handles and
 // tunnels removed by flipping grid points, before surgery deals with what is left.
 //
 // Why: the iso-surface of any labelling of the grid is a closed, embedded manifold

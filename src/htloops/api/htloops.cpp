@@ -9,12 +9,10 @@
 
 #include "htloops/complex/grid_complex.hpp"
 #include "htloops/pipeline/run_engine.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 LoopsResult results_of(const LoopSet& loops) {
   LoopsResult r;
@@ -28,7 +26,7 @@ Surface validated(TriangleMesh mesh, const std::string& name, Diagnostics& d,
                   const std::function<void(const std::string&)>& warning) {
   const auto t = Clock::now();
   Surface surface = validate_surface(std::move(mesh), name);
-  d.seconds["validate"] = since(t);
+  d.seconds["validate"] = seconds_since(t);
   for (const std::string& w : surface.warnings) {
     d.warnings.push_back(w);
     if (warning) warning(w);
@@ -40,7 +38,7 @@ Surface validated(TriangleMesh mesh, const std::string& name, Diagnostics& d,
 void find_loops(const LoopsOptions& options, const IsoGrid* grid, Diagnostics& d) {
   const auto t = Clock::now();
   d.detail = run_engine(d.surface, options, grid, &d.warnings);
-  d.seconds["loops"] = since(t);
+  d.seconds["loops"] = seconds_since(t);
   d.engine = engine_name(options.engine);
   for (const ComponentLoops& c : d.detail.components) {
     std::string w;
@@ -100,6 +98,7 @@ TriangleMesh make_mesh(std::span<const double> vertices, std::span<const std::in
 }
 
 LoopsResult compute_loops(TriangleMesh mesh, const LoopsOptions& options, Diagnostics* diagnostics) {
+  validate(options);
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
   d.surface = validated(std::move(mesh), options.name, d, options.warning);
@@ -108,6 +107,7 @@ LoopsResult compute_loops(TriangleMesh mesh, const LoopsOptions& options, Diagno
 }
 
 LoopsResult compute_loops(Surface surface, const LoopsOptions& options, Diagnostics* diagnostics) {
+  validate(options);
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
   d.surface = std::move(surface);
@@ -128,7 +128,7 @@ Surface validated_iso_surface(const ScalarVolume& volume, const IsoOptions& iso,
                               std::vector<std::int64_t>* vertex_edges) {
   const auto t = Clock::now();
   TriangleMesh mesh = extract_iso_surface(volume, iso, &d.iso, vertex_edges);
-  d.seconds["iso_surface"] = since(t);
+  d.seconds["iso_surface"] = seconds_since(t);
   if (mesh.triangles.empty())
     throw Error(ErrorKind::Empty, name + ": no iso-surface at " + std::to_string(iso.iso) +
                                       " (every voxel is on the same side)");
@@ -138,6 +138,7 @@ Surface validated_iso_surface(const ScalarVolume& volume, const IsoOptions& iso,
 
 LoopsResult compute_loops_iso(const ScalarVolume& volume, const IsoOptions& iso,
                               const LoopsOptions& options, Diagnostics* diagnostics) {
+  validate(options);
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
   IsoGrid grid;
@@ -160,7 +161,7 @@ std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::
                                                  "`classify --engine dls`");
   const auto t = Clock::now();
   d.detail = reference_loops(d.surface, options.name, options.engine, options.threads, options.progress);
-  d.seconds["loops"] = since(t);
+  d.seconds["loops"] = seconds_since(t);
   d.engine = engine_name(options.engine);
   return classify_loops(d.surface, d.detail, loops);
 }
@@ -184,7 +185,7 @@ SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& optio
   d.surface = validated(std::move(mesh), options.loops.name, d, options.loops.warning);
   const auto t = Clock::now();
   SimplifyResult r = simplify_topology(d.surface, options.loops.name, options);
-  d.seconds["simplify"] = since(t);
+  d.seconds["simplify"] = seconds_since(t);
   d.engine = engine_name(options.loops.engine);
   for (const std::string& n : r.notes) d.warnings.push_back(n);
   return r;
@@ -198,7 +199,7 @@ IsoSimplifyResult simplify_topology_iso(const ScalarVolume& volume, const IsoOpt
   Surface surface = validated_iso_surface(volume, iso, options.loops.name, options.loops.warning, d, nullptr);
   const auto t = Clock::now();
   IsoSimplifyResult r = simplify_iso(volume, iso, std::move(surface), options, what, options.loops.name);
-  d.seconds["simplify"] = since(t);
+  d.seconds["simplify"] = seconds_since(t);
   d.engine = engine_name(options.loops.engine);
   for (const std::string& n : r.surgery.notes) d.warnings.push_back(n);
   return r;

@@ -20,6 +20,7 @@
 #include "htloops/core/errors.hpp"
 #include "htloops/core/vec.hpp"
 #include "htloops/complex/surface_lookup.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
@@ -192,12 +193,12 @@ VolumeComplex build_complex_delaunay_or_tetgen(const std::vector<Point>& points,
                                               const std::vector<Index>* vertex_ids,
                                               bool quick_rejection) {
   std::string why;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   std::optional<VolumeComplex> k;
   if (!quick_rejection || may_be_delaunay_surface(points, triangles, why, 4096, vertex_ids))
     k = build_complex_delaunay(points, triangles, name, options, why, vertex_ids);
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      seconds_since(start);
   if (!k) {
     k = build_complex_tetgen(points, triangles, name, options, vertex_ids);
     k->delaunay_fallback = why;

@@ -1,4 +1,4 @@
-// The volume complex K of a Delaunay surface (issue 4, item 4): when every triangle of the
+// The volume complex K of a Delaunay surface: when every triangle of the
 // surface is a face of the 3D Delaunay triangulation of its vertices and the 8 corners of
 // the padded box, that triangulation is K. No constrained tetrahedralization (TetGen), no
 // Steiner points. The test costs one Delaunay triangulation; when it fails, the caller

@@ -1,5 +1,5 @@
-// The volume complex K of an iso-surface component straight from the grid (issue 4, item
-// 3; the paper's section 1): the Kuhn tets of the padded grid around the component, those
+// The volume complex K of an iso-surface component straight from the grid (the
+// paper's section 1): the Kuhn tets of the padded grid around the component, those
 // cut by the surface split into a tet and a prism or two prisms along it, and the prisms
 // into tets. No TetGen: every surface triangle is a face of K by construction.
 #pragma once
@@ -35,9 +35,8 @@ VolumeComplex build_complex_grid(const IsoGrid& grid, const ComponentMesh& mesh,
 
 // The rule of `--volume-complex auto`: the grid when its box has at most as many grid
 // points as the component has triangles (or at most 100k points), else TetGen, whose
-// complex adapts to the surface. Measured (docs/design.md): the grid wins at 0.57-0.61
-// points per triangle (test slabs, a real MRI), TetGen at 1.25 (the 256^3 benchmark slab,
-// where the grid's K has 3.4x as many tets).
+// complex adapts to the surface: in bench/RESULTS.md ("Iso-surfaces: grid against TetGen")
+// the grid is faster at about half a grid point per triangle and TetGen at more than one.
 bool prefer_grid_complex(const IsoGrid& grid, const ComponentMesh& mesh);
 
 }  // namespace htloops

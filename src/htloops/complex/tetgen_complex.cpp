@@ -24,6 +24,7 @@
 #include "htloops/core/box.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/complex/volume_complex.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
@@ -196,9 +197,9 @@ void tetrahedralize_plc(char* switches, tetgenio* in, tetgenio* out, bool delaun
       for (int k = 0; k < corners; ++k) f.polygonlist[0].vertexlist[k] = triangles[i][k];
     }
     std::string sw = flags;
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     tetrahedralize_plc(sw.data(), &in, &out, role.delaunay_recovery);
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds = seconds_since(t0);
   } catch (int code) {
     status = code == 0 ? 100 : code;
   } catch (...) {
@@ -230,7 +231,7 @@ class TetgenJob {
  public:
   TetgenJob(const std::vector<Point>& points, const std::vector<Facet>& facets,
             const std::string& flags, double timeout_seconds, ChildRole role)
-      : timeout_(timeout_seconds), start_(std::chrono::steady_clock::now()) {
+      : timeout_(timeout_seconds), start_(Clock::now()) {
     int fds[2];
     if (::pipe(fds) != 0) {
       fail(std::string("cannot create a pipe: ") + std::strerror(errno));
@@ -259,11 +260,11 @@ class TetgenJob {
 
   bool done() const { return done_; }
   int fd() const { return fd_; }
-  // Milliseconds until this job's deadline (-1: none), 0 when it has passed.
+  // Milliseconds until this job's deadline (-1: none, for an infinite timeout), 0 when it
+  // has passed.
   int wait_ms() const {
-    if (timeout_ <= 0) return -1;
-    const double left = timeout_ - std::chrono::duration<double>(
-                                       std::chrono::steady_clock::now() - start_).count();
+    if (!std::isfinite(timeout_)) return -1;
+    const double left = timeout_ - seconds_since(start_);
     return left <= 0 ? 0 : static_cast<int>(std::min(left * 1000.0, 1e9)) + 1;
   }
   // Reads what is available (after poll said so), or ends the job at its deadline.
@@ -396,7 +397,7 @@ class TetgenJob {
   }
 
   double timeout_;
-  std::chrono::steady_clock::time_point start_;
+  Clock::time_point start_;
   pid_t pid_ = -1;
   int fd_ = -1;
   bool done_ = false;
@@ -518,9 +519,7 @@ VolumeComplex build_complex_tetgen(const std::vector<Point>& points,
     return input;
   };
   const bool delaunay_recovery = triangles.size() <= options.delaunay_recovery_max_triangles;
-  const double timeout = options.tetgen_timeout_seconds < 0
-                             ? default_tetgen_timeout(triangles.size())
-                             : options.tetgen_timeout_seconds;
+  const double timeout = options.tetgen_timeout_seconds.value_or(default_tetgen_timeout(triangles.size()));
   auto label_of = [&](const Attempt& attempt) {
     return std::string("tetgen -") + attempt.flags + (attempt.perturb ? " on a perturbed copy" : "") +
            (delaunay_recovery ? "" : ", without Delaunay recovery");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,9 @@ struct VolumeComplex {
 
 struct ComplexOptions {
   double box_padding = 0.5;          // the box is the bounding box grown by this x its size
-  // Per TetGen run: 0 = none, < 0 = default_tetgen_timeout of the surface's triangles.
-  double tetgen_timeout_seconds = -1;
+  // Per TetGen run, in seconds (infinity: no limit); empty: default_tetgen_timeout of the
+  // surface's triangles.
+  std::optional<double> tetgen_timeout_seconds;
   bool allow_perturbation = true;    // -Y on a copy moved by 1e-6 x shortest edge
   // TetGen strategies run this many at a time (each a process); the result is the same.
   int parallel_runs = 1;

@@ -11,6 +11,7 @@
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/util/union_find.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops::dls {
 namespace {
@@ -148,7 +149,7 @@ std::vector<std::vector<std::int64_t>> integer_inverse(const std::vector<std::ve
 
 void generate_loops_dls(const Surface& surface, const SurfaceComponent& sc, const CoreGraphs& g,
                         ComponentLoops& cl) {
-  const auto t1 = std::chrono::steady_clock::now();
+  const auto t1 = Clock::now();
   const ComponentMesh cm = extract_component(surface, sc.id);
   const SurfaceGraph sg(cm);
   std::vector<Index> local(surface.mesh.vertices.size(), -1);
@@ -228,7 +229,7 @@ void generate_loops_dls(const Surface& surface, const SurfaceComponent& sc, cons
   cl.volume_method += "; " + std::to_string(shortcuts) + " of " + std::to_string(n) +
                       " loops directly from a greedy system (section 8.2 shortcut)";
   cl.seconds["dls_generation"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      seconds_since(t1);
 }
 
 LoopSet compute_loops_dls(const Surface& surface, const std::string& name, CollapseOrder order) {
@@ -244,7 +245,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
       out.components.push_back(std::move(cl));
       continue;
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     refuse_unembedded(surface, sc.id, name);
     const CoreGraphs g = compute_core_graphs(surface, sc.id, 3, false, order);
     if (!g.problem.empty())
@@ -262,7 +263,7 @@ LoopSet compute_loops_dls(const Surface& surface, const std::string& name, Colla
       throw Error(e.kind(), name + ": component " + std::to_string(sc.id) + ": " + e.what());
     }
     cl.seconds["dls_total"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds_since(t0);
     out.components.push_back(std::move(cl));
   }
   return out;

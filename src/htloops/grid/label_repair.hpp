@@ -1,5 +1,5 @@
-// A volume whose iso-surface has the topology of a simplified surface (issue 18, item 4,
-// `simplify VOLUME --iso T --write-volume OUT`): each removal's cap becomes grid points
+// A volume whose iso-surface has the topology of a simplified surface
+// (`simplify VOLUME --iso T --write-volume OUT`): each removal's cap becomes grid points
 // flipped across the iso-value, a cut handle's inside points along its cap to outside, a
 // filled tunnel's outside points to inside, as few as the checks below allow.
 //

@@ -22,12 +22,10 @@
 #include "htloops/util/parallel_for.hpp"
 #include "htloops/util/side_by_side.hpp"
 #include "htloops/complex/skeleton.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Progress messages, "NAME (component C): what", when the caller asked for them.
 struct Progress {
@@ -66,7 +64,7 @@ class DistanceFields {
     if (worker_.joinable()) {
       const auto tw = Clock::now();
       worker_.join();
-      out.seconds["landmarks-wait"] = since(tw);
+      out.seconds["landmarks-wait"] = seconds_since(tw);
     } else {
       build();
     }
@@ -78,7 +76,7 @@ class DistanceFields {
   void build() {
     const auto td = Clock::now();
     distances_ = std::make_unique<SurfaceDistances>(mesh_);
-    seconds_ = since(td);
+    seconds_ = seconds_since(td);
   }
 
   const ComponentMesh& mesh_;
@@ -98,7 +96,7 @@ VolumeComplex build_volume(const ComponentMesh& mesh, const std::string& cname,
       options.volume_builder
           ? options.volume_builder(mesh, cname)
           : build_complex_tetgen(mesh.points, mesh.triangles, cname, volume_options, &mesh.global_vertex);
-  out.seconds["volume"] = since(t0);
+  out.seconds["volume"] = seconds_since(t0);
   if (k.delaunay_seconds > 0) out.seconds["volume-delaunay-test"] = k.delaunay_seconds;
   if (k.tetgen_seconds > 0) out.seconds["volume-tetgen"] = k.tetgen_seconds;
   out.volume_method = k.method;
@@ -132,7 +130,7 @@ struct SidePairing {
     po.edge_size = sizes;
     if (full_reduction) po.full_reduction = full_reduction;
     sides[side] = pair_side(skeleton, k, homology, mesh.num_edges(), side, genus, po);
-    seconds[side] += since(ts);
+    seconds[side] += seconds_since(ts);
   }
   void run_both(bool inside, bool outside, const std::vector<double>* sizes) {
     if (threads > 1 && inside && outside) {
@@ -313,7 +311,7 @@ void pair_by_geodesic_size(const ComponentMesh& mesh, const VolumeComplex& k,
   const SurfaceDistances* fields = distances.get(out);
   const auto tz = Clock::now();
   GeodesicSizer sizer(mesh, k, skeleton, options.threads, fields);
-  geodesic_seconds += since(tz);
+  geodesic_seconds += seconds_since(tz);
   GeodesicRounds g{skeleton, sizer, say, options.geodesic_budget * mesh.num_vertices(),
                    std::max(radius, options.max_radius * diagonal)};
   g.target[kInside] = g.target[kOutside] = radius;
@@ -329,7 +327,7 @@ void pair_by_geodesic_size(const ComponentMesh& mesh, const VolumeComplex& k,
           upto(kOutside) + " outside");
     }
     const std::vector<double> sizes = g.filtration();
-    geodesic_seconds += since(tg);
+    geodesic_seconds += seconds_since(tg);
     pairing.run_both(g.need[kInside], g.need[kOutside], &sizes);
     out.geodesic_rounds = round + 1;
     for (Side side : {kInside, kOutside})
@@ -386,7 +384,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // A flat component is refused before TetGen, which crashes or runs for minutes on one.
   wound_outward(mesh, cname);
   const SurfaceHomology homology(mesh);
-  out.seconds["surface"] = since(t0);
+  out.seconds["surface"] = seconds_since(t0);
 
   DistanceFields distances(mesh, options.geodesic_order && options.threads > 1);
   const VolumeComplex k = build_volume(mesh, cname, options, say, out);
@@ -395,14 +393,14 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   const Skeleton skeleton = build_skeleton(k, mesh, options.threads);
   out.inside_triangles = static_cast<Index>(skeleton.triangles[kInside].size());
   out.outside_triangles = static_cast<Index>(skeleton.triangles[kOutside].size());
-  out.seconds["skeleton"] = since(t0);
+  out.seconds["skeleton"] = seconds_since(t0);
 
   say("pairing (genus " + std::to_string(sc.genus) + ")");
   SurfaceReduction full_reduction;
   if (!options.first_surface_loop) {
     const auto ts = Clock::now();
     full_reduction = reduce_surface(mesh);
-    out.seconds["surface-reduction"] = since(ts);
+    out.seconds["surface-reduction"] = seconds_since(ts);
   }
   SidePairing pairing{skeleton, k, homology, mesh, sc.genus,
                       options.first_surface_loop ? nullptr : &full_reduction, options.threads};
@@ -417,7 +415,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
 
   t0 = Clock::now();
   out.loops = surface_loops(mesh, homology, pairing.sides, c, options);
-  out.seconds["walks"] = since(t0);
+  out.seconds["walks"] = seconds_since(t0);
   return out;
 }
 

@@ -18,12 +18,10 @@
 #include "htloops/mesh/enclosed_volume.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/util/parallel_for.hpp"
+#include "htloops/util/timer.hpp"
 
 namespace htloops {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Candidate {
   double length = 0;  // through the root: d(a) + |ab| + d(b)
@@ -690,7 +688,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   auto check_embedded = [&] {
     const auto tc = Clock::now();
     crossing = self_intersecting_pairs(mesh.points, mesh.triangles, 1);
-    check_seconds = since(tc);
+    check_seconds = seconds_since(tc);
   };
   std::thread checker;
   if (!options.assume_embedded) {
@@ -711,7 +709,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
     refuse_if_crossing(crossing, mesh.triangles, mesh.global_vertex, cname);
   };
   ComponentSolver solver(mesh, options, cname);
-  out.seconds["surface"] = since(t0);
+  out.seconds["surface"] = seconds_since(t0);
 
   // Candidates from spread roots with whole trees.
   t0 = Clock::now();
@@ -719,9 +717,8 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   // roots, the greedy over nearly all of Erickson-Whittlesey's candidates) and 64 per
   // handle (a genus-1 mesh needs no more), at least 8 + 2g up to 64.
   const Index nv = mesh.num_vertices();
-  const bool covering = g >= kCoveringGenus && options.roots == 0;
-  const int k = options.roots > 0
-                    ? options.roots
+  const bool covering = g >= kCoveringGenus && !options.roots;
+  const int k = options.roots ? *options.roots
                     : covering ? kCoveringSpreadRoots
                                : static_cast<int>(std::clamp<double>(
                           std::min<double>(kRootBudget / std::max<Index>(1, nv) / ((2 * g + 63) / 64),
@@ -733,18 +730,18 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       std::to_string(g) + ")");
   solver.keep_whole_trees(spread.size() * static_cast<size_t>(nv) <= kKeptTreeBytes);
   solver.add_roots(spread);
-  out.seconds["candidates"] = since(t0);
+  out.seconds["candidates"] = seconds_since(t0);
   if (covering) {
     t0 = Clock::now();
     solver.add_covering_roots(1.5, static_cast<std::int64_t>(8.0 * nv / g) + 1000);
-    out.seconds["covering-roots"] = since(t0);
+    out.seconds["covering-roots"] = seconds_since(t0);
   }
 
   t0 = Clock::now();
   out.linking.used = true;
   bool certified = solver.certify(out.linking);
   if (options.fail_certificates) certified = out.linking.certified = false;
-  out.seconds["linking-form"] = since(t0);
+  out.seconds["linking-form"] = seconds_since(t0);
   if (!certified) {
     refuse_if_not_embedded();
     const LinkingSummary& ls = out.linking;
@@ -765,7 +762,7 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
   int completed = 0;
   std::vector<Loop> loops = solver.loops(solver.select(completed));
   out.linking.completed = completed;
-  out.seconds["select"] = since(t0);
+  out.seconds["select"] = seconds_since(t0);
 
   // Refinement: roots on the loops found, then select again; per kind, the shorter total
   // stands (both are bases of the same space).
@@ -792,10 +789,10 @@ ComponentLoops run_component(const Surface& surface, Index c, const std::string&
       }
     if (!better) break;
   }
-  out.seconds["refine"] = since(t0);
+  out.seconds["refine"] = seconds_since(t0);
   t0 = Clock::now();
   if (options.shorten) solver.shorten(loops);
-  out.seconds["shorten"] = since(t0);
+  out.seconds["shorten"] = seconds_since(t0);
   out.linking.roots = solver.roots();
   out.linking.candidate_classes = solver.classes();
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "htloops/hantun/hantun.hpp"
@@ -22,8 +23,9 @@ namespace htloops {
 struct LinkingOptions {
   int threads = 2;       // roots and shortening in parallel; the result is the same for any
   bool shorten = true;   // shorten every loop within its class (topology/shorten.hpp)
-  // Candidate roots per component with whole trees; 0: as a work budget allows (design.md).
-  int roots = 0;
+  // Candidate roots per component with whole trees (>= 1); empty: as a work budget allows
+  // (design.md).
+  std::optional<int> roots;
   // Roots on and near the loops found, then select again (off: any basis will do, as for
   // classification).
   bool refine = true;

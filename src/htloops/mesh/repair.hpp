@@ -1,4 +1,4 @@
-// Repair on request (issue 18): the fixable defects of real scans and CAD exports, each
+// Repair on request: the fixable defects of real scans and CAD exports, each
 // counted, so that validate_surface() then accepts the mesh. What repair cannot fix
 // (edges on more than two faces, a non-orientable component, self-intersections) is left
 // to the usual errors and exit codes.

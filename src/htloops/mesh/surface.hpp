@@ -1,4 +1,4 @@
-// A validated closed surface: the mesh after the checks of issue 2, with its unique edges,
+// A validated closed surface: the mesh after validation's checks, with its unique edges,
 // its connected components and their genus.
 #pragma once
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "htloops/dls/collapse_order.hpp"
@@ -23,36 +24,51 @@ enum class VolumeComplexMethod { Auto, Delaunay, Tetgen, Grid };
 const char* volume_complex_name(VolumeComplexMethod m);
 VolumeComplexMethod parse_volume_complex(const std::string& name);  // else Error(Usage)
 
+// The most threads any call starts (each a worker thread or a TetGen child process).
+constexpr int kMaxThreads = 256;
+// The longest TetGen time limit that may be given: a day.
+constexpr double kMaxTetgenTimeout = 86400;
+
+// One convention for values that may be left out: a std::optional that is empty means "no
+// limit" for a limit and "the library chooses" for a setting (each field says which); a
+// value that is given means itself. Nothing else (no -1, no 0) stands for "none".
 struct LoopsOptions {
   Engine engine = kDefaultEngine;
-  // Worker threads (geodesic searches, candidate roots, shortening, TetGen strategies);
-  // the loops are the same for any number.
+  // Worker threads (geodesic searches, candidate roots, shortening, TetGen strategies),
+  // 1..kMaxThreads; the loops are the same for any number.
   int threads = 2;
   // Shorten every loop within its homology class (topology/shorten.hpp).
   bool shorten = true;
-
-  // The linking engine: roots of candidate loops per component (0: as a work budget allows).
-  int linking_roots = 0;
-  // The linking engine: roots on and near the loops found, then select again (shorter loops).
-  bool linking_refine = true;
   // The caller has checked that the surface does not intersect itself (simplify, on the
   // surfaces its rounds made): the linking engine skips its own test.
   bool assume_embedded = false;
 
+  // The linking engine.
+  struct Linking {
+    // Roots of candidate loops per component (>= 1); empty: as a work budget allows.
+    std::optional<int> roots;
+    // Roots on and near the loops found, then select again (shorter loops).
+    bool refine = true;
+  } linking;
+
   // The HanTun engine (and the linking engine's fallback).
-  VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;
-  // Per TetGen run; 0 = none, < 0 (the default) = default_tetgen_timeout(triangles):
-  // 10 s + 1 ms per surface triangle of the component.
-  double tetgen_timeout = ComplexOptions{}.tetgen_timeout_seconds;
-  bool tetgen_perturb = true;  // retry TetGen on a slightly perturbed copy
-  std::size_t tetgen_delaunay_recovery_max_triangles = ComplexOptions{}.delaunay_recovery_max_triangles;
-  bool geodesic_order = HantunOptions{}.geodesic_order;            // the paper's Refinement 2
-  bool first_surface_loop = HantunOptions{}.first_surface_loop;    // its Refinement 1
-  double geodesic_max_radius = HantunOptions{}.max_radius;
-  double geodesic_budget = HantunOptions{}.geodesic_budget;
+  struct Hantun {
+    VolumeComplexMethod volume_complex = VolumeComplexMethod::Auto;
+    // Seconds per TetGen run, > 0 and at most kMaxTetgenTimeout, or infinity (no limit);
+    // empty: default_tetgen_timeout(triangles), 10 s + 1 ms per surface triangle.
+    std::optional<double> tetgen_timeout;
+    bool tetgen_perturb = true;  // retry TetGen on a slightly perturbed copy
+    std::size_t tetgen_delaunay_recovery_max_triangles = ComplexOptions{}.delaunay_recovery_max_triangles;
+    bool geodesic_order = HantunOptions{}.geodesic_order;            // the paper's Refinement 2
+    bool first_surface_loop = HantunOptions{}.first_surface_loop;    // its Refinement 1
+    double geodesic_max_radius = HantunOptions{}.max_radius;         // > 0
+    double geodesic_budget = HantunOptions{}.geodesic_budget;        // >= 0
+  } hantun;
 
   // The DLS engine.
-  dls::CollapseOrder dls_collapse = dls::CollapseOrder::Geodesic;
+  struct Dls {
+    dls::CollapseOrder collapse = dls::CollapseOrder::Geodesic;
+  } dls;
 
   // Prefixes every message (a file name, say).
   std::string name = "mesh";
@@ -61,5 +77,9 @@ struct LoopsOptions {
   // Warnings as they happen (they are also returned in Diagnostics::warnings).
   std::function<void(const std::string&)> warning;
 };
+
+// Error(Usage) naming the first field out of its range (as `threads = 0 is outside 1..256`).
+// Every entry point that takes LoopsOptions (the facade, the CLI, Python) calls it.
+void validate(const LoopsOptions& options);
 
 }  // namespace htloops

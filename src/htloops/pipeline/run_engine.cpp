@@ -1,6 +1,8 @@
 #include "htloops/pipeline/run_engine.hpp"
 
+#include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/complex/grid_complex.hpp"
@@ -37,7 +39,7 @@ namespace {
 std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_builder(
     const LoopsOptions& options, const IsoGrid* grid, const ComplexOptions& volume,
     std::vector<std::string>* warnings) {
-  const VolumeComplexMethod how = options.volume_complex;
+  const VolumeComplexMethod how = options.hantun.volume_complex;
   auto warn = [warnings, sink = options.warning](const std::string& w) {
     if (warnings) warnings->push_back(w);
     if (sink) sink(w);
@@ -71,30 +73,54 @@ std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_bu
 
 }  // namespace
 
+void validate(const LoopsOptions& options) {
+  auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, what); };
+  auto text = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  if (options.threads < 1 || options.threads > kMaxThreads)
+    refuse("threads = " + std::to_string(options.threads) + " is outside 1.." +
+           std::to_string(kMaxThreads));
+  if (options.linking.roots && *options.linking.roots < 1)
+    refuse("linking roots = " + std::to_string(*options.linking.roots) +
+           " is not at least 1 (leave it out for the automatic number)");
+  if (const auto& t = options.hantun.tetgen_timeout;
+      t && !(*t > 0 && (*t <= kMaxTetgenTimeout || *t == std::numeric_limits<double>::infinity())))
+    refuse("tetgen timeout = " + text(*t) + " s is outside (0, " + text(kMaxTetgenTimeout) +
+           "] (infinity: no limit; leave it out for the default)");
+  const double r = options.hantun.geodesic_max_radius, b = options.hantun.geodesic_budget;
+  if (!(std::isfinite(r) && r > 0)) refuse("geodesic max radius = " + text(r) + " is not a finite number > 0");
+  if (!(std::isfinite(b) && b >= 0)) refuse("geodesic budget = " + text(b) + " is not a finite number >= 0");
+}
+
 EngineOptions engine_options(const LoopsOptions& options, const IsoGrid* grid,
                              std::vector<std::string>* warnings) {
-  if (options.volume_complex == VolumeComplexMethod::Grid && !grid)
+  validate(options);
+  const LoopsOptions::Hantun& ho = options.hantun;
+  if (ho.volume_complex == VolumeComplexMethod::Grid && !grid)
     throw Error(ErrorKind::Usage, options.name + ": the grid volume complex needs a volume input");
   EngineOptions eo;
   eo.engine = options.engine;
   HantunOptions& h = eo.hantun;
   h.threads = options.threads;
-  h.volume.tetgen_timeout_seconds = options.tetgen_timeout;
-  h.volume.allow_perturbation = options.tetgen_perturb;
-  h.volume.delaunay_recovery_max_triangles = options.tetgen_delaunay_recovery_max_triangles;
-  h.geodesic_order = options.geodesic_order;
-  h.first_surface_loop = options.first_surface_loop;
+  h.volume.tetgen_timeout_seconds = ho.tetgen_timeout;
+  h.volume.allow_perturbation = ho.tetgen_perturb;
+  h.volume.delaunay_recovery_max_triangles = ho.tetgen_delaunay_recovery_max_triangles;
+  h.geodesic_order = ho.geodesic_order;
+  h.first_surface_loop = ho.first_surface_loop;
   h.shorten = options.shorten;
-  h.max_radius = options.geodesic_max_radius;
-  h.geodesic_budget = options.geodesic_budget;
+  h.max_radius = ho.geodesic_max_radius;
+  h.geodesic_budget = ho.geodesic_budget;
   h.progress = options.progress;
   // as compute_loops_hantun does without a builder
   h.volume_builder = volume_builder(options, grid, with_threads(h.volume, options.threads), warnings);
   LinkingOptions& l = eo.linking;
   l.threads = options.threads;
   l.shorten = options.shorten;
-  l.roots = options.linking_roots;
-  l.refine = options.linking_refine;
+  l.roots = options.linking.roots;
+  l.refine = options.linking.refine;
   l.assume_embedded = options.assume_embedded;
   l.progress = options.progress;
   return eo;
@@ -104,7 +130,8 @@ LoopSet run_engine(const Surface& surface, const LoopsOptions& options, const Is
                    std::vector<std::string>* warnings) {
   if (options.engine == Engine::Dls) {
 #ifdef HTLOOPS_WITH_DLS
-    return dls::compute_loops_dls(surface, options.name, options.dls_collapse);
+    validate(options);
+    return dls::compute_loops_dls(surface, options.name, options.dls.collapse);
 #else
     throw Error(ErrorKind::Usage, options.name + ": this build of htloops has no dls engine");
 #endif

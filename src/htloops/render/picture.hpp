@@ -23,7 +23,7 @@ struct PictureLoop {
   Rgb color{};                  // a shade of green (handles) or red (tunnels)
 };
 
-// A set of faces to colour, e.g. a feature of issue 6. `faces` are triangle ids of the
+// A set of faces to colour, e.g. a handle or tunnel feature. `faces` are triangle ids of the
 // (fan-triangulated) input mesh, i.e. the file's face ids when every face is a triangle.
 struct PictureFeature {
   std::string kind;

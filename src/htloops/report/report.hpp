@@ -19,7 +19,7 @@ struct RunInfo {
   std::map<std::string, double> seconds;  // read, validate, loops, total
   double peak_rss_mb = 0;
   bool huge_pages = false;  // glibc backed the heap with transparent huge pages
-  // What the summary and the report show (issue 18): components of lower genus or fewer
+  // What the summary and the report show: components of lower genus or fewer
   // triangles are left out (counted in the report's "reported" entry and the summary).
   int report_min_genus = 0;
   Index report_min_faces = 0;

@@ -73,7 +73,6 @@ SurfaceHomology::SurfaceHomology(const ComponentMesh& m) {
     throw Error(ErrorKind::Internal, "tree-cotree decomposition left " +
                                          std::to_string(rank_) + " edges, expected 2g = " +
                                          std::to_string(2 * m.genus));
-  words_ = std::max(1, (rank_ + 63) / 64);
 
   // Bit j on the edges of d_j: l_j itself, and the cotree path between its faces, which is
   // the symmetric difference of both faces' paths to the root: the tree edge above face f
@@ -104,15 +103,21 @@ SurfaceHomology::SurfaceHomology(const ComponentMesh& m) {
 }
 
 Z2Vec SurfaceHomology::sparse_coordinates(const std::vector<Index>& edges) const {
-  Z2Vec out, scratch;
-  for (Index e : edges) z2_add(out, edge_cocycles(e), scratch);
-  return out;
-}
-
-Bits SurfaceHomology::coordinates(const std::vector<Index>& edges) const {
-  Bits out(words_, 0);
-  for (Index e : edges)
-    for (std::int32_t j : edge_cocycles(e)) out[j / 64] ^= std::uint64_t{1} << (j % 64);
+  // Every edge's cocycles at once, sorted: an index is in the sum iff it occurs an odd number
+  // of times (one sort, where adding edge by edge would merge the growing sum each time).
+  Z2Vec all;
+  for (Index e : edges) {
+    const auto c = edge_cocycles(e);
+    all.insert(all.end(), c.begin(), c.end());
+  }
+  std::sort(all.begin(), all.end());
+  Z2Vec out;
+  for (size_t i = 0; i < all.size();) {
+    size_t j = i;
+    while (j < all.size() && all[j] == all[i]) ++j;
+    if ((j - i) % 2 == 1) out.push_back(all[i]);
+    i = j;
+  }
   return out;
 }
 

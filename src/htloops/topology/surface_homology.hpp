@@ -20,29 +20,24 @@
 
 namespace htloops {
 
-using Bits = std::vector<std::uint64_t>;
-
 class SurfaceHomology {
  public:
   explicit SurfaceHomology(const ComponentMesh& mesh);
 
   int rank() const { return rank_; }      // 2g
-  int words() const { return words_; }    // 64-bit words per coordinate vector
   // The coordinates of one edge: the d_l that cross it, increasing.
   std::span<const std::int32_t> edge_cocycles(Index e) const {
     return {cocycles_.data() + begin_[e], static_cast<size_t>(begin_[e + 1] - begin_[e])};
   }
-  // Coordinates of the mod-2 sum of these edges (local edge ids), as words() words or sparse.
-  Bits coordinates(const std::vector<Index>& edges) const;
+  // Coordinates of the mod-2 sum of these edges (local edge ids).
   Z2Vec sparse_coordinates(const std::vector<Index>& edges) const;
   // A 64-bit linear fingerprint of each edge's coordinates (XOR of fixed random words per
   // basis bit): the fingerprint of a cycle is the XOR over its edges, equal fingerprints
-  // mean equal classes up to a 2^-64 chance (callers confirm with coordinates()).
+  // mean equal classes up to a 2^-64 chance (callers confirm with sparse_coordinates()).
   std::vector<std::uint64_t> edge_fingerprints() const;
 
  private:
   int rank_ = 0;
-  int words_ = 1;
   std::vector<std::int64_t> begin_;     // CSR over edges
   std::vector<std::int32_t> cocycles_;  // per edge: edge_cocycles
 };

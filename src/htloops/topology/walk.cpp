@@ -100,9 +100,7 @@ std::vector<Index> cycle_to_walk(const ComponentMesh& m, const SurfaceHomology& 
                                  const std::vector<Index>& edges) {
   std::vector<std::vector<Index>> kept;
   for (auto& piece : cycle_pieces(m, edges)) {
-    const Bits c = h.coordinates(piece);
-    if (std::any_of(c.begin(), c.end(), [](std::uint64_t w) { return w != 0; }))
-      kept.push_back(std::move(piece));
+    if (!h.sparse_coordinates(piece).empty()) kept.push_back(std::move(piece));
   }
   if (kept.empty()) throw Error(ErrorKind::Internal, "loop bounds on the surface");
   std::vector<Index> walk = euler_circuit(m, kept[0]);
