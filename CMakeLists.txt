@@ -166,18 +166,6 @@ install(TARGETS htloops RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(HTLOOPS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB HTLOOPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-  add_executable(htloops_tests ${HTLOOPS_TEST_SOURCES})
-  target_compile_options(htloops_tests PRIVATE ${HTLOOPS_WARNINGS})
-  target_compile_definitions(htloops_tests PRIVATE
-    HTLOOPS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-    HTLOOPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    HTLOOPS_BINARY="$<TARGET_FILE:htloops>"
-    HTLOOPS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-  target_link_libraries(htloops_tests PRIVATE htloops_lib GTest::gtest_main)
-  add_dependencies(htloops_tests htloops)
-  include(GoogleTest)
-  gtest_discover_tests(htloops_tests DISCOVERY_TIMEOUT 60)
   add_subdirectory(tests)
 endif()
 

@@ -8,11 +8,11 @@ usage: bench/repair_bench.py [--htloops build/htloops] [--meshes PATH ...]
 
 Each mesh (by default ../shared/data/good/oded__skull.obj, 100k faces, and
 derived__Teapot_subdiv2.ply, 1M faces) is written as OFF by `htloops repair` (a closed mesh
-comes out unchanged) and broken in each way of tests/make_broken_mesh.py (deleted-face,
+comes out unchanged) and broken in each way of tests/cli/make_broken_mesh.py (deleted-face,
 deleted-ring, seam, duplicate-faces, pinched, dust), plus "many": a seam, 1000 one-face holes
 and 1000 duplicate faces (every other one reversed) at once; "none" is the unbroken OFF. Then
 `htloops repair IN -o OUT.off --json` and `htloops loops IN --repair --json -q` run on each
-(dust with --min-faces 2, as in tests/repair_check.sh). --work keeps the broken meshes there
+(dust with --min-faces 2, as in tests/cli/repair_check.sh). --work keeps the broken meshes there
 and reuses them on the next run (making them takes a minute at 1M faces).
 
 Columns: mesh, faces of the broken input, breakage, command, wall seconds (median over
@@ -32,7 +32,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DATA = os.path.join(ROOT, "..", "shared", "data", "good")
-sys.path.insert(0, os.path.join(ROOT, "tests"))
+sys.path.insert(0, os.path.join(ROOT, "tests", "cli"))
 import make_broken_mesh  # noqa: E402
 
 CASES = ["none", "deleted-face", "deleted-ring", "seam", "duplicate-faces", "pinched", "dust",

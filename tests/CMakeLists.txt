@@ -1,5 +1,32 @@
-# Script tests: htloops on the shared meshes, judged by the independent referee.
+# The tests. Labels: `unit` (GoogleTest of the library, from the repository alone: tests/unit
+# with tests/data and examples/), `repository` (the fuzzer's, also from the repository
+# alone) and `shared` (everything that reads ../shared: its real meshes and its referee,
+# tools/verify_loops.py). `ctest -LE shared` needs nothing but the repository.
+include(GoogleTest)
 set(HTLOOPS_SHARED ${CMAKE_SOURCE_DIR}/../shared)
+
+# GoogleTest: htloops_unit_tests (tests/unit) knows no ../shared at all; htloops_shared_tests
+# (tests/shared: the library on the real files; tests/cli: the command, the API against it).
+function(htloops_gtest target label)
+  add_executable(${target} ${ARGN})
+  target_compile_options(${target} PRIVATE ${HTLOOPS_WARNINGS})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${target} PRIVATE
+    HTLOOPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    HTLOOPS_BINARY="$<TARGET_FILE:htloops>"
+    HTLOOPS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  target_link_libraries(${target} PRIVATE htloops_lib GTest::gtest_main)
+  add_dependencies(${target} htloops)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
+file(GLOB HTLOOPS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*_test.cpp)
+htloops_gtest(htloops_unit_tests unit ${HTLOOPS_UNIT_TESTS})
+file(GLOB HTLOOPS_SHARED_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/shared/*_test.cpp
+                                                  ${CMAKE_SOURCE_DIR}/tests/cli/*_test.cpp)
+htloops_gtest(htloops_shared_tests shared ${HTLOOPS_SHARED_TESTS})
+target_compile_definitions(htloops_shared_tests PRIVATE HTLOOPS_SHARED_DIR="${HTLOOPS_SHARED}")
+
+# Script tests: htloops on the shared meshes, judged by the independent referee.
 set(REFEREE_MESHES
   good/igltests__TinyTorus.obj good/cfwen__eight.off good/avax__Kitten.off
   good/trimesh__1002_tray_bottom.STL good/trimesh__fixed_top.ply good/igltut__fertility.off
@@ -9,38 +36,38 @@ set(REFEREE_MESHES
 foreach(mesh ${REFEREE_MESHES})
   get_filename_component(stem ${mesh} NAME)
   add_test(NAME referee.${stem}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/referee.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-out)
 endforeach()
 # The linking engine (no volume complex) on the same meshes and the skull: certified,
-# judged by the referee, and each loop classified by the volume method (tests/linking_referee.sh).
+# judged by the referee, and each loop classified by the volume method (tests/referee/linking_referee.sh).
 foreach(mesh ${REFEREE_MESHES})
   get_filename_component(stem ${mesh} NAME)
   add_test(NAME linking.${stem}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_referee.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/linking_referee.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/linking-out)
 endforeach()
 # A generated surface of genus 529 (a plate with 23 x 23 square holes), exact lattice
 # coordinates and jittered.
 add_test(NAME linking.plate_genus529
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 23
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/linking_plate.sh $<TARGET_FILE:htloops> 23
                  ${CMAKE_BINARY_DIR}/linking-out)
 add_test(NAME linking.plate_genus529_jittered
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 23
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/linking_plate.sh $<TARGET_FILE:htloops> 23
                  ${CMAKE_BINARY_DIR}/linking-out 0.02)
 # Genus 1,024 (the covering roots of the linking engine at high genus, docs/design.md) and
 # a 64^3 gyroid lattice through the iso-surface path.
 add_test(NAME linking.plate_genus1024_jittered
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_plate.sh $<TARGET_FILE:htloops> 32
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/linking_plate.sh $<TARGET_FILE:htloops> 32
                  ${CMAKE_BINARY_DIR}/linking-out 0.01)
 add_test(NAME linking.gyroid_64
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/linking_gyroid.sh $<TARGET_FILE:htloops> 64 3
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/linking_gyroid.sh $<TARGET_FILE:htloops> 64 3
                  ${CMAKE_BINARY_DIR}/linking-out)
 add_test(NAME referee.synthetic
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/synthetic_referee.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/synthetic_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/synthetic-out)
 
-# Topology simplification, judged by the referee and by `tetgen -d` (tests/simplify_check.sh):
+# Topology simplification, judged by the referee and by `tetgen -d` (tests/referee/simplify_check.sh):
 # every mesh of data/good up to 100k faces (the skull has 100,002), --genus0 and --count 1.
 # Cheese (genus 133) may need loops from the surface alone in its last rounds (see
 # docs/design.md, "Simplification at scale").
@@ -50,14 +77,14 @@ set(SIMPLIFY_MESHES
   cgal551__turbine.off c3dtm__rocker-arm.obj cgal551__cheese.off oded__skull.obj)
 foreach(mesh ${SIMPLIFY_MESHES})
   add_test(NAME simplify.${mesh}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out both)
 endforeach()
 # The same with HanTun's loops in every round (the default is the linking engine's).
 foreach(mesh cfwen__eight.off trimesh__fixed_top.ply igltut__fertility.off vhacd__casting.off
              cgal551__turbine.off cgal551__cheese.off)
   add_test(NAME simplify_hantun.${mesh}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-hantun-out both)
   set_tests_properties(simplify_hantun.${mesh} PROPERTIES ENVIRONMENT HTLOOPS_ENGINE=hantun)
 endforeach()
@@ -65,7 +92,7 @@ endforeach()
 foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off
              cgal551__turbine.off)
   add_test(NAME simplify_surface.${mesh}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/simplify_check.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/simplify_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/simplify-out surface)
 endforeach()
 
@@ -77,12 +104,12 @@ add_test(NAME iso.bench_small
                  --htloops $<TARGET_FILE:htloops> --n 72 --holes 3 --balls 12 --referee --check
                  --out ${CMAKE_BINARY_DIR}/iso-bench-small)
 add_test(NAME iso.real_mri
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/iso_real.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/iso_real.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/iso-real-out)
 set_tests_properties(iso.real_mri PROPERTIES SKIP_RETURN_CODE 77)
 
 add_test(NAME dls.synthetic
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_referee.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/dls_referee.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/dls-synthetic-out)
 # The DLS engine's loops on the shared meshes it answers, except those too slow for a test:
 # cheese (answered at sample level 3, bench/RESULTS.md "DLS engine: cheese by sample level")
@@ -95,44 +122,44 @@ set(REFEREE_DLS_MESHES
 foreach(mesh ${REFEREE_DLS_MESHES})
   get_filename_component(stem ${mesh} NAME)
   add_test(NAME referee_dls.${stem}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee_dls.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/referee_dls.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/${mesh} ${CMAKE_BINARY_DIR}/referee-dls-out)
 endforeach()
 
-# The DLS engine's loops do not depend on the heap layout (tests/dls_determinism.sh): tray
+# The DLS engine's loops do not depend on the heap layout (tests/referee/dls_determinism.sh): tray
 # bottom under five malloc layouts, about 2 s.
 add_test(NAME dls.determinism
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_determinism.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/dls_determinism.sh $<TARGET_FILE:htloops>
                  ${HTLOOPS_SHARED}/data/good/trimesh__1002_tray_bottom.STL
                  ${CMAKE_BINARY_DIR}/dls-determinism-out)
 
 # The Delaunay path on generated Delaunay surfaces, against the TetGen path and the referee.
 add_test(NAME delaunay.generated
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/delaunay_referee.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/delaunay_referee.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_delaunay_surface> ${CMAKE_BINARY_DIR}/delaunay-out)
 
 # Figure 4 of the DLS paper (tools/gen_knotty_solid.cpp): a box with a knotted tunnel and
 # the knotty cup. DLS must refuse (exit 17, one line), HanTun's loops must pass the referee.
 add_test(NAME dls.knotty
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_knotty.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/dls_knotty.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-knotty-out)
 # Bing's house with two rooms, thickened (tools/gen_knotty_solid.cpp): with a handle DLS must
 # refuse (exit 17, one line); the slit house (the control) DLS answers; the referee passes.
 add_test(NAME dls.house
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/dls_house.sh $<TARGET_FILE:htloops>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/referee/dls_house.sh $<TARGET_FILE:htloops>
                  $<TARGET_FILE:gen_knotty_solid> ${CMAKE_BINARY_DIR}/dls-house-out)
 
 # The loops as VTK PolyData (.vtp) and OBJ segments, read back with VTK's own readers
 # (Debian's python3-vtk9, as ParaView and 3D Slicer read them); skipped without it.
 add_test(NAME vtk.readback
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/vtk_readback.py $<TARGET_FILE:htloops>
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/vtk_readback.py $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/vtk-readback-out ${HTLOOPS_SHARED}/data/good/cfwen__eight.off
                  ${HTLOOPS_SHARED}/data/good/cgal551__knot2.off)
 set_tests_properties(vtk.readback PROPERTIES SKIP_RETURN_CODE 77)
 
 # The library installed and used by a project of its own (find_package(htloops)).
 add_test(NAME install.consumer
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${HTLOOPS_SHARED}/data/good/cfwen__eight.off)
 
 # The fuzzer (tools/fuzz.py): 300 seeded mutants of every mesh format, the volume
@@ -143,11 +170,11 @@ add_test(NAME fuzz.short
                  --seed 17 --runs 300 --jobs 2 --timeout 120)
 # Every input the fuzzer found a bug with, with its expected exit code and one-line error.
 add_test(NAME fuzz.regressions
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/fuzz_regressions.py $<TARGET_FILE:htloops>)
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/fuzz_regressions.py $<TARGET_FILE:htloops>)
 # The loops as 3D Slicer markups (--mrk-json), read back with Python's json and checked
-# against Slicer's markups schema v1.0.3 and the report (tests/markups_check.py).
+# against Slicer's markups schema v1.0.3 and the report (tests/cli/markups_check.py).
 add_test(NAME markups.readback
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/markups_check.py $<TARGET_FILE:htloops>
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/markups_check.py $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/markups-out ${CMAKE_SOURCE_DIR}/examples/eight.off
                  ${HTLOOPS_SHARED}/data/good/cgal551__knot2.off)
 
@@ -163,17 +190,23 @@ if(HTLOOPS_PYTHON)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
     "PYTHONPATH=${HTLOOPS_PYTHONPATH};HTLOOPS_BINARY=$<TARGET_FILE:htloops>;HTLOOPS_SHARED_DIR=${HTLOOPS_SHARED}")
   add_test(NAME python.venv_install
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/python_venv.sh ${CMAKE_SOURCE_DIR}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/python_venv.sh ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/python-venv)
   set_tests_properties(python.venv_install PROPERTIES RUN_SERIAL TRUE)
 endif()
 
-# Repair on request (tests/repair_check.sh): each mesh broken six ways (a deleted
+# Repair on request (tests/cli/repair_check.sh): each mesh broken six ways (a deleted
 # face, a deleted ring of faces, a seam of split vertices in an OBJ, duplicate faces, a
 # pinched vertex joining two copies, dust triangles); refused with a hint without --repair;
 # with it, the genus and loops of the original and the referee's pass on the repaired surface.
 foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__knot2.off)
   add_test(NAME repair.${mesh}
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/repair_check.sh $<TARGET_FILE:htloops>
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/repair_check.sh $<TARGET_FILE:htloops>
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/repair-out)
 endforeach()
+
+# Every script test above reads ../shared (its meshes or its referee)
+get_property(htloops_script_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${htloops_script_tests} PROPERTIES LABELS shared)
+# ... except the fuzzer's, which need only the repository.
+set_tests_properties(fuzz.short fuzz.regressions PROPERTIES LABELS repository)

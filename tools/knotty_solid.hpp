@@ -16,7 +16,7 @@
 // signed distances, sampled on a regular grid and extracted with htloops'
 // extract_iso_surface (marching tetrahedra on the Kuhn subdivision: a closed, embedded
 // 2-manifold by construction); the house likewise, from exact distances. Used by
-// tools/gen_knotty_solid.cpp and tests/dls_test.cpp.
+// tools/gen_knotty_solid.cpp and tests/unit/dls_test.cpp.
 #pragma once
 
 #include <algorithm>

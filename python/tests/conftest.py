@@ -20,7 +20,7 @@ BINARY = Path(os.environ.get("HTLOOPS_BINARY", REPO / "build" / "htloops"))
 GOOD = SHARED / "data" / "good"
 BAD = SHARED / "data" / "bad"
 
-# The shared bad files and what they are (as tests/cli_test.cpp's SharedBad cases).
+# The shared bad files and what they are (as tests/cli/cli_test.cpp's SharedBad cases).
 BAD_KINDS = {
     "cfwen__eight.hole.off": "boundary",
     "vhacd__crank.off": "degenerate-faces",

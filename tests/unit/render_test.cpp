@@ -21,6 +21,7 @@
 #include "htloops/render/tubes.hpp"
 #include "htloops/render/viewer_html.hpp"
 #include "synthetic.hpp"
+#include "test_data.hpp"
 
 namespace {
 
@@ -33,7 +34,6 @@ fs::path scratch() {
   return d;
 }
 
-std::string data(const std::string& rel) { return std::string(HTLOOPS_SHARED_DIR) + "/data/" + rel; }
 
 struct CliRun {
   int code = -1;
@@ -93,7 +93,7 @@ Census census(const Image& im) {
 Surface load(const std::string& path) { return validate_surface(read_mesh(path), path); }
 
 TEST(Render, CastingShowsHandlesGreenAndTunnelsRedInPlausibleProportion) {
-  const std::string mesh = data("good/vhacd__casting.off");
+  const std::string mesh = testing_data::example("casting.off");
   const Surface s = load(mesh);
   const Picture picture = read_picture_report(report_of(mesh).string(), s);
   ASSERT_EQ(picture.loops.size(), 18u);  // genus 9
@@ -120,7 +120,7 @@ TEST(Render, CastingShowsHandlesGreenAndTunnelsRedInPlausibleProportion) {
 }
 
 TEST(Render, HiddenPartsShowThroughTheSurfaceUnlessSwitchedOff) {
-  const std::string mesh = data("good/vhacd__casting.off");
+  const std::string mesh = testing_data::example("casting.off");
   const Surface s = load(mesh);
   const Picture picture = read_picture_report(report_of(mesh).string(), s);
   RenderOptions o;
@@ -134,8 +134,8 @@ TEST(Render, HiddenPartsShowThroughTheSurfaceUnlessSwitchedOff) {
   EXPECT_GT(without.handle + without.tunnel, 0u);
 }
 
-TEST(Render, GenusZeroSpotHasNoLoopColour) {
-  const std::string mesh = data("tricky/c3dtm__spot.obj");
+TEST(Render, GenusZeroSphereHasNoLoopColour) {
+  const std::string mesh = testing_data::data("sphere.off");
   const Surface s = load(mesh);
   const Picture picture = read_picture_report(report_of(mesh).string(), s);
   EXPECT_TRUE(picture.loops.empty());
@@ -149,7 +149,7 @@ TEST(Render, GenusZeroSpotHasNoLoopColour) {
 }
 
 TEST(Render, FeaturesAreColouredFaces) {
-  const std::string mesh = data("tricky/c3dtm__spot.obj");
+  const std::string mesh = testing_data::data("sphere.off");
   const Surface s = load(mesh);
   nlohmann::json report = {{"loops", nlohmann::json::array()}};
   std::vector<Index> faces(s.mesh.triangles.size());
@@ -283,7 +283,7 @@ TEST(Render, ReportMustFitTheMesh) {
 }
 
 TEST(Render, NeighbouringLoopsGetDifferentShades) {
-  const std::string mesh = data("good/vhacd__casting.off");
+  const std::string mesh = testing_data::example("casting.off");
   const Surface s = load(mesh);
   const Picture picture = read_picture_report(report_of(mesh).string(), s);
   std::size_t handle_shades = 0, tunnel_shades = 0;
@@ -312,7 +312,7 @@ TEST(Render, NeighbouringLoopsGetDifferentShades) {
 }
 
 TEST(RenderCli, RenderWritesThePngOfTheRequestedSize) {
-  const std::string mesh = data("good/vhacd__casting.off");
+  const std::string mesh = testing_data::example("casting.off");
   const fs::path png = scratch() / "casting.png";
   fs::remove(png);
   const CliRun r = run("render " + mesh + " --report " + report_of(mesh).string() + " -o " + png.string() +
@@ -343,7 +343,7 @@ TEST(RenderCli, LoopsPngRendersDirectly) {
 TEST(RenderCli, BadReportsAndOutputsAreRefusedWithTheirExitCodes) {
   const fs::path d = scratch();
   const std::string eight = std::string(HTLOOPS_SOURCE_DIR) + "/examples/eight.off";
-  const std::string casting_report = report_of(data("good/vhacd__casting.off")).string();
+  const std::string casting_report = report_of(testing_data::example("casting.off")).string();
   {
     std::ofstream(d / "broken.json") << "{\"loops\": [";
   }
@@ -381,7 +381,7 @@ TEST(RenderCli, BadReportsAndOutputsAreRefusedWithTheirExitCodes) {
 }
 
 TEST(RenderCli, ViewWritesOneSelfContainedPage) {
-  const std::string mesh = data("good/vhacd__casting.off");
+  const std::string mesh = testing_data::example("casting.off");
   const fs::path html = scratch() / "casting.html";
   const CliRun r = run("view " + mesh + " --report " + report_of(mesh).string() + " -o " + html.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -404,7 +404,7 @@ TEST(RenderCli, ViewWritesOneSelfContainedPage) {
   std::size_t walked = 0;
   for (const auto& l : d["loops"]) walked += l["count"].get<std::size_t>();
   EXPECT_EQ(d["loop_vertices"].get<std::string>().size(), (walked * 4 + 2) / 3 * 4);
-  EXPECT_EQ(d["title"], "vhacd__casting.off");
+  EXPECT_EQ(d["title"], "casting.off");  // the file name
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 # with --delaunay, must fall back to TetGen with one warning line and still pass.
 set -uo pipefail
 htloops=$1 gen=$2 out=$3
-tools=$(cd "$(dirname "$0")/../../shared/tools" && pwd)
-shared_mesh=$(cd "$(dirname "$0")/../../shared/data/good" && pwd)/igltests__TinyTorus.obj
+tools=$(cd "$(dirname "$0")/../../../shared/tools" && pwd)
+shared_mesh=$(cd "$(dirname "$0")/../../../shared/data/good" && pwd)/igltests__TinyTorus.obj
 rm -rf "$out" && mkdir -p "$out"
 fail=0
 

@@ -13,7 +13,7 @@
 # usage: dls_house.sh HTLOOPS GEN_KNOTTY_SOLID OUT_DIR
 set -uo pipefail
 htloops=$1 gen=$2 out=$3
-referee=$(cd "$(dirname "$0")/../../shared/tools" && pwd)/verify_loops.py
+referee=$(cd "$(dirname "$0")/../../../shared/tools" && pwd)/verify_loops.py
 rm -rf "$out" && mkdir -p "$out"
 fail=0
 h=0.25  # walls 0.4 thick: 1.6 grid steps; about 39k faces each

@@ -5,5 +5,5 @@ set -euo pipefail
 htloops=$1 k=$2 out=$3 jitter=${4:-0}
 mkdir -p "$out"
 mesh="$out/plate_${k}_${jitter}.off"
-/usr/bin/python3 "$(dirname "$0")/../tools/gen_holey_plate.py" "$k" "$mesh" --jitter "$jitter"
+/usr/bin/python3 "$(dirname "$0")/../../tools/gen_holey_plate.py" "$k" "$mesh" --jitter "$jitter"
 bash "$(dirname "$0")/linking_referee.sh" "$htloops" "$mesh" "$out"

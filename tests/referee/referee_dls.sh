@@ -5,5 +5,5 @@ htloops=$1 mesh=$2 out=$3
 mkdir -p "$out"
 name=$(basename "$mesh")
 "$htloops" loops "$mesh" --engine dls --json "$out/$name.json" --polyline "$out/$name.obj" -q
-referee=$(dirname "$0")/../../shared/tools/verify_loops.py
+referee=$(dirname "$0")/../../../shared/tools/verify_loops.py
 /usr/bin/python3 "$referee" "$mesh" "$out/$name.json" --quiet

@@ -13,7 +13,7 @@ test -f "$work/prefix/include/htloops/htloops.hpp"
 test -f "$work/prefix/lib/cmake/htloops/htloopsConfig.cmake"
 test -f "$work/prefix/lib/cmake/htloops/htloopsConfigVersion.cmake"
 test -x "$work/prefix/bin/htloops"
-cmake -S "$src/tests/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+cmake -S "$src/tests/cli/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
       -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" -j2 >"$work/build.log" || { cat "$work/build.log"; exit 1; }
 link=$(cat "$work/build/CMakeFiles/consumer.dir/link.txt")
@@ -28,9 +28,9 @@ version=$("$work/prefix/bin/htloops" --version | awk '{print $NF}')
 "$work/prefix/bin/htloops" loops -q "$mesh" --json "$work/r.json" >/dev/null
 grep -q '"genus": 2' "$work/r.json" || { echo "installed htloops: no genus 2"; exit 1; }
 # A newer minor version than installed is refused by the version file.
-mkdir -p "$work/newer" && cp "$src/tests/consumer/main.cpp" "$work/newer/"
+mkdir -p "$work/newer" && cp "$src/tests/cli/consumer/main.cpp" "$work/newer/"
 sed 's/find_package(htloops 0.1 REQUIRED)/find_package(htloops 99.0 REQUIRED)/' \
-    "$src/tests/consumer/CMakeLists.txt" >"$work/newer/CMakeLists.txt"
+    "$src/tests/cli/consumer/CMakeLists.txt" >"$work/newer/CMakeLists.txt"
 if cmake -S "$work/newer" -B "$work/newer/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null 2>&1; then
   echo "find_package(htloops 99.0) was accepted"; exit 1
 fi

@@ -21,6 +21,7 @@
 #include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "htloops/util/keep_passing.hpp"
+#include "test_data.hpp"
 
 namespace {
 
@@ -380,7 +381,7 @@ TEST(WriteVolume, BadExtensionIsAnOutputErrorAndWritesNothing) {
 
 TEST(WriteVolume, MeshInputIsAUsageError) {
   const fs::path d = scratch();
-  const std::string mesh = std::string(HTLOOPS_SHARED_DIR) + "/data/good/igltests__TinyTorus.obj";
+  const std::string mesh = testing_data::example("eight.off");
   const CliRun r = run("simplify " + mesh + " --genus0 -o " + (d / "m.ply").string() +
                        " --write-volume " + (d / "m.nrrd").string());
   EXPECT_EQ(r.code, static_cast<int>(ErrorKind::Usage)) << r.err;

@@ -7,7 +7,7 @@
 # usage: dls_knotty.sh HTLOOPS GEN_KNOTTY_SOLID OUT_DIR
 set -uo pipefail
 htloops=$1 gen=$2 out=$3
-referee=$(cd "$(dirname "$0")/../../shared/tools" && pwd)/verify_loops.py
+referee=$(cd "$(dirname "$0")/../../../shared/tools" && pwd)/verify_loops.py
 rm -rf "$out" && mkdir -p "$out"
 fail=0
 reason="the inside Voronoi 2-complex does not collapse to a graph"

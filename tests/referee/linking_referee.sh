@@ -18,7 +18,7 @@ for c in r["components"]:
     assert k["certified"] and k["fallback"] is None, (c["id"], k)
     assert k["rank_v"] == c["genus"] and k["rank_intersection_form"] == 2 * c["genus"], k
 PY
-referee=$(dirname "$0")/../../shared/tools/verify_loops.py
+referee=$(dirname "$0")/../../../shared/tools/verify_loops.py
 /usr/bin/python3 "$referee" "$mesh" "$out/$name.json" --quiet
 # Every loop of GIVEN (a report) has the kind the classification FOUND gives it.
 same_kinds() {

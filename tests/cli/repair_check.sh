@@ -10,7 +10,7 @@
 set -euo pipefail
 htloops=$1 mesh=$2 out=$3
 here=$(dirname "$0")
-referee=$here/../../shared/tools/verify_loops.py
+referee=$here/../../../shared/tools/verify_loops.py
 name=$(basename "$mesh" .off)
 mkdir -p "$out"
 fail=0

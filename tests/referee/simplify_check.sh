@@ -16,7 +16,7 @@ engine=()
 if [[ -n "${HTLOOPS_ENGINE:-}" ]]; then engine=(--engine "$HTLOOPS_ENGINE"); fi
 mkdir -p "$out"
 name=$(basename "$mesh")
-referee=$(dirname "$0")/../../shared/tools/verify_loops.py
+referee=$(dirname "$0")/../../../shared/tools/verify_loops.py
 echo '{"loops": []}' >"$out/$name.none.json"
 
 # Sum of the referee's per-component genus of a mesh.

@@ -8,5 +8,5 @@ data=/usr/share/doc/insighttoolkit5-examples/examples/Data/KmeansTest_T1RawSkull
 [[ -f $data ]] || { echo "skipped: $data not installed (apt-get install insighttoolkit5-examples)"; exit 77; }
 mkdir -p "$out"
 "$htloops" loops "$data" --iso 4 --json "$out/mri.json" --write-surface "$out/mri.ply" -q
-referee=$(dirname "$0")/../../shared/tools/verify_loops.py
+referee=$(dirname "$0")/../../../shared/tools/verify_loops.py
 /usr/bin/python3 "$referee" "$out/mri.ply" "$out/mri.json" --quiet

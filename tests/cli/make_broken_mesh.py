@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Breaks a closed OFF mesh in one of the ways real scans and CAD exports are broken, for the
-repair tests (tests/repair_check.sh). Usage: make_broken_mesh.py CASE IN.off OUT
+repair tests (tests/cli/repair_check.sh). Usage: make_broken_mesh.py CASE IN.off OUT
 
   deleted-face    one face removed (a hole of 3 edges)
   deleted-ring    the faces on the 2-ring of a vertex removed (a larger hole)

@@ -4,7 +4,7 @@
 # exit code.
 set -uo pipefail
 htloops=$1 out=$2
-tools=$(cd "$(dirname "$0")/../../shared/tools" && pwd)
+tools=$(cd "$(dirname "$0")/../../../shared/tools" && pwd)
 rm -rf "$out" && mkdir -p "$out"
 /usr/bin/python3 "$tools/gen_meshes.py" "$out" > "$out/gen.log" 2>&1 || { echo "gen_meshes failed"; cat "$out/gen.log"; exit 1; }
 fail=0

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Runs the inputs the fuzzer (tools/fuzz.py) found bugs with, each a folder of
-tests/fuzz_regressions/ holding its files and case.json:
+tests/cli/fuzz_regressions/ holding its files and case.json:
 
   {"args": ["loops", "{dir}/in.mha", "--iso", "100", "-q", "--json", "{dir}/out.json"],
    "exit": 4, "stderr": "CompressedDataSize",

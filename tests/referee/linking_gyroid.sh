@@ -7,6 +7,6 @@ htloops=$1 n=$2 periods=$3 out=$4
 mkdir -p "$out"
 volume="$out/gyroid_${n}_${periods}.raw"
 surface="$out/gyroid_${n}_${periods}.ply"
-/usr/bin/python3 "$(dirname "$0")/../tools/gen_gyroid.py" "$n" "$periods" "$volume"
+/usr/bin/python3 "$(dirname "$0")/../../tools/gen_gyroid.py" "$n" "$periods" "$volume"
 "$htloops" loops "$volume" --dims "$n" "$n" "$n" --type uint8 --iso 128 --write-surface "$surface" -q >/dev/null
 bash "$(dirname "$0")/linking_referee.sh" "$htloops" "$surface" "$out"

@@ -20,7 +20,8 @@
 #include "htloops/topology/surface_graph.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "synthetic.hpp"
-#include "../tools/knotty_solid.hpp"
+#include "../../tools/knotty_solid.hpp"
+#include "test_data.hpp"
 
 namespace htloops {
 namespace {
@@ -290,7 +291,7 @@ void expect_agreement(const Surface& surface, const std::string& name) {
 // the searches: on a CAD mesh many keys tie, and last-bit differences of equal-length
 // paths summed in another order reorder them.)
 TEST(DlsCoreGraphs, MedialGeodesicSearchesAgree) {
-  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const std::string path = testing_data::example("casting.off");
   const Surface s = validate_surface(read_mesh(path), path);
   const ComponentMesh cm = extract_component(s, 0);
   const SurfaceGraph sg(cm);
@@ -322,7 +323,7 @@ TEST(DlsCoreGraphs, MedialGeodesicSearchesAgree) {
 // The collapse order shapes the skeleton but not its homotopy type: the MGF and the
 // Euclidean order give the same cycle ranks and both certify their knots.
 TEST(DlsCoreGraphs, CollapseOrdersKeepTheHomotopyType) {
-  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const std::string path = testing_data::example("casting.off");
   const Surface s = validate_surface(read_mesh(path), path);
   const dls::CoreGraphs a = dls::compute_core_graphs(s, 0, 0, false, dls::CollapseOrder::Geodesic);
   const dls::CoreGraphs e = dls::compute_core_graphs(s, 0, 0, false, dls::CollapseOrder::Euclidean);
@@ -387,7 +388,7 @@ TEST(DlsCoreGraphs, AgreesWithExactClassificationOnTwoTori) {
 class DlsSharedMesh : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DlsSharedMesh, CertifiedKnotsAndAgreement) {
-  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/" + GetParam();
+  const std::string path = std::string(HTLOOPS_SOURCE_DIR) + "/" + GetParam();
   const Surface s = validate_surface(read_mesh(path), path);
   ASSERT_EQ(s.components.size(), 1u);
   const int genus = s.components[0].genus;
@@ -402,12 +403,13 @@ TEST_P(DlsSharedMesh, CertifiedKnotsAndAgreement) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, DlsSharedMesh,
-                         ::testing::Values("good/cfwen__eight.off",
-                                           "tricky/cgal551__double-torus-example.off",
-                                           "good/vhacd__casting.off"),
+                         ::testing::Values("examples/eight.off",
+                                           "tests/data/cgal551__double-torus-example.off",
+                                           "examples/casting.off"),
                          [](const auto& p) {
                            std::string n = p.param;
-                           n = n.substr(n.find("__") + 2);
+                           n = n.substr(n.find_last_of('/') + 1);
+                           if (n.find("__") != std::string::npos) n = n.substr(n.find("__") + 2);
                            for (char& ch : n)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
@@ -442,7 +444,7 @@ TEST(DlsGenerate, TwoToriAndEight) {
                                                             testing::make_torus(36, 12, 2, 0.7, {10, 0, 0})),
                                     "two"),
                    "two");
-  const std::string eight = std::string(HTLOOPS_SHARED_DIR) + "/data/good/cfwen__eight.off";
+  const std::string eight = testing_data::example("eight.off");
   expect_generated(validate_surface(read_mesh(eight), eight), eight);
 }
 
@@ -499,7 +501,7 @@ TEST(DlsGenerate, RefusesTheKnottedTube) {
 }
 
 TEST(DlsCoreGraphs, RefusesTheKnottedTunnelAndTheKnottyCup) {
-  // Figure 4 of the paper (tools/knotty_solid.hpp, as tests/dls_knotty.sh makes them): a box
+  // Figure 4 of the paper (tools/knotty_solid.hpp, as tests/referee/dls_knotty.sh makes them): a box
   // with a knotted tunnel (genus 1) and the knotty cup (genus 2). The inside is a knot
   // complement (with a handle attached, for the cup), whose Voronoi complex must not
   // collapse to a graph; the engine refuses at the surface vertices, without denser samples.
@@ -525,7 +527,7 @@ TEST(DlsCoreGraphs, RefusesTheKnottedTunnelAndTheKnottyCup) {
 }
 
 TEST(DlsCoreGraphs, RefusesBingsHouseWithAHandleAndAnswersTheSlitHouse) {
-  // Bing's house with two rooms, thickened (tools/knotty_solid.hpp, as tests/dls_house.sh
+  // Bing's house with two rooms, thickened (tools/knotty_solid.hpp, as tests/referee/dls_house.sh
   // makes them, h = 0.25). With a solid handle outside (genus 1) the inside's medial axis is
   // the house plus an arc: no free edge, so the inside Voronoi complex must not collapse and
   // the engine refuses at the surface vertices. The same house with a slit in its middle
@@ -574,7 +576,7 @@ TEST(DlsCoreGraphs, RefusesBingsHouseWithAHandleAndAnswersTheSlitHouse) {
 }
 
 TEST(DlsCoreGraphs, StrictModeRefusesExtraCyclesTheCertificateAccepts) {
-  const std::string path = std::string(HTLOOPS_SHARED_DIR) + "/data/good/vhacd__casting.off";
+  const std::string path = testing_data::example("casting.off");
   const Surface s = validate_surface(read_mesh(path), path);
   const dls::CoreGraphs relaxed = dls::compute_core_graphs(s, 0, 0, false);
   ASSERT_TRUE(relaxed.problem.empty()) << relaxed.problem;
@@ -584,7 +586,7 @@ TEST(DlsCoreGraphs, StrictModeRefusesExtraCyclesTheCertificateAccepts) {
   const dls::CoreGraphs strict = dls::compute_core_graphs(s, 0, 0, true);
   EXPECT_NE(strict.problem.find("cycle rank"), std::string::npos) << strict.problem;
   // On eight the paper's condition holds as it is.
-  const std::string eight = std::string(HTLOOPS_SHARED_DIR) + "/data/good/cfwen__eight.off";
+  const std::string eight = testing_data::example("eight.off");
   const Surface e = validate_surface(read_mesh(eight), eight);
   const dls::CoreGraphs es = dls::compute_core_graphs(e, 0, 0, true);
   EXPECT_TRUE(es.problem.empty()) << es.problem;

@@ -746,7 +746,7 @@ void write_with_first_face_reversed(const fs::path& from, const fs::path& to) {
 TEST(Cli, QuietFailureIsOneLineEvenAfterAWarning) {
   const fs::path d = fresh_dir("quiet");
   const fs::path flat = d / "flat.off", torus = d / "torus.off";
-  write_with_first_face_reversed(fs::path(HTLOOPS_SOURCE_DIR) / "tests/fuzz_regressions/flat_double_torus_hantun/flat.off", flat);
+  write_with_first_face_reversed(fs::path(HTLOOPS_SOURCE_DIR) / "tests/cli/fuzz_regressions/flat_double_torus_hantun/flat.off", flat);
   write_with_first_face_reversed(fs::path(HTLOOPS_SOURCE_DIR) / "examples/eight.off", torus);
   for (const char* engine : {"hantun", "linking"}) {
     CliRun r = run("loops -q --engine " + std::string(engine) + " " + flat.string());

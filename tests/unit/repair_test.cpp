@@ -8,11 +8,12 @@
 #include "htloops/io/read_mesh.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
+#include "test_data.hpp"
 
 namespace htloops {
 namespace {
 
-const std::string kEight = std::string(HTLOOPS_SHARED_DIR) + "/data/good/cfwen__eight.off";
+const std::string kEight = testing_data::example("eight.off");
 
 TriangleMesh soup(std::vector<Point> vertices, std::vector<Triangle> triangles) {
   TriangleMesh m;
