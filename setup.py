@@ -14,6 +14,32 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
+INSTEAD = ("/usr/bin/python3 -m venv --system-site-packages VENV && "
+           "VENV/bin/pip install --no-build-isolation .")
+
+
+def check_interpreter():
+    """One line on what to run instead when this Python cannot build or run the module
+    (a Python of its own, pyenv's say, without Debian's numpy and wheel)."""
+    missing = []
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        missing.append("numpy")
+    if "bdist_wheel" in sys.argv:
+        try:
+            import setuptools.command.bdist_wheel  # noqa: F401  (setuptools >= 70.1)
+        except ImportError:
+            try:
+                import wheel  # noqa: F401
+            except ImportError:
+                missing.append("wheel")
+    if missing:
+        sys.exit(f"htloops: {sys.executable} has no {' and no '.join(missing)}; "
+                 f"install with Debian's Python instead: {INSTEAD}")
+
+
+check_interpreter()
 os.makedirs(os.path.join(ROOT, "build", "setuptools"), exist_ok=True)  # setup.cfg's egg_base
 
 

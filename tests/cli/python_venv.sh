@@ -3,7 +3,7 @@
 # packages, `pip install --no-build-isolation` of the repository (pip may not reach any
 # index: PIP_NO_INDEX), then import it there and compute. Reuses the build tree given
 # (HTLOOPS_BUILD_DIR) so that the module is not compiled a second time.
-#   tests/python_venv.sh SOURCE_DIR BUILD_DIR OUT_DIR
+#   tests/cli/python_venv.sh SOURCE_DIR BUILD_DIR OUT_DIR
 set -euo pipefail
 src=$1 build=$2 out=$3
 rm -rf "$out"
@@ -21,3 +21,12 @@ assert r["genus"] == 2 and len(r["loops"]) == 4, r["genus"]
 print("htloops", htloops.__version__, "from", htloops.__file__, ": genus", r["genus"])
 PY
 venv/bin/python -m htloops.batch --help >/dev/null
+
+# A Python that cannot build it (here a venv without Debian's site packages: no numpy, as a
+# pyenv Python has none) is told in one line what to run instead, before anything builds.
+/usr/bin/python3 -m venv "$out/bare"
+if PIP_NO_INDEX=1 "$out/bare/bin/pip" install --no-build-isolation "$src" >"$out/bare.log" 2>&1; then
+  echo "FAIL: pip install into a venv without numpy succeeded"; exit 1
+fi
+grep -q "htloops: .* has no numpy; install with Debian's Python instead: /usr/bin/python3 -m venv" "$out/bare.log" ||
+  { echo "FAIL: no one-line hint:"; cat "$out/bare.log"; exit 1; }
