@@ -255,12 +255,21 @@ LoopsOptions take_loops_options(Kwargs& kw, Callbacks& callbacks, LoopsOptions o
   kw.text("name", o.name);
   if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
   if (auto f = kw.take("warning")) o.warning = callbacks.wrap(*f, "warning");
+  return o;
+}
+
+// The library's own check of options (validate), once every keyword is taken (an unknown
+// keyword is a TypeError first): its Error(Usage) with this function's name in front.
+template <class Options>
+void validate_options(const Kwargs& kw, const Options& o) {
   try {
     validate(o);
   } catch (const Error& e) {
-    usage(kw.function() + "(): " + e.what());
+    std::string what = e.what();
+    const std::string same = kw.function() + ": ";  // the library's "simplify: ..."
+    if (what.rfind(same, 0) == 0) what = what.substr(same.size());
+    usage(kw.function() + "(): " + what);
   }
-  return o;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -364,6 +373,7 @@ py::dict loops(const Vertices& V, const Faces& F, py::dict kwargs) {
   Kwargs kw(std::move(kwargs), "loops");
   const LoopsOptions options = take_loops_options(kw, callbacks);
   kw.finish();
+  validate_options(kw, options);
   RunInfo info;
   info.input_path = options.name;
   return loops_of_mesh(mesh_of(V, F, options.name), options, callbacks, info, start);
@@ -379,6 +389,7 @@ py::dict loops_file(const std::string& path, py::dict kwargs) {
   defaults.name = path;
   const LoopsOptions options = take_loops_options(kw, callbacks, defaults);
   kw.finish();
+  validate_options(kw, options);
   RunInfo info;
   info.input_path = path;
   TriangleMesh mesh;
@@ -438,6 +449,7 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
   Kwargs kw(std::move(kwargs), "loops_iso");
   const LoopsOptions options = take_loops_options(kw, callbacks);
   kw.finish();
+  validate_options(kw, options);
   IsoOptions io;
   const ScalarVolume volume = volume_of(values, iso, inside, spacing, origin, "loops_iso", options.name, io);
   Diagnostics d;
@@ -507,6 +519,7 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   kw.number("ratio", fo.ratio, 0, true);
   const LoopsOptions options = take_loops_options(kw, callbacks);
   kw.finish();
+  validate_options(kw, options);
   TriangleMesh mesh = mesh_of(V, F, options.name);
   FeaturesResult r;
   Diagnostics d;
@@ -542,9 +555,9 @@ SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
   const std::string& f = kw.function();
   SimplifyOptions o;
   kw.flag("genus0", o.genus0);
-  kw.integer("count", o.count, -1, std::numeric_limits<int>::max());
-  kw.number("max_length", o.max_length, 0, false, true);
-  kw.number("max_relative_length", o.max_relative_length, 0, false);
+  kw.optional_integer("count", o.count, 0, std::numeric_limits<int>::max());
+  kw.optional_number("max_length", o.max_length, 0, false, /*infinite=*/true);
+  kw.optional_number("max_relative_length", o.max_relative_length, 0, false);
   kw.flag("handles", o.handles);
   kw.flag("tunnels", o.tunnels);
   if (auto m = kw.text("method")) {
@@ -557,20 +570,13 @@ SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
     else if (*p != "cheaper") usage(f + "(): prefer must be 'cut', 'fill' or 'cheaper', not " + *p);
   }
   kw.number("offset", o.offset, 0, true);
-  if (!(o.offset < 0.5)) usage(f + "(): offset must be below 0.5");
   kw.flag("surface_loops", o.surface_loops);
   kw.flag("volume_fallback", o.volume_fallback);
   kw.number("feature_ratio", o.feature_ratio, 0, true);
   kw.integer("max_rounds", o.max_rounds, 1, std::numeric_limits<int>::max());
-  kw.number("time_limit", o.time_limit, 0, false);
+  kw.optional_number("time_limit", o.time_limit, 0, true);
   o.loops = take_loops_options(kw, callbacks, o.loops);
   o.progress = o.loops.progress;
-  if (!o.handles && !o.tunnels) usage(f + "(): handles=False and tunnels=False leave nothing to remove");
-  if (o.genus0 && !(o.handles && o.tunnels))
-    usage(f + "(): genus0 removes both kinds; drop handles=/tunnels=");
-  if (o.genus0 && o.count >= 0)
-    usage(f + "(): genus0 removes every loop, count=" + std::to_string(o.count) +
-          " only that many; give one of them");
   return o;
 }
 
@@ -580,6 +586,7 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   Kwargs kw(std::move(kwargs), "simplify");
   const SimplifyOptions o = take_simplify_options(kw, callbacks);
   kw.finish();
+  validate_options(kw, o);
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
   SimplifyResult r;
   Diagnostics d;
@@ -610,6 +617,7 @@ py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::
   kw.flag("voxel_pass", what.voxel_pass);
   kw.flag("label_map", what.label_map);
   kw.finish();
+  validate_options(kw, o);
   IsoOptions io;
   const ScalarVolume volume = volume_of(values, iso, inside, spacing, origin, "simplify_iso", o.loops.name, io);
   IsoSimplifyResult r;

@@ -162,16 +162,16 @@ def features(V, F, ratio=1.2, **options):
     return _lib.features(V, F, dict(options, ratio=ratio))
 
 
-def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="linking", **options):
+def simplify(V, F, genus0=False, count=None, max_length=None, engine="linking", **options):
     """Removes handles (cut) and tunnels (fill) by surgery along their loops.
 
     genus0: remove every one until each component is a sphere (the shorter loop of a
-    crossing handle and tunnel first); count: the K shortest (-1: no limit); max_length:
-    loops up to this length (max_relative_length: as a fraction of the bounding-box
-    diagonal). Also handles= / tunnels= (which kinds may go; both by default),
+    crossing handle and tunnel first); count: the K shortest; max_length: loops up to this
+    length (max_relative_length: as a fraction of the bounding-box diagonal). One of the
+    four is needed (None: no such limit). Also handles= / tunnels= (which kinds may go; both by default),
     prefer="cheaper"|"cut"|"fill" (which kind goes first), method="surgery"|"volume",
-    offset, surface_loops, volume_fallback, feature_ratio, max_rounds, time_limit (seconds;
-    then the surface so far, and the report says it is partial), and the loops' options
+    offset, surface_loops, volume_fallback, feature_ratio, max_rounds, time_limit (seconds,
+    None: none; then the surface so far, and the report says it is partial), and the loops' options
     (engine: "linking" by default, as the CLI's).
     Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids and adds
     new ones after them) and the CLI's `simplify --json` report as a dict.
@@ -182,7 +182,7 @@ def simplify(V, F, genus0=False, count=-1, max_length=float("inf"), engine="link
 
 
 def simplify_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), inside="above",
-                 genus0=False, count=-1, max_length=float("inf"), engine="linking",
+                 genus0=False, count=None, max_length=None, engine="linking",
                  voxel_pass=True, label_map=True, **options):
     """simplify() of the iso-surface of a scalar volume (volume, iso, spacing, origin and
     inside as for loops_iso), as `htloops simplify VOLUME --iso T` does: first the voxel

@@ -154,6 +154,15 @@ def test_options_are_checked():
         htloops.simplify(V, F, bogus=1)
     with pytest.raises(htloops.Error, match="genus0"):
         htloops.simplify(V, F, genus0=True, count=1)
+    # The library's one check of simplify's options, as the CLI's: a target is needed, and
+    # a value left out is None, never -1 or 0.
+    for bad in ({}, {"count": None}, {"genus0": True, "time_limit": 0},
+                {"genus0": True, "offset": 0.5}, {"count": -1}):
+        with pytest.raises(htloops.Error) as e:
+            htloops.simplify(V, F, **bad)
+        assert e.value.kind == "usage", bad
+    V2, F2, report = htloops.simplify(V, F, count=1, max_length=None, time_limit=None)
+    assert len(F2) == len(F) and report["removed"] == []   # a tetrahedron has no loop
 
 
 def test_options_reach_the_library(shared):

@@ -54,18 +54,6 @@ inline CLI::Validator finite() { return finite_number(-kHuge, kHuge, false, "FIN
 inline CLI::Validator positive() { return finite_number(0, kHuge, true, "POSITIVE"); }
 // A finite number >= 0.
 inline CLI::Validator non_negative() { return finite_number(0, kHuge, false, "NONNEGATIVE"); }
-// -1 (no limit, the default) or a finite number >= 0.
-inline CLI::Validator no_limit_or_non_negative() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double x = 0;
-        if (!CLI::detail::lexical_cast(text, x)) return "'" + text + "' is not a number";
-        if (!std::isfinite(x)) return "'" + text + "' is not a finite number";
-        if (x != -1 && x < 0) return text + " is negative: must be -1 (no limit) or at least 0";
-        return "";
-      },
-      "-1 OR NONNEGATIVE");
-}
 // A time limit in seconds, more than 0 and at most `most`, or the word none (no limit, which
 // the library's options write as infinity).
 inline CLI::Validator seconds_or_none(double most) {

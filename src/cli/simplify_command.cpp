@@ -28,14 +28,14 @@ namespace {
 
 struct SimplifyArgs {
   std::string mesh, output, json, method = "surgery", engine = "linking", write_volume;
-  double max_length = -1, max_relative_length = -1;
-  int count = -1;
+  std::optional<double> max_length, max_relative_length;  // not given: no limit
+  std::optional<int> count;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
   bool no_voxel_pass = false;
   int threads = htloops::LoopsOptions{}.threads;
   double offset = htloops::SimplifyOptions{}.offset;
   int max_rounds = htloops::SimplifyOptions{}.max_rounds;
-  double time_limit = 0;
+  std::optional<double> time_limit;
   std::string prefer = "cheaper";
   cli_options::RepairArgs repair;
   cli_options::VolumeArgs volume;
@@ -54,15 +54,15 @@ int run_simplify(const SimplifyArgs& a) {
     throw Error(ErrorKind::Output, a.write_volume +
                                        ": unknown volume format for --write-volume (use .nii.gz "
                                        ".nii .nrrd .nhdr .mha .mhd)");
-  if (!a.genus0 && a.count < 0 && a.max_length < 0 && a.max_relative_length < 0)
+  if (!a.genus0 && !a.count && !a.max_length && !a.max_relative_length)
     throw Error(ErrorKind::Usage,
                 "simplify: say what to remove: --genus0, --count K, --max-length L or "
                 "--max-relative-length F");
   if (a.genus0 && (a.handles || a.tunnels))
     throw Error(ErrorKind::Usage, "simplify: --genus0 removes both kinds; drop --handles/--tunnels");
-  if (a.genus0 && a.count >= 0)
+  if (a.genus0 && a.count)
     throw Error(ErrorKind::Usage,
-                "simplify: --genus0 removes every loop, --count " + std::to_string(a.count) +
+                "simplify: --genus0 removes every loop, --count " + std::to_string(*a.count) +
                     " only that many; give one of them");
   if (!a.write_volume.empty() && !is_volume_path(a.mesh))
     throw Error(ErrorKind::Usage, "simplify: --write-volume needs a volume input (with --iso); " +
@@ -71,12 +71,6 @@ int run_simplify(const SimplifyArgs& a) {
     throw Error(ErrorKind::Usage,
                 "simplify: --write-volume flips the voxels of the volume's own iso-surface, "
                 "which is always closed and manifold; drop --repair");
-  check_output_paths({{"MESH", a.mesh}},
-                     {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
-  // A volume stays loaded for the voxel pass and --write-volume.
-  LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, is_volume_path(a.mesh));
-  for (const std::string& w : loaded.surface.warnings) cli_messages::warning(w);
-
   SimplifyOptions options;
   options.genus0 = a.genus0;
   options.count = a.count;
@@ -84,7 +78,7 @@ int run_simplify(const SimplifyArgs& a) {
     options.handles = a.handles;
     options.tunnels = a.tunnels;
   }
-  if (a.max_length >= 0) options.max_length = a.max_length;
+  options.max_length = a.max_length;
   options.max_relative_length = a.max_relative_length;
   options.loops.name = a.mesh;
   options.loops.threads = a.threads;
@@ -102,6 +96,13 @@ int run_simplify(const SimplifyArgs& a) {
     options.progress = [](const std::string& s) { cli_messages::progress(s); };
     options.loops.progress = options.progress;
   }
+  validate(options);
+  check_output_paths({{"MESH", a.mesh}},
+                     {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
+  // A volume stays loaded for the voxel pass and --write-volume.
+  LoadedSurface loaded = load_surface(a.mesh, a.repair, a.volume, is_volume_path(a.mesh));
+  for (const std::string& w : loaded.surface.warnings) cli_messages::warning(w);
+
   // Volumes: small handles and tunnels go by flipping grid points first; surgery takes the
   // iso-surface of what that leaves. The label map is made before anything is written: if
   // it cannot be made right, nothing is.
@@ -181,13 +182,13 @@ Command add_simplify_command(CLI::App& app) {
   sub->add_flag("--genus0", args->genus0,
                 "remove every handle and tunnel, the shorter loop first (cut or fill, whichever "
                 "is cheaper), until each component is a sphere");
-  sub->add_option("--count", args->count, "remove the K shortest loops (-1: no limit)")
-      ->check(cli_options::no_limit_or_non_negative());
-  sub->add_option("--max-length", args->max_length, "remove loops up to this length (-1: no limit)")
-      ->check(cli_options::no_limit_or_non_negative());
+  sub->add_option("--count", args->count, "remove the K shortest loops (default: no limit)")
+      ->check(cli_options::non_negative());
+  sub->add_option("--max-length", args->max_length, "remove loops up to this length (default: no limit)")
+      ->check(cli_options::non_negative());
   sub->add_option("--max-relative-length", args->max_relative_length,
-                  "remove loops up to this fraction of the bounding-box diagonal (-1: no limit)")
-      ->check(cli_options::no_limit_or_non_negative());
+                  "remove loops up to this fraction of the bounding-box diagonal (default: no limit)")
+      ->check(cli_options::non_negative());
   sub->add_flag("--handles", args->handles, "remove handles only (cut)");
   sub->add_flag("--tunnels", args->tunnels, "remove tunnels only (fill)");
   sub->add_option("--json", args->json,
@@ -211,10 +212,10 @@ Command add_simplify_command(CLI::App& app) {
                   "partial)")
       ->check(cli_options::finite_number(1, 1e6, false, "1..1e6"));
   sub->add_option("--time-limit", args->time_limit,
-                  "seconds (0: none); then no new round starts, the current one stops planning, "
-                  "and the surface of the last completed round is written (the report says "
-                  "partial, and why)")
-      ->check(cli_options::non_negative());
+                  "seconds (default: none); then no new round starts, the current one stops "
+                  "planning, and the surface of the last completed round is written (the report "
+                  "says partial, and why)")
+      ->check(cli_options::positive());
   sub->add_option("--prefer", args->prefer,
                   "--genus0 and --count: between a handle and a tunnel, remove the shorter "
                   "(cheaper), every handle first (cut) or every tunnel first (fill: closes "

@@ -601,8 +601,11 @@ TEST(Options, RangesAreCheckedAndPrintedReadably) {
   expect_usage_error("loops " + mesh + " --linking-roots 0", "--linking-roots: 0 is too small: must be at least 1");
   expect_usage_error("loops " + mesh + " --geodesic-budget -0.5", "must be at least 0");
   expect_usage_error("loops " + mesh + " --geodesic-max-radius 0", "must be more than 0");
-  expect_usage_error("simplify " + mesh + " -o " + out + " --max-length -2", "must be -1 (no limit) or at least 0");
-  expect_usage_error("simplify " + mesh + " -o " + out + " --count -3", "must be -1 (no limit) or at least 0");
+  expect_usage_error("simplify " + mesh + " -o " + out + " --max-length -2", "--max-length: -2 is too small: must be at least 0");
+  expect_usage_error("simplify " + mesh + " -o " + out + " --count -1", "--count: -1 is too small: must be at least 0");
+  expect_usage_error("simplify --genus0 " + mesh + " -o " + out + " --time-limit 0", "--time-limit: 0 is too small: must be more than 0");
+  // The library's own check, after CLI11's: the same bound in the CLI and in Python.
+  expect_usage_error("simplify --genus0 " + mesh + " -o " + out + " --offset 0.5", "offset = 0.5 is outside (0, 0.5)");
   expect_usage_error("features " + mesh + " -o " + out + " --ratio 0", "--ratio: 0 is too small: must be more than 0");
   for (const std::string& sub : {"loops " + mesh, "simplify --genus0 " + mesh + " -o " + out,
                                 "features " + mesh + " -o " + out, "classify " + mesh + " " + out}) {
@@ -670,7 +673,7 @@ TEST(Options, HelpShowsDefaults) {
       {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:SECONDS OR none=auto",
                  "--geodesic-max-radius FLOAT:POSITIVE=0.25",
                  "--engine TEXT:{hantun,linking,dls}=linking"}},
-      {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:-1 OR NONNEGATIVE=-1",
+      {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:NONNEGATIVE ",
                     "--method TEXT:{surgery,volume}=surgery"}},
       {"features", {"--threads INT:1..256=2", "--ratio FLOAT:POSITIVE=1.2"}},
       {"classify", {"--threads INT:1..256=2", "--engine TEXT:{exact,linking,dls}=exact"}},

@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
 #include "htloops/algorithms/simplify.hpp"
+#include "htloops/core/errors.hpp"
 #include "htloops/mesh/self_intersections.hpp"
 #include "htloops/mesh/surface.hpp"
 #include "synthetic.hpp"
@@ -62,6 +65,7 @@ TEST(Simplify, FillingTheTorusTunnelSpansTheHole) {
   SimplifyOptions o;
   o.handles = false;
   o.tunnels = true;
+  o.max_length = std::numeric_limits<double>::infinity();  // every tunnel
   const SimplifyResult res = simplify_topology(s, "torus", o);
   ASSERT_EQ(res.removed.size(), 1u);
   EXPECT_EQ(res.removed[0].kind, LoopKind::Tunnel);
@@ -114,6 +118,7 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   o.loops.engine = Engine::Hantun;  // its tunnel loop runs along the inner equator
   o.handles = false;
   o.tunnels = true;
+  o.max_length = std::numeric_limits<double>::infinity();  // every tunnel
   const SimplifyResult res = simplify_topology(s, "t", o);
   EXPECT_TRUE(res.removed.empty());
   // Refused by surgery, then by the volume method it falls back on.
@@ -214,6 +219,37 @@ TEST(Simplify, TheVolumeMethodMovesTheFeaturesTetrahedra) {
   EXPECT_EQ(check_valid(regular).components.size(), 1u);
   o.method = SimplifyMethod::Surgery;
   EXPECT_EQ(simplify_topology(coarse, "coarse", o).genus_after, std::vector<int>{0});
+}
+
+// The library refuses what says nothing or contradicts itself, as the CLI and Python do.
+TEST(Simplify, OptionsAreValidatedByTheLibrary) {
+  const Surface s = validate_surface(testing::make_torus(24, 8), "torus");
+  auto refused = [&](const SimplifyOptions& o, const std::string& part) {
+    try {
+      simplify_topology(s, "torus", o);
+      ADD_FAILURE() << "accepted; wanted: " << part;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Usage) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  refused({}, "say what to remove");
+  SimplifyOptions o;
+  o.genus0 = true;
+  o.count = 1;
+  refused(o, "give one of them");
+  o.count.reset();
+  o.handles = false;
+  refused(o, "both kinds");
+  o = {};
+  o.count = -1;
+  refused(o, "count = -1 is negative");
+  o.count = 1;
+  o.time_limit = 0;
+  refused(o, "time limit = 0 s");
+  o.time_limit.reset();
+  o.loops.threads = 0;
+  refused(o, "threads = 0 is outside 1..256");
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ SimplifyResult RoundDriver::run() {
   for (; round <= options_.max_rounds; ++round) {
     if (!work_left()) break;
     if (over_time()) {
-      stop_early(std::string("--time-limit ") + number_text(options_.time_limit) + " s reached after " +
+      stop_early(std::string("--time-limit ") + number_text(*options_.time_limit) + " s reached after " +
                  std::to_string(round - 1) + " round(s)");
       break;
     }
@@ -199,7 +199,8 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
     const Loop& l = all[i];
     const bool kind_ok = options.genus0 || (l.kind == LoopKind::Handle ? options.handles
                                                                        : options.tunnels);
-    if (kind_ok && (options.genus0 || l.length <= options.max_length)) order.push_back(i);
+    if (kind_ok && (options.genus0 || !options.max_length || l.length <= *options.max_length))
+      order.push_back(i);
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return all[a].length < all[b].length; });
@@ -211,16 +212,45 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
   return order;
 }
 
+void validate(const SimplifyOptions& options) {
+  using detail::number_text;
+  auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, "simplify: " + what); };
+  if (!options.genus0 && !options.count && !options.max_length && !options.max_relative_length)
+    refuse("say what to remove: genus0, count, max length or max relative length");
+  if (options.genus0 && options.count)
+    refuse("genus0 removes every loop, count " + std::to_string(*options.count) +
+           " only that many; give one of them");
+  if (options.genus0 && !(options.handles && options.tunnels))
+    refuse("genus0 removes both kinds; do not restrict it to handles or tunnels");
+  if (!options.handles && !options.tunnels) refuse("neither handles nor tunnels may be removed");
+  if (options.count && *options.count < 0)
+    refuse("count = " + std::to_string(*options.count) + " is negative");
+  auto non_negative = [&](const std::optional<double>& x, const char* what) {
+    if (x && !(*x >= 0)) refuse(std::string(what) + " = " + number_text(*x) + " is not a number >= 0");
+  };
+  non_negative(options.max_length, "max length");
+  non_negative(options.max_relative_length, "max relative length");
+  if (options.time_limit && !(*options.time_limit > 0))
+    refuse("time limit = " + number_text(*options.time_limit) + " s is not more than 0");
+  if (!(options.offset > 0 && options.offset < 0.5))
+    refuse("offset = " + number_text(options.offset) + " is outside (0, 0.5)");
+  if (options.max_rounds < 1 || options.max_rounds > 1000000)
+    refuse("max rounds = " + std::to_string(options.max_rounds) + " is outside 1..1000000");
+  validate(options.loops);
+}
+
 SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions options) {
-  if (options.max_relative_length >= 0)
-    options.max_length = std::min(options.max_length,
-                                  options.max_relative_length * bounding_box(input.mesh).diagonal());
-  options.max_relative_length = -1;
+  if (options.max_relative_length)
+    options.max_length =
+        std::min(options.max_length.value_or(std::numeric_limits<double>::infinity()),
+                 *options.max_relative_length * bounding_box(input.mesh).diagonal());
+  options.max_relative_length.reset();
   return options;
 }
 
 SimplifyResult simplify_topology(const Surface& input, const std::string& name,
                                  const SimplifyOptions& options) {
+  validate(options);
   const SimplifyOptions resolved = with_absolute_lengths(input, options);  // the driver keeps a reference
   return detail::RoundDriver(input, name, resolved).run();
 }

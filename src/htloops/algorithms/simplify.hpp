@@ -42,12 +42,14 @@ struct SimplifyOptions {
   bool surface_loops = false;
   bool handles = true;   // which kinds may be removed
   bool tunnels = true;
-  // Remove loops up to this length (absolute units of the mesh).
-  double max_length = std::numeric_limits<double>::infinity();
-  // And up to this fraction of the input surface's bounding-box diagonal (-1: no such limit).
-  double max_relative_length = -1;
-  // Remove at most this many loops, the shortest first (-1: no limit).
-  int count = -1;
+  // Which loops may go, by the convention of LoopsOptions (pipeline/loops_options.hpp): an
+  // empty limit is no limit, a given one means itself. Loops up to this length (absolute
+  // units of the mesh, >= 0; infinity: any).
+  std::optional<double> max_length;
+  // And up to this fraction of the input surface's bounding-box diagonal (>= 0).
+  std::optional<double> max_relative_length;
+  // At most this many loops, the shortest first (>= 0).
+  std::optional<int> count;
   // Remove until every component has genus 0; between a handle and a tunnel that cross,
   // the shorter loop is removed (the cheaper of cut and fill).
   bool genus0 = false;
@@ -55,9 +57,10 @@ struct SimplifyOptions {
   // their side's faces; the two caps are as far apart.
   double offset = 0.2;
   int max_rounds = 200;
-  // Stop after this many seconds (0: no limit): no new round starts, and a round stops
-  // planning removals (what it planned is still checked). The surface so far is the result.
-  double time_limit = 0;
+  // Stop after this many seconds (> 0; empty: no limit): no new round starts, and a round
+  // stops planning removals (what it planned is still checked). The surface so far is the
+  // result.
+  std::optional<double> time_limit;
   // When time_limit counts from (unset: when simplify starts); a volume's simplify sets it
   // to the voxel pass's start, so that the limit is the whole run's.
   std::optional<Clock::time_point> started;
@@ -127,7 +130,12 @@ struct SimplifyResult {
 SimplifyResult simplify_topology(const Surface& surface, const std::string& name,
                                  const SimplifyOptions& options = {});
 
-// `options` with max_relative_length turned into max_length on `input` (and then -1).
+// Error(Usage) unless `options` says what to remove (genus0, count, max_length or
+// max_relative_length), without contradicting itself (genus0 with count, or with only one
+// kind), and every value is in its range; and validate(options.loops).
+void validate(const SimplifyOptions& options);
+
+// `options` with max_relative_length turned into max_length on `input` (and then left out).
 SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions options);
 
 // The loops of `all` that `options` allows to be removed (kind, length; every one with

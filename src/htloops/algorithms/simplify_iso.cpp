@@ -26,6 +26,7 @@ int IsoSimplifyResult::removed() const {
 IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso, Surface surface,
                                SimplifyOptions options, const IsoSimplifyOptions& what,
                                const std::string& name) {
+  validate(options);
   IsoSimplifyResult out;
   options = with_absolute_lengths(surface, options);  // on the input's iso-surface
   const ScalarVolume* grid = &volume;  // the volume surgery's surface is the iso-surface of
@@ -34,7 +35,7 @@ IsoSimplifyResult simplify_iso(const ScalarVolume& volume, const IsoOptions& iso
     out.pass = voxel_pass(volume, iso, options, name);
     surface = std::move(out.pass->surface);
     grid = &out.pass->volume;
-    if (options.count >= 0) options.count = std::max(0, options.count - out.pass->cuts - out.pass->fills);
+    if (options.count) options.count = std::max(0, *options.count - out.pass->cuts - out.pass->fills);
   }
   out.surface = std::move(surface);
   out.surgery = simplify_topology(out.surface, name, options);

@@ -108,14 +108,14 @@ class RoundDriver {
     return buffer;
   }
   double elapsed() const { return seconds_since(start_); }
-  bool over_time() const { return options_.time_limit > 0 && elapsed() >= options_.time_limit; }
+  bool over_time() const { return options_.time_limit && elapsed() >= *options_.time_limit; }
   int genus_left() const {
     int g = 0;
     for (const int x : genus_) g += x;
     return g;
   }
   bool work_left() const {
-    return genus_left() > 0 && (options_.count < 0 || removed_ < options_.count);
+    return genus_left() > 0 && (!options_.count || removed_ < *options_.count);
   }
   void stop_early(const std::string& why) {
     if (result_.partial_reason.empty()) result_.partial_reason = why;

@@ -225,14 +225,14 @@ RoundDriver::Step RoundDriver::surgery_round(int round, const RoundLoops& rl) {
     }
     at.outward[c.id] = volume >= 0 ? 1.0 : -1.0;
   }
-  at.room = options_.count >= 0 ? options_.count - removed_ : static_cast<int>(rl.order.size());
+  at.room = options_.count ? *options_.count - removed_ : static_cast<int>(rl.order.size());
   // If no surface loop can be removed, the reasons of the loops before stand.
   const std::vector<Refusal> earlier_refusals = round_refusals_;
   round_refusals_.clear();
   std::optional<Surface> next = find_valid_batch(at);
   if (!next) {
     if (over_time()) {
-      stop_early(std::string("--time-limit ") + number_text(options_.time_limit) + " s reached in round " +
+      stop_early(std::string("--time-limit ") + number_text(*options_.time_limit) + " s reached in round " +
                  std::to_string(round));
       round_refusals_ = earlier_refusals;
       return Step::Stop;

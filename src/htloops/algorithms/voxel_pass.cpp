@@ -165,7 +165,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
-  auto over_time = [&] { return options.time_limit > 0 && seconds_since(limit_start) >= options.time_limit; };
+  auto over_time = [&] { return options.time_limit && seconds_since(limit_start) >= *options.time_limit; };
   LoopReuse reuse;
   // Grid points (unpadded ids) flipped loops may not reuse in a later round: those of a
   // loop whose flips failed the check of the new surface.
@@ -177,7 +177,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
 
   for (int round = 1; round <= options.max_rounds; ++round) {
     if (over_time()) break;
-    if (options.count >= 0 && removed >= options.count) break;
+    if (options.count && removed >= *options.count) break;
     const auto round_start = Clock::now();
     std::vector<std::int64_t> edges;
     current.emplace();
@@ -195,7 +195,7 @@ VoxelPassResult voxel_pass(const ScalarVolume& volume, const IsoOptions& iso,
     std::vector<Flip> flips;
     int refused = 0;
     for (const size_t i : order) {
-      if (options.count >= 0 && removed + static_cast<int>(flips.size()) >= options.count) break;
+      if (options.count && removed + static_cast<int>(flips.size()) >= *options.count) break;
       const Loop& l = loops[i];
       const bool cut = l.kind == LoopKind::Handle;
       Flip f;
