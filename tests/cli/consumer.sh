@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the build BUILD_DIR into a scratch prefix, builds tests/consumer against it with
+# Installs the build BUILD_DIR into a scratch prefix (public headers only, each compiling
+# alone), builds tests/cli/consumer against it with
 # find_package(htloops), and checks what it prints for a genus-2 mesh; also that the
 # consumer needs none of ITK, EGL/OpenGL, PNG (it links htloops::htloops alone) and that a
 # version the installed copy does not have is refused.
@@ -13,6 +14,16 @@ test -f "$work/prefix/include/htloops/htloops.hpp"
 test -f "$work/prefix/lib/cmake/htloops/htloopsConfig.cmake"
 test -f "$work/prefix/lib/cmake/htloops/htloopsConfigVersion.cmake"
 test -x "$work/prefix/bin/htloops"
+# Only the public headers (the facade and what it includes): no engine internals.
+for internal in algorithms/simplify_internal.hpp dls/core_graph_internal.hpp linking/linking_form.hpp \
+                topology/z2.hpp; do
+  if [[ -e "$work/prefix/include/htloops/$internal" ]]; then echo "installed: $internal"; exit 1; fi
+done
+# Every installed header compiles on its own, from the prefix alone.
+for header in $(cd "$work/prefix/include" && find htloops -name '*.hpp'); do
+  echo "#include <$header>" | g++ -std=c++20 -fsyntax-only -x c++ -I"$work/prefix/include" - ||
+    { echo "installed $header does not compile alone"; exit 1; }
+done
 cmake -S "$src/tests/cli/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
       -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" -j2 >"$work/build.log" || { cat "$work/build.log"; exit 1; }
