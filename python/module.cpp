@@ -662,7 +662,7 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
       usage("render(): view must be three finite numbers, not all zero");
     ro.view_direction = {dir[0], dir[1], dir[2]};
   }
-  kw.number("tube_pixels", ro.tube_pixels, 0, false);
+  kw.optional_number("tube_pixels", ro.tube_pixels, 0, true);
   kw.flag("show_hidden", ro.show_hidden);
   const std::string path = kw.text("path").value_or("");
   std::string name = "mesh";

@@ -18,7 +18,7 @@ namespace {
 struct RenderArgs {
   std::string mesh, report, output;
   std::string size = "1200x900", view = "auto", background = "white", loops = "all";
-  double tube_pixels = 0;
+  std::optional<double> tube_pixels;  // not given: from the picture size
   bool no_hidden = false;
   cli_options::RepairArgs repair;
   cli_options::VolumeArgs volume;

@@ -348,7 +348,7 @@ void check_size(int width, int height) {
 }
 
 double tube_radius(const RenderOptions& o, const Camera& cam) {
-  const double px = o.tube_pixels > 0 ? o.tube_pixels : std::max(3.0, std::min(o.width, o.height) / 170.0);
+  const double px = o.tube_pixels.value_or(std::max(3.0, std::min(o.width, o.height) / 170.0));
   return 0.5 * px * cam.world_per_pixel;
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <optional>
 
 #include "htloops/render/image.hpp"
 #include "htloops/render/picture.hpp"
@@ -16,7 +17,8 @@ struct RenderOptions {
   int width = 1200, height = 900;
   Point view_direction{0, 0, 0};  // from the surface towards the camera; zero: best_view
   Rgba background{1, 1, 1, 1};
-  double tube_pixels = 0;         // tube diameter in pixels; 0: max(3, min(w, h) / 170)
+  // Tube diameter in pixels (> 0); empty: max(3, min(w, h) / 170).
+  std::optional<double> tube_pixels;
   bool show_hidden = true;        // loops behind the surface show through it, faintly
 };
 
