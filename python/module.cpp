@@ -189,6 +189,16 @@ class Kwargs {
     out = x;
   }
 
+  // True, False or None (left out).
+  void optional_flag(const std::string& name, std::optional<bool>& out) {
+    auto v = take(name);
+    if (!v || v->is_none()) return;
+    bool x = false;
+    kwargs_[py::str(name)] = *v;
+    flag(name, x);
+    out = x;
+  }
+
   void flag(const std::string& name, bool& out) {
     auto v = take(name);
     if (!v) return;
@@ -558,8 +568,16 @@ SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
   kw.optional_integer("count", o.count, 0, std::numeric_limits<int>::max());
   kw.optional_number("max_length", o.max_length, 0, false, /*infinite=*/true);
   kw.optional_number("max_relative_length", o.max_relative_length, 0, false);
-  kw.flag("handles", o.handles);
-  kw.flag("tunnels", o.tunnels);
+  // handles=True: only handles, as the CLI's --handles (tunnels=False says the same);
+  // tunnels=True: only tunnels; both or neither given: both kinds.
+  std::optional<bool> handles, tunnels;
+  kw.optional_flag("handles", handles);
+  kw.optional_flag("tunnels", tunnels);
+  const bool only_handles = handles.value_or(false) || (tunnels && !*tunnels);
+  const bool only_tunnels = tunnels.value_or(false) || (handles && !*handles);
+  if (handles && tunnels && !*handles && !*tunnels)
+    usage(f + "(): handles=False and tunnels=False leave nothing to remove");
+  if (only_handles != only_tunnels) o.kinds = only_handles ? SimplifyKinds::Handles : SimplifyKinds::Tunnels;
   if (auto m = kw.text("method")) {
     if (*m == "volume") o.method = SimplifyMethod::Volume;
     else if (*m != "surgery") usage(f + "(): method must be 'surgery' or 'volume', not " + *m);

@@ -168,7 +168,8 @@ def simplify(V, F, genus0=False, count=None, max_length=None, engine="linking", 
     genus0: remove every one until each component is a sphere (the shorter loop of a
     crossing handle and tunnel first); count: the K shortest; max_length: loops up to this
     length (max_relative_length: as a fraction of the bounding-box diagonal). One of the
-    four is needed (None: no such limit). Also handles= / tunnels= (which kinds may go; both by default),
+    four is needed (None: no such limit). Also handles=True (only handles, as the CLI's
+    --handles) or tunnels=True (only tunnels; by default both kinds),
     prefer="cheaper"|"cut"|"fill" (which kind goes first), method="surgery"|"volume",
     offset, surface_loops, volume_fallback, feature_ratio, max_rounds, time_limit (seconds,
     None: none; then the surface so far, and the report says it is partial), and the loops' options

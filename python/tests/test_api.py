@@ -420,3 +420,22 @@ def test_error_pickles_with_its_kind():
 
 def test_version():
     assert htloops.__version__.count(".") == 2
+
+
+def test_simplify_words_mean_what_the_cli_says(shared):
+    """handles=True / tunnels=True mean "only this kind", as --handles / --tunnels; an
+    engine that cannot run there is refused, as the CLI refuses it."""
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")   # genus 2
+    for only, kind in (({"tunnels": True}, "tunnel"), ({"handles": True}, "handle"),
+                       ({"handles": False}, "tunnel")):
+        _, _, report = htloops.simplify(V, F, count=2, **only)
+        assert [r["kind"] for r in report["removed"]] == [kind, kind], only
+    _, _, both = htloops.simplify(V, F, count=4, handles=True, tunnels=True)
+    assert len(both["removed"]) >= 2
+    with pytest.raises(htloops.Error, match="leave nothing"):
+        htloops.simplify(V, F, count=1, handles=False, tunnels=False)
+    for call in (lambda: htloops.simplify(V, F, genus0=True, engine="dls"),
+                 lambda: htloops.features(V, F, engine="dls")):
+        with pytest.raises(htloops.Error, match="dls engine") as e:
+            call()
+        assert e.value.kind == "usage"

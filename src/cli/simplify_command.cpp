@@ -74,10 +74,7 @@ int run_simplify(const SimplifyArgs& a) {
   SimplifyOptions options;
   options.genus0 = a.genus0;
   options.count = a.count;
-  if (a.handles || a.tunnels) {
-    options.handles = a.handles;
-    options.tunnels = a.tunnels;
-  }
+  if (a.handles != a.tunnels) options.kinds = a.handles ? SimplifyKinds::Handles : SimplifyKinds::Tunnels;
   options.max_length = a.max_length;
   options.max_relative_length = a.max_relative_length;
   options.loops.name = a.mesh;

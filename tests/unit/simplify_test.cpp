@@ -37,8 +37,7 @@ TEST(Simplify, CuttingTheTorusHandleLeavesASphereWithTwoCaps) {
   const double R = 2.0, r = 0.5;
   const Surface s = validate_surface(testing::make_torus(48, 16, R, r), "torus");
   SimplifyOptions o;
-  o.handles = true;
-  o.tunnels = false;
+  o.kinds = SimplifyKinds::Handles;
   o.count = 1;
   const SimplifyResult res = simplify_topology(s, "torus", o);
   ASSERT_EQ(res.removed.size(), 1u);
@@ -63,8 +62,7 @@ TEST(Simplify, FillingTheTorusTunnelSpansTheHole) {
   const double R = 2.0, r = 0.5;
   const Surface s = validate_surface(testing::make_torus(48, 16, R, r), "torus");
   SimplifyOptions o;
-  o.handles = false;
-  o.tunnels = true;
+  o.kinds = SimplifyKinds::Tunnels;
   o.max_length = std::numeric_limits<double>::infinity();  // every tunnel
   const SimplifyResult res = simplify_topology(s, "torus", o);
   ASSERT_EQ(res.removed.size(), 1u);
@@ -116,8 +114,7 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
       testing::disjoint_union(testing::make_tetrahedron({-0.3, -0.3, -0.3}, 0.6), torus), "t");
   SimplifyOptions o;
   o.loops.engine = Engine::Hantun;  // its tunnel loop runs along the inner equator
-  o.handles = false;
-  o.tunnels = true;
+  o.kinds = SimplifyKinds::Tunnels;
   o.max_length = std::numeric_limits<double>::infinity();  // every tunnel
   const SimplifyResult res = simplify_topology(s, "t", o);
   EXPECT_TRUE(res.removed.empty());
@@ -139,8 +136,7 @@ TEST(Simplify, ARemovalThatWouldBreakTheMeshIsRefusedNotWritten) {
   EXPECT_EQ(res.mesh.triangles, s.mesh.triangles);
   check_valid(res);
   // Its handle can still be cut.
-  o.handles = true;
-  o.tunnels = false;
+  o.kinds = SimplifyKinds::Handles;
   EXPECT_EQ(simplify_topology(s, "t", o).genus_after, (std::vector<int>{0, 0}));
 }
 
@@ -239,8 +235,12 @@ TEST(Simplify, OptionsAreValidatedByTheLibrary) {
   o.count = 1;
   refused(o, "give one of them");
   o.count.reset();
-  o.handles = false;
+  o.kinds = SimplifyKinds::Tunnels;
   refused(o, "both kinds");
+  o = {};
+  o.genus0 = true;
+  o.loops.engine = Engine::Dls;
+  refused(o, "dls engine cannot");
   o = {};
   o.count = -1;
   refused(o, "count = -1 is negative");

@@ -197,8 +197,8 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
   std::vector<size_t> order;
   for (size_t i = 0; i < all.size(); ++i) {
     const Loop& l = all[i];
-    const bool kind_ok = options.genus0 || (l.kind == LoopKind::Handle ? options.handles
-                                                                       : options.tunnels);
+    const bool kind_ok = options.kinds == SimplifyKinds::Both ||
+                         (options.kinds == SimplifyKinds::Handles) == (l.kind == LoopKind::Handle);
     if (kind_ok && (options.genus0 || !options.max_length || l.length <= *options.max_length))
       order.push_back(i);
   }
@@ -220,9 +220,11 @@ void validate(const SimplifyOptions& options) {
   if (options.genus0 && options.count)
     refuse("genus0 removes every loop, count " + std::to_string(*options.count) +
            " only that many; give one of them");
-  if (options.genus0 && !(options.handles && options.tunnels))
+  if (options.genus0 && options.kinds != SimplifyKinds::Both)
     refuse("genus0 removes both kinds; do not restrict it to handles or tunnels");
-  if (!options.handles && !options.tunnels) refuse("neither handles nor tunnels may be removed");
+  if (options.loops.engine == Engine::Dls)
+    refuse("the dls engine cannot find the loops of simplify's rounds (it answers "
+           "graph-retractable surfaces only): use hantun or linking");
   if (options.count && *options.count < 0)
     refuse("count = " + std::to_string(*options.count) + " is negative");
   auto non_negative = [&](const std::optional<double>& x, const char* what) {

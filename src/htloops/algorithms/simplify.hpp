@@ -31,6 +31,8 @@ enum class SimplifyMethod {
 // fill), or every handle (cut) or every tunnel (fill) first, each kind shortest first.
 enum class SimplifyPrefer { Cheaper, Cut, Fill };
 
+enum class SimplifyKinds { Both, Handles, Tunnels };
+
 struct SimplifyOptions {
   SimplifyMethod method = SimplifyMethod::Surgery;
   double feature_ratio = 1.2;  // Volume: the features' sweep ratio (algorithms/features.hpp)
@@ -40,8 +42,9 @@ struct SimplifyOptions {
   // Surgery: take every round's loops from the surface alone (simple non-separating cycles,
   // no volume complex, no TetGen) instead of HanTun's. Otherwise they are the last resort.
   bool surface_loops = false;
-  bool handles = true;   // which kinds may be removed
-  bool tunnels = true;
+  // Which kinds may be removed: both, or only handles (cut), or only tunnels (fill): the
+  // CLI's --handles and --tunnels, Python's handles=True and tunnels=True.
+  SimplifyKinds kinds = SimplifyKinds::Both;
   // Which loops may go, by the convention of LoopsOptions (pipeline/loops_options.hpp): an
   // empty limit is no limit, a given one means itself. Loops up to this length (absolute
   // units of the mesh, >= 0; infinity: any).

@@ -168,6 +168,10 @@ std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::
 
 FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& features,
                                 const LoopsOptions& loops, Diagnostics* diagnostics) {
+  validate(loops);
+  if (loops.engine == Engine::Dls)
+    throw Error(ErrorKind::Usage, "features: the dls engine is not offered here (it answers "
+                                  "graph-retractable surfaces only): use hantun or linking");
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
   d.surface = validated(std::move(mesh), loops.name, d, loops.warning);
