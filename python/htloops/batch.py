@@ -3,7 +3,8 @@
     python3 -m htloops.batch INPUTS... -o OUT_DIR [--scheduler ADDRESS] [--workers N]
         [--timeout S] [--memory-limit SIZE] [--engine E] [--threads N] [--retry-failed] [-q]
 
-INPUTS are mesh files, folders (their .off .obj .ply .stl files) or glob patterns. One task
+INPUTS are mesh files, folders (their .off .obj .ply .stl files, in subfolders too) or glob
+patterns; one that names nothing is a failed row of the summary, not the end of the batch. One task
 per mesh, on a local cluster of N worker processes on this machine (loopback only) or, with
 --scheduler, on an existing Dask cluster (`dask-scheduler`, `dask-worker ADDRESS` on other
 machines; they need htloops installed and OUT_DIR and the inputs at the same paths).
@@ -14,8 +15,9 @@ the address space of that subprocess; also the local workers' Dask memory limit)
 recorded as failed and never takes a worker or the batch down. Per mesh OUT_DIR gets
 NAME.json (the report of `htloops loops MESH --json`) and NAME.status.json (its summary
 row); OUT_DIR/summary.csv has one row per input. A second run over the same OUT_DIR skips
-the meshes already done (same path, size and modification time): ok ones always, failed
-ones unless --retry-failed.
+the meshes already done (same path, size, modification time, options and htloops version):
+ok ones always, failed ones unless --retry-failed. The exit code is 1 when any mesh of the
+summary failed, else 0.
 """
 
 import argparse
@@ -30,28 +32,39 @@ import sys
 import time
 
 MESH_EXTENSIONS = (".off", ".obj", ".ply", ".stl")
-COLUMNS = ["file", "faces", "components", "genus", "handles", "tunnels", "handle_length",
-           "tunnel_length", "seconds", "peak_memory_mb", "status", "error_kind", "error_message"]
+COLUMNS = ["file", "vertices", "faces", "components", "genus", "handles", "tunnels",
+           "handle_length", "tunnel_length", "engine", "options", "report", "seconds",
+           "peak_memory_mb", "status", "error_kind", "error_message"]
+# The options that change a mesh's result: a run with others is not the same run.
+RESULT_OPTIONS = ("engine",)
+
+
+def _version():
+    try:
+        from htloops import __version__
+        return __version__
+    except ImportError:  # the module is not built: the runner is a test's
+        return ""
 
 
 def find_inputs(inputs):
-    """The mesh files INPUTS name, in order, each once (absolute paths)."""
-    found = []
+    """The mesh files INPUTS name, in order, each once (absolute paths; folders with their
+    subfolders), and the inputs that name nothing, each with why."""
+    found, missing = [], []
     for spec in inputs:
         if os.path.isdir(spec):
-            paths = sorted(os.path.join(spec, n) for n in os.listdir(spec)
-                           if n.lower().endswith(MESH_EXTENSIONS))
+            paths = sorted(os.path.join(root, n) for root, _, files in os.walk(spec)
+                           for n in files if n.lower().endswith(MESH_EXTENSIONS))
+            if not paths:
+                missing.append((spec, "a folder without .off .obj .ply .stl files"))
         elif os.path.exists(spec):
             paths = [spec]
         else:
             paths = sorted(glob.glob(spec, recursive=True))
             if not paths:
-                raise SystemExit(f"htloops.batch: {spec}: no such file, folder or match")
+                missing.append((spec, "no such file, folder or match"))
         found.extend(os.path.abspath(p) for p in paths if os.path.isfile(p))
-    unique = list(dict.fromkeys(found))
-    if not unique:
-        raise SystemExit("htloops.batch: no mesh files in the inputs")
-    return unique
+    return list(dict.fromkeys(found)), missing
 
 
 def output_names(paths):
@@ -66,21 +79,30 @@ def output_names(paths):
     return names
 
 
-def _stamp(path):
+def _stamp(path, options):
+    """What makes a finished run this run: the file, the options that change its result and
+    the program."""
     st = os.stat(path)
-    return {"size": st.st_size, "mtime_ns": st.st_mtime_ns}
+    return {"size": st.st_size, "mtime_ns": st.st_mtime_ns, "version": _version(),
+            "options": {k: options.get(k) or "" for k in RESULT_OPTIONS}}
+
+
+def _options_text(options):
+    return " ".join(f"--{k} {options[k]}" for k in ("engine", "threads") if options.get(k))
 
 
 def row_from_report(path, report):
     """The summary row of a successful run's report (the CLI's format)."""
     comps = report["components"]
-    return {"file": path, "faces": report["mesh"]["triangles"], "components": len(comps),
+    return {"file": path, "vertices": report["mesh"]["vertices"],
+            "faces": report["mesh"]["triangles"], "components": len(comps),
             "genus": report["genus"],
             "handles": sum(c["handles"] for c in comps),
             "tunnels": sum(c["tunnels"] for c in comps),
             "handle_length": sum(c["handle_length"] for c in comps),
             "tunnel_length": sum(c["tunnel_length"] for c in comps),
-            "status": "ok", "error_kind": "", "error_message": ""}
+            "engine": report["tool"]["engine"], "status": "ok", "error_kind": "",
+            "error_message": ""}
 
 
 def _write_json(path, data):
@@ -106,7 +128,8 @@ def run_one(path, out_dir, name, options):
     if options.get("memory_limit"):
         cmd += ["--memory-limit", str(int(options["memory_limit"]))]
     row = {c: "" for c in COLUMNS}
-    row.update(file=path, status="failed")
+    row.update(file=path, status="failed", options=_options_text(options),
+               engine=options.get("engine") or "linking")
     start = time.monotonic()
     # Its own session: a timeout kills TetGen's children too.
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -118,7 +141,7 @@ def run_one(path, out_dir, name, options):
         proc.communicate()
         row.update(seconds=time.monotonic() - start, error_kind="timeout",
                    error_message=f"{path}: no answer within {options['timeout']} s (killed)")
-        return _record(out_dir, name, path, row)
+        return _record(out_dir, name, path, row, options)
     row["seconds"] = time.monotonic() - start
     try:
         record = json.loads(_last_line(out))
@@ -136,28 +159,30 @@ def run_one(path, out_dir, name, options):
             with open(report_path) as f:
                 report = json.load(f)
             row.update(row_from_report(path, report))
+            row["report"] = name + ".json"
         else:
             row.update(error_kind=record.get("error_kind", "internal"),
                        error_message=record.get("error_message", ""))
-    return _record(out_dir, name, path, row)
+    return _record(out_dir, name, path, row, options)
 
 
-def _record(out_dir, name, path, row):
+def _record(out_dir, name, path, row, options):
     try:
-        row["stamp"] = _stamp(path)
+        row["stamp"] = _stamp(path, options)
     except OSError:
         row["stamp"] = None
     _write_json(os.path.join(out_dir, name + ".status.json"), row)
     return row
 
 
-def finished_row(out_dir, name, path, retry_failed):
-    """The row of an earlier run of this very file (same path, size, mtime), if it counts
-    as done: ok with its report present, or failed (unless retry_failed)."""
+def finished_row(out_dir, name, path, retry_failed, options):
+    """The row of an earlier run of this very file with these options and this htloops
+    (same path, size, mtime, result options, version), if it counts as done: ok with its
+    report present, or failed (unless retry_failed)."""
     try:
         with open(os.path.join(out_dir, name + ".status.json")) as f:
             row = json.load(f)
-        if row.get("file") != path or row.get("stamp") != _stamp(path):
+        if row.get("file") != path or row.get("stamp") != _stamp(path, options):
             return None
     except (OSError, ValueError):
         return None
@@ -166,14 +191,37 @@ def finished_row(out_dir, name, path, retry_failed):
     return None if retry_failed else row
 
 
+def _shown_path(path):
+    """A path as the summary shows it: relative to the current folder when inside it."""
+    rel = os.path.relpath(path)
+    return path if rel.startswith(os.pardir) else rel
+
+
+def _readable(key, value):
+    if value is None or value == "":
+        return ""
+    if key in ("handle_length", "tunnel_length"):
+        return f"{float(value):.6g}"
+    if key == "seconds":
+        return f"{float(value):.2f}"
+    if key == "peak_memory_mb":
+        return f"{float(value):.1f}"
+    if key == "file" and os.path.isabs(str(value)):
+        return _shown_path(value)
+    return value
+
+
 def write_summary(out_dir, rows):
+    """summary.csv: a row per input; lengths to 6 significant digits (the reports have them
+    all), seconds to 0.01, memory to 0.1 MB; files relative to the current folder when
+    inside it, reports relative to OUT_DIR."""
     path = os.path.join(out_dir, "summary.csv")
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         for row in rows:
-            w.writerow({k: ("" if row.get(k) is None else row.get(k, "")) for k in COLUMNS})
+            w.writerow({k: _readable(k, row.get(k, "")) for k in COLUMNS})
     os.replace(tmp, path)
     return path
 
@@ -181,17 +229,22 @@ def write_summary(out_dir, rows):
 class Progress:
     """A one-line progress bar on stderr (a line per mesh when stderr is not a terminal)."""
 
-    def __init__(self, total, skipped, quiet):
-        self.total, self.done, self.failed, self.skipped = total, skipped, 0, skipped
+    def __init__(self, total, done, skipped, failed, quiet):
+        # done and failed start with the rows known already (skipped and missing inputs),
+        # so that the bar's counts end as the summary's.
+        self.total, self.done, self.skipped, self.failed = total, done, skipped, failed
         self.quiet = quiet
         self.tty = sys.stderr.isatty()
         self.show("")
 
     def update(self, row):
         self.done += 1
-        self.failed += row["status"] != "ok"
+        failed = row["status"] != "ok"
+        self.failed += failed
+        if failed and self.tty and not self.quiet:  # a failure keeps its own line
+            sys.stderr.write(f"\r\033[Khtloops.batch: {row['error_message'] or row['file']}\n")
         self.show(os.path.basename(row["file"]) + (" failed: " + row["error_kind"]
-                                                  if row["status"] != "ok" else " ok"))
+                                                  if failed else " ok"))
 
     def show(self, last):
         if self.quiet:
@@ -231,24 +284,32 @@ def run(args):
         raise SystemExit(f"htloops.batch needs Dask's distributed ({e}; Debian: apt-get install "
                          "python3-distributed)")
 
-    paths = find_inputs(args.inputs)
+    paths, missing = find_inputs(args.inputs)
     names = output_names(paths)
     os.makedirs(args.out, exist_ok=True)
     out_dir = os.path.abspath(args.out)
-    rows = {}
-    todo = []
-    for path, name in zip(paths, names):
-        row = finished_row(out_dir, name, path, args.retry_failed)
-        if row is not None:
-            rows[path] = row
-        else:
-            todo.append((path, name))
     memory = parse_bytes(args.memory_limit) if args.memory_limit else 0
     if not memory and not args.scheduler:  # the local workers' share of this machine
         memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // args.workers
     options = {"timeout": args.timeout, "engine": args.engine, "threads": args.threads,
                "memory_limit": memory, "runner": args.runner.split() if args.runner else None}
-    progress = Progress(len(paths), len(rows), args.quiet)
+    rows = {}
+    todo = []
+    for path, name in zip(paths, names):
+        row = finished_row(out_dir, name, path, args.retry_failed, options)
+        if row is not None:
+            rows[path] = row
+        else:
+            todo.append((path, name))
+    skipped = len(rows)
+    for spec, why in missing:  # a row each, after the meshes
+        row = {c: "" for c in COLUMNS}
+        row.update(file=spec, status="failed", error_kind="unreadable",
+                   error_message=f"{spec}: {why}", options=_options_text(options))
+        rows[spec] = row
+        paths.append(spec)
+    progress = Progress(len(paths), len(rows), skipped,
+                        sum(r["status"] != "ok" for r in rows.values()), args.quiet)
     if todo:
         client, cluster = _client(args)
         try:
@@ -273,8 +334,8 @@ def run(args):
     failed = sum(rows[p]["status"] != "ok" for p in paths)
     if not args.quiet:
         print(f"{summary}: {len(paths)} meshes, {len(paths) - failed} ok, {failed} failed, "
-              f"{progress.skipped} skipped (done before)")
-    return 0
+              f"{skipped} skipped (done before)")
+    return 1 if failed else 0
 
 
 def main(argv=None):

@@ -39,7 +39,7 @@ def mixed(tmp_path_factory):
     inputs = [GOOD / SMALL_GOOD[0], GOOD / SMALL_GOOD[1], str(GOOD / "*.off"),
               GOOD / "trimesh__fixed_top.ply", GOOD / "c3dtm__rocker-arm.obj", BAD]
     code, stdout, stderr = batch(*inputs, "-o", out / "run", "--workers", 2, "--timeout", 900)
-    assert code == 0, stderr
+    assert code == 1, stderr  # the bad meshes failed
     return out, stdout, stderr
 
 
@@ -49,9 +49,9 @@ def test_the_summary_has_every_mesh_once(mixed):
     expected = {str(GOOD / n) for n in SMALL_GOOD} | {str(BAD / n) for n in BAD_KINDS}
     assert set(rows) == expected
     with open(out / "run" / "summary.csv") as f:
-        assert f.readline().strip() == ("file,faces,components,genus,handles,tunnels,handle_length,"
-                                        "tunnel_length,seconds,peak_memory_mb,status,error_kind,"
-                                        "error_message")
+        assert f.readline().strip() == ("file,vertices,faces,components,genus,handles,tunnels,"
+                                        "handle_length,tunnel_length,engine,options,report,seconds,"
+                                        "peak_memory_mb,status,error_kind,error_message")
     assert f"{len(expected)}/{len(expected)} meshes" in stderr  # the progress bar's last state
     assert f"{len(SMALL_GOOD)} ok, {len(BAD_KINDS)} failed" in stdout
 
@@ -66,12 +66,17 @@ def test_good_rows_and_reports_equal_single_runs(mixed, tmp_path):
         comps = cli.report["components"]
         assert row["status"] == "ok" and row["error_kind"] == "" and row["error_message"] == ""
         assert int(row["faces"]) == cli.report["mesh"]["triangles"]
+        assert int(row["vertices"]) == cli.report["mesh"]["vertices"]
+        assert row["engine"] == cli.report["tool"]["engine"] == "linking"
+        assert row["report"] == name + ".json" and row["options"] == "--threads 1"
         assert int(row["components"]) == len(comps)
         assert int(row["genus"]) == cli.report["genus"]
         assert int(row["handles"]) == sum(c["handles"] for c in comps) == int(row["genus"])
         assert int(row["tunnels"]) == sum(c["tunnels"] for c in comps)
-        assert float(row["handle_length"]) == pytest.approx(sum(c["handle_length"] for c in comps), rel=1e-12)
-        assert float(row["tunnel_length"]) == pytest.approx(sum(c["tunnel_length"] for c in comps), rel=1e-12)
+        # The summary is for reading: 6 significant digits (the report has every digit, and
+        # its loops are compared below).
+        assert row["handle_length"] == f"{sum(c['handle_length'] for c in comps):.6g}"
+        assert row["tunnel_length"] == f"{sum(c['tunnel_length'] for c in comps):.6g}"
         assert float(row["seconds"]) > 0 and float(row["peak_memory_mb"]) > 0
         report = json.loads((out / "run" / (name + ".json")).read_text())
         assert loop_tuples(report["loops"]) == loop_tuples(cli.report["loops"])
@@ -100,7 +105,7 @@ def test_a_second_run_skips_finished_meshes(mixed):
     before = {p.name: p.stat().st_mtime_ns for p in run.glob("*.json")}
     first = summary(run)
     code, stdout, stderr = batch(*first, extra, "-o", run, "--workers", 2)
-    assert code == 0, stderr
+    assert code == 1, stderr  # the bad meshes of the first run are still failed
     after = {p.name: p.stat().st_mtime_ns for p in run.glob("*.json")}
     assert {k: after[k] for k in before} == before  # nothing redone
     rows = summary(run)
@@ -109,6 +114,9 @@ def test_a_second_run_skips_finished_meshes(mixed):
         assert rows[path] == row
     assert rows[str(extra)]["status"] == "ok" and rows[str(extra)]["genus"] == "1"
     assert f"{len(first)} skipped" in stdout
+    failed = sum(r["status"] != "ok" for r in rows.values())
+    assert f"{failed} failed)" in stderr.splitlines()[-1]  # the bar ends as the summary
+    assert f"{failed} failed" in stdout
 
 
 def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
@@ -120,7 +128,7 @@ def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
     # The timeout: long enough for fine.obj on a loaded machine; hang.obj never answers.
     code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 2, "--timeout", 30,
                                  "--runner", runner)
-    assert code == 0, stderr
+    assert code == 1, stderr
     rows = {Path(k).name: v for k, v in summary(tmp_path / "out").items()}
     assert rows["crash.obj"]["status"] == "failed" and rows["crash.obj"]["error_kind"] == "crash"
     assert "SIGABRT" in rows["crash.obj"]["error_message"]
@@ -129,7 +137,7 @@ def test_crashing_and_hanging_meshes_are_recorded(tmp_path):
     # --retry-failed runs them again (and they fail again); ok ones stay skipped.
     code, stdout, stderr = batch(inputs, "-o", tmp_path / "out", "--workers", 1, "--timeout", 30,
                                  "--runner", runner, "--retry-failed")
-    assert code == 0, stderr
+    assert code == 1, stderr
     assert "1 skipped" in stdout
 
 
@@ -165,7 +173,7 @@ def test_an_existing_cluster_by_scheduler_address(shared, tmp_path):
             address = client.scheduler.address
         code, stdout, stderr = batch(GOOD / "cfwen__eight.off", BAD / "gamer__klein.off",
                                      "-o", tmp_path / "out", "--scheduler", address)
-        assert code == 0, stderr
+        assert code == 1, stderr  # klein failed
         rows = summary(tmp_path / "out")
         assert rows[str(GOOD / "cfwen__eight.off")]["genus"] == "2"
         assert rows[str(BAD / "gamer__klein.off")]["error_kind"] == "non-orientable"
@@ -173,3 +181,36 @@ def test_an_existing_cluster_by_scheduler_address(shared, tmp_path):
         for p in reversed(procs):
             p.terminate()
             p.wait(timeout=60)
+
+
+def test_what_the_batch_can_be_trusted_with(shared, tmp_path):
+    """A changed option runs the mesh again; folders are searched with their subfolders; an
+    input that names nothing is a failed row, not the end of the batch; all ok is exit 0."""
+    inputs = tmp_path / "in"
+    (inputs / "deeper").mkdir(parents=True)
+    shutil.copy(GOOD / "cfwen__eight.off", inputs / "eight.off")
+    shutil.copy(GOOD / "igltests__TinyTorus.obj", inputs / "deeper" / "torus.obj")
+    out = tmp_path / "out"
+    code, stdout, stderr = batch(inputs, "-o", out, "--workers", 1)
+    assert code == 0, stderr
+    rows = {Path(k).name: v for k, v in summary(out).items()}
+    assert set(rows) == {"eight.off", "torus.obj"}
+    assert rows["torus.obj"]["genus"] == "1" and rows["eight.off"]["engine"] == "linking"
+    # Another engine is another run: not skipped, and its row and report say hantun.
+    code, stdout, stderr = batch(inputs / "eight.off", "-o", out, "--workers", 1, "--engine", "hantun")
+    assert code == 0, stderr
+    assert "0 skipped" in stdout
+    row = summary(out)[str(inputs / "eight.off")]
+    assert row["engine"] == "hantun" and row["options"] == "--engine hantun --threads 1"
+    assert json.loads((out / row["report"]).read_text())["tool"]["engine"] == "hantun"
+    # The same again is skipped.
+    code, stdout, stderr = batch(inputs / "eight.off", "-o", out, "--workers", 1, "--engine", "hantun")
+    assert code == 0 and "1 skipped" in stdout, stderr
+    # A missing input: its own failed row, the rest still runs, exit 1.
+    code, stdout, stderr = batch(inputs / "deeper", tmp_path / "nothing.off", "-o", out, "--workers", 1)
+    assert code == 1, stderr
+    rows = summary(out)
+    assert rows[str(tmp_path / "nothing.off")]["status"] == "failed"
+    assert rows[str(tmp_path / "nothing.off")]["error_kind"] == "unreadable"
+    assert "no such file" in rows[str(tmp_path / "nothing.off")]["error_message"]
+    assert rows[str(inputs / "deeper" / "torus.obj")]["status"] == "ok"

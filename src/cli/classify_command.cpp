@@ -130,9 +130,7 @@ Command add_classify_command(CLI::App& app) {
                   "surfaces)")
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "linking", "dls"}));
-  sub->add_flag("-q,--quiet", args->quiet,
-                "no progress on stderr; warnings are printed at the end, and only when the run "
-                "succeeds (a failed run prints one line, its error)");
+  cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_classify(*args); }};

@@ -127,9 +127,7 @@ Command add_features_command(CLI::App& app) {
       ->check(cli_options::positive());
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
-  sub->add_flag("-q,--quiet", args->quiet,
-                "no progress on stderr; warnings are printed at the end, and only when the run "
-                "succeeds (a failed run prints one line, its error)");
+  cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_features(*args); }};

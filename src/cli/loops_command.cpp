@@ -303,9 +303,7 @@ Command add_loops_command(CLI::App& app) {
                     "bound (more: exact further out, slower)")
       ->capture_default_str()
       ->check(cli_options::non_negative());
-  loops->add_flag("-q,--quiet", la.quiet,
-                "no progress on stderr; warnings are printed at the end, and only when the run "
-                "succeeds (a failed run prints one line, its error)");
+  cli_options::add_quiet_flag(loops, la.quiet);
   for (const char* name : {"--volume-complex", "--delaunay", "--tetgen-timeout", "--no-perturb",
                            "--tetgen-delaunay-recovery", "--no-geodesic",
                            "--no-first-surface-loop", "--geodesic-max-radius",

@@ -69,6 +69,13 @@ inline CLI::Validator seconds_or_none(double most) {
       },
       "SECONDS OR none");
 }
+// -q, the same on every subcommand.
+inline CLI::Option* add_quiet_flag(CLI::App* sub, bool& quiet) {
+  return sub->add_flag("-q,--quiet", quiet,
+                       "no progress on stderr; warnings are printed at the end, and only when "
+                       "the run succeeds (a failed run prints one line, its error)");
+}
+
 // --threads: 1 to kMaxThreads.
 inline CLI::Validator thread_count() {
   return finite_number(1, kMaxThreads, false, "1.." + std::to_string(kMaxThreads));

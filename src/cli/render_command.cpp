@@ -20,11 +20,13 @@ struct RenderArgs {
   std::string size = "1200x900", view = "auto", background = "white", loops = "all";
   std::optional<double> tube_pixels;  // not given: from the picture size
   bool no_hidden = false;
+  bool quiet = false;
   cli_options::RepairArgs repair;
   cli_options::VolumeArgs volume;
 };
 
 int run_render(const RenderArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   RenderOptions options;
   const auto size = parse_size(a.size);
@@ -77,6 +79,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   render->add_flag("--no-hidden", ra.no_hidden,
                    "do not show the parts of loops hidden behind the surface");
+  cli_options::add_quiet_flag(render, args->quiet);
   cli_options::add_repair_options(render, args->repair);
   cli_options::add_volume_options(render, args->volume);
   return {render, [args] { return run_render(*args); }};

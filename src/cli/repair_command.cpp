@@ -18,10 +18,12 @@ namespace {
 
 struct RepairCommandArgs {
   std::string mesh, output, json;
+  bool quiet = false;
   cli_options::RepairArgs repair;
 };
 
 int run_repair(const RepairCommandArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   const std::string ext = extension_of(a.output);
   if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
@@ -63,6 +65,7 @@ Command add_repair_command(CLI::App& app) {
   sub->add_option("MESH", args->mesh, "triangle mesh: .off .obj .ply .stl")->required();
   sub->add_option("-o,--output", args->output, "the repaired mesh: .ply .off .obj .stl")->required();
   sub->add_option("--json", args->json, "write what was changed (every count)");
+  cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair, /*always=*/true);
   return {sub, [args] { return run_repair(*args); }};
 }

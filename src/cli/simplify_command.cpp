@@ -220,9 +220,7 @@ Command add_simplify_command(CLI::App& app) {
       ->check(CLI::IsMember({"cheaper", "cut", "fill"}));
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
-  sub->add_flag("-q,--quiet", args->quiet,
-                "no progress on stderr; warnings are printed at the end, and only when the run "
-                "succeeds (a failed run prints one line, its error)");
+  cli_options::add_quiet_flag(sub, args->quiet);
   sub->add_flag("--no-voxel-pass", args->no_voxel_pass,
                 "volume input: no voxel pass (by default small handles and tunnels are removed "
                 "first by flipping grid points, then surgery removes the rest)");

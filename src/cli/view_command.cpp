@@ -17,11 +17,13 @@ namespace {
 
 struct ViewArgs {
   std::string mesh, report, output, title;
+  bool quiet = false;
   cli_options::RepairArgs repair;
   cli_options::VolumeArgs volume;
 };
 
 int run_view(const ViewArgs& a) {
+  cli_messages::set_quiet(a.quiet);
   using namespace htloops;
   cli_options::require_extension(a.output, "view -o", {"html", "htm"});
   check_output_paths({{"MESH", a.mesh}, {"--report", a.report}}, {{"-o", a.output}});
@@ -49,6 +51,7 @@ Command add_view_command(CLI::App& app) {
                    "\"features\" if any (docs/pictures.md)");
   view->add_option("-o,--output", va.output, "the HTML file to write (.html)")->required();
   view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
+  cli_options::add_quiet_flag(view, args->quiet);
   cli_options::add_repair_options(view, args->repair);
   cli_options::add_volume_options(view, args->volume);
   return {view, [args] { return run_view(*args); }};

@@ -744,6 +744,31 @@ void write_with_first_face_reversed(const fs::path& from, const fs::path& to) {
   }
 }
 
+// -q is one flag of every subcommand: a run that succeeds on a clean mesh prints no progress
+// on stderr (repair's count of what it changed is a warning, held to the end).
+TEST(Cli, EverySubcommandTakesQuiet) {
+  const fs::path d = fresh_dir("quiet_all");
+  const std::string mesh = std::string(HTLOOPS_SOURCE_DIR) + "/examples/eight.off";
+  const std::string report = (d / "r.json").string();
+  ASSERT_EQ(run("loops -q " + mesh + " --json " + report).code, 0);
+  const std::vector<std::string> runs = {
+      "classify -q " + mesh + " " + report,
+      "features -q " + mesh + " -o " + (d / "f.ply").string(),
+      "simplify -q --count 1 " + mesh + " -o " + (d / "s.ply").string(),
+      "render -q " + mesh + " --report " + report + " -o " + (d / "r.png").string() + " --size 160x120",
+      "view -q " + mesh + " --report " + report + " -o " + (d / "v.html").string(),
+      "repair -q " + mesh + " -o " + (d / "rep.ply").string(),
+  };
+  for (const std::string& args : runs) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+    if (args.rfind("repair", 0) == 0)
+      EXPECT_EQ(r.err, "htloops: warning: repair: " + mesh + ": no changes\n") << args;
+    else
+      EXPECT_EQ(r.err, "") << args;
+  }
+}
+
 // -q: a failed run prints exactly one line, its error, even after a warning; a run that
 // succeeds prints its warnings (at the end). Without -q the warning comes first.
 TEST(Cli, QuietFailureIsOneLineEvenAfterAWarning) {
