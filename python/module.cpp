@@ -268,6 +268,14 @@ LoopsOptions take_loops_options(Kwargs& kw, Callbacks& callbacks, LoopsOptions o
   return o;
 }
 
+// LoopsOptions named for the messages of an input that has no file name: the prefix of
+// every error, "(V, F): mesh is not closed ...", where the CLI has the path.
+LoopsOptions named(const std::string& name) {
+  LoopsOptions o;
+  o.name = name;
+  return o;
+}
+
 // The library's own check of options (validate), once every keyword is taken (an unknown
 // keyword is a TypeError first): its Error(Usage) with this function's name in front.
 template <class Options>
@@ -381,7 +389,7 @@ py::dict loops(const Vertices& V, const Faces& F, py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "loops");
-  const LoopsOptions options = take_loops_options(kw, callbacks);
+  const LoopsOptions options = take_loops_options(kw, callbacks, named("(V, F)"));
   kw.finish();
   validate_options(kw, options);
   RunInfo info;
@@ -457,7 +465,7 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "loops_iso");
-  const LoopsOptions options = take_loops_options(kw, callbacks);
+  const LoopsOptions options = take_loops_options(kw, callbacks, named("volume"));
   kw.finish();
   validate_options(kw, options);
   IsoOptions io;
@@ -486,7 +494,9 @@ py::list classify(const Vertices& V, const Faces& F, const std::vector<std::vect
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "classify");
   ClassifyOptions o;
-  if (auto e = kw.text("engine")) o.engine = parse_engine(*e);
+  o.name = "(V, F)";
+  // The CLI's words: hantun (or exact, the same), linking; dls is the CLI's alone so far.
+  if (auto e = kw.text("engine")) o.engine = parse_engine(*e == "exact" ? "hantun" : *e);
   kw.integer("threads", o.threads, 1, kMaxThreads);
   kw.text("name", o.name);
   if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
@@ -527,7 +537,7 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   Kwargs kw(std::move(kwargs), "features");
   FeatureOptions fo;
   kw.number("ratio", fo.ratio, 0, true);
-  const LoopsOptions options = take_loops_options(kw, callbacks);
+  const LoopsOptions options = take_loops_options(kw, callbacks, named("(V, F)"));
   kw.finish();
   validate_options(kw, options);
   TriangleMesh mesh = mesh_of(V, F, options.name);
@@ -561,9 +571,10 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   return out;
 }
 
-SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks) {
+SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks, const std::string& name) {
   const std::string& f = kw.function();
   SimplifyOptions o;
+  o.loops.name = name;
   kw.flag("genus0", o.genus0);
   kw.optional_integer("count", o.count, 0, std::numeric_limits<int>::max());
   kw.optional_number("max_length", o.max_length, 0, false, /*infinite=*/true);
@@ -602,7 +613,7 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "simplify");
-  const SimplifyOptions o = take_simplify_options(kw, callbacks);
+  const SimplifyOptions o = take_simplify_options(kw, callbacks, "(V, F)");
   kw.finish();
   validate_options(kw, o);
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
@@ -629,7 +640,7 @@ py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "simplify_iso");
-  const SimplifyOptions o = take_simplify_options(kw, callbacks);
+  const SimplifyOptions o = take_simplify_options(kw, callbacks, "volume");
   IsoSimplifyOptions what;
   what.label_map = true;
   kw.flag("voxel_pass", what.voxel_pass);
@@ -683,7 +694,7 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
   kw.optional_number("tube_pixels", ro.tube_pixels, 0, true);
   kw.flag("show_hidden", ro.show_hidden);
   const std::string path = kw.text("path").value_or("");
-  std::string name = "mesh";
+  std::string name = "(V, F)";
   kw.text("name", name);
   kw.finish();
   if (!path.empty()) {

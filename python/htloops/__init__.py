@@ -36,15 +36,47 @@ __version__ = _lib.version()
 ERROR_KINDS = dict(_lib.error_kinds())
 
 __all__ = ["Error", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
-           "features", "simplify", "simplify_iso", "render", "__version__"]
+           "features", "simplify", "simplify_iso", "render", "to_json", "__version__"]
 
 
 def _malformed(message):
     return Error(message, "malformed", ERROR_KINDS["malformed"])
 
 
+def _is_mesh(x):
+    """Whether x is a mesh on its own: a (V, F) pair, a meshio Mesh (points, cells), a
+    trimesh-like object (vertices, faces) or a PyMeshLab Mesh (vertex_matrix())."""
+    if isinstance(x, (tuple, list)) and len(x) == 2 and not _np.isscalar(x[0]):
+        first = _np.asarray(x[0]) if not hasattr(x[0], "points") else None
+        return first is not None and first.ndim == 2
+    return (hasattr(x, "points") and hasattr(x, "cells")) or \
+        (hasattr(x, "vertices") and hasattr(x, "faces")) or hasattr(x, "vertex_matrix")
+
+
+def _split_mesh(mesh):
+    """(V, F) of a mesh object (see _is_mesh); htloops.Error(malformed) for one without
+    triangles."""
+    if isinstance(mesh, (tuple, list)):
+        return mesh[0], mesh[1]
+    if hasattr(mesh, "vertex_matrix"):  # PyMeshLab
+        return mesh.vertex_matrix(), mesh.face_matrix()
+    if hasattr(mesh, "points") and hasattr(mesh, "cells"):  # meshio
+        triangles = [c.data for c in mesh.cells if c.type == "triangle"]
+        if not triangles:
+            kinds = ", ".join(sorted({c.type for c in mesh.cells})) or "none"
+            raise _malformed(f"the meshio mesh has no triangle cells (it has: {kinds})")
+        return mesh.points, _np.concatenate(triangles)
+    return mesh.vertices, mesh.faces
+
+
 def _mesh_arrays(V, F):
-    """V as C-contiguous float64 (n, 3), F as int64 (m, 3); htloops.Error(malformed) else."""
+    """V as C-contiguous float64 (n, 3), F as int64 (m, 3); htloops.Error(malformed) else.
+    With F None, V is a mesh object (_is_mesh)."""
+    if F is None:
+        if not _is_mesh(V):
+            raise _malformed("give V and F, a (V, F) pair or a mesh object (meshio's points "
+                             f"and cells, or vertices and faces), not a {type(V).__name__} alone")
+        V, F = _split_mesh(V)
     V = _np.asarray(V)
     F = _np.asarray(F)
     if V.ndim != 2 or V.shape[1] != 3:
@@ -55,17 +87,20 @@ def _mesh_arrays(V, F):
         raise _malformed(f"F must be an (m, 3) array of vertex ids (triangles), not of shape {F.shape}")
     if F.dtype.kind not in "iu":
         raise _malformed(f"F must be an integer array, not {F.dtype}")
-    if F.dtype.kind == "u" and F.size and F.max() > _np.iinfo(_np.int64).max:
-        raise Error(f"F refers to vertex {F.max()} of {len(V)}", "index-out-of-range",
-                    ERROR_KINDS["index-out-of-range"])
+    if F.dtype.kind == "u" and F.size and F.max() > _np.uint64(_np.iinfo(_np.int64).max):
+        face = int(_np.argmax(F.max(axis=1)))  # as the library words it, for ids it cannot hold
+        raise Error(f"(V, F): face {face} refers to vertex {F[face].max()} of {len(V)}",
+                    "index-out-of-range", ERROR_KINDS["index-out-of-range"])
     return (_np.ascontiguousarray(V, dtype=_np.float64),
             _np.ascontiguousarray(F, dtype=_np.int64))
 
 
-def loops(V, F, **options):
+def loops(V, F=None, **options):
     """The handle and tunnel loops of every component of the closed mesh (V, F).
 
     V: (n, 3) vertex coordinates; F: (m, 3) vertex ids of the triangles (any integer dtype).
+    Or, with F left out, a mesh: a (V, F) pair, a meshio Mesh (its triangle cells), a
+    trimesh-like object (vertices, faces) or a PyMeshLab Mesh. So every function.
     Returns a dict:
       "loops":      per component its g handle loops, then its g tunnel loops; each a dict
                     {"kind": "handle"|"tunnel", "component", "vertices": int64 array of
@@ -136,21 +171,26 @@ def _walk(loop, i):
     return a.astype(_np.int64).tolist()
 
 
-def classify(V, F, loops, engine="hantun", threads=2, **options):
+def classify(V, F=None, loops=None, engine="hantun", threads=2, **options):
     """Classifies each loop (a closed walk of vertex ids along mesh edges) as "handle",
     "tunnel" or "neither", exactly over Z/2, in the given order.
 
     loops: a loops() result or report dict, or a list of loops (dicts with "vertices", or id
-    sequences). engine: the subspaces to classify against ("hantun" or "linking"). Returns
+    sequences). engine: the subspaces to classify against ("hantun", also "exact", or "linking", as
+    the CLI's --engine; "dls" is the CLI's alone). Returns
     [{"kind", "component", "trivial", "handle_part", "tunnel_part"}, ...] as the CLI's
     `classify --json` (handle_part / tunnel_part: the class in the component's basis).
     """
+    if loops is None and F is not None and _is_mesh(V):  # classify(mesh, loops)
+        F, loops = None, F
+    if loops is None:
+        raise TypeError("classify() needs the loops to classify")
     V, F = _mesh_arrays(V, F)
     walks = [_walk(l, i) for i, l in enumerate(_loop_list(loops, "classify"))]
     return _lib.classify(V, F, walks, dict(options, engine=engine, threads=threads))
 
 
-def features(V, F, ratio=1.2, **options):
+def features(V, F=None, ratio=1.2, **options):
     """The handle and tunnel features: the region of the surface around each loop, swept
     from it on both sides until the wave front is longer than ratio times the loop.
 
@@ -162,7 +202,7 @@ def features(V, F, ratio=1.2, **options):
     return _lib.features(V, F, dict(options, ratio=ratio))
 
 
-def simplify(V, F, genus0=False, count=None, max_length=None, engine="linking", **options):
+def simplify(V, F=None, genus0=False, count=None, max_length=None, engine="linking", **options):
     """Removes handles (cut) and tunnels (fill) by surgery along their loops.
 
     genus0: remove every one until each component is a sphere (the shorter loop of a
@@ -203,6 +243,21 @@ def simplify_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), i
                                   engine=engine, voxel_pass=voxel_pass, label_map=label_map))
 
 
+def to_json(result):
+    """A result of this module (or any part of it) with its numpy arrays and numbers as
+    lists and Python numbers: json.dumps(to_json(r)) works, and to_json(a) == to_json(b)
+    compares two results as values."""
+    if isinstance(result, dict):
+        return {k: to_json(v) for k, v in result.items()}
+    if isinstance(result, (list, tuple)):
+        return [to_json(v) for v in result]
+    if isinstance(result, _np.ndarray):
+        return result.tolist()
+    if isinstance(result, _np.generic):
+        return result.item()
+    return result
+
+
 def _plain(x):
     if isinstance(x, _np.ndarray):
         return x.tolist()
@@ -211,7 +266,7 @@ def _plain(x):
     raise TypeError(f"cannot show a {type(x).__name__} in a picture")
 
 
-def render(V, F, loops=None, width=1200, height=900, path=None, **options):
+def render(V, F=None, loops=None, width=1200, height=900, path=None, **options):
     """A picture of the surface with its loops as tubes (headless OpenGL).
 
     loops: a loops() or features() result, a report dict, a list of loop dicts
@@ -221,6 +276,8 @@ def render(V, F, loops=None, width=1200, height=900, path=None, **options):
     Returns the image, (height, width, 3) uint8 (RGB; (height, width, 4) RGBA when the
     background is not opaque); with path= also writes it as a PNG file.
     """
+    if loops is None and F is not None and _is_mesh(V):  # render(mesh, loops)
+        F, loops = None, F
     V, F = _mesh_arrays(V, F)
     picture = {}
     if loops is not None:

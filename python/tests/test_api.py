@@ -439,3 +439,55 @@ def test_simplify_words_mean_what_the_cli_says(shared):
         with pytest.raises(htloops.Error, match="dls engine") as e:
             call()
         assert e.value.kind == "usage"
+
+
+def test_mesh_objects_and_plain_results(shared):
+    """A (V, F) pair, a meshio Mesh, a trimesh-like and a PyMeshLab-like object are meshes
+    too; to_json turns a result into plain values that json.dumps takes and == compares."""
+    import meshio
+    path = GOOD / "cfwen__eight.off"
+    V, F = htloops.read_mesh(path)
+    plain = htloops.to_json(htloops.loops(V, F)["loops"])
+
+    class TrimeshLike:
+        vertices, faces = V, F
+
+    class PyMeshLabLike:
+        def vertex_matrix(self):
+            return V
+
+        def face_matrix(self):
+            return F
+
+    for mesh in ((V, F), meshio.read(path), TrimeshLike(), PyMeshLabLike()):
+        r = htloops.loops(mesh)
+        assert htloops.to_json(r["loops"]) == plain, type(mesh).__name__
+    json.dumps(htloops.to_json(htloops.loops(V, F)))   # every part plain
+    assert len(htloops.classify((V, F), plain)) == 4
+    assert htloops.simplify((V, F), count=1)[2]["removed"]
+    line = meshio.Mesh(V, [("line", np.array([[0, 1]]))])
+    with pytest.raises(htloops.Error, match="no triangle cells"):
+        htloops.loops(line)
+    with pytest.raises(htloops.Error, match="give V and F"):
+        htloops.loops(V)
+
+
+def test_array_messages_name_the_arrays_once():
+    V, F = tetrahedron()
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, F[:3])
+    assert str(e.value).startswith("(V, F): mesh is not closed: 3 boundary edge(s)")
+    big = np.vstack([F[:3], [1, 2, 2 ** 63]]).astype(np.uint64)
+    with pytest.raises(htloops.Error) as e:
+        htloops.loops(V, big)
+    assert str(e.value) == "(V, F): face 3 refers to vertex 9223372036854775808 of 4"
+    assert e.value.kind == "index-out-of-range"
+
+
+def test_classify_takes_the_clis_engine_words(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    r = htloops.loops(V, F)
+    kinds = [c["kind"] for c in htloops.classify(V, F, r, engine="hantun")]
+    assert kinds == [l["kind"] for l in r["loops"]]
+    assert [c["kind"] for c in htloops.classify(V, F, r, engine="exact")] == kinds
+    assert [c["kind"] for c in htloops.classify(V, F, r, engine="linking")] == kinds

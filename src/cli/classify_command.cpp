@@ -27,7 +27,7 @@ namespace {
 
 struct ClassifyArgs {
   std::string mesh, loops, json;
-  std::string engine = "exact";
+  std::string engine = "hantun";  // "exact": the same, its older name
   bool quiet = false;
   int threads = htloops::ClassifyOptions{}.threads;
   cli_options::RepairArgs repair;
@@ -85,16 +85,15 @@ int run_classify(const ClassifyArgs& a) {
   if (a.engine == "dls") return run_classify_dls(surface, a.mesh, a.loops, a.json, loops);
   std::function<void(const std::string&)> progress;
   if (!a.quiet) progress = [](const std::string& s) { cli_messages::progress(s); };
-  const LoopSet reference = reference_loops(surface, a.mesh, a.engine == "linking" ? Engine::Linking : Engine::Hantun,
-                                            a.threads, progress);
+  const Engine reference_engine = a.engine == "linking" ? Engine::Linking : Engine::Hantun;
+  const LoopSet reference = reference_loops(surface, a.mesh, reference_engine, a.threads, progress);
   std::vector<LoopClass> classes;
   try {
     classes = classify_loops(surface, reference, loops);
   } catch (const Error& e) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
-  nlohmann::json out =
-      classify_json(a.mesh, a.engine == "exact" ? std::string("hantun") : a.engine, classes, loops);
+  nlohmann::json out = classify_json(a.mesh, engine_name(reference_engine), classes, loops);
   if (loaded.repair) out["repair"] = repair_json(loaded.repair, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < classes.size(); ++i) {
@@ -124,12 +123,13 @@ Command add_classify_command(CLI::App& app) {
   sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
   sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
   sub->add_option("--engine", args->engine,
-                  "exact: Z/2 classes against the HanTun subspaces (any surface); linking: "
+                  "hantun (or exact, the same): Z/2 classes against the HanTun subspaces (any "
+                  "surface); linking: "
                   "against the subspaces of the exact linking form (any surface, no volume "
                   "complex); dls: linking numbers with core-graph knots (graph-retractable "
                   "surfaces)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"exact", "linking", "dls"}));
+      ->check(CLI::IsMember({"hantun", "exact", "linking", "dls"}));
   cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);

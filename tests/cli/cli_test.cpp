@@ -676,7 +676,7 @@ TEST(Options, HelpShowsDefaults) {
       {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:NONNEGATIVE ",
                     "--method TEXT:{surgery,volume}=surgery"}},
       {"features", {"--threads INT:1..256=2", "--ratio FLOAT:POSITIVE=1.2"}},
-      {"classify", {"--threads INT:1..256=2", "--engine TEXT:{exact,linking,dls}=exact"}},
+      {"classify", {"--threads INT:1..256=2", "--engine TEXT:{hantun,exact,linking,dls}=hantun"}},
       {"render", {"--size TEXT=1200x900", "--loops TEXT:{all,handles,tunnels}=all"}},
   };
   for (const auto& [sub, shown] : helps) {
