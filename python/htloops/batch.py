@@ -135,7 +135,7 @@ def run_one(path, out_dir, name, options):
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     try:
-        out, err = proc.communicate(timeout=options.get("timeout") or None)
+        out, err = proc.communicate(timeout=options.get("timeout"))
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.communicate()
@@ -338,6 +338,20 @@ def run(args):
     return 1 if failed else 0
 
 
+def _seconds_or_none(text):
+    """--timeout: seconds (more than 0) or the word none (no limit), as the CLI's
+    --tetgen-timeout; None stands for none."""
+    if text == "none":
+        return None
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds or none")
+    if not (x > 0 and x != float("inf")):
+        raise argparse.ArgumentTypeError(f"{text} is not more than 0 (leave it out: 3600 s; none: no limit)")
+    return x
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m htloops.batch",
                                 description="handle and tunnel loops of many meshes on Dask")
@@ -346,8 +360,8 @@ def main(argv=None):
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="an existing Dask scheduler (tcp://host:8786); default a local cluster")
     p.add_argument("--workers", type=int, default=2, help="local cluster: worker processes (2)")
-    p.add_argument("--timeout", type=float, default=3600,
-                   help="seconds per mesh before it is killed (3600; 0: none)")
+    p.add_argument("--timeout", type=_seconds_or_none, default=3600.0,
+                   help="seconds per mesh before it is killed (3600), or none")
     p.add_argument("--memory-limit", metavar="SIZE",
                    help="memory per mesh (its subprocess's address space) and per local worker, "
                         "e.g. 4GB (default: this machine's memory / workers)")
@@ -362,8 +376,6 @@ def main(argv=None):
         p.error("--workers must be at least 1")
     if args.threads < 1:
         p.error("--threads must be at least 1")
-    if args.timeout < 0:
-        p.error("--timeout must be >= 0")
     return run(args)
 
 

@@ -191,7 +191,7 @@ def test_what_the_batch_can_be_trusted_with(shared, tmp_path):
     shutil.copy(GOOD / "cfwen__eight.off", inputs / "eight.off")
     shutil.copy(GOOD / "igltests__TinyTorus.obj", inputs / "deeper" / "torus.obj")
     out = tmp_path / "out"
-    code, stdout, stderr = batch(inputs, "-o", out, "--workers", 1)
+    code, stdout, stderr = batch(inputs, "-o", out, "--workers", 1, "--timeout", "none")
     assert code == 0, stderr
     rows = {Path(k).name: v for k, v in summary(out).items()}
     assert set(rows) == {"eight.off", "torus.obj"}
@@ -214,3 +214,9 @@ def test_what_the_batch_can_be_trusted_with(shared, tmp_path):
     assert rows[str(tmp_path / "nothing.off")]["error_kind"] == "unreadable"
     assert "no such file" in rows[str(tmp_path / "nothing.off")]["error_message"]
     assert rows[str(inputs / "deeper" / "torus.obj")]["status"] == "ok"
+
+
+def test_the_timeout_is_seconds_or_none(tmp_path):
+    for bad in ("0", "-1", "inf", "soon"):
+        code, _, stderr = batch(GOOD / "cfwen__eight.off", "-o", tmp_path, "--timeout", bad)
+        assert code == 2 and "--timeout" in stderr, (bad, stderr)
