@@ -35,8 +35,9 @@
 #include "htloops/render/image.hpp"
 #include "htloops/render/picture.hpp"
 #include "htloops/render/render_image.hpp"
-#include "htloops/util/timer.hpp"
+#include "htloops/render/camera.hpp"
 #endif
+#include "htloops/util/timer.hpp"
 
 namespace py = pybind11;
 using namespace htloops;
@@ -679,12 +680,16 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
   kw.integer("width", ro.width, 1, 8192);
   kw.integer("height", ro.height, 1, 8192);
   if (auto b = kw.text("background")) ro.background = parse_color(*b);
-  if (auto v = kw.take("view"); v && !v->is_none()) {
+  if (auto v = kw.take("view"); v && PyUnicode_Check(v->ptr())) {
+    // A named view, as the CLI's --view: iso, front, +x, ..., or auto.
+    ro.view_direction = parse_view(v->cast<std::string>());
+  } else if (v && !v->is_none()) {
     std::vector<double> dir;
     try {
       dir = v->cast<std::vector<double>>();
     } catch (const py::cast_error&) {
-      throw py::type_error("render(): view must be three numbers");
+      throw py::type_error("render(): view must be a name (" + view_names() +
+                           ") or three numbers");
     }
     if (dir.size() != 3 || std::any_of(dir.begin(), dir.end(), [](double x) { return !std::isfinite(x); }) ||
         (dir[0] == 0 && dir[1] == 0 && dir[2] == 0))

@@ -24,6 +24,7 @@ several threads may compute at once.
 """
 
 import json as _json
+import warnings as _warnings
 
 import numpy as _np
 
@@ -35,8 +36,20 @@ __version__ = _lib.version()
 #: The error kinds and the exit codes the CLI gives for them, e.g. {"boundary": 8, ...}.
 ERROR_KINDS = dict(_lib.error_kinds())
 
-__all__ = ["Error", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
+__all__ = ["Error", "HtloopsWarning", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
            "features", "simplify", "simplify_iso", "render", "to_json", "__version__"]
+
+
+class HtloopsWarning(UserWarning):
+    """What the library warns about (a reoriented mesh, a self-intersecting genus-0
+    component, ...): the CLI's "htloops: warning: " lines, through Python's warnings module
+    (and in a result's "warnings")."""
+
+
+def _warned(result):
+    for w in result.get("warnings", []):
+        _warnings.warn(w, HtloopsWarning, stacklevel=3)
+    return result
 
 
 def _malformed(message):
@@ -111,13 +124,13 @@ def loops(V, F=None, **options):
       "report":     the JSON report of `htloops loops --json`, as a dict
     """
     V, F = _mesh_arrays(V, F)
-    return _lib.loops(V, F, options)
+    return _warned(_lib.loops(V, F, options))
 
 
 def loops_file(path, **options):
     """loops() of a mesh file read as the CLI reads it (OFF, OBJ, PLY, STL): the report is
     `htloops loops PATH --json`'s, timings and memory aside."""
-    return _lib.loops_file(str(path), options)
+    return _warned(_lib.loops_file(str(path), options))
 
 
 def read_mesh(path):
@@ -135,7 +148,7 @@ def loops_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), insi
     "surface": (V, F), the surface whose vertex ids the loops use.
     """
     a, spacing, origin = _volume_args(volume, spacing, origin)
-    return _lib.loops_iso(a, float(iso), inside, spacing, origin, options)
+    return _warned(_lib.loops_iso(a, float(iso), inside, spacing, origin, options))
 
 
 def _volume_args(volume, spacing, origin):
@@ -271,8 +284,9 @@ def render(V, F=None, loops=None, width=1200, height=900, path=None, **options):
 
     loops: a loops() or features() result, a report dict, a list of loop dicts
     ({"kind", "vertices", ...}), or None (the surface alone). Options: background ("white",
-    "black", "grey", "transparent", "#rrggbb[aa]"), view (the direction towards the camera,
-    three numbers; default the view that shows the most loops), tube_pixels, show_hidden.
+    "black", "grey", "transparent", "#rrggbb[aa]"), view (a name as the CLI's --view: "iso",
+    "front", "top", "+x", ..., "auto"; or the direction towards the camera, three numbers;
+    default the view that shows the most loops), tube_pixels, show_hidden.
     Returns the image, (height, width, 3) uint8 (RGB; (height, width, 4) RGBA when the
     background is not opaque); with path= also writes it as a PNG file.
     """

@@ -491,3 +491,21 @@ def test_classify_takes_the_clis_engine_words(shared):
     assert kinds == [l["kind"] for l in r["loops"]]
     assert [c["kind"] for c in htloops.classify(V, F, r, engine="exact")] == kinds
     assert [c["kind"] for c in htloops.classify(V, F, r, engine="linking")] == kinds
+
+
+def test_warnings_go_through_pythons_warnings_module(shared):
+    path = GOOD.parent / "tricky" / "gamer__complex-myocardial-surfacemesh.off"   # re-wound
+    with pytest.warns(htloops.HtloopsWarning, match="reoriented|orient"):
+        r = htloops.loops_file(path)
+    assert r["warnings"]
+
+
+def test_render_takes_the_clis_view_names(shared):
+    V, F = htloops.read_mesh(GOOD / "cfwen__eight.off")
+    r = htloops.loops(V, F)
+    iso = htloops.render(V, F, r, width=80, height=60, view="iso")
+    assert np.array_equal(iso, htloops.render(V, F, r, width=80, height=60, view=(1, 1, 1)))
+    assert not np.array_equal(iso, htloops.render(V, F, r, width=80, height=60, view="top"))
+    with pytest.raises(htloops.Error) as e:
+        htloops.render(V, F, r, width=80, height=60, view="sideways")
+    assert e.value.kind == "usage"
