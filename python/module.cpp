@@ -122,44 +122,12 @@ class Kwargs {
   }
 
   void integer(const std::string& name, int& out, long long lo, long long hi) {
-    auto v = take(name);
-    if (!v) return;
-    if (PyBool_Check(v->ptr()) || !PyIndex_Check(v->ptr()))
-      throw py::type_error(function_ + "(): " + name + " must be an integer, not " + type_name(*v));
-    const long long x = py::int_(*v).cast<long long>();
-    if (x < lo || x > hi)
-      usage(function_ + "(): " + name + " = " + std::to_string(x) + " is outside " +
-            std::to_string(lo) + ".." + std::to_string(hi));
-    out = static_cast<int>(x);
+    if (auto v = take(name)) out = integer_of(name, *v, lo, hi);
   }
 
   // An integer or None (left out: the library chooses, or no limit).
   void optional_integer(const std::string& name, std::optional<int>& out, long long lo, long long hi) {
-    auto v = take(name);
-    if (!v) return;
-    if (v->is_none()) {
-      out.reset();
-      return;
-    }
-    int x = 0;
-    kwargs_[py::str(name)] = *v;  // taken again by integer()
-    integer(name, x, lo, hi);
-    out = x;
-  }
-
-  // A number or None, as optional_integer.
-  void optional_number(const std::string& name, std::optional<double>& out, double lo, bool open,
-                       bool infinite = false) {
-    auto v = take(name);
-    if (!v) return;
-    if (v->is_none()) {
-      out.reset();
-      return;
-    }
-    double x = 0;
-    kwargs_[py::str(name)] = *v;
-    number(name, x, lo, open, infinite);
-    out = x;
+    if (auto v = take(name)) out = v->is_none() ? std::nullopt : std::optional<int>(integer_of(name, *v, lo, hi));
   }
 
   void size(const std::string& name, std::size_t& out) {
@@ -174,39 +142,23 @@ class Kwargs {
 
   // A finite number (or +inf where `infinite` allows) at least `lo` (above it if `open`).
   void number(const std::string& name, double& out, double lo, bool open, bool infinite = false) {
-    auto v = take(name);
-    if (!v) return;
-    if (PyBool_Check(v->ptr()) || !(PyFloat_Check(v->ptr()) || PyIndex_Check(v->ptr()) ||
-                                    py::hasattr(*v, "__float__")) ||
-        PyUnicode_Check(v->ptr()))
-      throw py::type_error(function_ + "(): " + name + " must be a number, not " + type_name(*v));
-    const double x = py::float_(*v).cast<double>();
-    const bool ok = (std::isfinite(x) || (infinite && x == std::numeric_limits<double>::infinity())) &&
-                    (open ? x > lo : x >= lo);
-    if (!ok) {
-      std::string bound = std::string(open ? "> " : ">= ") + py::str(py::float_(lo)).cast<std::string>();
-      usage(function_ + "(): " + name + " must be a finite number " + bound);
-    }
-    out = x;
+    if (auto v = take(name)) out = number_of(name, *v, lo, open, infinite);
+  }
+
+  // A number or None, as optional_integer.
+  void optional_number(const std::string& name, std::optional<double>& out, double lo, bool open,
+                       bool infinite = false) {
+    if (auto v = take(name))
+      out = v->is_none() ? std::nullopt : std::optional<double>(number_of(name, *v, lo, open, infinite));
+  }
+
+  void flag(const std::string& name, bool& out) {
+    if (auto v = take(name)) out = flag_of(name, *v);
   }
 
   // True, False or None (left out).
   void optional_flag(const std::string& name, std::optional<bool>& out) {
-    auto v = take(name);
-    if (!v || v->is_none()) return;
-    bool x = false;
-    kwargs_[py::str(name)] = *v;
-    flag(name, x);
-    out = x;
-  }
-
-  void flag(const std::string& name, bool& out) {
-    auto v = take(name);
-    if (!v) return;
-    const bool numpy_bool = py::hasattr(*v, "dtype") && py::str(v->attr("dtype")).cast<std::string>() == "bool";
-    if (!PyBool_Check(v->ptr()) && !numpy_bool)
-      throw py::type_error(function_ + "(): " + name + " must be True or False, not " + type_name(*v));
-    out = v->cast<bool>();
+    if (auto v = take(name)) out = v->is_none() ? std::nullopt : std::optional<bool>(flag_of(name, *v));
   }
 
   std::optional<std::string> text(const std::string& name) {
@@ -233,6 +185,38 @@ class Kwargs {
   const std::string& function() const { return function_; }
 
  private:
+  int integer_of(const std::string& name, const py::object& v, long long lo, long long hi) const {
+    if (PyBool_Check(v.ptr()) || !PyIndex_Check(v.ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be an integer, not " + type_name(v));
+    const long long x = py::int_(v).cast<long long>();
+    if (x < lo || x > hi)
+      usage(function_ + "(): " + name + " = " + std::to_string(x) + " is outside " +
+            std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(x);
+  }
+
+  double number_of(const std::string& name, const py::object& v, double lo, bool open, bool infinite) const {
+    if (PyBool_Check(v.ptr()) || !(PyFloat_Check(v.ptr()) || PyIndex_Check(v.ptr()) ||
+                                   py::hasattr(v, "__float__")) ||
+        PyUnicode_Check(v.ptr()))
+      throw py::type_error(function_ + "(): " + name + " must be a number, not " + type_name(v));
+    const double x = py::float_(v).cast<double>();
+    const bool ok = (std::isfinite(x) || (infinite && x == std::numeric_limits<double>::infinity())) &&
+                    (open ? x > lo : x >= lo);
+    if (!ok) {
+      std::string bound = std::string(open ? "> " : ">= ") + py::str(py::float_(lo)).cast<std::string>();
+      usage(function_ + "(): " + name + " must be a finite number " + bound);
+    }
+    return x;
+  }
+
+  bool flag_of(const std::string& name, const py::object& v) const {
+    const bool numpy_bool = py::hasattr(v, "dtype") && py::str(v.attr("dtype")).cast<std::string>() == "bool";
+    if (!PyBool_Check(v.ptr()) && !numpy_bool)
+      throw py::type_error(function_ + "(): " + name + " must be True or False, not " + type_name(v));
+    return v.cast<bool>();
+  }
+
   static std::string type_name(const py::object& v) {
     return py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
   }

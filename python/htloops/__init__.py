@@ -59,9 +59,8 @@ def _malformed(message):
 def _is_mesh(x):
     """Whether x is a mesh on its own: a (V, F) pair, a meshio Mesh (points, cells), a
     trimesh-like object (vertices, faces) or a PyMeshLab Mesh (vertex_matrix())."""
-    if isinstance(x, (tuple, list)) and len(x) == 2 and not _np.isscalar(x[0]):
-        first = _np.asarray(x[0]) if not hasattr(x[0], "points") else None
-        return first is not None and first.ndim == 2
+    if isinstance(x, (tuple, list)):
+        return len(x) == 2 and _np.ndim(x[0]) == 2
     return (hasattr(x, "points") and hasattr(x, "cells")) or \
         (hasattr(x, "vertices") and hasattr(x, "faces")) or hasattr(x, "vertex_matrix")
 
