@@ -18,16 +18,13 @@
 #include "htloops/io/write_mesh.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/pipeline/loops_options.hpp"
+#include "htloops/util/number_text.hpp"
 
 namespace cli_options {
 
 using htloops::kMaxThreads;
 
-inline std::string readable(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
+inline std::string readable(double x) { return htloops::short_number_text(x); }
 
 // A finite number in [lo, hi] (or (lo, hi] when `open_low`); `description` is what --help
 // shows after the option (e.g. "POSITIVE").

@@ -34,13 +34,6 @@ bool as_expected(const Surface& s, const std::vector<int>& expected) {
   return s.reoriented_triangles == 0 && genus_by_component(s) == expected;
 }
 
-// "30", "0.5": a limit as given.
-std::string number_text(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return std::string(buffer);
-}
-
 // "1.25 s"
 std::string seconds_text(double s) {
   char buffer[32];
@@ -53,7 +46,7 @@ SimplifyResult RoundDriver::run() {
   for (; round <= options_.max_rounds; ++round) {
     if (!work_left()) break;
     if (over_time()) {
-      stop_early(std::string("--time-limit ") + number_text(*options_.time_limit) + " s reached after " +
+      stop_early(std::string("--time-limit ") + short_number_text(*options_.time_limit) + " s reached after " +
                  std::to_string(round - 1) + " round(s)");
       break;
     }
@@ -62,7 +55,7 @@ SimplifyResult RoundDriver::run() {
     if (step == Step::Retry) --round;
   }
   if (round > options_.max_rounds && work_left())
-    stop_early(std::string("--max-rounds ") + number_text(options_.max_rounds) + " reached");
+    stop_early(std::string("--max-rounds ") + short_number_text(options_.max_rounds) + " reached");
   finish();
   return std::move(result_);
 }
@@ -213,7 +206,6 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
 }
 
 void validate(const SimplifyOptions& options) {
-  using detail::number_text;
   auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, "simplify: " + what); };
   if (!options.genus0 && !options.count && !options.max_length && !options.max_relative_length)
     refuse("say what to remove: genus0, count, max length or max relative length");
@@ -228,14 +220,14 @@ void validate(const SimplifyOptions& options) {
   if (options.count && *options.count < 0)
     refuse("count = " + std::to_string(*options.count) + " is negative");
   auto non_negative = [&](const std::optional<double>& x, const char* what) {
-    if (x && !(*x >= 0)) refuse(std::string(what) + " = " + number_text(*x) + " is not a number >= 0");
+    if (x && !(*x >= 0)) refuse(std::string(what) + " = " + short_number_text(*x) + " is not a number >= 0");
   };
   non_negative(options.max_length, "max length");
   non_negative(options.max_relative_length, "max relative length");
   if (options.time_limit && !(*options.time_limit > 0))
-    refuse("time limit = " + number_text(*options.time_limit) + " s is not more than 0");
+    refuse("time limit = " + short_number_text(*options.time_limit) + " s is not more than 0");
   if (!(options.offset > 0 && options.offset < 0.5))
-    refuse("offset = " + number_text(options.offset) + " is outside (0, 0.5)");
+    refuse("offset = " + short_number_text(options.offset) + " is outside (0, 0.5)");
   if (options.max_rounds < 1 || options.max_rounds > 1000000)
     refuse("max rounds = " + std::to_string(options.max_rounds) + " is outside 1..1000000");
   validate(options.loops);

@@ -16,6 +16,7 @@
 #include "htloops/mesh/triangle_index.hpp"
 #include "htloops/topology/loop_set.hpp"
 #include "htloops/topology/z2.hpp"
+#include "htloops/util/number_text.hpp"
 
 namespace htloops::detail {
 
@@ -128,8 +129,6 @@ std::vector<int> genus_by_component(const Surface& s);
 // Whether a validated result kept its winding (so the operation's orientation was
 // consistent) and has the `expected` genus per component.
 bool as_expected(const Surface& s, const std::vector<int>& expected);
-// "30", "0.5": a limit as given.
-std::string number_text(double x);
 // "1.25 s"
 std::string seconds_text(double s);
 

@@ -232,7 +232,7 @@ RoundDriver::Step RoundDriver::surgery_round(int round, const RoundLoops& rl) {
   std::optional<Surface> next = find_valid_batch(at);
   if (!next) {
     if (over_time()) {
-      stop_early(std::string("--time-limit ") + number_text(*options_.time_limit) + " s reached in round " +
+      stop_early(std::string("--time-limit ") + short_number_text(*options_.time_limit) + " s reached in round " +
                  std::to_string(round));
       round_refusals_ = earlier_refusals;
       return Step::Stop;

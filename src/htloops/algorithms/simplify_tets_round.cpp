@@ -135,7 +135,7 @@ RoundDriver::Step RoundDriver::volume_round(int round, const RoundLoops& rl) {
   if (!next) {
     // --method volume, or the last fallback: no surgery and no tet move of the round works.
     if (over_time())
-      stop_early(std::string("--time-limit ") + number_text(*options_.time_limit) +
+      stop_early(std::string("--time-limit ") + short_number_text(*options_.time_limit) +
                  " s reached in round " + std::to_string(round));
     else
       stop_early("round " + std::to_string(round) + ": every eligible loop was refused");

@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/complex/grid_complex.hpp"
 #include "htloops/mesh/component_mesh.hpp"
 #include "htloops/complex/delaunay_complex.hpp"
 #include "htloops/complex/volume_complex.hpp"
+#include "htloops/util/number_text.hpp"
 #ifdef HTLOOPS_WITH_DLS
 #include "htloops/dls/generate.hpp"
 #endif
@@ -75,11 +75,6 @@ std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_bu
 
 void validate(const LoopsOptions& options) {
   auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, what); };
-  auto text = [](double x) {
-    std::ostringstream o;
-    o << x;
-    return o.str();
-  };
   if (options.threads < 1 || options.threads > kMaxThreads)
     refuse("threads = " + std::to_string(options.threads) + " is outside 1.." +
            std::to_string(kMaxThreads));
@@ -88,11 +83,11 @@ void validate(const LoopsOptions& options) {
            " is not at least 1 (leave it out for the automatic number)");
   if (const auto& t = options.hantun.tetgen_timeout;
       t && !(*t > 0 && (*t <= kMaxTetgenTimeout || *t == std::numeric_limits<double>::infinity())))
-    refuse("tetgen timeout = " + text(*t) + " s is outside (0, " + text(kMaxTetgenTimeout) +
+    refuse("tetgen timeout = " + short_number_text(*t) + " s is outside (0, " + short_number_text(kMaxTetgenTimeout) +
            "] (infinity: no limit; leave it out for the default)");
   const double r = options.hantun.geodesic_max_radius, b = options.hantun.geodesic_budget;
-  if (!(std::isfinite(r) && r > 0)) refuse("geodesic max radius = " + text(r) + " is not a finite number > 0");
-  if (!(std::isfinite(b) && b >= 0)) refuse("geodesic budget = " + text(b) + " is not a finite number >= 0");
+  if (!(std::isfinite(r) && r > 0)) refuse("geodesic max radius = " + short_number_text(r) + " is not a finite number > 0");
+  if (!(std::isfinite(b) && b >= 0)) refuse("geodesic budget = " + short_number_text(b) + " is not a finite number >= 0");
 }
 
 EngineOptions engine_options(const LoopsOptions& options, const IsoGrid* grid,
