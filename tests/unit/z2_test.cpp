@@ -2,6 +2,7 @@
 // (topology/z2.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "htloops/topology/z2.hpp"
@@ -60,6 +61,28 @@ TEST(Z2Sparse, RankAgreesWithDenseElimination) {
         // Entries past the dimension given make the table of leads grow.
         EXPECT_EQ(z2_rank(rows, 1), dense_rank(rows, dim));
       }
+}
+
+// The transpose has entry (j, i) exactly where the matrix has (i, j), sorted rows, and
+// transposing twice gives the matrix back (also when it is not square).
+TEST(Z2Sparse, TransposeSwapsRowsAndColumns) {
+  std::mt19937 rng(11);
+  for (int columns : {1, 7, 40})
+    for (int count : {1, 5, 40}) {
+      std::vector<Z2Vec> rows;
+      for (int k = 0; k < count; ++k) rows.push_back(random_vec(rng, columns, 0.3));
+      const std::vector<Z2Vec> t = z2_transpose(rows, columns);
+      ASSERT_EQ(static_cast<int>(t.size()), columns);
+      for (int j = 0; j < columns; ++j) {
+        EXPECT_TRUE(std::is_sorted(t[j].begin(), t[j].end()));
+        for (int i = 0; i < count; ++i) {
+          const bool in_row = std::binary_search(rows[i].begin(), rows[i].end(), j);
+          const bool in_t = std::binary_search(t[j].begin(), t[j].end(), i);
+          EXPECT_EQ(in_row, in_t) << i << " " << j;
+        }
+      }
+      EXPECT_EQ(z2_transpose(t, count), rows);
+    }
 }
 
 // A vector that reduces to zero gets the images of itself: with payloads f(v) for a linear

@@ -200,14 +200,6 @@ std::vector<Index> spread_roots(const ComponentMesh& m, int k) {
   return roots;
 }
 
-// The transpose of a square Z/2 matrix given by sorted rows.
-std::vector<Z2Vec> transpose(const std::vector<Z2Vec>& rows) {
-  std::vector<Z2Vec> out(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i)
-    for (std::int32_t j : rows[i]) out[j].push_back(static_cast<std::int32_t>(i));
-  return out;
-}
-
 struct Chosen {
   LoopKind kind;
   const Candidate* candidate = nullptr;  // or a completion from the basis cycles:
@@ -454,7 +446,7 @@ class ComponentSolver {
     summary.far_crossings = form.far_crossings;
     summary.near_tests = form.near_tests;
     v_ = std::move(form.V);
-    vt_ = transpose(v_);
+    vt_ = z2_transpose(v_, n_);
     summary.form_matches = true;
     Z2Vec sum, scratch;
     for (int i = 0; i < n_ && summary.form_matches; ++i) {

@@ -60,4 +60,11 @@ int z2_rank(const std::vector<Z2Vec>& rows, int dim) {
   return rank;
 }
 
+std::vector<Z2Vec> z2_transpose(const std::vector<Z2Vec>& rows, int columns) {
+  std::vector<Z2Vec> out(static_cast<size_t>(columns));
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (std::int32_t j : rows[i]) out[static_cast<size_t>(j)].push_back(static_cast<std::int32_t>(i));
+  return out;
+}
+
 }  // namespace htloops

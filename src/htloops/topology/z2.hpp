@@ -51,4 +51,8 @@ class Z2Echelon {
 // Rank of these vectors (entries below dim).
 int z2_rank(const std::vector<Z2Vec>& rows, int dim);
 
+// The transpose of the matrix with these rows and `columns` columns (its rows are sorted
+// again, as every Z2Vec is).
+std::vector<Z2Vec> z2_transpose(const std::vector<Z2Vec>& rows, int columns);
+
 }  // namespace htloops
