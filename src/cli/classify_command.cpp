@@ -120,16 +120,10 @@ Command add_classify_command(CLI::App& app) {
   sub->add_option("LOOPS", args->loops,
                   "JSON with {\"loops\": [{\"vertices\": [...]}, ...]} (input vertex ids)")
       ->required();
-  sub->add_option("--json", args->json, "write the labels as JSON (same order as given)");
-  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
-  sub->add_option("--engine", args->engine,
-                  "hantun (or exact, the same): Z/2 classes against the HanTun subspaces (any "
-                  "surface); linking: "
-                  "against the subspaces of the exact linking form (any surface, no volume "
-                  "complex); dls: linking numbers with core-graph knots (graph-retractable "
-                  "surfaces)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hantun", "exact", "linking", "dls"}));
+  using cli_options::add;
+  add(sub, "json", args->json);
+  add(sub, "threads", args->threads)->check(cli_options::thread_count());
+  add(sub, "engine", args->engine);
   cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);

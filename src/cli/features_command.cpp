@@ -114,19 +114,13 @@ Command add_features_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "features", "mark the surface region around each handle and tunnel loop");
   sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
-  sub->add_option("-o,--output", args->output,
-                  "the mesh with per-face feature labels: .ply (face property 'feature', -1 = "
-                  "none, face and vertex colours), .off .obj .stl (geometry only)")
-      ->required();
-  sub->add_option("--report", args->report, "use the loops of this `htloops loops --json` report");
-  sub->add_option("--json", args->json,
-                  "write the features (loop, kind, area, faces) and their loops as JSON; "
-                  "`htloops render MESH --report` shows them");
-  sub->add_option("--ratio", args->ratio,
-                  "stop a side's sweep when its front is longer than this times the loop")
-      ->check(cli_options::positive());
-  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
-  cli_options::add_engine_option(sub, args->engine, "the loops' engine (without --report)");
+  cli_options::add(sub, "output", args->output)->required();
+  using cli_options::add;
+  add(sub, "report", args->report);
+  add(sub, "json", args->json);
+  add(sub, "ratio", args->ratio)->check(cli_options::positive());
+  add(sub, "threads", args->threads)->check(cli_options::thread_count());
+  add(sub, "engine", args->engine);
   cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);

@@ -216,93 +216,31 @@ Command add_loops_command(CLI::App& app) {
                     ".mha .mhd .nii .nii.gz .vtk .raw (with --iso)")
       ->required();
   cli_options::add_volume_options(loops, la.volume);
-  loops->add_option("--write-surface", la.write_surface,
-                    "volume input or --repair: write the iso-surface or the repaired mesh (.ply "
-                    ".off .obj); the report's vertex ids index into it");
-  cli_options::add_repair_options(loops, la.repair, false,
-                                  "; with or without --repair, they are left out of the summary "
-                                  "and the report");
-  loops->add_option("--min-genus", la.min_genus,
-                    "leave components of lower genus out of the summary and the report (their "
-                    "loops too: the referee then misses them)")
-      ->check(cli_options::finite_number(0, 1e9, false, "0..1e9"));
-  loops->add_option("--volume-complex", la.volume_complex,
-                    "how the volume complex is built: TetGen's constrained tetrahedralization "
-                    "(tetgen); the Delaunay triangulation of the vertices when the surface is "
-                    "a subcomplex of it, else TetGen (delaunay); volume input: the grid's Kuhn "
-                    "tets (grid). auto: meshes as delaunay (quietly), volumes per component "
-                    "the grid when its box has at most one grid point per surface triangle, "
-                    "else TetGen")
-      ->check(CLI::IsMember({"auto", "delaunay", "grid", "tetgen"}));
-  loops->add_flag("--delaunay", la.delaunay,
-                  "= --volume-complex delaunay, with a warning when the surface is not a "
-                  "Delaunay subcomplex and TetGen is used");
-  loops->add_option("--json", la.json, "write the JSON report (the referee's format)");
-  loops->add_option("--polyline", la.polyline,
-                    "write the loops as OBJ polylines (.obj: the mesh's vertices, one object "
-                    "per loop, one `l a b` line per segment)");
-  loops->add_option("--vtp", la.vtp,
-                    "write the loops as VTK XML PolyData (.vtp, for ParaView and 3D Slicer): one "
-                    "closed polyline per loop, cell data kind (0 handle, 1 tunnel), component "
-                    "and loop (its index in the report), point data vertex_id");
-  loops->add_option("--mrk-json", la.mrk_json,
-                    "write the loops as 3D Slicer markups (.mrk.json): one closed curve per "
-                    "loop, named handle-N or tunnel-N, its control points the loop's vertices "
-                    "(coordinates as in the mesh, declared LPS)");
-  loops->add_option("--png", la.png,
-                    "write a picture of the loops (.png, as `htloops render` with its defaults)");
-  loops->add_option("--threads", la.threads, "threads")->check(cli_options::thread_count());
-  loops->add_option("--engine", la.engine,
-                    "linking (any surface, no volume complex: the exact linking form of "
-                    "surface cycles; a component whose certificate fails goes to hantun), "
-                    "hantun (any surface: persistence on a volume complex, the paper's method; "
-                    "chosen when one of its own options is given without --engine) or dls "
-                    "(linking with core graphs; graph-retractable surfaces)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hantun", "linking", "dls"}));
-  loops->add_option("--linking-roots", la.linking_roots,
-                    "linking: roots of candidate loops per component (default: automatic)")
+  using cli_options::add;
+  add(loops, "write_surface", la.write_surface);
+  cli_options::add_repair_options(loops, la.repair);
+  add(loops, "min_genus", la.min_genus)->check(cli_options::finite_number(0, 1e9, false, "0..1e9"));
+  add(loops, "volume_complex", la.volume_complex);
+  add(loops, "delaunay", la.delaunay);
+  add(loops, "json", la.json);
+  add(loops, "polyline", la.polyline);
+  add(loops, "vtp", la.vtp);
+  add(loops, "mrk_json", la.mrk_json);
+  add(loops, "png", la.png);
+  add(loops, "threads", la.threads)->check(cli_options::thread_count());
+  add(loops, "engine", la.engine);
+  add(loops, "linking_roots", la.linking_roots)
       ->check(cli_options::finite_number(1, std::numeric_limits<int>::max(), false, "POSITIVE"));
-  loops->add_option("--dls-collapse", la.dls_collapse,
-                    "dls: collapse order of the Voronoi facets: geodesic (default, the medial "
-                    "geodesic function, A* with landmark bounds), geodesic-euclidean-astar, "
-                    "geodesic-dijkstra (the same values by slower searches, for comparison) or "
-                    "euclidean (the dual Delaunay edge's length)")
-      ->check(CLI::IsMember({"geodesic", "geodesic-euclidean-astar", "geodesic-dijkstra",
-                             "euclidean"}));
-  loops->add_option("--tetgen-timeout", la.tetgen_timeout,
-                    "seconds per TetGen run before it is abandoned, or none (no limit; "
-                    "default: 10 s + 1 ms per surface triangle of the component)")
-      ->default_str("auto")
+  add(loops, "dls_collapse", la.dls_collapse);
+  add(loops, "tetgen_timeout", la.tetgen_timeout)
       ->transform(cli_options::seconds_or_none(htloops::kMaxTetgenTimeout));
-  loops->add_flag("--no-perturb", la.no_perturb,
-                  "never retry TetGen on a slightly perturbed copy");
-  loops->add_option("--tetgen-delaunay-recovery", la.delaunay_recovery,
-                    "TetGen's last step, flips back to a constrained Delaunay "
-                    "tetrahedralization: auto (up to " +
-                        std::to_string(htloops::ComplexOptions{}.delaunay_recovery_max_triangles) +
-                        " triangles; above, a quarter of TetGen's time), always or never")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
-  loops->add_flag("--no-geodesic", la.no_geodesic,
-                  "Refinement 2 off: inside/outside simplices in tetrahedralization order, "
-                  "not by geodesic size (topologically correct, geometrically wandering loops)");
-  loops->add_flag("--no-first-surface-loop", la.no_first_surface_loop,
-                  "Refinement 1 off: output the fully reduced loop of each killing triangle "
-                  "(as the paper's section 5.1), not the first one that lies on the surface");
-  loops->add_flag("--no-shorten", la.no_shorten,
-                  "keep the loops as the pairing finds them (no shortening within their "
-                  "homology class)");
-  loops->add_option("--geodesic-max-radius", la.max_radius,
-                    "geodesic sizes are exact up to this fraction of the bounding-box "
-                    "diagonal; larger ones are ordered by a lower bound (Euclidean or "
-                    "landmark)")
-      ->check(cli_options::positive());
-  loops->add_option("--geodesic-budget", la.budget,
-                    "work for geodesic sizes beyond the first radius, in settled vertices "
-                    "per surface vertex; sizes it does not reach are ordered by a lower "
-                    "bound (more: exact further out, slower)")
-      ->capture_default_str()
-      ->check(cli_options::non_negative());
+  add(loops, "tetgen_perturb", la.no_perturb);
+  add(loops, "tetgen_delaunay_recovery", la.delaunay_recovery);
+  add(loops, "geodesic_order", la.no_geodesic);
+  add(loops, "first_surface_loop", la.no_first_surface_loop);
+  add(loops, "shorten", la.no_shorten);
+  add(loops, "geodesic_max_radius", la.max_radius)->check(cli_options::positive());
+  add(loops, "geodesic_budget", la.budget)->check(cli_options::non_negative());
   cli_options::add_quiet_flag(loops, la.quiet);
   for (const char* name : {"--volume-complex", "--delaunay", "--tetgen-timeout", "--no-perturb",
                            "--tetgen-delaunay-recovery", "--no-geodesic",

@@ -42,10 +42,16 @@ void use_huge_pages(char** argv) {
 
 // CLI11 says "The following arguments were not expected: x.json --jsn" for a mistyped
 // `--jsn x.json`: name the unknown option instead, and where to look.
-std::string unexpected_arguments(const CLI::App& app) {
+// "htloops loops": the command whose --help a mistake on this command line points at.
+std::string help_command(const CLI::App& app) {
   std::string where = "htloops";
   for (const CLI::App* sub : app.get_subcommands())
     if (sub->parsed()) where += " " + sub->get_name();
+  return where;
+}
+
+std::string unexpected_arguments(const CLI::App& app) {
+  const std::string where = help_command(app);
   const std::vector<std::string> extras = app.remaining(true);
   for (const std::string& arg : extras)
     if (arg.size() > 1 && arg[0] == '-' && !(std::isdigit(static_cast<unsigned char>(arg[1])) ||
@@ -71,6 +77,8 @@ int main(int argc, char** argv) {
   use_huge_pages(argv);
   CLI::App app{"htloops: handle and tunnel loops of closed triangle meshes"};
   app.require_subcommand(1);
+  app.footer("Every option of a subcommand, with its default and range: htloops SUBCOMMAND --help\n"
+             "(all of them beside their Python keywords: docs/options.md)");
   app.set_version_flag("--version", std::string("htloops ") + htloops::version());
   // Every option's default in --help (subcommands copy these defaults when added).
   app.option_defaults()->always_capture_default();
@@ -95,8 +103,10 @@ int main(int argc, char** argv) {
     std::cerr << "htloops: " << cli_messages::one_line(unexpected_arguments(app)) << '\n';
     return static_cast<int>(htloops::ErrorKind::Usage);
   } catch (const CLI::ParseError& e) {
-    // One line and the usage exit code, like every other bad input.
-    std::cerr << "htloops: " << cli_messages::one_line(e.what()) << " (see htloops --help)\n";
+    // One line and the usage exit code, like every other bad input; the help to read is
+    // the subcommand's own when one was named.
+    std::cerr << "htloops: " << cli_messages::one_line(e.what()) << " (see " << help_command(app)
+              << " --help)\n";
     return static_cast<int>(htloops::ErrorKind::Usage);
   }
   try {

@@ -9,11 +9,14 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "htloops/api/option_table.hpp"
 #include "htloops/core/errors.hpp"
 #include "htloops/io/write_mesh.hpp"
 #include "htloops/mesh/repair.hpp"
@@ -66,12 +69,42 @@ inline CLI::Validator seconds_or_none(double most) {
       },
       "SECONDS OR none");
 }
-// -q, the same on every subcommand.
-inline CLI::Option* add_quiet_flag(CLI::App* sub, bool& quiet) {
-  return sub->add_flag("-q,--quiet", quiet,
-                       "no progress on stderr; warnings are printed at the end, and only when "
-                       "the run succeeds (a failed run prints one line, its error)");
+// Option `keyword` of this subcommand as the option table has it (api/option_table.hpp): its
+// flag, its help and the default --help shows. The variable's own default must be the one
+// the table shows (std::logic_error at start-up otherwise: a test runs every --help).
+template <class T>
+CLI::Option* add(CLI::App* sub, const std::string& keyword, T& variable) {
+  using htloops::Interface;
+  const htloops::OptionSpec& s = htloops::option_spec(Interface::Cli, sub->get_name(), keyword);
+  const std::string help = htloops::help_text(Interface::Cli, s);
+  if constexpr (std::is_same_v<T, bool>) {
+    if (s.type != htloops::OptionType::Flag || variable)
+      throw std::logic_error(s.flag + ": a flag that is off by default in the option table");
+    return sub->add_flag(s.flag, variable, help);
+  } else {
+    CLI::Option* o = sub->add_option(s.flag, variable, help);
+    if (s.type == htloops::OptionType::Choice) {
+      std::vector<std::string> words;
+      for (size_t i = 0, bar; i <= s.values.size(); i = bar + 1) {
+        bar = std::min(s.values.find('|', i), s.values.size());
+        words.push_back(s.values.substr(i, bar - i));
+      }
+      o->check(CLI::IsMember(words));
+    }
+    if (s.cli_default.empty()) return o;
+    std::string own;
+    if constexpr (std::is_same_v<T, std::string>) own = variable;
+    else if constexpr (std::is_arithmetic_v<T>) own = readable(static_cast<double>(variable));
+    else own = s.cli_default;  // optional or several values: the table's word ("auto", "none")
+    if (own != s.cli_default)
+      throw std::logic_error(s.flag + ": the option table shows the default " + s.cli_default +
+                             ", the variable holds " + own);
+    return o->default_str(s.cli_default);
+  }
 }
+
+// -q, the same on every subcommand.
+inline CLI::Option* add_quiet_flag(CLI::App* sub, bool& quiet) { return add(sub, "quiet", quiet); }
 
 // --threads: 1 to kMaxThreads.
 inline CLI::Validator thread_count() {
@@ -103,16 +136,6 @@ inline bool ends_with_lower(const std::string& path, const std::string& suffix) 
   return true;
 }
 
-// --engine for a subcommand that finds loops with hantun or linking; `what` begins the help.
-inline CLI::Option* add_engine_option(CLI::App* sub, std::string& engine, const std::string& what) {
-  return sub
-      ->add_option("--engine", engine,
-                   what + ": hantun (persistence on a volume complex) or linking (the exact "
-                          "linking form, no volume complex)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hantun", "linking"}));
-}
-
 // --repair and its settings, for every subcommand that reads a mesh; `htloops
 // repair` always repairs (`always`: no --repair flag).
 struct RepairArgs {
@@ -129,28 +152,20 @@ struct RepairArgs {
   }
 };
 
-// `min_faces_also`: what --min-faces does besides, in this subcommand (help text).
-inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false,
-                               const std::string& min_faces_also = "") {
-  const std::string group = always ? "" : "with --repair: ";
+// --repair (unless `always`: `htloops repair` always repairs) and its settings, in a group
+// of their own.
+inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false) {
+  const std::string group = always ? "Repair" : "Repair (with --repair)";
   if (always)
     r.repair = true;
   else
-    sub->add_flag("--repair", r.repair,
-                  "repair the mesh first: weld coincident vertices, drop duplicate, "
-                  "repeated-vertex and zero-area faces, orient, split non-manifold vertices, "
-                  "fill small holes, drop small components; every change is counted on stderr "
-                  "and in the report, and vertex ids are those of the repaired mesh");
-  sub->add_option("--weld-tolerance", r.weld_tolerance,
-                  group + "weld vertices at most this far apart (0: identical positions only)")
-      ->check(non_negative());
-  sub->add_option("--max-hole-edges", r.max_hole_edges,
-                  group + "fill holes with at most this many boundary edges (refined and "
-                          "faired; 0: none); larger holes stay and the mesh is refused")
-      ->check(finite_number(0, 1e9, false, "0..1e9"));
-  sub->add_option("--min-faces", r.min_faces,
-                  group + "drop components with fewer faces (0: keep all)" + min_faces_also)
-      ->check(finite_number(0, 2e9, false, "0..2e9"));
+    add(sub, "repair", r.repair)->group(group);
+  add(sub, "weld_tolerance", r.weld_tolerance)->check(non_negative())->group(group);
+  add(sub, "max_hole_edges", r.max_hole_edges)->check(finite_number(0, 1e9, false, "0..1e9"))->group(group);
+  // `loops` leaves small components out of its report also without --repair.
+  add(sub, "min_faces", r.min_faces)
+      ->check(finite_number(0, 2e9, false, "0..2e9"))
+      ->group(sub->get_name() == "loops" ? "Options" : group);
 }
 
 // A scalar volume as input (every subcommand that reads a mesh): the
@@ -163,21 +178,14 @@ struct VolumeArgs {
 };
 
 inline void add_volume_options(CLI::App* sub, VolumeArgs& v) {
-  sub->add_option("--iso", v.iso, "volume input: the iso-value of the surface")->check(finite());
-  sub->add_option("--inside", v.inside,
-                  "volume input: inside is where values are >= iso (above) or < iso (below)")
-      ->check(CLI::IsMember({"above", "below"}));
-  sub->add_option("--dims", v.raw_dims, ".raw input: points along x y z")->expected(3);
-  sub->add_option("--spacing", v.raw_spacing, ".raw input: voxel size along x y z")
-      ->expected(3)
-      ->check(positive());
-  sub->add_option("--origin", v.raw_origin, ".raw input: world position of voxel 0 0 0")
-      ->expected(3)
-      ->check(finite());
-  sub->add_option("--type", v.raw_type,
-                  ".raw input: uint8 int8 uint16 int16 uint32 int32 uint64 int64 float32 float64");
-  sub->add_option("--endian", v.raw_endian, ".raw input: byte order")
-      ->check(CLI::IsMember({"little", "big"}));
+  const std::string group = "Volume input";
+  add(sub, "iso", v.iso)->check(finite())->group(group);
+  add(sub, "inside", v.inside)->group(group);
+  add(sub, "dims", v.raw_dims)->expected(3)->group(group);
+  add(sub, "spacing", v.raw_spacing)->expected(3)->check(positive())->group(group);
+  add(sub, "origin", v.raw_origin)->expected(3)->check(finite())->group(group);
+  add(sub, "type", v.raw_type)->group(group);
+  add(sub, "endian", v.raw_endian)->group(group);
 }
 
 // The MESH positional's help, for subcommands that take volumes too.

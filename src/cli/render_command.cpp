@@ -59,26 +59,16 @@ Command add_render_command(CLI::App& app) {
   CLI::App* render = app.add_subcommand(
       "render", "draw a PNG picture of the mesh with its handle (green) and tunnel (red) loops");
   render->add_option("MESH", ra.mesh, cli_options::kMeshOrVolume)->required();
-  render->add_option("--report", ra.report,
-                     "JSON report of `htloops loops --json` for this mesh: its loops, and its "
-                     "\"features\" if any (docs/pictures.md)");
-  render->add_option("-o,--output", ra.output, "the PNG file to write (.png)")->required();
-  render->add_option("--size", ra.size, "WIDTHxHEIGHT in pixels")->capture_default_str();
-  render->add_option("--view", ra.view,
-                     "direction from the mesh to the camera: " + htloops::view_names() +
-                         "; auto: the corner view (iso and its mirror images) that shows the most loops in front")
-      ->capture_default_str();
-  render->add_option("--background", ra.background,
-                     "white, black, grey, transparent, #rrggbb or #rrggbbaa")
-      ->capture_default_str();
-  render->add_option("--tube-pixels", ra.tube_pixels,
-                     "tube diameter in pixels (default: max(3, min(W,H)/170))")
-      ->check(cli_options::positive());
-  render->add_option("--loops", ra.loops, "which loops to draw")
-      ->check(CLI::IsMember({"all", "handles", "tunnels"}))
-      ->capture_default_str();
-  render->add_flag("--no-hidden", ra.no_hidden,
-                   "do not show the parts of loops hidden behind the surface");
+  using cli_options::add;
+  add(render, "report", ra.report);
+  cli_options::add(render, "output", ra.output)->required();
+  add(render, "size", ra.size);
+  CLI::Option* view = add(render, "view", ra.view);
+  view->description(view->get_description() + " (names: " + htloops::view_names() + ")");
+  add(render, "background", ra.background);
+  add(render, "tube_pixels", ra.tube_pixels)->check(cli_options::positive());
+  add(render, "kinds", ra.loops);
+  add(render, "show_hidden", ra.no_hidden);
   cli_options::add_quiet_flag(render, args->quiet);
   cli_options::add_repair_options(render, args->repair);
   cli_options::add_volume_options(render, args->volume);

@@ -63,8 +63,8 @@ Command add_repair_command(CLI::App& app) {
       "faces, orient, split non-manifold vertices, fill small holes, drop small components; "
       "the result is checked as every subcommand checks its input");
   sub->add_option("MESH", args->mesh, "triangle mesh: .off .obj .ply .stl")->required();
-  sub->add_option("-o,--output", args->output, "the repaired mesh: .ply .off .obj .stl")->required();
-  sub->add_option("--json", args->json, "write what was changed (every count)");
+  cli_options::add(sub, "output", args->output)->required();
+  cli_options::add(sub, "json", args->json);
   cli_options::add_quiet_flag(sub, args->quiet);
   cli_options::add_repair_options(sub, args->repair, /*always=*/true);
   return {sub, [args] { return run_repair(*args); }};

@@ -13,6 +13,7 @@
 #include "cli/messages.hpp"
 #include "htloops/util/timer.hpp"
 #include "cli/options.hpp"
+#include "htloops/api/option_table.hpp"
 #include "htloops/algorithms/simplify.hpp"
 #include "htloops/algorithms/simplify_iso.hpp"
 #include "htloops/core/errors.hpp"
@@ -31,7 +32,8 @@ struct SimplifyArgs {
   std::optional<double> max_length, max_relative_length;  // not given: no limit
   std::optional<int> count;
   bool handles = false, tunnels = false, genus0 = false, quiet = false, surface_loops = false;
-  bool no_voxel_pass = false;
+  bool no_voxel_pass = false, no_volume_fallback = false;
+  double feature_ratio = htloops::SimplifyOptions{}.feature_ratio;
   int threads = htloops::LoopsOptions{}.threads;
   double offset = htloops::SimplifyOptions{}.offset;
   int max_rounds = htloops::SimplifyOptions{}.max_rounds;
@@ -54,16 +56,6 @@ int run_simplify(const SimplifyArgs& a) {
     throw Error(ErrorKind::Output, a.write_volume +
                                        ": unknown volume format for --write-volume (use .nii.gz "
                                        ".nii .nrrd .nhdr .mha .mhd)");
-  if (!a.genus0 && !a.count && !a.max_length && !a.max_relative_length)
-    throw Error(ErrorKind::Usage,
-                "simplify: say what to remove: --genus0, --count K, --max-length L or "
-                "--max-relative-length F");
-  if (a.genus0 && (a.handles || a.tunnels))
-    throw Error(ErrorKind::Usage, "simplify: --genus0 removes both kinds; drop --handles/--tunnels");
-  if (a.genus0 && a.count)
-    throw Error(ErrorKind::Usage,
-                "simplify: --genus0 removes every loop, --count " + std::to_string(*a.count) +
-                    " only that many; give one of them");
   if (!a.write_volume.empty() && !is_volume_path(a.mesh))
     throw Error(ErrorKind::Usage, "simplify: --write-volume needs a volume input (with --iso); " +
                                       a.mesh + " is a mesh");
@@ -88,12 +80,14 @@ int run_simplify(const SimplifyArgs& a) {
                    : a.prefer == "fill" ? SimplifyPrefer::Fill
                                         : SimplifyPrefer::Cheaper;
   options.surface_loops = a.surface_loops;
+  options.volume_fallback = !a.no_volume_fallback;
+  options.feature_ratio = a.feature_ratio;
   options.method = a.method == "volume" ? SimplifyMethod::Volume : SimplifyMethod::Surgery;
   if (!a.quiet) {
     options.progress = [](const std::string& s) { cli_messages::progress(s); };
     options.loops.progress = options.progress;
   }
-  validate(options);
+  validate(options, speller(Interface::Cli));
   check_output_paths({{"MESH", a.mesh}},
                      {{"-o", a.output}, {"--json", a.json}, {"--write-volume", a.write_volume}});
   // A volume stays loaded for the voxel pass and --write-volume.
@@ -174,61 +168,29 @@ Command add_simplify_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "simplify", "remove handles (cut) and tunnels (fill) by surgery along their loops");
   sub->add_option("MESH", args->mesh, cli_options::kMeshOrVolume)->required();
-  sub->add_option("-o,--output", args->output, "the simplified mesh: .ply .off .obj .stl")
-      ->required();
-  sub->add_flag("--genus0", args->genus0,
-                "remove every handle and tunnel, the shorter loop first (cut or fill, whichever "
-                "is cheaper), until each component is a sphere");
-  sub->add_option("--count", args->count, "remove the K shortest loops (default: no limit)")
-      ->check(cli_options::non_negative());
-  sub->add_option("--max-length", args->max_length, "remove loops up to this length (default: no limit)")
-      ->check(cli_options::non_negative());
-  sub->add_option("--max-relative-length", args->max_relative_length,
-                  "remove loops up to this fraction of the bounding-box diagonal (default: no limit)")
-      ->check(cli_options::non_negative());
-  sub->add_flag("--handles", args->handles, "remove handles only (cut)");
-  sub->add_flag("--tunnels", args->tunnels, "remove tunnels only (fill)");
-  sub->add_option("--json", args->json,
-                  "write what was removed (kind, loop length, cap area, vertices added), what "
-                  "was refused and why, and the input loops kept unchanged");
-  sub->add_option("--method", args->method,
-                  "surgery: cut along the loop and cap both sides (default); volume: the papers' "
-                  "method, move the tetrahedra whose four vertices are on the loop's feature to "
-                  "the other side")
-      ->check(CLI::IsMember({"surgery", "volume"}));
-  sub->add_flag("--surface-loops", args->surface_loops,
-                "surgery along simple non-separating cycles found on the surface alone (no "
-                "volume complex, no TetGen) instead of the engine's loops; otherwise they are the "
-                "fallback when every loop of a round is refused (before the volume method)");
-  sub->add_option("--offset", args->offset,
-                  "how far the two copies of a loop vertex move apart, times the distance to "
-                  "its nearest neighbour (then a quarter of it, if that fails)")
-      ->check(cli_options::positive());
-  sub->add_option("--max-rounds", args->max_rounds,
-                  "stop after this many rounds and write the surface so far (the report says "
-                  "partial)")
-      ->check(cli_options::finite_number(1, 1e6, false, "1..1e6"));
-  sub->add_option("--time-limit", args->time_limit,
-                  "seconds (default: none); then no new round starts, the current one stops "
-                  "planning, and the surface of the last completed round is written (the report "
-                  "says partial, and why)")
-      ->check(cli_options::positive());
-  sub->add_option("--prefer", args->prefer,
-                  "--genus0 and --count: between a handle and a tunnel, remove the shorter "
-                  "(cheaper), every handle first (cut) or every tunnel first (fill: closes "
-                  "holes, as a CAD user would)")
-      ->check(CLI::IsMember({"cheaper", "cut", "fill"}));
-  sub->add_option("--threads", args->threads, "threads")->check(cli_options::thread_count());
-  cli_options::add_engine_option(sub, args->engine, "the engine that finds the loops of each round");
-  cli_options::add_quiet_flag(sub, args->quiet);
-  sub->add_flag("--no-voxel-pass", args->no_voxel_pass,
-                "volume input: no voxel pass (by default small handles and tunnels are removed "
-                "first by flipping grid points, then surgery removes the rest)");
-  sub->add_option("--write-volume", args->write_volume,
-                  "volume input: also write the volume (.nii.gz .nii .nrrd .nhdr .mha .mhd; the "
-                  "input's grid, header and voxel type) with the grid points along each removal "
-                  "flipped across --iso (a cut handle's to outside, a filled tunnel's to inside), "
-                  "so that its iso-surface has the simplified topology (checked before writing)");
+  cli_options::add(sub, "output", args->output)->required();
+  using cli_options::add;
+  SimplifyArgs& sa = *args;
+  add(sub, "genus0", sa.genus0);
+  add(sub, "count", sa.count)->check(cli_options::non_negative());
+  add(sub, "max_length", sa.max_length)->check(cli_options::non_negative());
+  add(sub, "max_relative_length", sa.max_relative_length)->check(cli_options::non_negative());
+  add(sub, "handles", sa.handles);
+  add(sub, "tunnels", sa.tunnels);
+  add(sub, "json", sa.json);
+  add(sub, "method", sa.method);
+  add(sub, "surface_loops", sa.surface_loops);
+  add(sub, "volume_fallback", sa.no_volume_fallback);
+  add(sub, "feature_ratio", sa.feature_ratio)->check(cli_options::positive());
+  add(sub, "offset", sa.offset)->check(cli_options::positive());
+  add(sub, "max_rounds", sa.max_rounds)->check(cli_options::finite_number(1, 1e6, false, "1..1e6"));
+  add(sub, "time_limit", sa.time_limit)->check(cli_options::positive());
+  add(sub, "prefer", sa.prefer);
+  add(sub, "threads", sa.threads)->check(cli_options::thread_count());
+  add(sub, "engine", sa.engine);
+  cli_options::add_quiet_flag(sub, sa.quiet);
+  add(sub, "voxel_pass", sa.no_voxel_pass);
+  add(sub, "write_volume", sa.write_volume);
   cli_options::add_repair_options(sub, args->repair);
   cli_options::add_volume_options(sub, args->volume);
   return {sub, [args] { return run_simplify(*args); }};

@@ -46,11 +46,9 @@ Command add_view_command(CLI::App& app) {
       "view", "write one self-contained HTML file (opens offline) to turn the mesh and its "
               "loops in a browser");
   view->add_option("MESH", va.mesh, cli_options::kMeshOrVolume)->required();
-  view->add_option("--report", va.report,
-                   "JSON report of `htloops loops --json` for this mesh: its loops, and its "
-                   "\"features\" if any (docs/pictures.md)");
-  view->add_option("-o,--output", va.output, "the HTML file to write (.html)")->required();
-  view->add_option("--title", va.title, "the page's title (default: the mesh's file name)");
+  cli_options::add(view, "report", va.report);
+  cli_options::add(view, "output", va.output)->required();
+  cli_options::add(view, "title", va.title);
   cli_options::add_quiet_flag(view, args->quiet);
   cli_options::add_repair_options(view, args->repair);
   cli_options::add_volume_options(view, args->volume);

@@ -672,8 +672,8 @@ TEST(Options, HelpShowsDefaults) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
       {"loops", {"--threads INT:1..256=2", "--tetgen-timeout FLOAT:SECONDS OR none=auto",
                  "--geodesic-max-radius FLOAT:POSITIVE=0.25",
-                 "--engine TEXT:{hantun,linking,dls}=linking"}},
-      {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:NONNEGATIVE ",
+                 "--engine TEXT:{linking,hantun,dls}=linking"}},
+      {"simplify", {"--threads INT:1..256=2", "--offset FLOAT:POSITIVE=0.2", "--count INT:NONNEGATIVE=no limit",
                     "--method TEXT:{surgery,volume}=surgery"}},
       {"features", {"--threads INT:1..256=2", "--ratio FLOAT:POSITIVE=1.2"}},
       {"classify", {"--threads INT:1..256=2", "--engine TEXT:{hantun,exact,linking,dls}=hantun"}},
@@ -693,6 +693,9 @@ TEST(Options, UnknownOptionIsNamed) {
                      "unknown option --genus (see htloops simplify --help)");
   expect_usage_error("loops " + mesh + " extra.off", "unexpected argument extra.off");
   EXPECT_FALSE(fs::exists("x.json"));
+  // A bad value, too, points at the help of the subcommand that has the option.
+  expect_usage_error("loops " + mesh + " --threads 0", "must be at least 1 (see htloops loops --help)");
+  expect_usage_error("render " + mesh + " -o x.png --loops knots", "(see htloops render --help)");
 }
 
 }  // namespace

@@ -205,15 +205,19 @@ std::vector<size_t> eligible_loops(const std::vector<Loop>& all, const SimplifyO
   return order;
 }
 
-void validate(const SimplifyOptions& options) {
+void validate(const SimplifyOptions& options, const OptionSpeller& spell) {
   auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, "simplify: " + what); };
+  auto word = [&](std::string_view keyword, std::string_view value = "") {
+    return spell_option(spell, keyword, value);
+  };
   if (!options.genus0 && !options.count && !options.max_length && !options.max_relative_length)
-    refuse("say what to remove: genus0, count, max length or max relative length");
+    refuse("say what to remove: " + word("genus0") + ", " + word("count", "K") + ", " +
+           word("max_length", "L") + " or " + word("max_relative_length", "F"));
   if (options.genus0 && options.count)
-    refuse("genus0 removes every loop, count " + std::to_string(*options.count) +
+    refuse(word("genus0") + " removes every loop, " + word("count", std::to_string(*options.count)) +
            " only that many; give one of them");
   if (options.genus0 && options.kinds != SimplifyKinds::Both)
-    refuse("genus0 removes both kinds; do not restrict it to handles or tunnels");
+    refuse(word("genus0") + " removes both kinds; drop " + word("handles") + "/" + word("tunnels"));
   if (options.loops.engine == Engine::Dls)
     refuse("the dls engine cannot find the loops of simplify's rounds (it answers "
            "graph-retractable surfaces only): use hantun or linking");

@@ -136,7 +136,8 @@ SimplifyResult simplify_topology(const Surface& surface, const std::string& name
 // Error(Usage) unless `options` says what to remove (genus0, count, max_length or
 // max_relative_length), without contradicting itself (genus0 with count, or with only one
 // kind), and every value is in its range; and validate(options.loops).
-void validate(const SimplifyOptions& options);
+// Messages name the options as `spell` does (pipeline/loops_options.hpp).
+void validate(const SimplifyOptions& options, const OptionSpeller& spell = {});
 
 // `options` with max_relative_length turned into max_length on `input` (and then left out).
 SimplifyOptions with_absolute_lengths(const Surface& input, SimplifyOptions options);

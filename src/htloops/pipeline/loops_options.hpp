@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "htloops/dls/collapse_order.hpp"
 #include "htloops/pipeline/engines.hpp"
@@ -77,6 +78,12 @@ struct LoopsOptions {
   // Warnings as they happen (they are also returned in Diagnostics::warnings).
   std::function<void(const std::string&)> warning;
 };
+
+// How a message of validate() names an option: its keyword (the field's name) and a
+// placeholder value to "--count K" (the CLI), "count=K" (Python); empty: as the C++ field,
+// "count = K". The option table spells it for each interface (api/option_table.hpp).
+using OptionSpeller = std::function<std::string(std::string_view keyword, std::string_view value)>;
+std::string spell_option(const OptionSpeller& spell, std::string_view keyword, std::string_view value = "");
 
 // Error(Usage) naming the first field out of its range (as `threads = 0 is outside 1..256`).
 // Every entry point that takes LoopsOptions (the facade, the CLI, Python) calls it.

@@ -73,6 +73,11 @@ std::function<VolumeComplex(const ComponentMesh&, const std::string&)> volume_bu
 
 }  // namespace
 
+std::string spell_option(const OptionSpeller& spell, std::string_view keyword, std::string_view value) {
+  if (spell) return spell(keyword, value);
+  return value.empty() ? std::string(keyword) : std::string(keyword) + " = " + std::string(value);
+}
+
 void validate(const LoopsOptions& options) {
   auto refuse = [](const std::string& what) { throw Error(ErrorKind::Usage, what); };
   if (options.threads < 1 || options.threads > kMaxThreads)

@@ -1,0 +1,44 @@
+#include "htloops/api/repair_input.hpp"
+
+#include <utility>
+
+namespace htloops {
+
+RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
+                                    const std::optional<RepairOptions>& repair, Interface who) {
+  RepairedSurface out;
+  ValidateOptions validate;
+  if (repair) {
+    const RepairReport report = repair_mesh(mesh, *repair, name);
+    std::string line;
+    for (const auto& [what, n] : report.counts())
+      if (n != 0) line += (line.empty() ? "" : ", ") + what + " " + std::to_string(n);
+    out.repair_line = "repair: " + name + ": " + (line.empty() ? std::string("no changes") : line);
+    const std::string asked = spelled(who, "repair");
+    if (report.holes_left_open > 0)
+      validate.repair_hint = "; " + asked + " left " + std::to_string(report.holes_left_open) +
+                             " hole(s) open, the largest with " +
+                             std::to_string(report.largest_hole_left_open) + " edges (more than " +
+                             spelled(who, "max_hole_edges", std::to_string(repair->max_hole_edges)) + ")";
+    else if (report.lone_triangles_left > 0)
+      validate.repair_hint = "; " + asked + " left " + std::to_string(report.lone_triangles_left) +
+                             " lone triangle(s) open (" + spelled(who, "min_faces", "2") + " drops them)";
+    out.repair = report;
+  } else {
+    validate.repair_hint = "; " + spelled(who, "repair") + " may fix this";
+  }
+  out.surface = validate_surface(std::move(mesh), name, validate);
+  return out;
+}
+
+nlohmann::json repair_json(const std::optional<RepairReport>& report, const RepairOptions& options) {
+  if (!report) return nullptr;
+  nlohmann::json j = {{"weld_tolerance", options.weld_tolerance},
+                      {"max_hole_edges", options.max_hole_edges},
+                      {"min_faces", options.min_faces},
+                      {"changed", report->changed()}};
+  for (const auto& [what, n] : report->counts()) j[what] = n;
+  return j;
+}
+
+}  // namespace htloops

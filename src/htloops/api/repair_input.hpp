@@ -1,0 +1,33 @@
+// A mesh as every entry point takes it (the CLI's subcommands, the Python functions):
+// repaired on request, then validated. A problem that repair could fix, met without it,
+// says so, and one that repair left, says how to get further, in the words of the
+// interface that asked ("--repair may fix this", "repair=True may fix this").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "htloops/api/option_table.hpp"
+#include "htloops/mesh/repair.hpp"
+#include "htloops/mesh/surface.hpp"
+
+namespace htloops {
+
+struct RepairedSurface {
+  Surface surface;
+  std::optional<RepairReport> repair;  // when asked to repair
+  // "repair: NAME: welded_vertices 3, ..." or "repair: NAME: no changes": what the caller
+  // shows as a warning (the loops refer to the repaired mesh, not the file's).
+  std::string repair_line;
+};
+
+// Repairs `mesh` (named `name` in messages) with `repair` if given, and validates it.
+RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
+                                    const std::optional<RepairOptions>& repair, Interface who);
+
+// A report's "repair" object: the options and every count (null without a repair).
+nlohmann::json repair_json(const std::optional<RepairReport>& report, const RepairOptions& options);
+
+}  // namespace htloops
