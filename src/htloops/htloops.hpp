@@ -98,6 +98,10 @@ struct ClassifyOptions {
 std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::vector<Index>>& loops,
                                       const ClassifyOptions& options = {},
                                       Diagnostics* diagnostics = nullptr);
+// ... on a surface validated already (after repair_mesh, say; so the overloads below).
+std::vector<LoopClass> classify_loops(Surface surface, const std::vector<std::vector<Index>>& loops,
+                                      const ClassifyOptions& options = {},
+                                      Diagnostics* diagnostics = nullptr);
 
 struct FeaturesResult {
   LoopsResult loops;
@@ -107,10 +111,21 @@ struct FeaturesResult {
 FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& features = {},
                                 const LoopsOptions& loops = {},
                                 Diagnostics* diagnostics = nullptr);
+FeaturesResult compute_features(Surface surface, const FeatureOptions& features = {},
+                                const LoopsOptions& loops = {},
+                                Diagnostics* diagnostics = nullptr);
+// ... of loops found already (as LoopsResult::loops; a component < 0 is that of the loop's
+// first vertex, a length <= 0 the walk's own). Error(Malformed) names a loop that is not a
+// closed walk along edges of its component.
+FeaturesResult compute_features(Surface surface, const std::vector<Loop>& loops,
+                                const FeatureOptions& features = {},
+                                Diagnostics* diagnostics = nullptr);
 
 // Removes handles and tunnels as SimplifyOptions says (algorithms/simplify.hpp); SimplifyResult
 // holds the new mesh.
 SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& options = {},
+                                 Diagnostics* diagnostics = nullptr);
+SimplifyResult simplify_topology(Surface surface, const SimplifyOptions& options = {},
                                  Diagnostics* diagnostics = nullptr);
 
 // ... of the iso-surface of a scalar volume, as `htloops simplify VOLUME --iso T` does: the

@@ -2,12 +2,15 @@
 // split of what an engine returns into results and diagnostics.
 #include "htloops/htloops.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <functional>
 #include <utility>
 
 #include "htloops/complex/grid_complex.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/pipeline/run_engine.hpp"
 #include "htloops/util/timer.hpp"
 
@@ -155,10 +158,18 @@ std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::
                                       const ClassifyOptions& options, Diagnostics* diagnostics) {
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
-  d.surface = validated(std::move(mesh), options.name, d, nullptr);
+  Surface surface = validated(std::move(mesh), options.name, d, nullptr);
+  return classify_loops(std::move(surface), loops, options, &d);
+}
+
+std::vector<LoopClass> classify_loops(Surface surface, const std::vector<std::vector<Index>>& loops,
+                                      const ClassifyOptions& options, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = std::move(surface);
   if (options.engine == Engine::Dls)
-    throw Error(ErrorKind::Usage, options.name + ": classify against dls core graphs is the CLI's "
-                                                 "`classify --engine dls`");
+    throw Error(ErrorKind::Usage, options.name + ": classify against dls core graphs is "
+                                                 "classify_loops_dls (dls/detect.hpp)");
   const auto t = Clock::now();
   d.detail = reference_loops(d.surface, options.name, options.engine, options.threads, options.progress);
   d.seconds["loops"] = seconds_since(t);
@@ -169,13 +180,71 @@ std::vector<LoopClass> classify_loops(TriangleMesh mesh, const std::vector<std::
 FeaturesResult compute_features(TriangleMesh mesh, const FeatureOptions& features,
                                 const LoopsOptions& loops, Diagnostics* diagnostics) {
   validate(loops);
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  Surface surface = validated(std::move(mesh), loops.name, d, loops.warning);
+  return compute_features(std::move(surface), features, loops, &d);
+}
+
+FeaturesResult compute_features(Surface surface, const FeatureOptions& features,
+                                const LoopsOptions& loops, Diagnostics* diagnostics) {
+  validate(loops);
   if (loops.engine == Engine::Dls)
     throw Error(ErrorKind::Usage, "features: the dls engine is not offered here (it answers "
                                   "graph-retractable surfaces only): use hantun or linking");
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
-  d.surface = validated(std::move(mesh), loops.name, d, loops.warning);
+  d.surface = std::move(surface);
   find_loops(loops, nullptr, d);
+  FeaturesResult r;
+  r.loops = results_of(d.detail);
+  r.features = compute_features(d.surface, d.detail, features);
+  return r;
+}
+
+FeaturesResult compute_features(Surface surface, const std::vector<Loop>& loops,
+                                const FeatureOptions& features, Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = std::move(surface);
+  d.engine = "given";
+  const Index nv = static_cast<Index>(d.surface.mesh.vertices.size());
+  std::vector<Index> component_of_vertex(nv, -1);
+  for (size_t t = 0; t < d.surface.mesh.triangles.size(); ++t)
+    for (const Index v : d.surface.mesh.triangles[t]) component_of_vertex[v] = d.surface.component_of_triangle[t];
+  // Each loop is checked as a closed walk along edges of the component it names; the loops
+  // go per component in order of first appearance, as an engine returns them.
+  for (size_t i = 0; i < loops.size(); ++i) {
+    Loop l = loops[i];
+    auto refuse = [&](const std::string& why) {
+      throw Error(ErrorKind::Malformed, "loop " + std::to_string(i) + ": " + why);
+    };
+    if (l.vertices.size() < 2) refuse("fewer than 2 vertices");
+    const Index first = l.vertices[0];
+    if (l.component < 0 && first >= 0 && first < nv) l.component = component_of_vertex[first];
+    double length = 0;
+    for (size_t k = 0; k < l.vertices.size(); ++k) {
+      const Index a = l.vertices[k], b = l.vertices[(k + 1) % l.vertices.size()];
+      if (a < 0 || a >= nv || component_of_vertex[a] < 0)
+        refuse("vertex " + std::to_string(a) + " is not a vertex of the surface");
+      if (component_of_vertex[a] != l.component)
+        refuse("vertex " + std::to_string(a) + " is on component " +
+               std::to_string(component_of_vertex[a]) + ", not on component " + std::to_string(l.component));
+      if (find_edge(d.surface, a, b) < 0)
+        refuse("vertices " + std::to_string(a) + " and " + std::to_string(b) + " (positions " +
+               std::to_string(k) + ", " + std::to_string((k + 1) % l.vertices.size()) +
+               ") are not joined by a mesh edge");
+      length += norm(sub(d.surface.mesh.vertices[a], d.surface.mesh.vertices[b]));
+    }
+    if (!(l.length > 0)) l.length = length;  // not given: the walk's own
+    auto c = std::find_if(d.detail.components.begin(), d.detail.components.end(),
+                          [&](const ComponentLoops& x) { return x.component == l.component; });
+    if (c == d.detail.components.end()) {
+      d.detail.components.push_back(component_counts(d.surface.components[l.component], l.component));
+      c = std::prev(d.detail.components.end());
+    }
+    c->loops.push_back(std::move(l));
+  }
   FeaturesResult r;
   r.loops = results_of(d.detail);
   r.features = compute_features(d.surface, d.detail, features);
@@ -186,7 +255,15 @@ SimplifyResult simplify_topology(TriangleMesh mesh, const SimplifyOptions& optio
                                  Diagnostics* diagnostics) {
   Diagnostics local;
   Diagnostics& d = diagnostics ? *diagnostics : local;
-  d.surface = validated(std::move(mesh), options.loops.name, d, options.loops.warning);
+  Surface surface = validated(std::move(mesh), options.loops.name, d, options.loops.warning);
+  return simplify_topology(std::move(surface), options, &d);
+}
+
+SimplifyResult simplify_topology(Surface surface, const SimplifyOptions& options,
+                                 Diagnostics* diagnostics) {
+  Diagnostics local;
+  Diagnostics& d = diagnostics ? *diagnostics : local;
+  d.surface = std::move(surface);
   const auto t = Clock::now();
   SimplifyResult r = simplify_topology(d.surface, options.loops.name, options);
   d.seconds["simplify"] = seconds_since(t);
