@@ -2,8 +2,10 @@
 // package's Python side (python/htloops/__init__.py) checks the arrays' shapes and types
 // and hands over C-contiguous float64 (n, 3) vertices and int64 (m, 3) faces.
 //
-// - Keyword options are LoopsOptions' fields by name (and each function's own); an unknown
-//   one is a TypeError naming it, a value of the wrong type a TypeError naming the option.
+// - Keyword options are the option table's (api/option_table.hpp): a function takes only the
+//   keywords the table lists for it (std::logic_error otherwise, so the table and the
+//   binding cannot part), an unknown one is a TypeError naming it, a value of the wrong type
+//   a TypeError naming the option. Messages spell options as Python does ("repair=True").
 // - htloops::Error becomes htloops.Error (python/htloops/_errors.py) with the library's one
 //   line as its message, .kind its ErrorKind name and .exit_code the CLI's exit code.
 // - The GIL is released while the library computes; Python callbacks (progress, warning)
@@ -18,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,9 +29,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "htloops/api/option_table.hpp"
+#include "htloops/api/repair_input.hpp"
 #include "htloops/core/box.hpp"
 #include "htloops/htloops.hpp"
 #include "htloops/io/read_mesh.hpp"
+#include "htloops/io/write_mesh.hpp"
 #include "htloops/report/report.hpp"
 #include "htloops/report/results_json.hpp"
 #ifdef HTLOOPS_PYTHON_RENDER  // built with htloops::render (HTLOOPS_WITH_RENDER)
@@ -36,6 +42,10 @@
 #include "htloops/render/picture.hpp"
 #include "htloops/render/render_image.hpp"
 #include "htloops/render/camera.hpp"
+#include "htloops/render/viewer_html.hpp"
+#endif
+#ifdef HTLOOPS_PYTHON_DLS  // built with the DLS engine (HTLOOPS_WITH_DLS)
+#include "htloops/dls/detect.hpp"
 #endif
 #include "htloops/util/timer.hpp"
 
@@ -114,6 +124,9 @@ class Kwargs {
   Kwargs(py::dict kwargs, std::string function) : kwargs_(std::move(kwargs)), function_(std::move(function)) {}
 
   std::optional<py::object> take(const std::string& name) {
+    if (!has_option(Interface::Python, function_, name))
+      throw std::logic_error(function_ + "(): keyword " + name +
+                             " is not in the option table (src/htloops/api/option_table.cpp)");
     py::str key(name);
     if (!kwargs_.contains(key)) return std::nullopt;
     py::object value = kwargs_[key];
@@ -161,9 +174,10 @@ class Kwargs {
     if (auto v = take(name)) out = v->is_none() ? std::nullopt : std::optional<bool>(flag_of(name, *v));
   }
 
+  // A str; None is "not given" (the library's default).
   std::optional<std::string> text(const std::string& name) {
     auto v = take(name);
-    if (!v) return std::nullopt;
+    if (!v || v->is_none()) return std::nullopt;
     if (!PyUnicode_Check(v->ptr()))
       throw py::type_error(function_ + "(): " + name + " must be a str, not " + type_name(*v));
     return v->cast<std::string>();
@@ -266,7 +280,8 @@ LoopsOptions named(const std::string& name) {
 template <class Options>
 void validate_options(const Kwargs& kw, const Options& o) {
   try {
-    validate(o);
+    if constexpr (std::is_same_v<Options, SimplifyOptions>) validate(o, speller(Interface::Python));
+    else validate(o);
   } catch (const Error& e) {
     std::string what = e.what();
     const std::string same = kw.function() + ": ";  // the library's "simplify: ..."
@@ -328,9 +343,76 @@ double peak_rss_mb() {
 }
 
 // ---------------------------------------------------------------------------------------
+// The input mesh: repaired on request, then validated (as the CLI's subcommands do)
+
+struct InputOptions {
+  std::optional<RepairOptions> repair;  // repair=True
+  RepairOptions settings;               // weld_tolerance, max_hole_edges, min_faces
+  int min_genus = 0;                    // loops: components left out of the result
+  Interface words = Interface::Python;  // messages="cli": as the CLI spells options
+};
+
+// repair (where the function has it; `repair` itself always repairs), its settings, and
+// min_genus where the function has it.
+InputOptions take_input_options(Kwargs& kw) {
+  InputOptions in;
+  bool repair = kw.function() == "repair";
+  if (has_option(Interface::Python, kw.function(), "repair")) kw.flag("repair", repair);
+  RepairOptions& r = in.settings;
+  if (has_option(Interface::Python, kw.function(), "weld_tolerance")) {
+    kw.number("weld_tolerance", r.weld_tolerance, 0, false);
+    int holes = r.max_hole_edges, min_faces = r.min_faces;
+    kw.integer("max_hole_edges", holes, 0, 1000000000);
+    kw.integer("min_faces", min_faces, 0, 2000000000);
+    r.max_hole_edges = holes;
+    r.min_faces = min_faces;
+  } else if (has_option(Interface::Python, kw.function(), "min_faces")) {
+    int min_faces = 0;  // loops_iso: a filter of the result only
+    kw.integer("min_faces", min_faces, 0, 2000000000);
+    r.min_faces = min_faces;
+  }
+  if (has_option(Interface::Python, kw.function(), "min_genus"))
+    kw.integer("min_genus", in.min_genus, 0, 1000000000);
+  if (has_option(Interface::Python, kw.function(), "messages"))
+    if (auto m = kw.text("messages")) {
+      if (*m != "python" && *m != "cli") usage(kw.function() + "(): messages must be 'python' or 'cli', not " + *m);
+      in.words = *m == "cli" ? Interface::Cli : Interface::Python;
+    }
+  if (repair) in.repair = r;
+  return in;
+}
+
+// What the input became: the surface and what repair did.
+struct Input {
+  Surface surface;
+  std::optional<RepairReport> repair;
+  std::vector<std::string> warnings;  // repair's line, then validation's warnings
+};
+
+// Without the GIL (it calls `warning`, which takes it back).
+Input input_surface(TriangleMesh mesh, const std::string& name, const InputOptions& in,
+                    const std::function<void(const std::string&)>& warning) {
+  RepairedSurface r = repair_and_validate(std::move(mesh), name, in.repair, in.words);
+  Input out;
+  if (r.repair) out.warnings.push_back(r.repair_line);
+  for (const std::string& w : r.surface.warnings) out.warnings.push_back(w);
+  if (warning)
+    for (const std::string& w : out.warnings) warning(w);
+  out.surface = std::move(r.surface);
+  out.repair = r.repair;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
 // loops
 
-// The loops' result: what LoopsResult holds, and the CLI's --json report (make_report).
+// Whether component c is in the result (min_genus, min_faces), as the CLI's report says.
+bool shown(const ComponentInfo& c, const RunInfo& info) {
+  return c.genus >= info.report_min_genus && c.triangles >= info.report_min_faces;
+}
+
+// The loops' result: what LoopsResult holds, and the CLI's --json report (make_report); the
+// components that min_genus and min_faces leave out are out of all of it.
 py::dict loops_result(const LoopsResult& r, const Diagnostics& d, RunInfo info) {
   for (const auto& [stage, seconds] : d.seconds) info.seconds[stage] = seconds;
   info.engine = d.engine;
@@ -338,7 +420,10 @@ py::dict loops_result(const LoopsResult& r, const Diagnostics& d, RunInfo info) 
   py::dict out;
   py::list components;
   int genus = 0;
+  std::vector<Loop> loops;
   for (const ComponentInfo& c : r.components) {
+    genus += c.genus;
+    if (!shown(c, info)) continue;
     py::dict pc;
     pc["id"] = c.id;
     pc["genus"] = c.genus;
@@ -346,28 +431,45 @@ py::dict loops_result(const LoopsResult& r, const Diagnostics& d, RunInfo info) 
     pc["edges"] = c.edges;
     pc["triangles"] = c.triangles;
     components.append(pc);
-    genus += c.genus;
+    for (const Loop& l : r.loops)
+      if (l.component == c.id) loops.push_back(l);
   }
-  out["genus"] = genus;
+  out["genus"] = genus;  // the surface's, as the report's (left-out components too)
   out["components"] = components;
-  out["loops"] = loops_list(r.loops);
+  out["loops"] = loops_list(loops);
   out["engine"] = d.engine;
   out["warnings"] = d.warnings;
   out["report"] = python_json(make_report(d.surface, d.detail, info));
   return out;
 }
 
-py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, Callbacks& callbacks,
-                       RunInfo info, Clock::time_point start) {
+// loops() of a mesh: its input options taken already, the loops' options and min_genus.
+py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, const InputOptions& in,
+                       Callbacks& callbacks, RunInfo info, Clock::time_point start) {
   Diagnostics d;
   LoopsResult r;
+  std::optional<RepairReport> repaired;
   {
     py::gil_scoped_release release;
-    r = compute_loops(std::move(mesh), options, &d);
+    const auto t = Clock::now();
+    Input input = input_surface(std::move(mesh), options.name, in, options.warning);
+    const double validate_seconds = seconds_since(t);
+    repaired = input.repair;
+    r = compute_loops(std::move(input.surface), options, &d);
+    d.warnings.insert(d.warnings.begin(), input.warnings.begin(), input.warnings.end());
+    d.seconds["validate"] = validate_seconds;
     info.seconds["total"] = seconds_since(start);
   }
   callbacks.raise_if_failed();
-  return loops_result(r, d, std::move(info));
+  info.report_min_genus = in.min_genus;
+  info.report_min_faces = in.settings.min_faces;
+  py::dict out = loops_result(r, d, std::move(info));
+  if (repaired) {
+    // The loops' vertex ids are the repaired mesh's.
+    out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
+    out["report"]["repair"] = python_json(repair_json(repaired, in.settings));
+  }
+  return out;
 }
 
 py::dict loops(const Vertices& V, const Faces& F, py::dict kwargs) {
@@ -375,11 +477,12 @@ py::dict loops(const Vertices& V, const Faces& F, py::dict kwargs) {
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "loops");
   const LoopsOptions options = take_loops_options(kw, callbacks, named("(V, F)"));
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   validate_options(kw, options);
   RunInfo info;
   info.input_path = options.name;
-  return loops_of_mesh(mesh_of(V, F, options.name), options, callbacks, info, start);
+  return loops_of_mesh(mesh_of(V, F, options.name), options, in, callbacks, info, start);
 }
 
 // The CLI's `htloops loops FILE --json`: the library's reader (same vertex ids, STL welding,
@@ -391,6 +494,7 @@ py::dict loops_file(const std::string& path, py::dict kwargs) {
   LoopsOptions defaults;
   defaults.name = path;
   const LoopsOptions options = take_loops_options(kw, callbacks, defaults);
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   validate_options(kw, options);
   RunInfo info;
@@ -402,7 +506,7 @@ py::dict loops_file(const std::string& path, py::dict kwargs) {
     mesh = read_mesh(path);
     info.seconds["read"] = seconds_since(t);
   }
-  return loops_of_mesh(std::move(mesh), options, callbacks, info, start);
+  return loops_of_mesh(std::move(mesh), options, in, callbacks, info, start);
 }
 
 py::tuple read_mesh_arrays(const std::string& path) {
@@ -451,6 +555,7 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "loops_iso");
   const LoopsOptions options = take_loops_options(kw, callbacks, named("volume"));
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   validate_options(kw, options);
   IsoOptions io;
@@ -465,6 +570,8 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
     info.seconds["total"] = seconds_since(start);
   }
   callbacks.raise_if_failed();
+  info.report_min_genus = in.min_genus;
+  info.report_min_faces = in.settings.min_faces;
   py::dict out = loops_result(r, d, info);
   out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices),
                                   faces_array(d.surface.mesh.triangles));
@@ -474,37 +581,75 @@ py::dict loops_iso(const VolumeArray& values, double iso, const std::string& ins
 // ---------------------------------------------------------------------------------------
 // classify, features, simplify
 
+// Loops given as vertex ids: each id checked against the mesh's vertex count.
+std::vector<std::vector<Index>> walks_of(const std::vector<std::vector<std::int64_t>>& walks,
+                                         std::int64_t vertices, const std::string& name) {
+  std::vector<std::vector<Index>> loops;
+  for (size_t i = 0; i < walks.size(); ++i) {
+    std::vector<Index>& l = loops.emplace_back();
+    for (const std::int64_t v : walks[i]) {
+      if (v < 0 || v >= vertices)
+        throw Error(ErrorKind::IndexOutOfRange, name + ": loop " + std::to_string(i) + " refers to vertex " +
+                                                    std::to_string(v) + " of " + std::to_string(vertices));
+      l.push_back(static_cast<Index>(v));
+    }
+  }
+  return loops;
+}
+
+// The CLI's words for classify: hantun (or exact, the same), linking, dls.
 py::list classify(const Vertices& V, const Faces& F, const std::vector<std::vector<std::int64_t>>& walks,
                   py::dict kwargs) {
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "classify");
   ClassifyOptions o;
   o.name = "(V, F)";
-  // The CLI's words: hantun (or exact, the same), linking; dls is the CLI's alone so far.
-  if (auto e = kw.text("engine")) o.engine = parse_engine(*e == "exact" ? "hantun" : *e);
+  bool dls = false;
+  if (auto e = kw.text("engine")) {
+    dls = *e == "dls";
+    if (!dls) o.engine = parse_engine(*e == "exact" ? "hantun" : *e);
+    if (o.engine == Engine::Dls) dls = true;
+  }
   kw.integer("threads", o.threads, 1, kMaxThreads);
   kw.text("name", o.name);
   if (auto f = kw.take("progress")) o.progress = callbacks.wrap(*f, "progress");
+  const InputOptions in = take_input_options(kw);
   kw.finish();
-  std::vector<std::vector<Index>> loops;
-  for (std::size_t i = 0; i < walks.size(); ++i) {
-    std::vector<Index>& l = loops.emplace_back();
-    for (const std::int64_t v : walks[i]) {
-      if (v < 0 || v >= V.shape(0))
-        throw Error(ErrorKind::IndexOutOfRange, o.name + ": loop " + std::to_string(i) +
-                                                    " refers to vertex " + std::to_string(v) +
-                                                    " of " + std::to_string(V.shape(0)));
-      l.push_back(static_cast<Index>(v));
-    }
-  }
+  const std::vector<std::vector<Index>> loops = walks_of(walks, V.shape(0), o.name);
   TriangleMesh mesh = mesh_of(V, F, o.name);
   std::vector<LoopClass> classes;
+#ifdef HTLOOPS_PYTHON_DLS
+  std::vector<dls::DlsLoopClass> dls_classes;
+#endif
   {
     py::gil_scoped_release release;
-    classes = classify_loops(std::move(mesh), loops, o);
+    Input input = input_surface(std::move(mesh), o.name, in, nullptr);
+    if (dls) {
+#ifdef HTLOOPS_PYTHON_DLS
+      const std::vector<dls::CoreGraphs> graphs = dls::core_graphs_for(input.surface, loops, o.name);
+      dls_classes = dls::classify_loops_dls(input.surface, graphs, loops);
+#else
+      usage("classify(): this build of htloops has no DLS engine (HTLOOPS_WITH_DLS=OFF)");
+#endif
+    } else {
+      classes = classify_loops(std::move(input.surface), loops, o);
+    }
   }
   callbacks.raise_if_failed();
   py::list out;
+#ifdef HTLOOPS_PYTHON_DLS
+  // As the CLI's `classify --engine dls --json`: integer linking numbers with the core
+  // graphs' knots, and the same rule mod 2.
+  for (const dls::DlsLoopClass& c : dls_classes) {
+    py::dict d;
+    d["kind"] = loop_class_name(c.kind);
+    d["kind_mod2"] = loop_class_name(c.kind_mod2);
+    d["component"] = c.component;
+    d["inside_linking"] = c.inside_linking;
+    d["outside_linking"] = c.outside_linking;
+    out.append(d);
+  }
+#endif
   for (const LoopClass& c : classes) {
     py::dict d;
     d["kind"] = loop_class_name(c.kind);
@@ -517,20 +662,59 @@ py::list classify(const Vertices& V, const Faces& F, const std::vector<std::vect
   return out;
 }
 
-py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
+// Loops given as Python dicts (kind, component, vertices, length; component -1: that of
+// the first vertex), for the functions that take loops computed already.
+// kind, component, ids, length (<= 0: the walk's)
+using GivenLoop = std::tuple<std::string, Index, std::vector<std::int64_t>, double>;
+
+std::vector<Loop> given_loops(const std::vector<GivenLoop>& given, std::int64_t vertices, const std::string& name) {
+  std::vector<std::vector<std::int64_t>> walks;
+  for (const GivenLoop& g : given) walks.push_back(std::get<2>(g));
+  const std::vector<std::vector<Index>> ids = walks_of(walks, vertices, name);
+  std::vector<Loop> loops;
+  for (size_t i = 0; i < given.size(); ++i) {
+    Loop l;
+    const std::string& kind = std::get<0>(given[i]);
+    if (kind == "handle") l.kind = LoopKind::Handle;
+    else if (kind == "tunnel") l.kind = LoopKind::Tunnel;
+    else throw Error(ErrorKind::Malformed, name + ": loop " + std::to_string(i) + ": kind '" + kind +
+                                               "' is neither 'handle' nor 'tunnel'");
+    l.component = std::get<1>(given[i]);
+    l.length = l.unshortened_length = std::get<3>(given[i]);
+    l.vertices = ids[i];
+    loops.push_back(std::move(l));
+  }
+  return loops;
+}
+
+py::dict features(const Vertices& V, const Faces& F, std::optional<std::vector<GivenLoop>> given, py::dict kwargs) {
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "features");
   FeatureOptions fo;
   kw.number("ratio", fo.ratio, 0, true);
   const LoopsOptions options = take_loops_options(kw, callbacks, named("(V, F)"));
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   validate_options(kw, options);
+  std::vector<Loop> loops;
+  if (given) loops = given_loops(*given, V.shape(0), options.name);
   TriangleMesh mesh = mesh_of(V, F, options.name);
   FeaturesResult r;
   Diagnostics d;
+  std::optional<RepairReport> repaired;
   {
     py::gil_scoped_release release;
-    r = compute_features(std::move(mesh), fo, options, &d);
+    Input input = input_surface(std::move(mesh), options.name, in, options.warning);
+    repaired = input.repair;
+    if (given) {
+      try {
+        r = compute_features(std::move(input.surface), loops, fo, &d);
+      } catch (const Error& e) {
+        throw Error(e.kind(), options.name + ": " + e.what());
+      }
+    } else {
+      r = compute_features(std::move(input.surface), fo, options, &d);
+    }
   }
   callbacks.raise_if_failed();
   py::list feats;
@@ -550,9 +734,13 @@ py::dict features(const Vertices& V, const Faces& F, py::dict kwargs) {
   out["features"] = feats;
   out["face_label"] = ids_array(r.features.face_label);
   out["ratio"] = fo.ratio;
-  // The CLI's `features --json`.
-  out["report"] = python_json(features_json(d.surface, options.name, d.engine, fo.ratio,
-                                            r.features, r.loops.loops));
+  // The CLI's `features --json` (its engine "from --report" is "given" here).
+  nlohmann::json report = features_json(d.surface, options.name, d.engine, fo.ratio, r.features, r.loops.loops);
+  if (repaired) {
+    report["repair"] = repair_json(repaired, in.settings);
+    out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
+  }
+  out["report"] = python_json(report);
   return out;
 }
 
@@ -594,26 +782,37 @@ SimplifyOptions take_simplify_options(Kwargs& kw, Callbacks& callbacks, const st
   return o;
 }
 
+const char* prefer_name(SimplifyPrefer p) {
+  return p == SimplifyPrefer::Cut ? "cut" : p == SimplifyPrefer::Fill ? "fill" : "cheaper";
+}
+
 py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   const auto start = Clock::now();
   Callbacks callbacks;
   Kwargs kw(std::move(kwargs), "simplify");
   const SimplifyOptions o = take_simplify_options(kw, callbacks, "(V, F)");
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   validate_options(kw, o);
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
   SimplifyResult r;
   Diagnostics d;
+  std::optional<RepairReport> repaired;
   {
     py::gil_scoped_release release;
-    r = simplify_topology(std::move(mesh), o, &d);
+    Input input = input_surface(std::move(mesh), o.loops.name, in, o.loops.warning);
+    repaired = input.repair;
+    r = simplify_topology(std::move(input.surface), o, &d);
   }
   callbacks.raise_if_failed();
   // The CLI's `simplify --json` report; no output file, so no output path.
-  py::dict report = python_json(simplify_json(d.surface, r, o.loops.name, "",
-                                              engine_name(o.loops.engine), seconds_since(start)));
-  if (!r.vertex_map.empty()) report["vertex_map"] = ids_array(r.vertex_map);
-  return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), report);
+  nlohmann::json report = simplify_json(d.surface, r, o.loops.name, "", engine_name(o.loops.engine),
+                                        seconds_since(start));
+  report["prefer"] = prefer_name(o.prefer);
+  if (repaired) report["repair"] = repair_json(repaired, in.settings);
+  py::dict out = python_json(report);
+  if (!r.vertex_map.empty()) out["vertex_map"] = ids_array(r.vertex_map);
+  return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), out);
 }
 
 // `values` as in loops_iso. Returns the simplified mesh, the CLI's `simplify VOLUME --iso T
@@ -656,7 +855,20 @@ py::tuple simplify_iso_arrays(const VolumeArray& values, double iso, const std::
 // render
 
 #ifdef HTLOOPS_PYTHON_RENDER
-// `picture` is a report's JSON ({"loops": [...], "features": [...]}, both optional).
+// The surface of a picture (repaired on request) and its picture: `picture` is a report's
+// JSON ({"loops": [...], "features": [...]}, both optional), `kinds` all, handles or
+// tunnels (keeping one kind keeps the shades the loops have in the full picture).
+std::pair<Surface, Picture> picture_input(TriangleMesh mesh, const std::string& name, const InputOptions& in,
+                                          const std::string& picture, const std::string& kinds) {
+  Input input = input_surface(std::move(mesh), name, in, nullptr);
+  nlohmann::json report = nlohmann::json::parse(picture);
+  if (!report.contains("loops")) report["loops"] = nlohmann::json::array();
+  Picture p = picture_from_report(report, input.surface, name);
+  if (kinds != "all")
+    std::erase_if(p.loops, [&](const PictureLoop& l) { return (l.kind == LoopKind::Handle) != (kinds == "handles"); });
+  return {std::move(input.surface), std::move(p)};
+}
+
 py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::string& picture,
                                  py::dict kwargs) {
   Kwargs kw(std::move(kwargs), "render");
@@ -682,23 +894,24 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
   }
   kw.optional_number("tube_pixels", ro.tube_pixels, 0, true);
   kw.flag("show_hidden", ro.show_hidden);
+  std::string kinds = "all";
+  kw.text("kinds", kinds);
+  if (kinds != "all" && kinds != "handles" && kinds != "tunnels")
+    usage("render(): kinds must be 'all', 'handles' or 'tunnels', not " + kinds);
   const std::string path = kw.text("path").value_or("");
   std::string name = "(V, F)";
   kw.text("name", name);
+  const InputOptions in = take_input_options(kw);
   kw.finish();
   if (!path.empty()) {
-    const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-    if (ext != ".png" && ext != ".PNG") throw Error(ErrorKind::Output, path + ": render writes .png files; name it so");
+    if (extension_of(path) != "png") throw Error(ErrorKind::Output, path + ": render writes .png files; name it so");
     check_writable(path);
   }
   TriangleMesh mesh = mesh_of(V, F, name);
   Image image;
   {
     py::gil_scoped_release release;
-    const Surface surface = validate_surface(std::move(mesh), name);
-    nlohmann::json report = nlohmann::json::parse(picture);
-    if (!report.contains("loops")) report["loops"] = nlohmann::json::array();
-    const Picture p = picture_from_report(report, surface, name);
+    const auto [surface, p] = picture_input(std::move(mesh), name, in, picture, kinds);
     image = render_picture(surface, p, ro);
     if (!path.empty()) write_png(path, image);
   }
@@ -711,11 +924,121 @@ py::array_t<std::uint8_t> render(const Vertices& V, const Faces& F, const std::s
     for (py::ssize_t c = 0; c < channels; ++c) *o++ = image.rgba[4 * i + static_cast<std::size_t>(c)];
   return out;
 }
+
+// `htloops view MESH --report R -o PATH.html`: the self-contained page.
+void write_viewer(const std::string& path, const Vertices& V, const Faces& F, const std::string& picture,
+                  py::dict kwargs) {
+  Kwargs kw(std::move(kwargs), "write_viewer");
+  ViewerOptions vo;
+  if (auto t = kw.take("title"); t && !t->is_none()) {
+    if (!PyUnicode_Check(t->ptr())) throw py::type_error("write_viewer(): title must be a str");
+    vo.title = t->cast<std::string>();
+  }
+  const InputOptions in = take_input_options(kw);
+  kw.finish();
+  const std::string ext = extension_of(path);
+  if (ext != "html" && ext != "htm")
+    throw Error(ErrorKind::Output, path + ": write_viewer writes .html files; name it so");
+  check_writable(path);
+  TriangleMesh mesh = mesh_of(V, F, "(V, F)");
+  py::gil_scoped_release release;
+  const auto [surface, p] = picture_input(std::move(mesh), "(V, F)", in, picture, "all");
+  write_file_atomically(path, make_viewer_html(surface, p, vo));
+}
 #else
 py::array_t<std::uint8_t> render(const Vertices&, const Faces&, const std::string&, py::dict) {
   usage("render(): this build of htloops has no pictures (HTLOOPS_WITH_RENDER=OFF)");
 }
+void write_viewer(const std::string&, const Vertices&, const Faces&, const std::string&, py::dict) {
+  usage("write_viewer(): this build of htloops has no pictures (HTLOOPS_WITH_RENDER=OFF)");
+}
 #endif
+
+// ---------------------------------------------------------------------------------------
+// repair and the writers
+
+// `htloops repair MESH -o OUT --json R`: the repaired mesh and the report (without paths).
+py::tuple repair(const Vertices& V, const Faces& F, py::dict kwargs) {
+  Kwargs kw(std::move(kwargs), "repair");
+  const InputOptions in = take_input_options(kw);
+  kw.finish();
+  TriangleMesh mesh = mesh_of(V, F, "(V, F)");
+  Input input;
+  {
+    py::gil_scoped_release release;
+    input = input_surface(std::move(mesh), "(V, F)", in, nullptr);
+  }
+  const Surface& s = input.surface;
+  int genus = 0;
+  for (const SurfaceComponent& c : s.components) genus += c.genus;
+  nlohmann::json report;
+  report["tool"] = tool_json();
+  report["output"] = {{"vertices", s.mesh.vertices.size()},
+                      {"triangles", s.mesh.triangles.size()},
+                      {"components", s.components.size()},
+                      {"genus", genus}};
+  report["repair"] = repair_json(input.repair, in.settings);
+  py::dict out = python_json(report);
+  out["warnings"] = input.warnings;
+  return py::make_tuple(vertices_array(s.mesh.vertices), faces_array(s.mesh.triangles), out);
+}
+
+// The loops as `htloops loops --polyline/--vtp/--mrk-json` write them, by the path's name.
+void write_loops(const std::string& path, const Vertices& V, const Faces& F, const std::vector<GivenLoop>& given) {
+  const std::string ext = extension_of(path);
+  const bool markups = path.size() >= 9 && extension_of(path.substr(0, path.size() - 5)) == "mrk" && ext == "json";
+  if (ext != "obj" && ext != "vtp" && !markups)
+    throw Error(ErrorKind::Output, path + ": write_loops writes .obj, .vtp or .mrk.json files; name it so");
+  check_writable(path);
+  const std::vector<Loop> loops = given_loops(given, V.shape(0), "(V, F)");
+  TriangleMesh mesh = mesh_of(V, F, "(V, F)");
+  py::gil_scoped_release release;
+  Diagnostics d;
+  try {
+    compute_features(validate_surface(std::move(mesh), "(V, F)"), loops, {}, &d);  // checks the loops
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::Malformed) throw;
+    throw Error(e.kind(), "(V, F): " + std::string(e.what()));
+  }
+  const std::string text = ext == "obj"   ? make_polyline_obj(d.surface, d.detail)
+                           : ext == "vtp" ? make_polyline_vtp(d.surface, d.detail)
+                                          : make_markups_json(d.surface, d.detail);
+  write_file_atomically(path, text);
+}
+
+// A mesh file as the CLI writes its meshes (.ply .off .obj .stl).
+void write_mesh_file(const std::string& path, const Vertices& V, const Faces& F) {
+  const std::string ext = extension_of(path);
+  if (ext != "ply" && ext != "off" && ext != "obj" && ext != "stl")
+    throw Error(ErrorKind::Output, path + ": unknown mesh format (use .ply .off .obj .stl)");
+  check_writable(path);
+  TriangleMesh mesh = mesh_of(V, F, "(V, F)");
+  py::gil_scoped_release release;
+  write_file_atomically(path, encode_mesh(mesh, ext, nullptr));
+}
+
+// The option table as Python dicts (htloops.OPTIONS).
+py::list option_table_list() {
+  py::list out;
+  const char* types[] = {"flag", "integer", "number", "choice", "text", "triple", "path", "callable"};
+  for (const OptionSpec& s : option_table()) {
+    py::dict d;
+    d["keyword"] = s.keyword;
+    d["flag"] = s.flag;
+    d["negated"] = s.negated;
+    d["commands"] = s.commands;
+    d["functions"] = s.functions;
+    d["type"] = types[static_cast<int>(s.type)];
+    d["python_default"] = s.python_default;
+    d["cli_default"] = s.cli_default;
+    d["values"] = s.values;
+    d["help"] = help_text(Interface::Python, s);
+    d["cli_help"] = help_text(Interface::Cli, s);
+    d["python_instead"] = s.python_instead;
+    out.append(d);
+  }
+  return out;
+}
 
 py::dict error_kinds() {
   py::dict out;
@@ -746,4 +1069,9 @@ PYBIND11_MODULE(_htloops, m) {
   m.def("simplify", &simplify);
   m.def("simplify_iso", &simplify_iso_arrays);
   m.def("render", &render);
+  m.def("write_viewer", &write_viewer);
+  m.def("repair", &repair);
+  m.def("write_loops", &write_loops);
+  m.def("write_mesh", &write_mesh_file);
+  m.def("option_table", &option_table_list);
 }

@@ -10,19 +10,19 @@ loops (each bounds one outside)::
         loop["kind"], loop["component"], loop["vertices"], loop["length"]
     r["report"]                                # what `htloops loops MESH --json` writes
 
-Every keyword option is a field of the C++ library's LoopsOptions
-(src/htloops/pipeline/loops_options.hpp), with its default: engine, threads, shorten,
-linking_roots, volume_complex, tetgen_timeout, tetgen_perturb, tetgen_delaunay_recovery
-("auto" | "always" | "never"), tetgen_delaunay_recovery_max_triangles, geodesic_order,
-first_surface_loop, geodesic_max_radius, geodesic_budget, dls_collapse, name (prefixes every
-message), progress and warning (callables given each line). An unknown keyword is a
-TypeError. What the library refuses raises htloops.Error (a ValueError) with the CLI's
-one-line message, ``.kind`` and ``.exit_code``.
+Every keyword of every function is a row of the option table that the CLI is built from
+too (htloops.OPTIONS; docs/options.md lists them with their CLI flags and defaults):
+help(htloops.loops) shows the function's own, with their defaults, and the type stubs
+(__init__.pyi) let editors complete them. An unknown keyword is a TypeError. What the
+library refuses raises htloops.Error (a ValueError) with the CLI's one-line message, its
+options spelled as here ("repair=True may fix this"), ``.kind`` and ``.exit_code``.
 
 The GIL is released while the library computes: other Python threads run meanwhile, and
 several threads may compute at once.
 """
 
+import ast as _ast
+import inspect as _inspect
 import json as _json
 import warnings as _warnings
 
@@ -36,8 +36,22 @@ __version__ = _lib.version()
 #: The error kinds and the exit codes the CLI gives for them, e.g. {"boundary": 8, ...}.
 ERROR_KINDS = dict(_lib.error_kinds())
 
-__all__ = ["Error", "HtloopsWarning", "ERROR_KINDS", "loops", "loops_file", "loops_iso", "read_mesh", "classify",
-           "features", "simplify", "simplify_iso", "render", "to_json", "__version__"]
+#: The option table: per row its "keyword", CLI "flag", "commands" (CLI subcommands),
+#: "functions" (of this module), "type", "python_default", "cli_default", "values", "help"
+#: (and "cli_help", "python_instead": what Python has instead of a CLI-only option).
+OPTIONS = [dict(row) for row in _lib.option_table()]
+
+__all__ = ["Error", "HtloopsWarning", "ERROR_KINDS", "OPTIONS", "loops", "loops_file", "loops_iso",
+           "read_mesh", "repair", "classify", "features", "simplify", "simplify_iso", "render",
+           "write_loops", "write_viewer", "write_mesh", "to_json", "__version__"]
+
+
+def _default(function, keyword):
+    """The table's default of `keyword` for `function`, as a value."""
+    for row in OPTIONS:
+        if row["keyword"] == keyword and function in row["functions"]:
+            return _ast.literal_eval(row["python_default"])
+    raise KeyError(f"{function}() has no keyword {keyword} in the option table")
 
 
 class HtloopsWarning(UserWarning):
@@ -118,9 +132,11 @@ def loops(V, F=None, **options):
                     {"kind": "handle"|"tunnel", "component", "vertices": int64 array of
                     vertex ids (a closed walk along mesh edges), "length"}
       "components": [{"id", "genus", "vertices", "edges", "triangles"}, ...]
-      "genus":      the sum of the components' genera
+      "genus":      the sum of the components' genera (all of them, as the report's)
       "engine", "warnings"
       "report":     the JSON report of `htloops loops --json`, as a dict
+      "surface":    with repair=True, (V, F) of the repaired mesh, whose ids the loops use
+    Components that min_genus or min_faces leave out are in none of it.
     """
     V, F = _mesh_arrays(V, F)
     return _warned(_lib.loops(V, F, options))
@@ -138,20 +154,23 @@ def read_mesh(path):
     return _lib.read_mesh(str(path))
 
 
-def loops_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), inside="above",
-              **options):
+def loops_iso(volume, iso, **options):
     """loops() of the iso-surface of a scalar volume: the boundary of the voxels with value
     >= iso (inside="above") or < iso ("below").
 
     volume[i, j, k] is the value at origin + (i, j, k) * spacing. The result has also
     "surface": (V, F), the surface whose vertex ids the loops use.
     """
-    a, spacing, origin = _volume_args(volume, spacing, origin)
+    a, inside, spacing, origin = _volume_args("loops_iso", volume, options)
     return _warned(_lib.loops_iso(a, float(iso), inside, spacing, origin, options))
 
 
-def _volume_args(volume, spacing, origin):
-    """The volume as float64 in Fortran order, spacing and origin as 3-tuples, or Error."""
+def _volume_args(function, volume, options):
+    """The volume as float64 in Fortran order, inside, spacing and origin (3-tuples) taken
+    out of options (the table's defaults where not given), or Error."""
+    inside = options.pop("inside", _default(function, "inside"))
+    spacing = options.pop("spacing", _default(function, "spacing"))
+    origin = options.pop("origin", _default(function, "origin"))
     a = _np.asarray(volume)
     if a.ndim != 3:
         raise _malformed(f"the volume must be a 3D array, not of shape {a.shape}")
@@ -161,7 +180,7 @@ def _volume_args(volume, spacing, origin):
     origin = tuple(float(o) for o in origin)
     if len(spacing) != 3 or len(origin) != 3:
         raise Error("spacing and origin take three numbers each", "usage", ERROR_KINDS["usage"])
-    return _np.asfortranarray(a, dtype=_np.float64), spacing, origin
+    return _np.asfortranarray(a, dtype=_np.float64), inside, spacing, origin
 
 
 def _loop_list(loops, what):
@@ -183,15 +202,17 @@ def _walk(loop, i):
     return a.astype(_np.int64).tolist()
 
 
-def classify(V, F=None, loops=None, engine="hantun", threads=2, **options):
+def classify(V, F=None, loops=None, **options):
     """Classifies each loop (a closed walk of vertex ids along mesh edges) as "handle",
-    "tunnel" or "neither", exactly over Z/2, in the given order.
+    "tunnel" or "neither", in the given order.
 
     loops: a loops() result or report dict, or a list of loops (dicts with "vertices", or id
-    sequences). engine: the subspaces to classify against ("hantun", also "exact", or "linking", as
-    the CLI's --engine; "dls" is the CLI's alone). Returns
+    sequences). engine: the subspaces to classify against, as the CLI's --engine: "hantun"
+    (or "exact", the same) and "linking" classify exactly over Z/2 and return
     [{"kind", "component", "trivial", "handle_part", "tunnel_part"}, ...] as the CLI's
-    `classify --json` (handle_part / tunnel_part: the class in the component's basis).
+    `classify --json` (handle_part / tunnel_part: the class in the component's basis);
+    "dls" uses linking numbers with core-graph knots (graph-retractable surfaces) and
+    returns [{"kind", "kind_mod2", "component", "inside_linking", "outside_linking"}, ...].
     """
     if loops is None and F is not None and _is_mesh(V):  # classify(mesh, loops)
         F, loops = None, F
@@ -199,44 +220,55 @@ def classify(V, F=None, loops=None, engine="hantun", threads=2, **options):
         raise TypeError("classify() needs the loops to classify")
     V, F = _mesh_arrays(V, F)
     walks = [_walk(l, i) for i, l in enumerate(_loop_list(loops, "classify"))]
-    return _lib.classify(V, F, walks, dict(options, engine=engine, threads=threads))
+    return _lib.classify(V, F, walks, options)
 
 
-def features(V, F=None, ratio=1.2, **options):
+def _given_loops(loops, what):
+    """(kind, component, ids, length) per loop of a loops() or features() result, a report
+    dict or a list of loop dicts ({"kind", "vertices"} and, optionally, "component" and
+    "length"; without them, the component of the loop's first vertex and the walk's length)."""
+    out = []
+    for i, l in enumerate(_loop_list(loops, what)):
+        if not isinstance(l, dict) or "kind" not in l:
+            raise _malformed(f"{what}: loop {i} must be a dict with \"kind\" and \"vertices\"")
+        out.append((str(l["kind"]), int(l.get("component", -1)), _walk(l, i), float(l.get("length", 0))))
+    return out
+
+
+def features(V, F=None, loops=None, **options):
     """The handle and tunnel features: the region of the surface around each loop, swept
     from it on both sides until the wave front is longer than ratio times the loop.
 
+    loops: the loops to sweep from, computed already (a loops() result, its report or a
+    list of loop dicts, as the CLI's --report); None: found here with the loops' options.
     Returns {"loops": as loops(), "features": [{"loop", "kind", "component", "faces" (int64
     triangle ids), "area", "loop_length", "sweep_radius"}], "face_label": per triangle its
-    feature or -1, "ratio", "report": the CLI's `features --json` as a dict}.
+    feature or -1, "ratio", "report": the CLI's `features --json` as a dict}; with
+    repair=True also "surface", the repaired (V, F).
     """
+    if loops is None and F is not None and _is_mesh(V):  # features(mesh, loops)
+        F, loops = None, F
     V, F = _mesh_arrays(V, F)
-    return _lib.features(V, F, dict(options, ratio=ratio))
+    given = None if loops is None else _given_loops(loops, "features")
+    return _warned(_lib.features(V, F, given, options))
 
 
-def simplify(V, F=None, genus0=False, count=None, max_length=None, engine="linking", **options):
+def simplify(V, F=None, **options):
     """Removes handles (cut) and tunnels (fill) by surgery along their loops.
 
-    genus0: remove every one until each component is a sphere (the shorter loop of a
-    crossing handle and tunnel first); count: the K shortest; max_length: loops up to this
-    length (max_relative_length: as a fraction of the bounding-box diagonal). One of the
-    four is needed (None: no such limit). Also handles=True (only handles, as the CLI's
-    --handles) or tunnels=True (only tunnels; by default both kinds),
-    prefer="cheaper"|"cut"|"fill" (which kind goes first), method="surgery"|"volume",
-    offset, surface_loops, volume_fallback, feature_ratio, max_rounds, time_limit (seconds,
-    None: none; then the surface so far, and the report says it is partial), and the loops' options
-    (engine: "linking" by default, as the CLI's).
-    Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids and adds
-    new ones after them) and the CLI's `simplify --json` report as a dict.
+    Say what to remove (as the CLI, nothing is removed by default): genus0=True (every
+    handle and tunnel, until each component is a sphere), count=K (the K shortest),
+    max_length=L or max_relative_length=F (loops up to that length); handles=True or
+    tunnels=True remove only that kind. The other keywords are listed below.
+    Returns (V2, F2, report): the new mesh (surgery keeps the input's vertex ids, or the
+    repaired mesh's with repair=True, and adds new ones after them) and the CLI's
+    `simplify --json` report as a dict.
     """
     V, F = _mesh_arrays(V, F)
-    return _lib.simplify(V, F, dict(options, genus0=genus0, count=count,
-                                    max_length=max_length, engine=engine))
+    return _lib.simplify(V, F, options)
 
 
-def simplify_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), inside="above",
-                 genus0=False, count=None, max_length=None, engine="linking",
-                 voxel_pass=True, label_map=True, **options):
+def simplify_iso(volume, iso, **options):
     """simplify() of the iso-surface of a scalar volume (volume, iso, spacing, origin and
     inside as for loops_iso), as `htloops simplify VOLUME --iso T` does: first the voxel
     pass (small handles and tunnels go by flipping grid points; voxel_pass=False skips it),
@@ -249,10 +281,8 @@ def simplify_iso(volume, iso, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), i
     of the volume farthest from iso on their new side (0 and 1 on a 0/1 mask); else None.
     Error (kind "output") when the volume cannot carry a removal.
     """
-    a, spacing, origin = _volume_args(volume, spacing, origin)
-    return _lib.simplify_iso(a, float(iso), inside, spacing, origin,
-                             dict(options, genus0=genus0, count=count, max_length=max_length,
-                                  engine=engine, voxel_pass=voxel_pass, label_map=label_map))
+    a, inside, spacing, origin = _volume_args("simplify_iso", volume, options)
+    return _lib.simplify_iso(a, float(iso), inside, spacing, origin, options)
 
 
 def to_json(result):
@@ -278,28 +308,121 @@ def _plain(x):
     raise TypeError(f"cannot show a {type(x).__name__} in a picture")
 
 
-def render(V, F=None, loops=None, width=1200, height=900, path=None, **options):
-    """A picture of the surface with its loops as tubes (headless OpenGL).
-
-    loops: a loops() or features() result, a report dict, a list of loop dicts
-    ({"kind", "vertices", ...}), or None (the surface alone). Options: background ("white",
-    "black", "grey", "transparent", "#rrggbb[aa]"), view (a name as the CLI's --view: "iso",
-    "front", "top", "+x", ..., "auto"; or the direction towards the camera, three numbers;
-    default the view that shows the most loops), tube_pixels, show_hidden.
-    Returns the image, (height, width, 3) uint8 (RGB; (height, width, 4) RGBA when the
-    background is not opaque); with path= also writes it as a PNG file.
-    """
-    if loops is None and F is not None and _is_mesh(V):  # render(mesh, loops)
-        F, loops = None, F
-    V, F = _mesh_arrays(V, F)
+def _picture(loops, what):
+    """The loops (and features) of a picture as the JSON of a report, for the library."""
     picture = {}
     if loops is not None:
         if isinstance(loops, dict) and "features" in loops:
             picture["features"] = [{"kind": f["kind"], "faces": f["faces"]} for f in loops["features"]]
         picture["loops"] = [{k: v for k, v in l.items() if k in ("kind", "component", "vertices", "length")}
                             if isinstance(l, dict) else {"vertices": l}
-                            for l in _loop_list(loops, "render")]
-    kwargs = dict(options, width=width, height=height)
-    if path is not None:
-        kwargs["path"] = str(path)
-    return _lib.render(V, F, _json.dumps(picture, default=_plain), kwargs)
+                            for l in _loop_list(loops, what)]
+    return _json.dumps(picture, default=_plain)
+
+
+def render(V, F=None, loops=None, **options):
+    """A picture of the surface with its loops as tubes (headless OpenGL), as `htloops
+    render` draws it.
+
+    loops: a loops() or features() result, a report dict, a list of loop dicts
+    ({"kind", "vertices", ...}), or None (the surface alone). view: a name as the CLI's
+    --view ("iso", "front", "top", "+x", ..., "auto") or the direction towards the camera
+    (three numbers).
+    Returns the image, (height, width, 3) uint8 (RGB; (height, width, 4) RGBA when the
+    background is not opaque); with path= also writes it as a PNG file.
+    """
+    if loops is None and F is not None and _is_mesh(V):  # render(mesh, loops)
+        F, loops = None, F
+    V, F = _mesh_arrays(V, F)
+    if options.get("path") is not None:
+        options["path"] = str(options["path"])
+    else:
+        options.pop("path", None)
+    return _lib.render(V, F, _picture(loops, "render"), options)
+
+
+def write_viewer(path, V, F=None, loops=None, **options):
+    """Writes one self-contained HTML page (it opens offline) to turn the surface and its
+    loops (and features) in a browser, as `htloops view MESH --report R -o PATH` does;
+    loops as for render()."""
+    if loops is None and F is not None and _is_mesh(V):  # write_viewer(path, mesh, loops)
+        F, loops = None, F
+    V, F = _mesh_arrays(V, F)
+    _lib.write_viewer(str(path), V, F, _picture(loops, "write_viewer"), options)
+
+
+def repair(V, F=None, **options):
+    """Repairs a mesh as `htloops repair` (and every function's repair=True) does: welds
+    coincident vertices, drops duplicate, repeated-vertex and zero-area faces, orients,
+    splits non-manifold vertices, fills small holes, drops small components; then checks
+    the result as every function checks its input.
+
+    Returns (V2, F2, report): the repaired mesh and what was changed ({"output": vertices,
+    triangles, components, genus; "repair": every count; "warnings"}). Error when the mesh
+    cannot be repaired (an edge on more than two faces, say), or is still not closed.
+    """
+    V, F = _mesh_arrays(V, F)
+    return _lib.repair(V, F, options)
+
+
+def write_loops(path, V, F=None, loops=None):
+    """Writes loops as `htloops loops` does, the format by the file's name: .obj (OBJ
+    polylines, --polyline), .vtp (VTK XML PolyData for ParaView and 3D Slicer, --vtp) or
+    .mrk.json (3D Slicer markups, --mrk-json). loops: a loops() result, its report or a
+    list of loop dicts; each is checked to be a closed walk along the mesh's edges."""
+    if loops is None and F is not None and _is_mesh(V):  # write_loops(path, mesh, loops)
+        F, loops = None, F
+    if loops is None:
+        raise TypeError("write_loops() needs the loops to write")
+    V, F = _mesh_arrays(V, F)
+    _lib.write_loops(str(path), V, F, _given_loops(loops, "write_loops"))
+
+
+def write_mesh(path, V, F=None):
+    """Writes a mesh as the CLI writes its meshes (.ply, .off, .obj or .stl by the name)."""
+    V, F = _mesh_arrays(V, F)
+    _lib.write_mesh(str(path), V, F)
+
+
+# ---------------------------------------------------------------------------------------
+# Signatures and docstrings from the option table: help() and inspect show every keyword
+# with its default; __init__.pyi (python3 -m htloops._stubs) says the same to editors.
+
+_ANNOTATIONS = {"flag": "bool", "integer": "int", "number": "float", "choice": "str",
+                "text": "str", "triple": "tuple[float, float, float]", "path": "str",
+                "callable": "Callable[[str], object]"}
+
+
+def keywords(function):
+    """The option table's rows of `function` (a name): the function's own first (the rows
+    that fewer functions share), then in the table's order."""
+    rows = [row for row in OPTIONS if function in row["functions"]]
+    return sorted(rows, key=lambda row: len(row["functions"]))
+
+
+def _annotation(row):
+    a = _ANNOTATIONS[row["type"]]
+    return f"{a} | None" if row["python_default"] == "None" else a
+
+
+def _signed(fn):
+    sig = _inspect.signature(fn)
+    own = [p for p in sig.parameters.values() if p.kind != p.VAR_KEYWORD]
+    names = {p.name for p in own}
+    rows = [row for row in keywords(fn.__name__) if row["keyword"] not in names and row["python_default"]]
+    if not rows:
+        return
+    extra = [_inspect.Parameter(row["keyword"], _inspect.Parameter.KEYWORD_ONLY,
+                                default=_ast.literal_eval(row["python_default"]),
+                                annotation=_annotation(row)) for row in rows]
+    fn.__signature__ = sig.replace(parameters=own + extra)
+    lines = [f"    {row['keyword']}={row['python_default']}: {row['help']}" +
+             (f" [{row['values']}]" if row["values"] else "") for row in rows]
+    fn.__doc__ = ((fn.__doc__ or "").rstrip() + "\n\n    Keywords (the option table; docs/options.md):\n" +
+                  "\n".join(lines) + "\n")
+
+
+for _fn in (loops, loops_file, loops_iso, classify, features, simplify, simplify_iso, render,
+            write_viewer, repair):
+    _signed(_fn)
+del _fn

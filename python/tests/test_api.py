@@ -71,9 +71,9 @@ def test_a_mesh_read_by_meshio_gives_the_same_loops(shared, cli, name):
     assert r["genus"] == c.report["genus"]
 
 
-def without_repair_hint(err):
-    """The CLI's error line without its '; --repair may fix this' (an option of the CLI)."""
-    return err.replace("; --repair may fix this\n", "\n")
+def in_python_words(err):
+    """The CLI's error line with its hint at --repair as Python spells it."""
+    return err.replace("; --repair may fix this\n", "; repair=True may fix this\n")
 
 
 @pytest.mark.parametrize("name", sorted(BAD_KINDS))
@@ -85,9 +85,9 @@ def test_each_bad_file_raises_its_error_kind(shared, cli, name):
     assert e.value.kind == BAD_KINDS[name]
     assert e.value.exit_code == c.code
     assert isinstance(e.value, ValueError)
-    # The message is the library's one line, as the CLI prints it after "htloops: ", less
-    # the hint at the CLI's own --repair option where the CLI adds one.
-    assert "htloops: " + str(e.value) + "\n" == without_repair_hint(c.err)
+    # The message is the library's one line, as the CLI prints it after "htloops: ", with
+    # the hint at repair where the CLI has one at --repair.
+    assert "htloops: " + str(e.value) + "\n" == in_python_words(c.err)
 
 
 @pytest.mark.parametrize("name", ["cfwen__eight.hole.off", "gamer__klein.off", "vhacd__crank.off",
