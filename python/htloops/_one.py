@@ -1,8 +1,10 @@
 """One mesh of a batch, in a process of its own (htloops.batch runs it per mesh):
 
-    python3 -m htloops._one MESH OUT.json [--engine E] [--threads N] [--memory-limit BYTES]
+    python3 -m htloops._one MESH OUT.json [--options JSON] [--threads N] [--memory-limit BYTES]
 
-Writes the report of `htloops loops MESH --json` to OUT.json (atomically) and prints one
+--options: htloops.loops_file's keywords as a JSON object ({"engine": "hantun", "repair":
+true}); messages name options as the CLI does (the batch offers its flags). Writes the report
+of `htloops loops MESH --json` to OUT.json (atomically) and prints one
 line of JSON on stdout: {"status": "ok", "seconds"} or {"status": "failed", "error_kind",
 "error_message", "exit_code"}, with "peak_memory_mb". The exit code is the CLI's (0, or
 the error kind's). --memory-limit caps the address space of this process and its TetGen
@@ -40,7 +42,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m htloops._one")
     p.add_argument("mesh")
     p.add_argument("out")
-    p.add_argument("--engine")
+    p.add_argument("--options", default="{}", help="loops_file's keywords, as JSON")
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--memory-limit", type=int, default=0, help="bytes of address space (0: none)")
     a = p.parse_args(argv)
@@ -52,12 +54,13 @@ def main(argv=None):
     if a.memory_limit > 0:
         limit = a.memory_limit if hard == resource.RLIM_INFINITY else min(a.memory_limit, hard)
         resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
-    options = {"threads": a.threads}
-    if a.engine:
-        options["engine"] = a.engine
+    options = dict(json.loads(a.options), threads=a.threads, messages="cli")
     try:
-        report = htloops.loops_file(a.mesh, **options)["report"]
-        text = json.dumps(report, indent=1) + "\n"
+        result = htloops.loops_file(a.mesh, **options)
+        text = json.dumps(result["report"], indent=1) + "\n"
+        # What --repair did, as the CLI's warning line says it (its counts in their order).
+        prefix = f"repair: {a.mesh}: "
+        repaired = [w[len(prefix):] for w in result["warnings"] if w.startswith(prefix)]
     except MemoryError:
         resource.setrlimit(resource.RLIMIT_AS, (soft, hard))  # room to report it
         _finish({"status": "failed", "error_kind": "memory",
@@ -68,7 +71,8 @@ def main(argv=None):
                  "exit_code": e.exit_code}, e.exit_code)
     resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
     _write_atomically(a.out, text)
-    _finish({"status": "ok", "seconds": time.monotonic() - start}, 0)
+    _finish({"status": "ok", "seconds": time.monotonic() - start,
+             "repair": repaired[0] if repaired else ""}, 0)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """Handle and tunnel loops of many meshes on a Dask cluster.
 
     python3 -m htloops.batch INPUTS... -o OUT_DIR [--scheduler ADDRESS] [--workers N]
-        [--timeout S] [--memory-limit SIZE] [--engine E] [--threads N] [--retry-failed] [-q]
+        [--timeout S] [--memory-limit SIZE] [--threads N] [--retry-failed] [-q]
+        [the options of `htloops loops`: --engine E, --repair, --min-genus G, ...]
 
 INPUTS are mesh files, folders (their .off .obj .ply .stl files, in subfolders too) or glob
 patterns; one that names nothing is a failed row of the summary, not the end of the batch. One task
@@ -12,7 +13,11 @@ machines; they need htloops installed and OUT_DIR and the inputs at the same pat
 Each task runs the mesh in a subprocess of its worker (python3 -m htloops._one), so a mesh
 that crashes, hangs (killed after --timeout seconds) or runs out of memory (--memory-limit,
 the address space of that subprocess; also the local workers' Dask memory limit) is
-recorded as failed and never takes a worker or the batch down. Per mesh OUT_DIR gets
+recorded as failed and never takes a worker or the batch down. The options of `htloops
+loops` that decide its result (--engine, --repair and its settings, --min-genus, ...: every
+row of the option table that `loops` and htloops.loops_file share; `--help` lists them) mean
+what they mean there and go to each mesh; --threads is per mesh (default 1, as the workers
+run side by side). Per mesh OUT_DIR gets
 NAME.json (the report of `htloops loops MESH --json`) and NAME.status.json (its summary
 row); OUT_DIR/summary.csv has one row per input. A second run over the same OUT_DIR skips
 the meshes already done (same path, size, modification time, options and htloops version):
@@ -33,10 +38,24 @@ import time
 
 MESH_EXTENSIONS = (".off", ".obj", ".ply", ".stl")
 COLUMNS = ["file", "vertices", "faces", "components", "genus", "handles", "tunnels",
-           "handle_length", "tunnel_length", "engine", "options", "report", "seconds",
+           "handle_length", "tunnel_length", "engine", "repair", "options", "report", "seconds",
            "peak_memory_mb", "status", "error_kind", "error_message"]
-# The options that change a mesh's result: a run with others is not the same run.
-RESULT_OPTIONS = ("engine",)
+# The options of the batch itself; every other keyword of the options dict is a loops
+# keyword (the option table's) and part of what makes a run this run.
+BATCH_OPTIONS = ("timeout", "threads", "memory_limit", "runner")
+
+
+def loops_rows():
+    """The option table's rows that `htloops loops` and htloops.loops_file share, but for
+    --threads (the batch's own, per mesh) and -q."""
+    from htloops import OPTIONS
+    return [r for r in OPTIONS if "loops" in r["commands"] and "loops_file" in r["functions"]
+            and r["keyword"] != "threads"]
+
+
+def loops_keywords(options):
+    """The loops keywords of a batch's options (those given), in a stable order."""
+    return {k: options[k] for k in sorted(options) if k not in BATCH_OPTIONS and options[k] is not None}
 
 
 def _version():
@@ -84,11 +103,22 @@ def _stamp(path, options):
     the program."""
     st = os.stat(path)
     return {"size": st.st_size, "mtime_ns": st.st_mtime_ns, "version": _version(),
-            "options": {k: options.get(k) or "" for k in RESULT_OPTIONS}}
+            "options": loops_keywords(options)}
 
 
 def _options_text(options):
-    return " ".join(f"--{k} {options[k]}" for k in ("engine", "threads") if options.get(k))
+    """The options as the CLI writes them, e.g. "--engine hantun --repair --threads 1"."""
+    words = []
+    flags = {r["keyword"]: r for r in loops_rows()}
+    for k, v in loops_keywords(options).items():
+        row = flags[k]
+        if row["type"] == "flag":
+            words.append(row["flag"])  # given only to change the default: the flag says it
+        else:
+            words.append(f"{row['flag']} {'none' if v == float('inf') else v}")
+    if options.get("threads"):
+        words.append(f"--threads {options['threads']}")
+    return " ".join(words)
 
 
 def row_from_report(path, report):
@@ -122,9 +152,8 @@ def run_one(path, out_dir, name, options):
     NAME.status.json; returns the summary row. Never raises for a bad mesh."""
     report_path = os.path.join(out_dir, name + ".json")
     cmd = list(options.get("runner") or [sys.executable, "-m", "htloops._one"])
-    cmd += [path, report_path, "--threads", str(options.get("threads", 1))]
-    if options.get("engine"):
-        cmd += ["--engine", options["engine"]]
+    cmd += [path, report_path, "--threads", str(options.get("threads", 1)),
+            "--options", json.dumps(loops_keywords(options))]
     if options.get("memory_limit"):
         cmd += ["--memory-limit", str(int(options["memory_limit"]))]
     row = {c: "" for c in COLUMNS}
@@ -160,6 +189,7 @@ def run_one(path, out_dir, name, options):
                 report = json.load(f)
             row.update(row_from_report(path, report))
             row["report"] = name + ".json"
+            row["repair"] = record.get("repair", "")  # what --repair did, or ""
         else:
             row.update(error_kind=record.get("error_kind", "internal"),
                        error_message=record.get("error_message", ""))
@@ -291,8 +321,9 @@ def run(args):
     memory = parse_bytes(args.memory_limit) if args.memory_limit else 0
     if not memory and not args.scheduler:  # the local workers' share of this machine
         memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // args.workers
-    options = {"timeout": args.timeout, "engine": args.engine, "threads": args.threads,
-               "memory_limit": memory, "runner": args.runner.split() if args.runner else None}
+    options = {"timeout": args.timeout, "threads": args.threads, "memory_limit": memory,
+               "runner": args.runner.split() if args.runner else None}
+    options.update({r["keyword"]: getattr(args, r["keyword"]) for r in loops_rows()})
     rows = {}
     todo = []
     for path, name in zip(paths, names):
@@ -352,6 +383,33 @@ def _seconds_or_none(text):
     return x
 
 
+def _value_of(row):
+    """The argparse type of a row's value: as the CLI reads it (none: no limit)."""
+    def read(text):
+        if row["type"] == "integer":
+            return int(text)
+        if text == "none" and "none" in row["values"]:
+            return float("inf")
+        return float(text)
+    read.__name__ = row["type"]  # argparse names it in "invalid integer value"
+    return read
+
+
+def add_loops_arguments(group):
+    """The options of `htloops loops` (loops_rows) as arguments, from the option table: the
+    same flags, values and help; each left out (None) unless given, so that the library's
+    default holds."""
+    for row in loops_rows():
+        default = f" (default {row['cli_default']})" if row["cli_default"] else ""
+        kw = dict(dest=row["keyword"], default=None, help=row["cli_help"].replace("%", "%%") + default)
+        if row["type"] == "flag":
+            group.add_argument(row["flag"], action="store_false" if row["negated"] else "store_true", **kw)
+        elif row["type"] == "choice":
+            group.add_argument(row["flag"], choices=row["values"].split("|"), **kw)
+        else:
+            group.add_argument(row["flag"], type=_value_of(row), metavar=row["type"].upper(), **kw)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m htloops.batch",
                                 description="handle and tunnel loops of many meshes on Dask")
@@ -365,12 +423,12 @@ def main(argv=None):
     p.add_argument("--memory-limit", metavar="SIZE",
                    help="memory per mesh (its subprocess's address space) and per local worker, "
                         "e.g. 4GB (default: this machine's memory / workers)")
-    p.add_argument("--engine", choices=["linking", "hantun", "dls"], help="default linking")
     p.add_argument("--threads", type=int, default=1, help="threads per mesh (1)")
     p.add_argument("--retry-failed", action="store_true",
                    help="run meshes that failed in an earlier run again (ok ones are skipped)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     p.add_argument("--runner", help=argparse.SUPPRESS)  # tests: the command run per mesh
+    add_loops_arguments(p.add_argument_group("the options of `htloops loops`, per mesh"))
     args = p.parse_args(argv)
     if args.workers < 1:
         p.error("--workers must be at least 1")

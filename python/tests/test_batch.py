@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import htloops
-from conftest import BAD, BAD_KINDS, GOOD, HERE, SMALL_GOOD, loop_tuples, run_cli
+from conftest import BAD, BAD_KINDS, BINARY, GOOD, HERE, SMALL_GOOD, loop_tuples, run_cli
 
 pytest.importorskip("distributed")
 
@@ -50,7 +50,7 @@ def test_the_summary_has_every_mesh_once(mixed):
     assert set(rows) == expected
     with open(out / "run" / "summary.csv") as f:
         assert f.readline().strip() == ("file,vertices,faces,components,genus,handles,tunnels,"
-                                        "handle_length,tunnel_length,engine,options,report,seconds,"
+                                        "handle_length,tunnel_length,engine,repair,options,report,seconds,"
                                         "peak_memory_mb,status,error_kind,error_message")
     assert f"{len(expected)}/{len(expected)} meshes" in stderr  # the progress bar's last state
     assert f"{len(SMALL_GOOD)} ok, {len(BAD_KINDS)} failed" in stdout
@@ -91,9 +91,8 @@ def test_bad_rows_carry_the_cli_error(mixed, tmp_path):
         assert row["status"] == "failed"
         assert row["error_kind"] == kind
         assert htloops.ERROR_KINDS[kind] == cli.code
-        # the CLI's line, less its hint at the CLI's --repair option
-        assert "htloops: " + row["error_message"] + "\n" == cli.err.replace(
-            "; --repair may fix this\n", "\n")
+        # the CLI's line, with its hint at --repair: the batch takes --repair too
+        assert "htloops: " + row["error_message"] + "\n" == cli.err
         assert not (out / "run" / (name + ".json")).exists()
 
 
@@ -214,6 +213,43 @@ def test_what_the_batch_can_be_trusted_with(shared, tmp_path):
     assert rows[str(tmp_path / "nothing.off")]["error_kind"] == "unreadable"
     assert "no such file" in rows[str(tmp_path / "nothing.off")]["error_message"]
     assert rows[str(inputs / "deeper" / "torus.obj")]["status"] == "ok"
+
+
+def test_repair_and_the_loops_options_pass_through(shared, tmp_path):
+    """--repair (and every option of `htloops loops`) means what it means there: the row
+    says what repair did, the report is the CLI's with --repair, and a changed option is
+    another run."""
+    hole = BAD / "cfwen__eight.hole.off"
+    out = tmp_path / "out"
+    code, _, stderr = batch(hole, "-o", out, "--workers", 1)
+    assert code == 1
+    row = summary(out)[str(hole)]
+    assert row["status"] == "failed" and row["error_message"].endswith("; --repair may fix this")
+    code, stdout, stderr = batch(hole, "-o", out, "--workers", 1, "--repair", "--min-genus", 1)
+    assert code == 0, stderr
+    assert "0 skipped" in stdout  # new options: not the failed run of before
+    row = summary(out)[str(hole)]
+    assert row["status"] == "ok" and row["genus"] == "2"
+    assert row["repair"] == "holes_filled 1, hole_faces_added 6, hole_vertices_added 1"
+    assert row["options"] == "--min-genus 1 --repair --threads 1"
+    report = json.loads((out / row["report"]).read_text())
+    cli = tmp_path / "cli.json"
+    subprocess.run([str(BINARY), "loops", str(hole), "--repair", "--min-genus", "1", "-q",
+                    "--json", str(cli)], check=True)
+    expected = json.loads(cli.read_text())
+    for key in ("repair", "genus", "loops", "reported"):
+        assert report[key] == expected[key], key
+    # --no-shorten is the CLI's flag for shorten=False; the loops are then the CLI's too.
+    code, _, stderr = batch(GOOD / "cfwen__eight.off", "-o", out, "--workers", 1, "--no-shorten")
+    assert code == 0, stderr
+    row = summary(out)[str(GOOD / "cfwen__eight.off")]
+    assert row["options"] == "--no-shorten --threads 1"
+    subprocess.run([str(BINARY), "loops", str(GOOD / "cfwen__eight.off"), "--no-shorten", "-q",
+                    "--json", str(cli)], check=True)
+    assert json.loads((out / row["report"]).read_text())["loops"] == json.loads(cli.read_text())["loops"]
+    # A value the option table does not allow is refused before anything runs.
+    code, _, stderr = batch(hole, "-o", out, "--engine", "fast")
+    assert code == 2 and "--engine" in stderr
 
 
 def test_the_timeout_is_seconds_or_none(tmp_path):
