@@ -78,6 +78,7 @@ setup(
     version=project_version(),
     packages=["htloops"],
     package_dir={"": "python"},
+    package_data={"htloops": ["__init__.pyi", "py.typed"]},  # the type stubs (PEP 561)
     ext_modules=[Extension("htloops._htloops", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     zip_safe=False,

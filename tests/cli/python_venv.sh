@@ -18,6 +18,11 @@ assert htloops.__file__.startswith(sys.prefix), htloops.__file__  # the venv's c
 V, F = htloops.read_mesh(sys.argv[1] + "/examples/eight.off")
 r = htloops.loops(V, F)
 assert r["genus"] == 2 and len(r["loops"]) == 4, r["genus"]
+# The type stubs are installed beside the package (PEP 561), and the signatures are real.
+import inspect, pathlib
+package = pathlib.Path(htloops.__file__).parent
+assert (package / "py.typed").exists() and (package / "__init__.pyi").exists(), list(package.iterdir())
+assert "repair" in inspect.signature(htloops.loops).parameters
 print("htloops", htloops.__version__, "from", htloops.__file__, ": genus", r["genus"])
 PY
 venv/bin/python -m htloops.batch --help >/dev/null
