@@ -509,6 +509,17 @@ py::dict loops_file(const std::string& path, py::dict kwargs) {
   return loops_of_mesh(std::move(mesh), options, in, callbacks, info, start);
 }
 
+// The keywords of loops_file checked as loops_file checks them, without a mesh: what the
+// batch does before it starts (a wrong value is one usage error, not a failed row per mesh).
+void check_loops_file_options(py::dict kwargs) {
+  Callbacks callbacks;
+  Kwargs kw(std::move(kwargs), "loops_file");
+  const LoopsOptions options = take_loops_options(kw, callbacks);
+  take_input_options(kw);
+  kw.finish();
+  validate_options(kw, options);
+}
+
 py::tuple read_mesh_arrays(const std::string& path) {
   TriangleMesh mesh;
   {
@@ -1062,6 +1073,7 @@ PYBIND11_MODULE(_htloops, m) {
   m.def("error_kinds", &error_kinds);
   m.def("loops", &loops);
   m.def("loops_file", &loops_file);
+  m.def("check_loops_file_options", &check_loops_file_options);
   m.def("loops_iso", &loops_iso);
   m.def("read_mesh", &read_mesh_arrays);
   m.def("classify", &classify);

@@ -434,6 +434,15 @@ def main(argv=None):
         p.error("--workers must be at least 1")
     if args.threads < 1:
         p.error("--threads must be at least 1")
+    # The loops options as each mesh will take them: a value out of range is one usage
+    # error now, in the CLI's words, not a failed row per mesh.
+    import htloops
+    given = {r["keyword"]: getattr(args, r["keyword"]) for r in loops_rows()}
+    try:
+        htloops._lib.check_loops_file_options(
+            dict({k: v for k, v in given.items() if v is not None}, messages="cli"))
+    except htloops.Error as e:
+        p.error(str(e).replace("loops_file(): ", ""))
     return run(args)
 
 

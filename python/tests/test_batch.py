@@ -250,6 +250,9 @@ def test_repair_and_the_loops_options_pass_through(shared, tmp_path):
     # A value the option table does not allow is refused before anything runs.
     code, _, stderr = batch(hole, "-o", out, "--engine", "fast")
     assert code == 2 and "--engine" in stderr
+    # ... and so is one the library refuses: once, before any mesh runs.
+    code, _, stderr = batch(hole, "-o", tmp_path / "never", "--tetgen-timeout", "-1")
+    assert code == 2 and "tetgen_timeout must be" in stderr and not (tmp_path / "never").exists(), stderr
 
 
 def test_the_timeout_is_seconds_or_none(tmp_path):
