@@ -205,6 +205,12 @@ foreach(mesh cfwen__eight.off igltut__fertility.off vhacd__casting.off cgal551__
                    ${HTLOOPS_SHARED}/data/good/${mesh} ${CMAKE_BINARY_DIR}/repair-out)
 endforeach()
 
+# Bodies that touch at edges, vertices or walls (tests/cli/dirty_solids_check.sh): repaired
+# into the bodies they are, each of the genus its construction means, refereed.
+add_test(NAME repair.dirty_solids
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/dirty_solids_check.sh $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/dirty-solids-out)
+
 # Every script test above reads ../shared (its meshes or its referee)
 get_property(htloops_script_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${htloops_script_tests} PROPERTIES LABELS shared)

@@ -60,8 +60,9 @@ Command add_repair_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "repair",
       "repair a mesh: weld coincident vertices, drop duplicate, repeated-vertex and zero-area "
-      "faces, orient, split non-manifold vertices, fill small holes, drop small components; "
-      "the result is checked as every subcommand checks its input");
+      "faces and internal walls, pair the faces of edges on more than two faces into bodies, "
+      "orient, split non-manifold vertices, fill small holes, drop small components; the "
+      "result is checked as every subcommand checks its input");
   sub->add_option("MESH", args->mesh, "triangle mesh: .off .obj .ply .stl")->required();
   cli_options::add(sub, "output", args->output)->required();
   cli_options::add(sub, "json", args->json);

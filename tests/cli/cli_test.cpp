@@ -926,10 +926,10 @@ TEST(Cli, RepairableProblemsNameRepair) {
   CliRun r = run("loops -q " + data("bad/gamer__klein.off"));
   EXPECT_EQ(r.code, 10) << r.err;
   EXPECT_EQ(r.err.find("--repair"), std::string::npos) << r.err;
-  // crank's duplicate faces go, its edges on more than two faces stay: exit 9.
+  // crank's duplicate faces go; its edges on three faces (fins) have no pairing: exit 9.
   r = run("loops -q --repair " + data("bad/vhacd__crank.off"));
   EXPECT_EQ(r.code, 9) << r.err;
-  EXPECT_NE(r.err.find("cannot split"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("on 3 faces, an odd number"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 

@@ -2,7 +2,9 @@
 // cannot repair is refused with the usual error kinds.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "htloops/core/errors.hpp"
 #include "htloops/io/read_mesh.hpp"
@@ -206,6 +208,72 @@ TEST(Repair, SmallComponentsAreDropped) {
   EXPECT_EQ(total_genus(validate_surface(m, "m")), 2);
 }
 
+// Two unit cubes as one export writes them: each closed and wound outward, vertices shared
+// where they touch. `second` is the other cube's corner; `inside_out` winds it the other way.
+TriangleMesh two_cubes(const Point& second, bool inside_out = false) {
+  std::vector<Point> v;
+  std::vector<Triangle> t;
+  auto id = [&](const Point& p) {
+    for (size_t i = 0; i < v.size(); ++i)
+      if (v[i] == p) return static_cast<Index>(i);
+    v.push_back(p);
+    return static_cast<Index>(v.size() - 1);
+  };
+  for (const Point& o : {Point{0, 0, 0}, second}) {
+    auto c = [&](double i, double j, double k) { return id({o[0] + i, o[1] + j, o[2] + k}); };
+    const std::vector<std::array<Index, 4>> squares = {
+        {c(0, 0, 0), c(0, 1, 0), c(1, 1, 0), c(1, 0, 0)}, {c(0, 0, 1), c(1, 0, 1), c(1, 1, 1), c(0, 1, 1)},
+        {c(0, 0, 0), c(1, 0, 0), c(1, 0, 1), c(0, 0, 1)}, {c(0, 1, 0), c(0, 1, 1), c(1, 1, 1), c(1, 1, 0)},
+        {c(0, 0, 0), c(0, 0, 1), c(0, 1, 1), c(0, 1, 0)}, {c(1, 0, 0), c(1, 1, 0), c(1, 1, 1), c(1, 0, 1)}};
+    const bool flip = inside_out && o == second;
+    for (const auto& q : squares) {
+      // Split along the diagonal from the smallest corner, as both cubes see a shared square.
+      int s = 0;
+      for (int i = 1; i < 4; ++i)
+        if (v[q[i]] < v[q[s]]) s = i;
+      const Index a = q[s], b = q[(s + 1) % 4], c2 = q[(s + 2) % 4], d = q[(s + 3) % 4];
+      t.push_back(flip ? Triangle{a, c2, b} : Triangle{a, b, c2});
+      t.push_back(flip ? Triangle{a, d, c2} : Triangle{a, c2, d});
+    }
+  }
+  return soup(v, t);
+}
+
+TEST(Repair, BodiesTouchingAtAnEdgeComeApart) {
+  for (const bool inside_out : {false, true}) {
+    TriangleMesh m = two_cubes({1, 1, 0}, inside_out);
+    EXPECT_EQ(kind_of_validation(m), ErrorKind::NonManifold);
+    const RepairReport r = repair_mesh(m);
+    EXPECT_EQ(r.non_manifold_edges, 1) << inside_out;
+    EXPECT_EQ(r.non_manifold_vertices, 2) << inside_out;  // the edge's ends, split per body
+    const Surface s = validate_surface(m, "m");
+    ASSERT_EQ(s.components.size(), 2u);
+    EXPECT_EQ(total_genus(s), 0);
+    for (const SurfaceComponent& c : s.components) EXPECT_EQ(c.triangles.size(), 12u);
+  }
+}
+
+TEST(Repair, AWallBetweenTwoBodiesGoesAndAStrayCopyStays) {
+  // Two cubes sharing a square: its two sides (opposite windings, edges on four faces) go,
+  // and the union is one box.
+  TriangleMesh wall = two_cubes({1, 0, 0});
+  const RepairReport r = repair_mesh(wall);
+  EXPECT_EQ(r.internal_wall_faces, 4);
+  EXPECT_EQ(r.duplicate_faces, 0);
+  const Surface s = validate_surface(wall, "m");
+  EXPECT_EQ(s.components.size(), 1u);
+  EXPECT_EQ(s.mesh.triangles.size(), 20u);
+  // A face written twice, once reversed, on a closed surface (its edges on three faces): a
+  // copy, and the earlier face stays.
+  TriangleMesh copy = octahedron();
+  copy.triangles.push_back({copy.triangles[0][0], copy.triangles[0][2], copy.triangles[0][1]});
+  copy = soup(copy.vertices, copy.triangles);
+  const RepairReport c = repair_mesh(copy);
+  EXPECT_EQ(c.duplicate_faces, 1);
+  EXPECT_EQ(c.internal_wall_faces, 0);
+  EXPECT_EQ(copy.triangles, octahedron().triangles);
+}
+
 TEST(Repair, WhatItCannotRepairIsRefused) {
   // An edge on three faces.
   TriangleMesh m = octahedron();
@@ -220,7 +288,7 @@ TEST(Repair, WhatItCannotRepairIsRefused) {
     ADD_FAILURE() << "an edge on three faces was repaired";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::NonManifold);
-    EXPECT_NE(std::string(e.what()).find("cannot split"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is on 3 faces, an odd number"), std::string::npos) << e.what();
   }
   // A Moebius band: no consistent winding.
   const Index n = 6;
@@ -273,6 +341,14 @@ TEST(Repair, ValidationNamesRepairOnlyForWhatItFixes) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::NonManifold);
     EXPECT_EQ(std::string(e.what()).find("--repair"), std::string::npos) << e.what();
+  }
+  // An edge on four faces (two bodies touching there) repair does pair.
+  try {
+    validate_surface(two_cubes({1, 1, 0}), "m", o);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::NonManifold);
+    EXPECT_NE(std::string(e.what()).find("try --repair"), std::string::npos) << e.what();
   }
 }
 

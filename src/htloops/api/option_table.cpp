@@ -80,8 +80,8 @@ std::vector<OptionSpec> make_table() {
        {"loops", "loops_file", "features", "simplify", "classify", "render", "write_viewer"},
        T::Flag, python_flag(false), "", "",
        "repair the mesh first: weld coincident vertices, drop duplicate, repeated-vertex and "
-       "zero-area faces, orient, split non-manifold vertices, fill small holes, drop small "
-       "components; every change is counted (a warning and the report), and vertex ids are "
+       "zero-area faces and internal walls, pair the faces of edges on more than two faces into "
+       "bodies, orient, split non-manifold vertices, fill small holes, drop small components; every change is counted (a warning and the report), and vertex ids are "
        "those of the repaired mesh",
        "htloops.repair(V, F) alone"});
   row({"weld_tolerance", "--weld-tolerance", false, kRepairCommands, kRepairFunctions, T::Number,

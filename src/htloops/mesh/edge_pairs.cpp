@@ -56,6 +56,8 @@ EdgePairing pair_edges(const std::vector<Triangle>& triangles, bool edge_ids) {
         p.first_nonmanifold = rec[i];
         p.first_nonmanifold_faces = static_cast<Index>(j - i);
       }
+      p.nonmanifold.emplace_back(rec.begin() + static_cast<std::ptrdiff_t>(i),
+                                 rec.begin() + static_cast<std::ptrdiff_t>(j));
     } else {
       p.adjacent.push_back({rec[i].tri, rec[i].corner, rec[i + 1].tri, rec[i + 1].corner});
     }

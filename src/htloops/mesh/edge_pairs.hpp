@@ -34,6 +34,8 @@ struct EdgePairing {
   // The first of each (in edge order, its smallest triangle's record); valid when counted.
   HalfEdgeRecord first_boundary, first_nonmanifold;
   Index first_nonmanifold_faces = 0;   // how many faces the first non-manifold edge is on
+  // The records of every edge on more than two faces, an edge per entry (repair pairs them).
+  std::vector<std::vector<HalfEdgeRecord>> nonmanifold;
   // With `edge_ids` only: the unique edges (a < b), sorted, and the edge ids of triangle t's
   // sides (v0v1, v1v2, v2v0).
   std::vector<std::array<Index, 2>> edges;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <map>
+#include <optional>
 #include <unordered_map>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,6 +26,8 @@ std::vector<std::pair<std::string, Index>> RepairReport::counts() const {
   return {{"welded_vertices", welded_vertices},
           {"repeated_vertex_faces", repeated_vertex_faces},
           {"duplicate_faces", duplicate_faces},
+          {"internal_wall_faces", internal_wall_faces},
+          {"non_manifold_edges", non_manifold_edges},
           {"small_components", small_components},
           {"small_component_faces", small_component_faces},
           {"reoriented_faces", reoriented_faces},
@@ -157,19 +161,66 @@ Index drop_repeated_vertex_faces(TriangleMesh& m) {
   return dropped;
 }
 
-// Faces on the same three vertices as an earlier face (either winding): the earlier stays.
-Index drop_duplicate_faces(TriangleMesh& m) {
+// Whether triangle f runs through its vertices in the order of `key` (its sorted vertices)
+// up to a rotation: the same winding as every other face of that key that does.
+bool winds_as_key(const Triangle& f, const Triangle& key) {
+  for (int r = 0; r < 3; ++r)
+    if (f[r] == key[0]) return f[(r + 1) % 3] == key[1];
+  return false;
+}
+
+std::uint64_t edge_key(Index a, Index b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+}
+
+// Faces on the same three vertices. With one winding they are copies: the earlier stays.
+// With both, each pair of opposite windings whose three edges are on four faces or more is
+// a wall between two bodies (each body has its side of it and its own faces beyond), and
+// both go: the bodies merge into their union. Otherwise (a stray reversed copy on a closed
+// surface: its edges are on three faces) the earlier face stays.
+void drop_duplicate_faces(TriangleMesh& m, RepairReport& report) {
   const Index n = size_of(m.triangles);
   const std::vector<std::pair<Triangle, Index>> keys = mesh_detail::sorted_face_keys(m.triangles);
   std::vector<char> keep(n, 1);
-  Index dropped = 0;
-  for (Index i = 1; i < n; ++i)
-    if (keys[i].first == keys[i - 1].first) {
-      keep[keys[i].second] = 0;
-      ++dropped;
+  std::unordered_map<std::uint64_t, Index> faces_on_edge;  // only when some key has both windings
+  for (Index i = 0; i < n;) {
+    Index j = i + 1;
+    while (j < n && keys[j].first == keys[i].first) ++j;
+    if (j - i > 1) {
+      std::vector<Index> forward, backward;  // in face order
+      for (Index k = i; k < j; ++k)
+        (winds_as_key(m.triangles[keys[k].second], keys[k].first) ? forward : backward).push_back(keys[k].second);
+      std::sort(forward.begin(), forward.end());
+      std::sort(backward.begin(), backward.end());
+      bool wall = !forward.empty() && !backward.empty();
+      if (wall) {
+        if (faces_on_edge.empty())
+          for (const Triangle& f : m.triangles)
+            for (int c = 0; c < 3; ++c) ++faces_on_edge[edge_key(f[c], f[(c + 1) % 3])];
+        const Triangle& k = keys[i].first;
+        // Counting this key's faces once per winding: its own edges' other faces.
+        const Index copies = static_cast<Index>(forward.size() + backward.size()) - 2;
+        for (int c = 0; c < 3; ++c)
+          wall = wall && faces_on_edge[edge_key(k[c], k[(c + 1) % 3])] - copies >= 4;
+      }
+      const size_t walls = wall ? std::min(forward.size(), backward.size()) : 0;
+      report.internal_wall_faces += static_cast<Index>(2 * walls);
+      // What stays: without a wall the earliest face; with walls, the earliest face of the
+      // winding left over, if any.
+      Index stays = -1;
+      if (!wall) stays = std::min(forward.empty() ? n : forward[0], backward.empty() ? n : backward[0]);
+      else if (forward.size() > backward.size()) stays = forward[0];
+      else if (backward.size() > forward.size()) stays = backward[0];
+      for (Index k = i; k < j; ++k) {
+        const Index t = keys[k].second;
+        if (t == stays) continue;
+        keep[t] = 0;
+      }
+      report.duplicate_faces += (j - i) - static_cast<Index>(2 * walls) - (stays >= 0 ? 1 : 0);
     }
-  if (dropped > 0) keep_triangles(m, keep);
-  return dropped;
+    i = j;
+  }
+  if (report.duplicate_faces + report.internal_wall_faces > 0) keep_triangles(m, keep);
 }
 
 // Components through shared vertices with fewer than `min_faces` faces.
@@ -193,18 +244,109 @@ void drop_small_components(TriangleMesh& m, Index min_faces, RepairReport& repor
   if (report.small_component_faces > 0) keep_triangles(m, keep);
 }
 
-// The pairs of triangles across each edge on two faces: (t1, corner1, t2, corner2). Throws
-// for an edge on more than two faces; sets `boundary` when some edge is on one face.
-std::vector<mesh_detail::AdjacentPair> adjacent_pairs(const TriangleMesh& m,
-                                                      const std::string& name, bool& boundary) {
+// Six times the signed volume the triangles enclose (positive when they are wound outward).
+double signed_volume6(const TriangleMesh& m) {
+  double v = 0;
+  for (const Triangle& f : m.triangles) {
+    const Point& a = m.vertices[f[0]];
+    const Point& b = m.vertices[f[1]];
+    const Point& c = m.vertices[f[2]];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v;
+}
+
+// The faces of one edge on more than two faces, paired into sheets (repair_mesh's comment):
+// sorted by their angle about the edge a -> b, a face that runs a -> b has its outward normal
+// towards growing angles, so its body lies towards smaller ones and its partner is its
+// neighbour there, which must run b -> a (the other way round when `inward`). False when the
+// windings do not alternate so.
+bool pair_sheets(const TriangleMesh& m, const std::vector<mesh_detail::HalfEdgeRecord>& group,
+                 bool inward, std::vector<mesh_detail::AdjacentPair>& out) {
+  const Point& a = m.vertices[group[0].a];
+  const Point& b = m.vertices[group[0].b];
+  Point d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(len > 0)) return false;
+  for (double& x : d) x /= len;
+  // e1, e2: an orthonormal basis of the plane across the edge.
+  const int axis = std::fabs(d[0]) < 0.6 ? 0 : (std::fabs(d[1]) < 0.6 ? 1 : 2);
+  Point e1{0, 0, 0};
+  e1[axis] = 1;
+  const double along = e1[0] * d[0] + e1[1] * d[1] + e1[2] * d[2];
+  for (int k = 0; k < 3; ++k) e1[k] -= along * d[k];
+  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (double& x : e1) x /= n1;
+  const Point e2{d[1] * e1[2] - d[2] * e1[1], d[2] * e1[0] - d[0] * e1[2], d[0] * e1[1] - d[1] * e1[0]};
+  struct Sheet {
+    double angle;
+    bool forward;  // the face runs a -> b
+    Index tri;
+    std::int8_t corner;
+  };
+  std::vector<Sheet> sheets;
+  for (const mesh_detail::HalfEdgeRecord& r : group) {
+    const Triangle& f = m.triangles[r.tri];
+    const Point& c = m.vertices[f[(r.corner + 2) % 3]];
+    const Point u{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double x = u[0] * e1[0] + u[1] * e1[1] + u[2] * e1[2];
+    const double y = u[0] * e2[0] + u[1] * e2[1] + u[2] * e2[2];
+    sheets.push_back({std::atan2(y, x), (f[r.corner] == r.a) != inward, r.tri, r.corner});
+  }
+  std::sort(sheets.begin(), sheets.end(),
+            [](const Sheet& p, const Sheet& q) { return p.angle != q.angle ? p.angle < q.angle : p.tri < q.tri; });
+  const size_t k = sheets.size();
+  if (k % 2 != 0) return false;
+  for (size_t i = 0; i < k; ++i) {
+    if (!sheets[i].forward) continue;
+    const Sheet& partner = sheets[(i + k - 1) % k];
+    if (partner.forward || sheets[(i + 1) % k].forward) return false;  // windings must alternate
+    const Sheet& p = sheets[i].tri < partner.tri ? sheets[i] : partner;
+    const Sheet& q = sheets[i].tri < partner.tri ? partner : sheets[i];
+    out.push_back({p.tri, p.corner, q.tri, q.corner});
+  }
+  return true;
+}
+
+// The pairs of triangles across each edge: (t1, corner1, t2, corner2), those of edges on more
+// than two faces paired into sheets (pair_sheets; Error(NonManifold) where that fails); sets
+// `boundary` when some edge is on one face.
+std::vector<mesh_detail::AdjacentPair> adjacent_pairs(const TriangleMesh& m, const std::string& name,
+                                                      bool& boundary, RepairReport& report) {
   mesh_detail::EdgePairing p = mesh_detail::pair_edges(m.triangles, /*edge_ids=*/false);
-  if (p.nonmanifold_edges > 0)
-    throw Error(ErrorKind::NonManifold,
-                name + ": mesh is not manifold: " + std::to_string(p.nonmanifold_edges) +
-                    " edge(s) on more than two faces, first at vertices " +
-                    std::to_string(p.first_nonmanifold.a) + "-" +
-                    std::to_string(p.first_nonmanifold.b) + " (repair cannot split edges)");
   boundary = p.boundary_edges > 0;
+  if (p.nonmanifold.empty()) return std::move(p.adjacent);
+  const bool inward = signed_volume6(m) < 0;
+  // Bodies through the edges on two faces, for edges whose windings do not alternate (a body
+  // wound inside out among others): there each body's two faces are paired with each other.
+  std::optional<UnionFind> bodies;
+  auto pair_within_bodies = [&](const std::vector<mesh_detail::HalfEdgeRecord>& group) {
+    if (!bodies) {
+      bodies.emplace(size_of(m.triangles));
+      for (const mesh_detail::AdjacentPair& a : p.adjacent) bodies->unite(a[0], a[2]);
+    }
+    std::map<Index, std::vector<const mesh_detail::HalfEdgeRecord*>> by_body;
+    for (const mesh_detail::HalfEdgeRecord& r : group) by_body[bodies->find(r.tri)].push_back(&r);
+    for (const auto& [body, faces] : by_body)
+      if (faces.size() != 2) return false;
+    for (const auto& [body, faces] : by_body)
+      p.adjacent.push_back({faces[0]->tri, faces[0]->corner, faces[1]->tri, faces[1]->corner});
+    return true;
+  };
+  for (const std::vector<mesh_detail::HalfEdgeRecord>& group : p.nonmanifold) {
+    if (pair_sheets(m, group, inward, p.adjacent) || pair_within_bodies(group)) continue;
+    const std::string why =
+        group.size() % 2 != 0
+            ? " faces, an odd number, so no pairing of them into sheets closes every body"
+            : " faces whose windings do not alternate around it and that are not two faces of "
+              "each body, so repair cannot tell the bodies that meet there apart";
+    throw Error(ErrorKind::NonManifold,
+                name + ": mesh is not manifold: edge " + std::to_string(group[0].a) + "-" +
+                    std::to_string(group[0].b) + " is on " + std::to_string(group.size()) + why +
+                    " (" + std::to_string(p.nonmanifold_edges) + " edge(s) on more than two faces)");
+  }
+  report.non_manifold_edges = p.nonmanifold_edges;
   return std::move(p.adjacent);
 }
 
@@ -415,7 +557,7 @@ RepairReport repair_mesh(TriangleMesh& m, const RepairOptions& options, const st
   }
   report.welded_vertices = weld_vertices(m, options.weld_tolerance);
   report.repeated_vertex_faces = drop_repeated_vertex_faces(m);
-  report.duplicate_faces = drop_duplicate_faces(m);
+  drop_duplicate_faces(m, report);
   drop_small_components(m, options.min_faces, report);
   if (m.triangles.empty())
     throw Error(ErrorKind::Empty,
@@ -425,7 +567,7 @@ RepairReport repair_mesh(TriangleMesh& m, const RepairOptions& options, const st
                     std::to_string(report.duplicate_faces) + " duplicates, " +
                     std::to_string(report.small_component_faces) + " in small components)");
   bool boundary = false;
-  std::vector<mesh_detail::AdjacentPair> pairs = adjacent_pairs(m, name, boundary);
+  std::vector<mesh_detail::AdjacentPair> pairs = adjacent_pairs(m, name, boundary, report);
   report.reoriented_faces = orient_components(m, pairs, name);
   split_pinched_vertices(m, pairs, report);
   bool degenerate = false;

@@ -28,6 +28,11 @@ struct RepairReport {
   Index welded_vertices = 0;         // vertices merged into another within the tolerance
   Index repeated_vertex_faces = 0;   // faces using one vertex twice (after welding): dropped
   Index duplicate_faces = 0;         // faces on the same vertices as an earlier face: dropped
+  Index internal_wall_faces = 0;     // pairs of faces on the same vertices with opposite windings
+                                     // whose edges are on four faces or more: the two sides of a
+                                     // wall between two bodies, both dropped (the bodies merge)
+  Index non_manifold_edges = 0;      // edges on more than two faces: their faces paired into
+                                     // sheets (the endpoints are then split as pinched vertices)
   Index small_components = 0;        // components under min_faces: dropped
   Index small_component_faces = 0;   // their faces
   Index reoriented_faces = 0;        // faces re-wound to orient each component consistently
@@ -50,14 +55,24 @@ struct RepairReport {
   bool changed() const;
 };
 
-// Repairs `mesh` in place, in this order: weld vertices; drop faces that use a vertex twice
-// and duplicate faces; drop components under min_faces; orient every component
-// consistently; split non-manifold vertices; remove zero-area faces; fill holes up to
-// max_hole_edges; drop vertices on no face. Surviving vertices keep their order (ids shift
-// down past dropped ones); added vertices and faces follow; added faces have
-// source_face -1. Throws htloops::Error, prefixed by `name`, for what it cannot repair:
-// NonManifold (an edge on more than two faces), NonOrientable, Empty (nothing left),
+// Repairs `mesh` in place, in this order: weld vertices; drop faces that use a vertex twice,
+// duplicate faces and internal walls; drop components under min_faces; pair the faces around
+// each edge on more than two faces into sheets; orient every component consistently; split
+// non-manifold vertices (the endpoints of paired edges among them); remove zero-area faces;
+// fill holes up to max_hole_edges; drop vertices on no face. Surviving vertices keep their
+// order (ids shift down past dropped ones); added vertices and faces follow; added faces
+// have source_face -1. Throws htloops::Error, prefixed by `name`, for what it cannot repair:
+// NonManifold (an edge whose faces' windings do not alternate around it and that is not on
+// two faces of each body that meets there), NonOrientable, Empty (nothing left),
 // IndexOutOfRange.
+//
+// The sheets: around an edge on 2k faces, sorted by their angle about the edge, each face is
+// paired with its neighbour on the side its body lies on (behind its outward normal; the
+// mesh's signed volume says which winding is outward), which then winds the edge the other
+// way. So bodies that touch along an edge, or at a vertex, come apart as separate closed
+// surfaces, and a body folded onto itself along an edge opens there. Where the windings do
+// not alternate (a body wound inside out among others), the faces are paired within each
+// body (connected through edges on two faces), if each has two there.
 RepairReport repair_mesh(TriangleMesh& mesh, const RepairOptions& options = {},
                          const std::string& name = "mesh");
 

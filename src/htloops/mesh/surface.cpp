@@ -65,18 +65,22 @@ void check_duplicate_faces(const TriangleMesh& m, const std::string& name) {
 // The unique edges of `mesh` and the triangles on each into s.edges and s.triangle_edges;
 // Error(NonManifold) for an edge on more than two faces, Error(Boundary) for one on a single
 // face. Returns the pairs of triangles across each edge: (t1, corner1, t2, corner2).
-std::vector<mesh_detail::AdjacentPair> build_edges(const TriangleMesh& mesh,
-                                                   const std::string& name, Surface& s) {
+// `repair_hint` ends the message of edges on more than two faces when each is on an even
+// number (repair pairs those into sheets; an odd one it cannot).
+std::vector<mesh_detail::AdjacentPair> build_edges(const TriangleMesh& mesh, const std::string& name,
+                                                   Surface& s, const std::string& repair_hint) {
   mesh_detail::EdgePairing p = mesh_detail::pair_edges(mesh.triangles, /*edge_ids=*/true);
   s.edges = std::move(p.edges);
   s.triangle_edges = std::move(p.triangle_edges);
   if (p.nonmanifold_edges > 0) {
     const mesh_detail::HalfEdgeRecord& r = p.first_nonmanifold;
+    bool even = true;
+    for (const std::vector<mesh_detail::HalfEdgeRecord>& g : p.nonmanifold) even = even && g.size() % 2 == 0;
     fail(ErrorKind::NonManifold, name,
          "mesh is not manifold: " + std::to_string(p.nonmanifold_edges) +
              " edge(s) on more than two faces, first at vertices " + std::to_string(r.a) + "-" +
              std::to_string(r.b) + " (" + std::to_string(p.first_nonmanifold_faces) +
-             " faces, among them " + where_face(mesh, r.tri) + ")");
+             " faces, among them " + where_face(mesh, r.tri) + ")" + (even ? repair_hint : ""));
   }
   if (p.boundary_edges > 0) {
     const mesh_detail::HalfEdgeRecord& r = p.first_boundary;
@@ -259,9 +263,8 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
         throw Error(ErrorKind::IndexOutOfRange,
                     name + ": face refers to vertex " + std::to_string(v) + " of " +
                         std::to_string(nv));
-  // A problem repair_mesh() can fix (not an edge on more than two faces, nor a
-  // non-orientable component) ends in options.repair_hint.
-  // `check`'s errors of kind `fixable` end in options.repair_hint.
+  // A problem repair_mesh() can fix (all but a non-orientable component and an edge on an
+  // odd number of faces) ends in options.repair_hint: `check`'s errors of kind `fixable` do.
   auto repairable = [&](ErrorKind fixable, auto&& check) {
     try {
       return check();
@@ -274,8 +277,8 @@ Surface validate_surface(TriangleMesh mesh, const std::string& name,
   repairable(ErrorKind::DegenerateFaces, [&] { check_duplicate_faces(mesh, name); });
   std::vector<std::vector<Index>> comp_tris;
   {
-    const std::vector<mesh_detail::AdjacentPair> adjacent =  // (edges on three faces: not fixable)
-        repairable(ErrorKind::Boundary, [&] { return build_edges(mesh, name, s); });
+    const std::vector<mesh_detail::AdjacentPair> adjacent =
+        repairable(ErrorKind::Boundary, [&] { return build_edges(mesh, name, s, options.repair_hint); });
     repairable(ErrorKind::NonManifold, [&] { check_fans(mesh, adjacent, name, s); });  // pinched
     comp_tris = orient_components(mesh, adjacent, name, s);
   }

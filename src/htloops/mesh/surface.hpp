@@ -37,9 +37,10 @@ struct ValidateOptions {
   // Reject vertices at identical positions (the volume complex cannot separate them).
   bool check_coincident_vertices = true;
   bool check_zero_area = true;
-  // Appended to the message of each problem repair_mesh() can fix (boundary, pinched
-  // vertex, coincident vertices, duplicate, repeated-vertex and zero-area faces), e.g.
-  // "; try --repair". Not to non-manifold edges or non-orientable components.
+  // Appended to the message of each problem repair_mesh() can fix (boundary, edges on an
+  // even number of faces above two, pinched vertex, coincident vertices, duplicate,
+  // repeated-vertex and zero-area faces), e.g. "; try --repair". Not to non-orientable
+  // components or an edge on three faces.
   std::string repair_hint;
 };
 
