@@ -93,6 +93,50 @@ TEST(IoOff, Tetrahedron) {
   EXPECT_EQ(m.source_line, (std::vector<std::int64_t>{7, 8, 9, 10}));
 }
 
+// The tetrahedron as binary OFF (Geomview's layout) in one byte order; `keyword` a variant
+// (COFF: four colour floats per vertex), with a colour (one value) on every face.
+std::string tet_off_binary(bool big_endian, const std::string& keyword = "OFF") {
+  Bytes b;
+  b.big_endian = big_endian;
+  b.text(keyword + " BINARY\n").put<std::int32_t>(4).put<std::int32_t>(4).put<std::int32_t>(6);
+  for (const Point& p : kTetVertices) {
+    for (const double x : p) b.put(static_cast<float>(x));
+    if (keyword == "COFF")
+      for (int c = 0; c < 4; ++c) b.put(0.5f);
+  }
+  for (const Triangle& t : kTetTriangles) {
+    b.put<std::int32_t>(3);
+    for (const Index v : t) b.put<std::int32_t>(v);
+    b.put<std::int32_t>(1).put<std::int32_t>(7);  // one colour value
+  }
+  return b.data;
+}
+
+TEST(IoOff, BinaryInBothByteOrders) {
+  for (const bool big : {true, false})
+    for (const std::string keyword : {"OFF", "COFF"}) {
+      const TriangleMesh m = parse(tet_off_binary(big, keyword), "off");
+      expect_tetrahedron(m);
+      EXPECT_EQ(m.format, "off");
+    }
+  // Cut short, or with an index out of range: refused, naming the face and its byte.
+  const std::string whole = tet_off_binary(true);
+  EXPECT_ERROR(parse_error(whole.substr(0, whole.size() - 10), "off"), ErrorKind::Malformed,
+               "truncated: the file ends in binary OFF face 3");
+  std::string bad = whole;
+  bad[bad.size() - 9] = 9;  // face 3's last index, big-endian: its low byte
+  EXPECT_ERROR(parse_error(bad, "off"), ErrorKind::IndexOutOfRange, "binary OFF face 3 (byte");
+  EXPECT_ERROR(parse_error("OFF BINARY\n\x7f\0\0\0\0\0\0\x7f\0\0\0\0"s, "off"), ErrorKind::Malformed,
+               "do not fit its 12 bytes");
+}
+
+TEST(IoObj, ABackslashContinuesALine) {
+  const TriangleMesh m = parse("v 0 0 0\nv 1 0 0 \\\n\nv 0 1 0\nv 0 0 \\\n 1\nf 1 3 \\\n 2\n"
+                               "f 1 2 \\\n\t\\\n 4\nf 2 3 4\nf 1 4 3\n", "obj");
+  expect_tetrahedron(m);
+  EXPECT_EQ(m.source_line, (std::vector<std::int64_t>{7, 9, 12, 13}));
+}
+
 TEST(IoOff, CommentsColoursCountsOnHeaderLineAndCrlf) {
   const std::string data =
       "# a comment before the header\r\n"
@@ -525,7 +569,7 @@ TEST(IoErrors, Empty) {
 TEST(IoErrors, OffMalformed) {
   EXPECT_ERROR(parse_error("OFX\n3 1 0\n", "off"), ErrorKind::Malformed,
                "x.off:1: not an OFF file");
-  EXPECT_ERROR(parse_error("OFF BINARY\n", "off"), ErrorKind::Malformed, "binary OFF");
+  EXPECT_ERROR(parse_error("OFF BINARY\n", "off"), ErrorKind::Malformed, "binary OFF ends before its counts");
   EXPECT_ERROR(parse_error("OFF\n3 x 0\n", "off"), ErrorKind::Malformed,
                "x.off:2: expected the counts");
   EXPECT_ERROR(parse_error("OFF\n-3 1 0\n", "off"), ErrorKind::Malformed, "x.off:2:");
@@ -781,6 +825,8 @@ TEST(IoRobustness, TruncatedAndCorruptedInputParsesOrThrowsError) {
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1/1 -3//2 3/1/1\nf -4 -3 -1\n", "obj", true},
       {std::string(kTetPlyAsciiHeader) + kTetPlyAsciiBody, "ply", true},
       {tet_ply_binary(false), "ply", true},
+      {tet_off_binary(true), "off", true},
+      {tet_off_binary(false, "COFF"), "off", true},
       {tet_ply_binary(true), "ply", true},
       {tet_stl_ascii(), "stl", true},
       {tet_stl_binary("solid"), "stl", true},

@@ -1,4 +1,5 @@
-// Reading triangle meshes: OFF, OBJ, PLY (ascii and binary) and STL (ascii and binary).
+// Reading triangle meshes: OFF (ascii and binary, either byte order), OBJ, PLY (ascii and
+// binary) and STL (ascii and binary).
 #pragma once
 
 #include <string>

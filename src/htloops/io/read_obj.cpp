@@ -1,6 +1,9 @@
 // Wavefront OBJ: `v x y z [w | r g b]` and `f` lines with `a`, `a/b`, `a//c`, `a/b/c` tokens,
 // 1-based, negative = relative to the vertices read so far. Every other line type (vt, vn,
-// g, o, s, usemtl, mtllib, l, p, ...) and '#' comments are ignored.
+// g, o, s, usemtl, mtllib, l, p, ...) and '#' comments are ignored. A line that ends in a
+// backslash continues on the next (the OBJ specification's long faces); messages give the
+// number of its first line.
+#include <string>
 #include <vector>
 
 #include "htloops/io/parse_util.hpp"
@@ -16,7 +19,35 @@ TriangleMesh read_obj(std::string_view data, const std::string& name) {
   std::int64_t faces = 0;
   std::vector<Index> poly;
 
+  std::string joined;  // a line continued with '\' and the lines it continues onto
+  auto continued = [](std::string_view l) {
+    while (!l.empty() && is_space(l.back())) l.remove_suffix(1);
+    return !l.empty() && l.back() == '\\';
+  };
+  auto without_backslash = [](std::string_view l) {
+    while (!l.empty() && is_space(l.back())) l.remove_suffix(1);
+    l.remove_suffix(1);
+    return l;
+  };
   while (lines.next(line, number)) {
+    if (continued(line)) {
+      joined.assign(without_backslash(line));
+      std::string_view more;
+      std::int64_t more_number = 0, last = number;
+      for (LineReader before = lines; lines.next(more, more_number); before = lines, last = more_number) {
+        if (more_number != last + 1) {  // a blank or comment line was next: it ends the line
+          lines = before;
+          break;
+        }
+        joined += ' ';
+        if (!continued(more)) {
+          joined += more;
+          break;
+        }
+        joined += without_backslash(more);
+      }
+      line = joined;
+    }
     Tokens tokens(line);
     tokens.next(token);
     if (token == "v") {

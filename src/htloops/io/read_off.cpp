@@ -2,7 +2,16 @@
 // "nV nF nE" (on the header line or the next), nV vertex lines, nF face lines "k i0 .. ik-1".
 // '#' comments and blank lines are allowed anywhere. Line-based, like the referee: extra
 // columns (colours, normals, texture coordinates) are ignored.
+//
+// Binary OFF ("OFF BINARY", Geomview's): after the header line, the counts as three 32-bit
+// integers, per vertex x y z as 32-bit floats (then 2, 4 or 3 more for the ST, C and N
+// variants), per face k, k indices and a colour count c as 32-bit integers, then c 32-bit
+// values. Geomview writes big-endian; writers on little-endian machines exist, so the byte
+// order is the one whose counts fit the file.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "htloops/io/parse_util.hpp"
@@ -50,6 +59,95 @@ std::size_t tokens_on_line(std::string_view line) {
            " (face lines without the vertex count are not OFF)");
 }
 
+// 32-bit words of a binary OFF body, in one byte order.
+class Words {
+ public:
+  Words(std::string_view data, std::size_t pos, bool big) : data_(data), pos_(pos), big_(big) {}
+  bool has(std::size_t words) const { return pos_ + 4 * words <= data_.size(); }
+  std::uint32_t next() {
+    std::uint32_t w;
+    std::memcpy(&w, data_.data() + pos_, 4);
+    pos_ += 4;
+    if (big_ == (std::endian::native == std::endian::little)) w = __builtin_bswap32(w);
+    return w;
+  }
+  std::int64_t integer() { return static_cast<std::int32_t>(next()); }
+  double real() { return static_cast<double>(std::bit_cast<float>(next())); }
+  void skip(std::size_t words) { pos_ += 4 * words; }
+  std::size_t offset() const { return pos_; }
+
+ private:
+  std::string_view data_;
+  std::size_t pos_;
+  bool big_;
+};
+
+// Whether counts nv, nf fit the bytes after `pos`: every vertex `vertex_words` words, every
+// face at least 5 (k = 3, three indices, a colour count).
+bool counts_fit(std::int64_t nv, std::int64_t nf, std::size_t vertex_words, std::size_t bytes) {
+  if (nv < 0 || nf < 0 || nv > kMaxElements || nf > kMaxElements) return false;
+  const auto need = 4 * (3 + static_cast<std::uint64_t>(nv) * vertex_words + static_cast<std::uint64_t>(nf) * 5);
+  return need <= bytes;
+}
+
+TriangleMesh read_off_binary(std::string_view data, std::size_t start, std::string_view keyword,
+                             const std::string& name) {
+  TriangleMesh mesh;
+  mesh.format = "off";
+  // The variants' extra floats per vertex: texture (ST) 2, colour (C) 4, normal (N) 3.
+  std::size_t vertex_words = 3;
+  if (keyword.find("ST") != std::string_view::npos) vertex_words += 2;
+  if (keyword.find('C') != std::string_view::npos) vertex_words += 4;
+  if (keyword.find('N') != std::string_view::npos) vertex_words += 3;
+  const std::size_t bytes = data.size() - std::min(start, data.size());
+  if (bytes < 12) fail(ErrorKind::Malformed, name, 0, "truncated: binary OFF ends before its counts");
+  Words big(data, start, true), little(data, start, false);
+  const std::int64_t nv_big = big.integer(), nf_big = big.integer();
+  const std::int64_t nv_little = little.integer(), nf_little = little.integer();
+  const bool big_fits = counts_fit(nv_big, nf_big, vertex_words, bytes);
+  if (!big_fits && !counts_fit(nv_little, nf_little, vertex_words, bytes))
+    fail(ErrorKind::Malformed, name, 0,
+         "binary OFF: the counts " + std::to_string(nv_big) + " vertices, " + std::to_string(nf_big) +
+             " faces (big-endian) or " + std::to_string(nv_little) + ", " + std::to_string(nf_little) +
+             " (little-endian) do not fit its " + std::to_string(bytes) + " bytes of data");
+  Words w(data, start, big_fits);
+  const std::int64_t nv = w.integer(), nf = w.integer();
+  w.skip(1);  // the edge count
+  mesh.vertices.reserve(static_cast<std::size_t>(nv));
+  for (std::int64_t v = 0; v < nv; ++v) {
+    Point p;
+    for (double& x : p) x = w.real();
+    w.skip(vertex_words - 3);
+    check_finite(p, v, 0, name);
+    mesh.vertices.push_back(p);
+  }
+  std::vector<Index> poly;
+  for (std::int64_t f = 0; f < nf; ++f) {
+    const std::string where = "binary OFF face " + std::to_string(f) + " (byte " + std::to_string(w.offset()) + ")";
+    if (!w.has(1)) fail(ErrorKind::Malformed, name, 0, "truncated: the file ends at " + where);
+    const std::int64_t k = w.integer();
+    if (k < 3 || k > kMaxElements)
+      fail(ErrorKind::Malformed, name, 0, where + " has " + std::to_string(k) + " vertices (a face needs at least 3)");
+    if (!w.has(static_cast<std::size_t>(k) + 1))
+      fail(ErrorKind::Malformed, name, 0, "truncated: the file ends in " + where);
+    poly.clear();
+    for (std::int64_t i = 0; i < k; ++i) {
+      const std::int64_t id = w.integer();
+      if (id < 0 || id >= nv)
+        fail(ErrorKind::IndexOutOfRange, name, 0,
+             where + " refers to vertex " + std::to_string(id) + ", but " + vertex_range_text(nv));
+      poly.push_back(static_cast<Index>(id));
+    }
+    const std::int64_t colours = w.integer();
+    if (colours < 0 || colours > 4 || !w.has(static_cast<std::size_t>(colours)))
+      fail(ErrorKind::Malformed, name, 0, where + ": colour count " + std::to_string(colours) + " (0 to 4)");
+    w.skip(static_cast<std::size_t>(colours));
+    add_polygon(mesh, poly.data(), poly.size(), static_cast<Index>(f), 0, name);
+  }
+  require_faces(mesh, name);
+  return mesh;
+}
+
 }  // namespace
 
 TriangleMesh read_off(std::string_view data, const std::string& name) {
@@ -73,9 +171,7 @@ TriangleMesh read_off(std::string_view data, const std::string& name) {
   int counts_found = 0;
   std::int64_t counts_line = number;
   while (counts_found < 3 && header.next(count_tokens[counts_found])) ++counts_found;
-  if (counts_found > 0 && count_tokens[0] == "BINARY") {
-    fail(ErrorKind::Malformed, name, number, "binary OFF is not supported");
-  }
+  if (counts_found > 0 && count_tokens[0] == "BINARY") return read_off_binary(data, lines.offset(), token, name);
   if (counts_found == 0) {
     if (!lines.next(line, number)) {
       fail(ErrorKind::Malformed, name, 0,
