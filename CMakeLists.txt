@@ -16,6 +16,7 @@ option(HTLOOPS_BUILD_CLI "Build the htloops command (needs the volumes and rende
 option(HTLOOPS_WITH_DLS "The DLS engine (core graphs, linking numbers) inside the core library" ON)
 option(HTLOOPS_WITH_VOLUMES "htloops::volumes: scalar volume files (NRRD, MetaImage, NIfTI, VTK) through ITK" ON)
 option(HTLOOPS_WITH_RENDER "htloops::render: pictures (OpenGL through EGL, PNG) and the HTML viewer" ON)
+option(HTLOOPS_WITH_OPENVDB "Repair by voxels (--repair-method voxel) through OpenVDB, in the core library" ON)
 option(HTLOOPS_PYTHON "The Python module htloops._htloops (pybind11; python/, README \"Python\")" OFF)
 if(HTLOOPS_BUILD_CLI AND NOT (HTLOOPS_WITH_VOLUMES AND HTLOOPS_WITH_RENDER AND HTLOOPS_WITH_DLS))
   message(FATAL_ERROR "the htloops command needs HTLOOPS_WITH_VOLUMES, HTLOOPS_WITH_RENDER and "
@@ -82,6 +83,18 @@ target_include_directories(htloops_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(htloops_core PRIVATE TETLIBRARY $<$<BOOL:${HTLOOPS_WITH_DLS}>:HTLOOPS_WITH_DLS>)
 target_link_libraries(htloops_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE ${TETGEN_LIBRARY} CGAL::CGAL CGAL::Eigen3_support)
+if(HTLOOPS_WITH_OPENVDB)
+  # Debian's libopenvdb-dev has FindOpenVDB.cmake in its own folder (with Boost iostreams).
+  find_path(HTLOOPS_OPENVDB_MODULE_DIR FindOpenVDB.cmake
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB /usr/local/lib/cmake/OpenVDB)
+  list(APPEND CMAKE_MODULE_PATH ${HTLOOPS_OPENVDB_MODULE_DIR})
+  # FindOpenVDB sets BUILD_SHARED_LIBS ON for its Boost: keep ours.
+  set(htloops_shared_libs "${BUILD_SHARED_LIBS}")
+  find_package(OpenVDB REQUIRED)
+  set(BUILD_SHARED_LIBS "${htloops_shared_libs}")
+  target_link_libraries(htloops_core PRIVATE OpenVDB::openvdb)
+  target_compile_definitions(htloops_core PRIVATE HTLOOPS_WITH_OPENVDB)
+endif()
 set(HTLOOPS_INSTALLED_TARGETS htloops_core)
 
 if(HTLOOPS_WITH_VOLUMES)

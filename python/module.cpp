@@ -348,6 +348,7 @@ double peak_rss_mb() {
 struct InputOptions {
   std::optional<RepairOptions> repair;  // repair=True
   RepairOptions settings;               // weld_tolerance, max_hole_edges, min_faces
+  std::optional<VoxelRepairOptions> voxel;  // repair_method='voxel' (implies repair=True)
   int min_genus = 0;                    // loops: components left out of the result
   Interface words = Interface::Python;  // messages="cli": as the CLI spells options
 };
@@ -360,6 +361,13 @@ InputOptions take_input_options(Kwargs& kw) {
   if (has_option(Interface::Python, kw.function(), "repair")) kw.flag("repair", repair);
   RepairOptions& r = in.settings;
   if (has_option(Interface::Python, kw.function(), "weld_tolerance")) {
+    std::optional<double> voxel_size;
+    kw.optional_number("voxel_size", voxel_size, 0, true);
+    if (auto m = kw.text("repair_method")) {
+      if (*m == "voxel") in.voxel = VoxelRepairOptions{voxel_size};
+      else if (*m != "local")
+        usage(kw.function() + "(): repair_method must be 'local' or 'voxel', not " + *m);
+    }
     kw.number("weld_tolerance", r.weld_tolerance, 0, false);
     int holes = r.max_hole_edges, min_faces = r.min_faces;
     kw.integer("max_hole_edges", holes, 0, 1000000000);
@@ -378,7 +386,7 @@ InputOptions take_input_options(Kwargs& kw) {
       if (*m != "python" && *m != "cli") usage(kw.function() + "(): messages must be 'python' or 'cli', not " + *m);
       in.words = *m == "cli" ? Interface::Cli : Interface::Python;
     }
-  if (repair) in.repair = r;
+  if (repair && !in.voxel) in.repair = r;
   return in;
 }
 
@@ -386,20 +394,30 @@ InputOptions take_input_options(Kwargs& kw) {
 struct Input {
   Surface surface;
   std::optional<RepairReport> repair;
+  std::optional<VoxelRepairReport> voxel;
   std::vector<std::string> warnings;  // repair's line, then validation's warnings
+};
+
+// What repair did, for the report (nothing: neither).
+struct RepairDone {
+  std::optional<RepairReport> local;
+  std::optional<VoxelRepairReport> voxel;
+  explicit operator bool() const { return local || voxel; }
+  nlohmann::json json(const RepairOptions& settings) const { return repair_json(local, voxel, settings); }
 };
 
 // Without the GIL (it calls `warning`, which takes it back).
 Input input_surface(TriangleMesh mesh, const std::string& name, const InputOptions& in,
                     const std::function<void(const std::string&)>& warning) {
-  RepairedSurface r = repair_and_validate(std::move(mesh), name, in.repair, in.words);
+  RepairedSurface r = repair_and_validate(std::move(mesh), name, in.repair, in.words, in.voxel);
   Input out;
-  if (r.repair) out.warnings.push_back(r.repair_line);
+  if (r.repair || r.voxel) out.warnings.push_back(r.repair_line);
   for (const std::string& w : r.surface.warnings) out.warnings.push_back(w);
   if (warning)
     for (const std::string& w : out.warnings) warning(w);
   out.surface = std::move(r.surface);
   out.repair = r.repair;
+  out.voxel = r.voxel;
   return out;
 }
 
@@ -448,13 +466,13 @@ py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, const Inp
                        Callbacks& callbacks, RunInfo info, Clock::time_point start) {
   Diagnostics d;
   LoopsResult r;
-  std::optional<RepairReport> repaired;
+  RepairDone repaired;
   {
     py::gil_scoped_release release;
     const auto t = Clock::now();
     Input input = input_surface(std::move(mesh), options.name, in, options.warning);
     const double validate_seconds = seconds_since(t);
-    repaired = input.repair;
+    repaired = {input.repair, input.voxel};
     r = compute_loops(std::move(input.surface), options, &d);
     d.warnings.insert(d.warnings.begin(), input.warnings.begin(), input.warnings.end());
     d.seconds["validate"] = validate_seconds;
@@ -467,7 +485,7 @@ py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, const Inp
   if (repaired) {
     // The loops' vertex ids are the repaired mesh's.
     out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
-    out["report"]["repair"] = python_json(repair_json(repaired, in.settings));
+    out["report"]["repair"] = python_json(repaired.json(in.settings));
   }
   return out;
 }
@@ -712,11 +730,11 @@ py::dict features(const Vertices& V, const Faces& F, std::optional<std::vector<G
   TriangleMesh mesh = mesh_of(V, F, options.name);
   FeaturesResult r;
   Diagnostics d;
-  std::optional<RepairReport> repaired;
+  RepairDone repaired;
   {
     py::gil_scoped_release release;
     Input input = input_surface(std::move(mesh), options.name, in, options.warning);
-    repaired = input.repair;
+    repaired = {input.repair, input.voxel};
     if (given) {
       try {
         r = compute_features(std::move(input.surface), loops, fo, &d);
@@ -748,7 +766,7 @@ py::dict features(const Vertices& V, const Faces& F, std::optional<std::vector<G
   // The CLI's `features --json` (its engine "from --report" is "given" here).
   nlohmann::json report = features_json(d.surface, options.name, d.engine, fo.ratio, r.features, r.loops.loops);
   if (repaired) {
-    report["repair"] = repair_json(repaired, in.settings);
+    report["repair"] = repaired.json(in.settings);
     out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
   }
   out["report"] = python_json(report);
@@ -808,11 +826,11 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
   SimplifyResult r;
   Diagnostics d;
-  std::optional<RepairReport> repaired;
+  RepairDone repaired;
   {
     py::gil_scoped_release release;
     Input input = input_surface(std::move(mesh), o.loops.name, in, o.loops.warning);
-    repaired = input.repair;
+    repaired = {input.repair, input.voxel};
     r = simplify_topology(std::move(input.surface), o, &d);
   }
   callbacks.raise_if_failed();
@@ -820,7 +838,7 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   nlohmann::json report = simplify_json(d.surface, r, o.loops.name, "", engine_name(o.loops.engine),
                                         seconds_since(start));
   report["prefer"] = prefer_name(o.prefer);
-  if (repaired) report["repair"] = repair_json(repaired, in.settings);
+  if (repaired) report["repair"] = repaired.json(in.settings);
   py::dict out = python_json(report);
   if (!r.vertex_map.empty()) out["vertex_map"] = ids_array(r.vertex_map);
   return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), out);
@@ -988,7 +1006,7 @@ py::tuple repair(const Vertices& V, const Faces& F, py::dict kwargs) {
                       {"triangles", s.mesh.triangles.size()},
                       {"components", s.components.size()},
                       {"genus", genus}};
-  report["repair"] = repair_json(input.repair, in.settings);
+  report["repair"] = repair_json(input.repair, input.voxel, in.settings);
   py::dict out = python_json(report);
   out["warnings"] = input.warnings;
   return py::make_tuple(vertices_array(s.mesh.vertices), faces_array(s.mesh.triangles), out);

@@ -10,7 +10,8 @@
 set -euo pipefail
 packages=(build-essential cmake libtet1.5-dev libcli11-dev nlohmann-json3-dev
           libegl-dev libopengl-dev libgl-dev libpng-dev libegl-mesa0 libgl1-mesa-dri
-          libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libinsighttoolkit5-dev)
+          libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libinsighttoolkit5-dev
+          libopenvdb-dev libboost-iostreams-dev)
 python_packages=(python3-dev pybind11-dev python3-numpy python3-venv python3-pip python3-setuptools
                  python3-distributed)
 if [[ "${1:-}" == "--python" ]]; then

@@ -211,6 +211,12 @@ add_test(NAME repair.dirty_solids
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/dirty_solids_check.sh $<TARGET_FILE:htloops>
                  ${CMAKE_BINARY_DIR}/dirty-solids-out)
 
+# Repair by voxels (tests/cli/voxel_repair_check.sh): overlapping bodies and a surface among
+# loose triangles become the solid they mean, refereed with its intersection check.
+add_test(NAME repair.voxel
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/voxel_repair_check.sh $<TARGET_FILE:htloops>
+                 ${CMAKE_BINARY_DIR}/voxel-repair-out)
+
 # Every script test above reads ../shared (its meshes or its referee)
 get_property(htloops_script_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${htloops_script_tests} PROPERTIES LABELS shared)

@@ -160,3 +160,23 @@ def test_render_kinds_is_the_cli_loops_option(shared, tmp_path):
     assert not (py == htloops.render(V, F, r, width=160, height=120)).all()
     with pytest.raises(htloops.Error, match="kinds must be"):
         htloops.render(V, F, r, kinds="knots")
+
+
+def test_repair_by_voxels_is_the_clis(shared, tmp_path):
+    """repair_method='voxel' (as --repair-method voxel): overlapping tori become their union,
+    the same surface and report as the CLI's."""
+    import sys
+    from conftest import REPO
+    mesh = tmp_path / "tori.off"
+    genus = subprocess.run([sys.executable, str(REPO / "tests" / "cli" / "make_overlapping_solids.py"),
+                            "overlapping-tori", str(mesh)], capture_output=True, text=True, check=True).stdout
+    r = htloops.loops_file(mesh, repair_method="voxel", voxel_size=0.08)
+    assert r["genus"] == int(genus) == 2 and len(r["components"]) == 1
+    cli = run_cli(mesh, tmp_path, "--repair-method", "voxel", "--voxel-size", "0.08")
+    assert r["report"]["repair"] == cli.report["repair"]
+    assert r["report"]["repair"]["method"] == "voxel"
+    assert loop_tuples(r["loops"]) == loop_tuples(cli.report["loops"])
+    V2, F2, report = htloops.repair(*htloops.read_mesh(mesh), repair_method="voxel", voxel_size=0.08)
+    assert report["output"]["genus"] == 2 and np.array_equal(F2, r["surface"][1])
+    with pytest.raises(htloops.Error, match="repair_method must be"):
+        htloops.loops_file(mesh, repair_method="melt")

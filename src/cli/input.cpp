@@ -12,14 +12,17 @@ LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string&
                                   const cli_options::RepairArgs& repair) {
   using namespace htloops;
   std::optional<RepairOptions> options;
-  if (repair.repair) options = repair.options();
-  RepairedSurface r = htloops::repair_and_validate(std::move(mesh), name, options, Interface::Cli);
+  std::optional<VoxelRepairOptions> voxel;
+  if (repair.method == "voxel") voxel = VoxelRepairOptions{repair.voxel_size};
+  else if (repair.repair) options = repair.options();
+  RepairedSurface r = htloops::repair_and_validate(std::move(mesh), name, options, Interface::Cli, voxel);
   // A warning, not progress: the mesh the loops refer to is not the file's (with -q it is
   // printed when the run succeeds).
-  if (r.repair) cli_messages::warning(r.repair_line);
+  if (r.repair || r.voxel) cli_messages::warning(r.repair_line);
   LoadedSurface loaded;
   loaded.surface = std::move(r.surface);
   loaded.repair = r.repair;
+  loaded.voxel = r.voxel;
   return loaded;
 }
 
@@ -65,7 +68,6 @@ LoadedSurface load_surface(const std::string& path, const cli_options::RepairArg
   return loaded;
 }
 
-nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,
-                           const cli_options::RepairArgs& repair) {
-  return htloops::repair_json(report, repair.options());
+nlohmann::json repair_json(const LoadedSurface& loaded, const cli_options::RepairArgs& repair) {
+  return htloops::repair_json(loaded.repair, loaded.voxel, repair.options());
 }

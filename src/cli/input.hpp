@@ -9,13 +9,16 @@
 
 #include "cli/options.hpp"
 #include "htloops/grid/iso_surface.hpp"
+#include "htloops/grid/voxel_repair.hpp"
 #include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
 
 struct LoadedSurface {
   htloops::Surface surface;
-  std::optional<htloops::RepairReport> repair;  // when --repair was given
+  std::optional<htloops::RepairReport> repair;       // when --repair was given (face by face)
+  std::optional<htloops::VoxelRepairReport> voxel;  // --repair-method voxel
+  bool repaired() const { return repair || voxel; }
   // A volume input and its rule, when load_surface was asked to keep them.
   std::optional<htloops::ScalarVolume> volume;
   htloops::IsoOptions iso;
@@ -35,6 +38,6 @@ htloops::ScalarVolume read_volume_input(const std::string& path, const cli_optio
 LoadedSurface load_surface(const std::string& path, const cli_options::RepairArgs& repair,
                            const cli_options::VolumeArgs& volume = {}, bool keep_volume = false);
 
-// The report's "repair" object: the options and every count (null without --repair).
-nlohmann::json repair_json(const std::optional<htloops::RepairReport>& report,
-                           const cli_options::RepairArgs& repair);
+// The report's "repair" object: the options and every count, or the voxel repair's size
+// and distances (null without --repair).
+nlohmann::json repair_json(const LoadedSurface& loaded, const cli_options::RepairArgs& repair);

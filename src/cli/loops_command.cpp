@@ -112,7 +112,7 @@ int run_loops(const LoopsArgs& a) {
   if (!volume_input && (a.volume.iso || !a.volume.raw_dims.empty()))
     throw Error(ErrorKind::Usage, a.mesh + ": --iso and --dims need a volume "
                                            "input (.nrrd .nhdr .mha .mhd .nii .nii.gz .vtk .raw)");
-  if (!volume_input && !a.write_surface.empty() && !a.repair.repair)
+  if (!volume_input && !a.write_surface.empty() && !a.repair.enabled())
     throw Error(ErrorKind::Usage, a.mesh + ": --write-surface writes the iso-surface of a volume "
                                            "input or the repaired mesh of --repair");
   if (!a.write_surface.empty()) {
@@ -190,7 +190,7 @@ int run_loops(const LoopsArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json report = make_report(surface, loops, info);
     if (volume_input) report["iso"] = iso_report;
-    if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
+    if (loaded.repaired()) report["repair"] = repair_json(loaded, a.repair);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));

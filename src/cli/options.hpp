@@ -143,6 +143,9 @@ struct RepairArgs {
   double weld_tolerance = 0;
   int max_hole_edges = htloops::RepairOptions{}.max_hole_edges;
   int min_faces = 0;
+  std::string method = "local";       // local (face by face) or voxel (implies --repair)
+  std::optional<double> voxel_size;   // voxel: empty, the bounding-box diagonal / 256
+  bool enabled() const { return repair || method == "voxel"; }
   htloops::RepairOptions options() const {
     htloops::RepairOptions o;
     o.weld_tolerance = weld_tolerance;
@@ -160,6 +163,8 @@ inline void add_repair_options(CLI::App* sub, RepairArgs& r, bool always = false
     r.repair = true;
   else
     add(sub, "repair", r.repair)->group(group);
+  add(sub, "repair_method", r.method)->group(group);
+  add(sub, "voxel_size", r.voxel_size)->check(positive())->group(group);
   add(sub, "weld_tolerance", r.weld_tolerance)->check(non_negative())->group(group);
   add(sub, "max_hole_edges", r.max_hole_edges)->check(finite_number(0, 1e9, false, "0..1e9"))->group(group);
   // `loops` leaves small components out of its report also without --repair.

@@ -44,7 +44,7 @@ int run_repair(const RepairCommandArgs& a) {
                         {"triangles", surface.mesh.triangles.size()},
                         {"components", surface.components.size()},
                         {"genus", genus}};
-    report["repair"] = repair_json(loaded.repair, a.repair);
+    report["repair"] = repair_json(loaded, a.repair);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   std::cout << a.output << ": " << surface.mesh.vertices.size() << " vertices, "

@@ -59,7 +59,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (!a.write_volume.empty() && !is_volume_path(a.mesh))
     throw Error(ErrorKind::Usage, "simplify: --write-volume needs a volume input (with --iso); " +
                                       a.mesh + " is a mesh");
-  if (!a.write_volume.empty() && a.repair.repair)
+  if (!a.write_volume.empty() && a.repair.enabled())
     throw Error(ErrorKind::Usage,
                 "simplify: --write-volume flips the voxels of the volume's own iso-surface, "
                 "which is always closed and manifold; drop --repair");
@@ -98,7 +98,7 @@ int run_simplify(const SimplifyArgs& a) {
   // iso-surface of what that leaves. The label map is made before anything is written: if
   // it cannot be made right, nothing is.
   IsoSimplifyResult run;
-  if (loaded.volume && !a.repair.repair) {
+  if (loaded.volume && !a.repair.enabled()) {
     IsoSimplifyOptions what;
     what.voxel_pass = !a.no_voxel_pass;
     what.label_map = !a.write_volume.empty();
@@ -153,7 +153,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (!a.json.empty()) {
     const double total = seconds_since(start);
     nlohmann::json report = simplify_iso_json(run, a.mesh, a.output, a.write_volume, a.engine, total);
-    if (loaded.repair) report["repair"] = repair_json(loaded.repair, a.repair);
+    if (loaded.repaired()) report["repair"] = repair_json(loaded, a.repair);
     report["prefer"] = a.prefer;
     write_file_atomically(a.json, report.dump(1) + "\n");
   }

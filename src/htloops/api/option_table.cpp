@@ -84,6 +84,16 @@ std::vector<OptionSpec> make_table() {
        "bodies, orient, split non-manifold vertices, fill small holes, drop small components; every change is counted (a warning and the report), and vertex ids are "
        "those of the repaired mesh",
        "htloops.repair(V, F) alone"});
+  row({"repair_method", "--repair-method", false, kRepairCommands, kRepairFunctions, T::Choice,
+       quoted("local"), "local", "local|voxel",
+       "local: mend face by face (the steps of {repair}); voxel: a new surface from the input's "
+       "triangles by voxels (their signed distance's zero level: closed, manifold and embedded "
+       "whatever the input, near it at the voxel size; for self-intersections, overlapping "
+       "bodies, soups), implies {repair}",
+       ""});
+  row({"voxel_size", "--voxel-size", false, kRepairCommands, kRepairFunctions, T::Number, "None", "auto",
+       "> 0 or None (the bounding-box diagonal / 256)",
+       "{repair_method} voxel: the edge of a voxel (default: the bounding-box diagonal / 256)", ""});
   row({"weld_tolerance", "--weld-tolerance", false, kRepairCommands, kRepairFunctions, T::Number,
        python_number(ro.weld_tolerance), short_number_text(ro.weld_tolerance), ">= 0",
        "repair: weld vertices at most this far apart (0: identical positions only)", ""});

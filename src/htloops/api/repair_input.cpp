@@ -2,13 +2,24 @@
 
 #include <utility>
 
+#include "htloops/util/number_text.hpp"
+
 namespace htloops {
 
 RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
-                                    const std::optional<RepairOptions>& repair, Interface who) {
+                                    const std::optional<RepairOptions>& repair, Interface who,
+                                    const std::optional<VoxelRepairOptions>& voxel) {
   RepairedSurface out;
   ValidateOptions validate;
-  if (repair) {
+  if (voxel) {
+    VoxelRepairReport report;
+    mesh = voxel_repair(mesh, *voxel, name, &report);
+    out.repair_line = "repair: " + name + ": by voxels of " + short_number_text(report.voxel_size) + ": " +
+                      std::to_string(mesh.triangles.size()) + " triangles, the input's vertices within " +
+                      short_number_text(report.max_distance) + " (mean " + short_number_text(report.mean_distance) +
+                      ")";
+    out.voxel = report;
+  } else if (repair) {
     const RepairReport report = repair_mesh(mesh, *repair, name);
     std::string line;
     for (const auto& [what, n] : report.counts())
@@ -31,7 +42,16 @@ RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
   return out;
 }
 
-nlohmann::json repair_json(const std::optional<RepairReport>& report, const RepairOptions& options) {
+nlohmann::json repair_json(const std::optional<RepairReport>& report, const std::optional<VoxelRepairReport>& v,
+                           const RepairOptions& options) {
+  if (v)
+    return {{"method", "voxel"},
+            {"voxel_size", v->voxel_size},
+            {"grid_points", v->dims},
+            {"max_distance_to_input", v->max_distance},
+            {"mean_distance_to_input", v->mean_distance},
+            {"slivers_dropped", v->slivers_dropped},
+            {"changed", true}};
   if (!report) return nullptr;
   nlohmann::json j = {{"weld_tolerance", options.weld_tolerance},
                       {"max_hole_edges", options.max_hole_edges},

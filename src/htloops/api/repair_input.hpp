@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "htloops/api/option_table.hpp"
+#include "htloops/grid/voxel_repair.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
 
@@ -17,17 +18,22 @@ namespace htloops {
 
 struct RepairedSurface {
   Surface surface;
-  std::optional<RepairReport> repair;  // when asked to repair
+  std::optional<RepairReport> repair;  // when asked to repair face by face
+  std::optional<VoxelRepairReport> voxel;  // when asked to repair by voxels
   // "repair: NAME: welded_vertices 3, ..." or "repair: NAME: no changes": what the caller
   // shows as a warning (the loops refer to the repaired mesh, not the file's).
   std::string repair_line;
 };
 
-// Repairs `mesh` (named `name` in messages) with `repair` if given, and validates it.
+// Repairs `mesh` (named `name` in messages) with `repair` if given (face by face), or by
+// voxels with `voxel` (grid/voxel_repair: a new surface near the input), and validates it.
 RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
-                                    const std::optional<RepairOptions>& repair, Interface who);
+                                    const std::optional<RepairOptions>& repair, Interface who,
+                                    const std::optional<VoxelRepairOptions>& voxel = std::nullopt);
 
-// A report's "repair" object: the options and every count (null without a repair).
-nlohmann::json repair_json(const std::optional<RepairReport>& report, const RepairOptions& options);
+// A report's "repair" object: the options and every count, or the voxel repair's size and
+// distances (null without a repair).
+nlohmann::json repair_json(const std::optional<RepairReport>& report, const std::optional<VoxelRepairReport>& voxel,
+                           const RepairOptions& options);
 
 }  // namespace htloops
