@@ -117,6 +117,9 @@ TriangleMesh voxel_repair(const TriangleMesh& soup, const VoxelRepairOptions& op
   static std::once_flag initialized;
   std::call_once(initialized, [] { openvdb::initialize(); });
   const Box box = bounding_box(soup);
+  if (!options.voxel_size && !(box.diagonal() > 0))
+    throw Error(ErrorKind::Empty, name + ": the voxel repair found no solid: the triangles span no volume "
+                                         "(their vertices are all at one point)");
   const double h = options.voxel_size.value_or(box.diagonal() / 256);
   if (!(h > 0) || !std::isfinite(h))
     throw Error(ErrorKind::Usage, name + ": voxel size " + short_number_text(h) + " is not a number > 0");
