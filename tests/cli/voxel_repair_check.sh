@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Repair by voxels (--repair-method voxel), judged by the referee: overlapping bodies and a
+# Repair by voxels (--repair-method voxel), judged by the referee: overlapping bodies (refused
+# without it, as components that cross) and a
 # surface among loose triangles (tests/cli/make_overlapping_solids.py) become one closed,
 # manifold, embedded surface of the genus the solid they mean has; the referee passes on it
 # (--write-surface) and its loops, with its check that it does not intersect itself, and the
@@ -14,6 +15,16 @@ fail=0
 for case in overlapping-tori sphere-in-torus torus-in-soup; do
   mesh=$out/$case.off
   want=$(/usr/bin/python3 "$here/make_overlapping_solids.py" "$case" "$mesh")
+  # Bodies that cross are no surface of one solid: refused (exit 13) without repair, in one
+  # line that names the two components (each engine sees one component at a time).
+  if [[ $case != torus-in-soup ]]; then
+    set +e
+    "$htloops" loops -q "$mesh" >/dev/null 2>"$out/$case.err"; code=$?
+    set -e
+    if [[ $code != 13 || $(wc -l <"$out/$case.err") != 1 ]] || ! grep -q "(components 0 and 1): surface intersects itself" "$out/$case.err"; then
+      echo "FAIL $case: without repair: exit $code, $(cat "$out/$case.err")"; fail=1
+    fi
+  fi
   "$htloops" loops -q "$mesh" --repair-method voxel --voxel-size 0.08 --json "$out/$case.json" \
     --write-surface "$out/$case.repaired.off" >/dev/null 2>"$out/$case.log" ||
     { echo "FAIL $case: $(cat "$out/$case.log")"; fail=1; continue; }

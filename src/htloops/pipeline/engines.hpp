@@ -30,6 +30,14 @@ struct EngineOptions {
 };
 
 // Hantun or Linking (Error(Usage) for Dls, which is not below this layer).
+// Components whose triangles cross each other bound no solid together, and each engine sees
+// one component at a time: every pair whose bounding boxes meet (a sweep along x) and one of
+// which has a genus above 0 (two spheres get no loops either way) is tested
+// for crossing triangles near the smaller one (exact); the first crossing is refused,
+// Error(SelfIntersection) "<name> (components a and b): surface intersects itself: ...".
+// compute_loops calls it (unless the options assume an embedded surface), and run_engine for dls.
+void refuse_crossing_components(const Surface& surface, const std::string& name);
+
 LoopSet compute_loops(const Surface& surface, const std::string& name,
                       const EngineOptions& options);
 // The same for one component (an index into surface.components): what compute_loops gives

@@ -131,6 +131,7 @@ LoopSet run_engine(const Surface& surface, const LoopsOptions& options, const Is
   if (options.engine == Engine::Dls) {
 #ifdef HTLOOPS_WITH_DLS
     validate(options);
+    if (surface.components.size() > 1) refuse_crossing_components(surface, options.name);
     return dls::compute_loops_dls(surface, options.name, options.dls.collapse);
 #else
     throw Error(ErrorKind::Usage, options.name + ": this build of htloops has no dls engine");
