@@ -16,8 +16,10 @@ struct RepairOptions {
   // Vertices at most this far apart (Euclidean) become one; 0: identical positions only.
   double weld_tolerance = 0;
   // Holes with at most this many boundary edges are filled (triangulated, refined and
-  // faired by CGAL); larger ones are left open (and validation refuses them). 0: none.
-  Index max_hole_edges = 100;
+  // faired by CGAL); larger ones are left open (and validation refuses them). 0: none. A
+  // scan's missing patch is a few hundred edges; filling and fairing one of 768 edges takes
+  // seconds (bench/RESULTS.md, "Large holes"), so the bound keeps the time of one hole so.
+  Index max_hole_edges = 1000;
   // Components (connected through shared vertices) with fewer faces are dropped.
   Index min_faces = 0;
 };
