@@ -393,17 +393,8 @@ InputOptions take_input_options(Kwargs& kw) {
 // What the input became: the surface and what repair did.
 struct Input {
   Surface surface;
-  std::optional<RepairReport> repair;
-  std::optional<VoxelRepairReport> voxel;
+  RepairRecord repair;
   std::vector<std::string> warnings;  // repair's line, then validation's warnings
-};
-
-// What repair did, for the report (nothing: neither).
-struct RepairDone {
-  std::optional<RepairReport> local;
-  std::optional<VoxelRepairReport> voxel;
-  explicit operator bool() const { return local || voxel; }
-  nlohmann::json json(const RepairOptions& settings) const { return repair_json(local, voxel, settings); }
 };
 
 // Without the GIL (it calls `warning`, which takes it back).
@@ -411,23 +402,17 @@ Input input_surface(TriangleMesh mesh, const std::string& name, const InputOptio
                     const std::function<void(const std::string&)>& warning) {
   RepairedSurface r = repair_and_validate(std::move(mesh), name, in.repair, in.words, in.voxel);
   Input out;
-  if (r.repair || r.voxel) out.warnings.push_back(r.repair_line);
+  if (r.repair) out.warnings.push_back(r.repair_line);
   for (const std::string& w : r.surface.warnings) out.warnings.push_back(w);
   if (warning)
     for (const std::string& w : out.warnings) warning(w);
   out.surface = std::move(r.surface);
   out.repair = r.repair;
-  out.voxel = r.voxel;
   return out;
 }
 
 // ---------------------------------------------------------------------------------------
 // loops
-
-// Whether component c is in the result (min_genus, min_faces), as the CLI's report says.
-bool shown(const ComponentInfo& c, const RunInfo& info) {
-  return c.genus >= info.report_min_genus && c.triangles >= info.report_min_faces;
-}
 
 // The loops' result: what LoopsResult holds, and the CLI's --json report (make_report); the
 // components that min_genus and min_faces leave out are out of all of it.
@@ -441,7 +426,7 @@ py::dict loops_result(const LoopsResult& r, const Diagnostics& d, RunInfo info) 
   std::vector<Loop> loops;
   for (const ComponentInfo& c : r.components) {
     genus += c.genus;
-    if (!shown(c, info)) continue;
+    if (!reported(c.genus, c.triangles, info)) continue;  // as the CLI's report
     py::dict pc;
     pc["id"] = c.id;
     pc["genus"] = c.genus;
@@ -466,13 +451,13 @@ py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, const Inp
                        Callbacks& callbacks, RunInfo info, Clock::time_point start) {
   Diagnostics d;
   LoopsResult r;
-  RepairDone repaired;
+  RepairRecord repaired;
   {
     py::gil_scoped_release release;
     const auto t = Clock::now();
     Input input = input_surface(std::move(mesh), options.name, in, options.warning);
     const double validate_seconds = seconds_since(t);
-    repaired = {input.repair, input.voxel};
+    repaired = input.repair;
     r = compute_loops(std::move(input.surface), options, &d);
     d.warnings.insert(d.warnings.begin(), input.warnings.begin(), input.warnings.end());
     d.seconds["validate"] = validate_seconds;
@@ -485,7 +470,7 @@ py::dict loops_of_mesh(TriangleMesh mesh, const LoopsOptions& options, const Inp
   if (repaired) {
     // The loops' vertex ids are the repaired mesh's.
     out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
-    out["report"]["repair"] = python_json(repaired.json(in.settings));
+    out["report"]["repair"] = python_json(repair_json(repaired, in.settings));
   }
   return out;
 }
@@ -730,11 +715,11 @@ py::dict features(const Vertices& V, const Faces& F, std::optional<std::vector<G
   TriangleMesh mesh = mesh_of(V, F, options.name);
   FeaturesResult r;
   Diagnostics d;
-  RepairDone repaired;
+  RepairRecord repaired;
   {
     py::gil_scoped_release release;
     Input input = input_surface(std::move(mesh), options.name, in, options.warning);
-    repaired = {input.repair, input.voxel};
+    repaired = input.repair;
     if (given) {
       try {
         r = compute_features(std::move(input.surface), loops, fo, &d);
@@ -766,7 +751,7 @@ py::dict features(const Vertices& V, const Faces& F, std::optional<std::vector<G
   // The CLI's `features --json` (its engine "from --report" is "given" here).
   nlohmann::json report = features_json(d.surface, options.name, d.engine, fo.ratio, r.features, r.loops.loops);
   if (repaired) {
-    report["repair"] = repaired.json(in.settings);
+    report["repair"] = repair_json(repaired, in.settings);
     out["surface"] = py::make_tuple(vertices_array(d.surface.mesh.vertices), faces_array(d.surface.mesh.triangles));
   }
   out["report"] = python_json(report);
@@ -826,11 +811,11 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   TriangleMesh mesh = mesh_of(V, F, o.loops.name);
   SimplifyResult r;
   Diagnostics d;
-  RepairDone repaired;
+  RepairRecord repaired;
   {
     py::gil_scoped_release release;
     Input input = input_surface(std::move(mesh), o.loops.name, in, o.loops.warning);
-    repaired = {input.repair, input.voxel};
+    repaired = input.repair;
     r = simplify_topology(std::move(input.surface), o, &d);
   }
   callbacks.raise_if_failed();
@@ -838,7 +823,7 @@ py::tuple simplify(const Vertices& V, const Faces& F, py::dict kwargs) {
   nlohmann::json report = simplify_json(d.surface, r, o.loops.name, "", engine_name(o.loops.engine),
                                         seconds_since(start));
   report["prefer"] = prefer_name(o.prefer);
-  if (repaired) report["repair"] = repaired.json(in.settings);
+  if (repaired) report["repair"] = repair_json(repaired, in.settings);
   py::dict out = python_json(report);
   if (!r.vertex_map.empty()) out["vertex_map"] = ids_array(r.vertex_map);
   return py::make_tuple(vertices_array(r.mesh.vertices), faces_array(r.mesh.triangles), out);
@@ -1006,7 +991,7 @@ py::tuple repair(const Vertices& V, const Faces& F, py::dict kwargs) {
                       {"triangles", s.mesh.triangles.size()},
                       {"components", s.components.size()},
                       {"genus", genus}};
-  report["repair"] = repair_json(input.repair, input.voxel, in.settings);
+  report["repair"] = repair_json(input.repair, in.settings);
   py::dict out = python_json(report);
   out["warnings"] = input.warnings;
   return py::make_tuple(vertices_array(s.mesh.vertices), faces_array(s.mesh.triangles), out);

@@ -94,7 +94,7 @@ int run_classify(const ClassifyArgs& a) {
     throw Error(e.kind(), a.loops + ": " + e.what());
   }
   nlohmann::json out = classify_json(a.mesh, engine_name(reference_engine), classes, loops);
-  if (loaded.repaired()) out["repair"] = repair_json(loaded, a.repair);
+  if (loaded.repair) out["repair"] = repair_json(loaded, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < classes.size(); ++i) {
     const LoopClass& c = classes[i];

@@ -94,7 +94,7 @@ int run_features(const FeaturesArgs& a) {
   const std::vector<Loop> all = loops.all_loops();
   nlohmann::json report = features_json(surface, a.mesh, a.report.empty() ? a.engine : std::string("from --report"),
                                         a.ratio, features, all);
-  if (loaded.repaired()) report["repair"] = repair_json(loaded, a.repair);
+  if (loaded.repair) report["repair"] = repair_json(loaded, a.repair);
   std::ostringstream summary;
   for (size_t i = 0; i < features.features.size(); ++i) {
     const Feature& f = features.features[i];

@@ -18,11 +18,10 @@ LoadedSurface repair_and_validate(htloops::TriangleMesh mesh, const std::string&
   RepairedSurface r = htloops::repair_and_validate(std::move(mesh), name, options, Interface::Cli, voxel);
   // A warning, not progress: the mesh the loops refer to is not the file's (with -q it is
   // printed when the run succeeds).
-  if (r.repair || r.voxel) cli_messages::warning(r.repair_line);
+  if (r.repair) cli_messages::warning(r.repair_line);
   LoadedSurface loaded;
   loaded.surface = std::move(r.surface);
   loaded.repair = r.repair;
-  loaded.voxel = r.voxel;
   return loaded;
 }
 
@@ -69,5 +68,5 @@ LoadedSurface load_surface(const std::string& path, const cli_options::RepairArg
 }
 
 nlohmann::json repair_json(const LoadedSurface& loaded, const cli_options::RepairArgs& repair) {
-  return htloops::repair_json(loaded.repair, loaded.voxel, repair.options());
+  return htloops::repair_json(loaded.repair, repair.options());
 }

@@ -9,16 +9,14 @@
 
 #include "cli/options.hpp"
 #include "htloops/grid/iso_surface.hpp"
-#include "htloops/grid/voxel_repair.hpp"
+#include "htloops/api/repair_input.hpp"
 #include "htloops/io/scalar_volume.hpp"
 #include "htloops/mesh/repair.hpp"
 #include "htloops/mesh/surface.hpp"
 
 struct LoadedSurface {
   htloops::Surface surface;
-  std::optional<htloops::RepairReport> repair;       // when --repair was given (face by face)
-  std::optional<htloops::VoxelRepairReport> voxel;  // --repair-method voxel
-  bool repaired() const { return repair || voxel; }
+  htloops::RepairRecord repair;  // what --repair (or --repair-method voxel) did
   // A volume input and its rule, when load_surface was asked to keep them.
   std::optional<htloops::ScalarVolume> volume;
   htloops::IsoOptions iso;

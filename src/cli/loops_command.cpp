@@ -190,7 +190,7 @@ int run_loops(const LoopsArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json report = make_report(surface, loops, info);
     if (volume_input) report["iso"] = iso_report;
-    if (loaded.repaired()) report["repair"] = repair_json(loaded, a.repair);
+    if (loaded.repair) report["repair"] = repair_json(loaded, a.repair);
     write_file_atomically(a.json, report.dump(1) + "\n");
   }
   if (!a.polyline.empty()) write_file_atomically(a.polyline, make_polyline_obj(surface, loops));

@@ -153,7 +153,7 @@ int run_simplify(const SimplifyArgs& a) {
   if (!a.json.empty()) {
     const double total = seconds_since(start);
     nlohmann::json report = simplify_iso_json(run, a.mesh, a.output, a.write_volume, a.engine, total);
-    if (loaded.repaired()) report["repair"] = repair_json(loaded, a.repair);
+    if (loaded.repair) report["repair"] = repair_json(loaded, a.repair);
     report["prefer"] = a.prefer;
     write_file_atomically(a.json, report.dump(1) + "\n");
   }

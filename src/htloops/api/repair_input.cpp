@@ -18,7 +18,7 @@ RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
                       std::to_string(mesh.triangles.size()) + " triangles, the input's vertices within " +
                       short_number_text(report.max_distance) + " (mean " + short_number_text(report.mean_distance) +
                       ")";
-    out.voxel = report;
+    out.repair.voxel = report;
   } else if (repair) {
     const RepairReport report = repair_mesh(mesh, *repair, name);
     std::string line;
@@ -34,7 +34,7 @@ RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
     else if (report.lone_triangles_left > 0)
       validate.repair_hint = "; " + asked + " left " + std::to_string(report.lone_triangles_left) +
                              " lone triangle(s) open (" + spelled(who, "min_faces", "2") + " drops them)";
-    out.repair = report;
+    out.repair.local = report;
   } else {
     validate.repair_hint = "; " + spelled(who, "repair") + " may fix this";
   }
@@ -42,9 +42,8 @@ RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
   return out;
 }
 
-nlohmann::json repair_json(const std::optional<RepairReport>& report, const std::optional<VoxelRepairReport>& v,
-                           const RepairOptions& options) {
-  if (v)
+nlohmann::json repair_json(const RepairRecord& repair, const RepairOptions& options) {
+  if (const std::optional<VoxelRepairReport>& v = repair.voxel)
     return {{"method", "voxel"},
             {"voxel_size", v->voxel_size},
             {"grid_points", v->dims},
@@ -52,6 +51,7 @@ nlohmann::json repair_json(const std::optional<RepairReport>& report, const std:
             {"mean_distance_to_input", v->mean_distance},
             {"slivers_dropped", v->slivers_dropped},
             {"changed", true}};
+  const std::optional<RepairReport>& report = repair.local;
   if (!report) return nullptr;
   nlohmann::json j = {{"weld_tolerance", options.weld_tolerance},
                       {"max_hole_edges", options.max_hole_edges},

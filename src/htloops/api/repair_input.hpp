@@ -16,10 +16,16 @@
 
 namespace htloops {
 
+// What repair did: face by face, by voxels, or nothing (false).
+struct RepairRecord {
+  std::optional<RepairReport> local;
+  std::optional<VoxelRepairReport> voxel;
+  explicit operator bool() const { return local || voxel; }
+};
+
 struct RepairedSurface {
   Surface surface;
-  std::optional<RepairReport> repair;  // when asked to repair face by face
-  std::optional<VoxelRepairReport> voxel;  // when asked to repair by voxels
+  RepairRecord repair;
   // "repair: NAME: welded_vertices 3, ..." or "repair: NAME: no changes": what the caller
   // shows as a warning (the loops refer to the repaired mesh, not the file's).
   std::string repair_line;
@@ -33,7 +39,6 @@ RepairedSurface repair_and_validate(TriangleMesh mesh, const std::string& name,
 
 // A report's "repair" object: the options and every count, or the voxel repair's size and
 // distances (null without a repair).
-nlohmann::json repair_json(const std::optional<RepairReport>& report, const std::optional<VoxelRepairReport>& voxel,
-                           const RepairOptions& options);
+nlohmann::json repair_json(const RepairRecord& repair, const RepairOptions& options);
 
 }  // namespace htloops

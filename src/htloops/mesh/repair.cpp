@@ -17,6 +17,7 @@
 
 #include "htloops/core/errors.hpp"
 #include "htloops/core/predicates.hpp"
+#include "htloops/core/vec.hpp"
 #include "htloops/mesh/edge_pairs.hpp"
 #include "htloops/util/union_find.hpp"
 
@@ -187,11 +188,9 @@ void drop_duplicate_faces(TriangleMesh& m, RepairReport& report) {
     Index j = i + 1;
     while (j < n && keys[j].first == keys[i].first) ++j;
     if (j - i > 1) {
-      std::vector<Index> forward, backward;  // in face order
+      std::vector<Index> forward, backward;  // in face order, as sorted_face_keys gives them
       for (Index k = i; k < j; ++k)
         (winds_as_key(m.triangles[keys[k].second], keys[k].first) ? forward : backward).push_back(keys[k].second);
-      std::sort(forward.begin(), forward.end());
-      std::sort(backward.begin(), backward.end());
       bool wall = !forward.empty() && !backward.empty();
       if (wall) {
         if (faces_on_edge.empty())
@@ -247,13 +246,7 @@ void drop_small_components(TriangleMesh& m, Index min_faces, RepairReport& repor
 // Six times the signed volume the triangles enclose (positive when they are wound outward).
 double signed_volume6(const TriangleMesh& m) {
   double v = 0;
-  for (const Triangle& f : m.triangles) {
-    const Point& a = m.vertices[f[0]];
-    const Point& b = m.vertices[f[1]];
-    const Point& c = m.vertices[f[2]];
-    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-         a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
+  for (const Triangle& f : m.triangles) v += dot(m.vertices[f[0]], cross(m.vertices[f[1]], m.vertices[f[2]]));
   return v;
 }
 
@@ -265,20 +258,15 @@ double signed_volume6(const TriangleMesh& m) {
 bool pair_sheets(const TriangleMesh& m, const std::vector<mesh_detail::HalfEdgeRecord>& group,
                  bool inward, std::vector<mesh_detail::AdjacentPair>& out) {
   const Point& a = m.vertices[group[0].a];
-  const Point& b = m.vertices[group[0].b];
-  Point d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double len = norm(sub(m.vertices[group[0].b], a));
   if (!(len > 0)) return false;
-  for (double& x : d) x /= len;
+  const Point d = scale(sub(m.vertices[group[0].b], a), 1 / len);
   // e1, e2: an orthonormal basis of the plane across the edge.
-  const int axis = std::fabs(d[0]) < 0.6 ? 0 : (std::fabs(d[1]) < 0.6 ? 1 : 2);
   Point e1{0, 0, 0};
-  e1[axis] = 1;
-  const double along = e1[0] * d[0] + e1[1] * d[1] + e1[2] * d[2];
-  for (int k = 0; k < 3; ++k) e1[k] -= along * d[k];
-  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-  for (double& x : e1) x /= n1;
-  const Point e2{d[1] * e1[2] - d[2] * e1[1], d[2] * e1[0] - d[0] * e1[2], d[0] * e1[1] - d[1] * e1[0]};
+  e1[std::fabs(d[0]) < 0.6 ? 0 : (std::fabs(d[1]) < 0.6 ? 1 : 2)] = 1;
+  e1 = sub(e1, scale(d, dot(e1, d)));
+  e1 = scale(e1, 1 / norm(e1));
+  const Point e2 = cross(d, e1);
   struct Sheet {
     double angle;
     bool forward;  // the face runs a -> b
@@ -288,11 +276,8 @@ bool pair_sheets(const TriangleMesh& m, const std::vector<mesh_detail::HalfEdgeR
   std::vector<Sheet> sheets;
   for (const mesh_detail::HalfEdgeRecord& r : group) {
     const Triangle& f = m.triangles[r.tri];
-    const Point& c = m.vertices[f[(r.corner + 2) % 3]];
-    const Point u{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double x = u[0] * e1[0] + u[1] * e1[1] + u[2] * e1[2];
-    const double y = u[0] * e2[0] + u[1] * e2[1] + u[2] * e2[2];
-    sheets.push_back({std::atan2(y, x), (f[r.corner] == r.a) != inward, r.tri, r.corner});
+    const Point u = sub(m.vertices[f[(r.corner + 2) % 3]], a);
+    sheets.push_back({std::atan2(dot(u, e2), dot(u, e1)), (f[r.corner] == r.a) != inward, r.tri, r.corner});
   }
   std::sort(sheets.begin(), sheets.end(),
             [](const Sheet& p, const Sheet& q) { return p.angle != q.angle ? p.angle < q.angle : p.tri < q.tri; });

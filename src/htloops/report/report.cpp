@@ -21,11 +21,13 @@ namespace htloops {
 
 double bounding_box_diagonal(const Surface& s) { return bounding_box(s.mesh).diagonal(); }
 
+bool reported(int genus, Index triangles, const RunInfo& info) {
+  return genus >= info.report_min_genus && triangles >= info.report_min_faces;
+}
+
 namespace {
 
-bool reported(const ComponentLoops& c, const RunInfo& info) {
-  return c.genus >= info.report_min_genus && c.triangles >= info.report_min_faces;
-}
+bool reported(const ComponentLoops& c, const RunInfo& info) { return reported(c.genus, c.triangles, info); }
 
 bool filtering(const RunInfo& info) { return info.report_min_genus > 0 || info.report_min_faces > 0; }
 

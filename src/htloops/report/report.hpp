@@ -25,6 +25,10 @@ struct RunInfo {
   Index report_min_faces = 0;
 };
 
+// Whether a component of this genus and size is in the summary and the report (min_genus,
+// min_faces); the report counts the others in "reported".
+bool reported(int genus, Index triangles, const RunInfo& info);
+
 double bounding_box_diagonal(const Surface& surface);
 
 nlohmann::json make_report(const Surface& surface, const LoopSet& loops, const RunInfo& info);
